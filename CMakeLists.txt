@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(tcap VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the benchmarks and the Shelf replay are meant to be fast.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Executables land in <build>/bin so scripts can find them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+
+# Location of the shared data (Shelf) used by the regression tests and the README's main job.
+set(TCAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder")
+
+enable_testing()
+
+add_subdirectory(common)
+add_subdirectory(idl)
+add_subdirectory(edge)
+add_subdirectory(fusion)
+add_subdirectory(orchestration)
+
+option(TCAP_BUILD_TESTS "Build the tests" ON)
+if(TCAP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,42 @@
+#pragma once
+/// @file 2D body detections of one frame: per-joint candidates and limb (PAF) scores.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace tcap {
+
+/// One 2D candidate of a joint in one view: a measured pixel and the detector's confidence.
+struct JointCandidate {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+  double score = 0.0;
+};
+
+/// The detector output of one camera for one frame, in a given SkeletonLayout.
+/// `candidates[j]` lists the candidates of joint j (their order carries no meaning);
+/// `pafs[k]` is the limb-k score matrix with one row per candidate of limb A and one
+/// column per candidate of limb B (0 = no connection, larger = stronger).
+struct ViewDetections {
+  std::vector<std::vector<JointCandidate>> candidates;
+  std::vector<Eigen::MatrixXd> pafs;
+
+  /// Empty detections shaped for a layout with the given joint and limb counts.
+  static ViewDetections Empty(int joint_count, int limb_count) {
+    ViewDetections d;
+    d.candidates.resize(joint_count);
+    d.pafs.resize(limb_count);
+    return d;
+  }
+};
+
+/// All views of one frame, indexed like the camera rig.
+using FrameDetections = std::vector<ViewDetections>;
+
+/// A 3D skeleton: a persistent person id and, per joint, (x, y, z, confidence) in world
+/// metres. Confidence 0 means "not estimated".
+struct Skeleton3D {
+  int id = -1;
+  Eigen::Matrix4Xd joints;
+};
+
+}  // namespace tcap
