@@ -1,13 +1,62 @@
 #include "orchestration/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "orchestration/eval_shelf.h"
+#include "orchestration/replay.h"
 
 namespace tcap {
 
 int RunCli(int argc, char** argv) {
   CLI::App app{"tcap: multi-person total motion capture from sparse calibrated cameras"};
   app.require_subcommand(1);
+
+  ReplayArgs replay;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Run the body pipeline over a recorded sequence");
+  replay_cmd->add_option("--calibration", replay.calibration, "Calibration (4D-association JSON or OpenCV YAML)")
+      ->required()->check(CLI::ExistingFile);
+  replay_cmd->add_option("--detections", replay.detections,
+                         "Folder of detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
+      ->required()->check(CLI::ExistingDirectory);
+  replay_cmd->add_option("--out", replay.out, "Output folder (keypoints3d/NNNNNN.json are written in it)")->required();
+  replay_cmd->add_option("--first-frame", replay.first_frame, "First frame to process")->capture_default_str();
+  replay_cmd->add_option("--last-frame", replay.last_frame, "Last frame to process (inclusive, -1 = end)")
+      ->capture_default_str();
+  replay_cmd->add_option("--fps", replay.options.frame_rate_hz, "Frame rate of the sequence (Hz)")->capture_default_str();
+  replay_cmd->add_flag("!--no-smoothing", replay.options.smoothing, "Disable temporal smoothing of the joints");
+
+  CLI::App* eval_cmd = app.add_subcommand("eval", "Score predictions against ground truth");
+  eval_cmd->require_subcommand(1);
+  EvalShelfArgs shelf;
+  std::string frames, head = "frame";
+  CLI::App* shelf_cmd = eval_cmd->add_subcommand("shelf", "PCP on the Shelf benchmark (lenient, strict, missed-counts)");
+  shelf_cmd->add_option("--gt", shelf.gt_path, "Shelf ground truth (gt.txt layout)")->required()->check(CLI::ExistingFile);
+  shelf_cmd->add_option("--pred", shelf.pred_dir, "Prediction folder (keypoints3d/ or the folder holding it)")
+      ->required()->check(CLI::ExistingDirectory);
+  shelf_cmd->add_option("--frames", frames, "Frame range A:B (inclusive), default all ground-truth frames");
+  shelf_cmd->add_option("--head", head, "Head-top model: frame (fitted head frame) or reference (FORMAT.md 7)")
+      ->check(CLI::IsMember({"frame", "reference"}))->capture_default_str();
+  shelf_cmd->add_option("--json", shelf.json_out, "Also write the report as JSON to this file");
+  shelf_cmd->add_flag("--fit-head", shelf.fit_head, "Fit the head-frame model on these frames and print it");
+
   CLI11_PARSE(app, argc, argv);
+  if (replay_cmd->parsed()) return RunReplay(replay, std::cout, std::cerr);
+  if (shelf_cmd->parsed()) {
+    if (!frames.empty()) {
+      const auto colon = frames.find(':');
+      try {
+        if (colon == std::string::npos) throw std::invalid_argument(frames);
+        shelf.first_frame = colon == 0 ? 0 : std::stoi(frames.substr(0, colon));
+        shelf.last_frame = colon + 1 == frames.size() ? -1 : std::stoi(frames.substr(colon + 1));
+      } catch (const std::exception&) {
+        std::cerr << "tcap eval shelf: --frames expects A:B (e.g. 0:149), got '" << frames << "'\n";
+        return 2;
+      }
+    }
+    shelf.head = head == "reference" ? HeadModelKind::kReference : HeadModelKind::kHeadFrame;
+    return RunEvalShelf(shelf, std::cout, std::cerr);
+  }
   return 0;
 }
 

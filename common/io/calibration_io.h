@@ -1,0 +1,43 @@
+#pragma once
+/// @file Camera calibration files: the 4D-association JSON (FORMAT.md 4) and EasyMocap's
+/// OpenCV FileStorage layout (intri.yml / extri.yml, or one file holding both).
+
+#include <string>
+#include <vector>
+
+#include "common/geometry/camera.h"
+
+namespace tcap {
+
+/// Loads a rig's calibration, choosing the format by extension: `.json` is the
+/// 4D-association JSON; `.yml`, `.yaml` and `.xml` are OpenCV FileStorage in EasyMocap's
+/// layout. Cameras are returned sorted by name (lexicographic, as a std::map orders keys),
+/// which is the view order of the detection files.
+/// @throws IoError naming the file, the camera and the field for a missing or malformed
+/// field, a wrong value count, non-finite values, a non-positive image size or a matrix
+/// that is not a rotation; also for an unknown extension.
+std::vector<Camera> LoadCalibration(const std::string& path);
+
+/// Loads the 4D-association JSON: an object keyed by camera name, each with `K` (9, row-major),
+/// `RT` (12, row-major world->camera [R|t]) or `R` (3 Rodrigues or 9) + `T` (3), `imgSize`
+/// [W, H] and optional `distCoeff` (4, 5 or 8). The raw K is used: no
+/// getOptimalNewCameraMatrix adjustment (FORMAT.md 4 explains the < 1 px difference).
+/// @throws IoError as LoadCalibration.
+std::vector<Camera> LoadCalibration4DA(const std::string& path);
+
+/// Loads EasyMocap's OpenCV layout: `names`, and per camera `K_<name>` (3x3), optional
+/// `dist_<name>` (1x4, 1x5 or 1x8), `Rot_<name>` (3x3) or `R_<name>` (3x1 Rodrigues),
+/// `T_<name>` (3x1) and the image size `W_<name>`, `H_<name>`. When `path` is named
+/// intri.* the keys are also looked up in extri.* beside it, and vice versa. An all-zero
+/// distortion is returned as no distortion (it is the same lens model).
+/// @throws IoError as LoadCalibration; a missing image size asks the user to add W_/H_.
+std::vector<Camera> LoadCalibrationOpenCv(const std::string& path);
+
+/// Writes `cameras` to one OpenCV FileStorage file (format from the extension: .yml,
+/// .yaml or .xml) in the layout LoadCalibrationOpenCv reads, intrinsic and extrinsic keys
+/// together; creates missing parent folders. Camera names must be usable in keys
+/// (letters, digits, '_' and '-').
+/// @throws IoError when a name is unusable or the file cannot be written.
+void SaveCalibrationOpenCv(const std::string& path, const std::vector<Camera>& cameras);
+
+}  // namespace tcap

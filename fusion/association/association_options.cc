@@ -1,0 +1,34 @@
+#include "fusion/association/association_options.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace tcap {
+
+void AssociationOptions::Validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("AssociationOptions: ") + what);
+  };
+  require(track_distance > 0, "track_distance must be > 0 (metres)");
+  require(track_weight >= 0 && paf_weight >= 0 && track_weight + paf_weight > 0,
+          "track_weight and paf_weight must be >= 0 and not both 0");
+  require(min_paf >= 0, "min_paf must be >= 0");
+  require(min_assignment_score >= 0 && min_assignment_score <= 1, "min_assignment_score must be in [0, 1]");
+  require(match_distance > 0, "match_distance must be > 0 (metres)");
+  require(min_match_score >= 0 && min_match_score <= 1, "min_match_score must be in [0, 1]");
+  require(min_common_joints >= 1, "min_common_joints must be >= 1");
+  require(min_parsed_joints >= 2, "min_parsed_joints must be >= 2");
+  require(min_birth_views >= 2, "min_birth_views must be >= 2");
+  require(min_birth_joints >= 1, "min_birth_joints must be >= 1");
+  require(duplicate_distance >= 0, "duplicate_distance must be >= 0");
+  require(min_tracked_joints >= 1, "min_tracked_joints must be >= 1");
+  require(max_missed_frames >= 0, "max_missed_frames must be >= 0");
+  require(reid_frames >= 0, "reid_frames must be >= 0");
+  require(reid_distance >= 0, "reid_distance must be >= 0");
+  require(joint_hold_frames >= 0, "joint_hold_frames must be >= 0");
+  require(frame_rate_hz > 0, "frame_rate_hz must be > 0");
+  smoothing_filter.Validate();
+  triangulation.Validate();
+}
+
+}  // namespace tcap

@@ -1,0 +1,78 @@
+#pragma once
+/// @file Every threshold and weight of 4D association and tracking, in one place.
+
+#include "common/geometry/triangulation.h"
+#include "fusion/tracking/one_euro_filter.h"
+
+namespace tcap {
+
+/// Options of the 4D association graph and the tracker (FourDAssociator). The graph
+/// follows Zhang et al., "4D Association Graph for Realtime Multi-person Motion Capture
+/// Using Multiple Video Cameras", CVPR 2020: parsing edges (PAF scores inside a view),
+/// matching edges (ray-ray distance across views) and tracking edges (point-to-ray
+/// distance to the previous frame's 3D joints). Distances are in metres.
+struct AssociationOptions {
+  // --- Tracking edges: candidate rays against the predicted 3D joints of a tracked person.
+  /// A candidate whose ray passes farther than this from a person's predicted joint gets no
+  /// tracking support (score 1 - d / track_distance).
+  double track_distance = 0.20;
+  /// Weight of the tracking term against the parsing term when a candidate is scored for
+  /// a tracked person.
+  double track_weight = 1.0;
+
+  // --- Parsing edges: PAF scores (after the loader's ^0.2) between candidates of one view.
+  /// Weight of the parsing term: the mean PAF to the person's already assigned neighbours.
+  double paf_weight = 1.0;
+  /// Smallest PAF that counts as an edge when 2D people are parsed from free candidates.
+  double min_paf = 0.3;
+  /// Smallest combined score for a candidate to join a tracked person in a view.
+  double min_assignment_score = 0.25;
+
+  // --- Matching edges: 2D people of different views proposed as one new person.
+  /// Ray-ray distance at which a joint pair stops supporting a cross-view match
+  /// (score 1 - d / match_distance).
+  double match_distance = 0.15;
+  /// Smallest mean matching score of a view pair to be considered the same person.
+  double min_match_score = 0.4;
+  /// Joints two 2D people must share to be compared across views.
+  int min_common_joints = 4;
+  /// Joints a parsed 2D person needs to propose anybody.
+  int min_parsed_joints = 5;
+
+  // --- Births, deaths and re-identification.
+  /// Views a new person must be matched in.
+  int min_birth_views = 2;
+  /// Triangulated joints a new person needs.
+  int min_birth_joints = 8;
+  /// A new proposal whose mean joint distance to an existing person is below this is the
+  /// same person (its evidence was simply not claimed) and is not born.
+  double duplicate_distance = 0.30;
+  /// Triangulated joints a tracked person needs in a frame to count as seen.
+  int min_tracked_joints = 4;
+  /// Frames a person may go unseen before being dropped from the output (kept for re-id).
+  int max_missed_frames = 10;
+  /// Frames a lost person is remembered for re-identification.
+  int reid_frames = 250;
+  /// A new person whose root is within this distance of where a lost person was last seen
+  /// takes over that person's id.
+  double reid_distance = 0.6;
+
+  // --- Joints a tracked person keeps when a frame has no evidence for them.
+  /// Frames a joint's last estimate is carried forward (output with halved confidence).
+  int joint_hold_frames = 5;
+
+  // --- Temporal smoothing of the output skeletons.
+  /// Frame rate of the sequence (Hz): sets the filter's time step and the prediction.
+  double frame_rate_hz = 25.0;
+  /// Smooth every joint over time with a 1-euro filter (false: raw triangulations).
+  bool smoothing = true;
+  OneEuroOptions smoothing_filter;
+
+  /// Triangulation of every person joint.
+  TriangulationOptions triangulation;
+
+  /// @throws std::invalid_argument naming the offending field.
+  void Validate() const;
+};
+
+}  // namespace tcap

@@ -1,0 +1,138 @@
+#include "fusion/association/four_d_associator.h"
+
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+
+namespace tcap {
+namespace {
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+FourDAssociator::FourDAssociator(std::vector<Camera> cameras, const SkeletonLayout& layout,
+                                 AssociationOptions options)
+    : cameras_(std::move(cameras)), layout_(layout), options_(options), limbs_(layout) {
+  options_.Validate();
+  layout_.Validate();
+  if (cameras_.size() < 2) throw std::invalid_argument("FourDAssociator: the rig needs at least 2 cameras");
+  if (layout_.limbs.empty()) throw std::invalid_argument("FourDAssociator: layout " + layout_.name + " has no limbs");
+}
+
+std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, AssociationStats* stats) {
+  AssociationStats local;
+  AssociationStats& st = stats ? *stats : local;
+  st = AssociationStats{};
+  auto start = std::chrono::steady_clock::now();
+
+  const CandidateGraph graph(cameras_, layout_, frame);
+  std::vector<PersonPrediction> predictions;
+  std::vector<int> active;
+  for (size_t k = 0; k < tracks_.size(); ++k) {
+    predictions.push_back(tracks_[k].Predict(options_));
+    active.push_back(static_cast<int>(k));
+  }
+  st.tracked = static_cast<int>(active.size());
+  const std::vector<ViewAssignment> assignment = AssignToTrackedPeople(graph, limbs_, predictions, options_);
+  st.association_ms += MillisecondsSince(start);
+
+  FreeMask free(graph.view_count());
+  for (int v = 0; v < graph.view_count(); ++v) {
+    free[v].resize(layout_.joint_count());
+    for (int j = 0; j < layout_.joint_count(); ++j) free[v][j].assign(graph.Candidates(v, j).size(), true);
+  }
+  start = std::chrono::steady_clock::now();
+  UpdateTrackedPeople(graph, assignment, active, &free);
+  st.triangulation_ms += MillisecondsSince(start);
+
+  BirthNewPeople(graph, free, &st);
+  start = std::chrono::steady_clock::now();
+  RetireLostPeople(&st);
+
+  std::vector<Skeleton3D> output;
+  for (const PersonTrack& track : tracks_)
+    if (track.missed_frames() == 0) output.push_back(track.Output());
+  st.tracking_ms += MillisecondsSince(start);
+  return output;
+}
+
+void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
+                                          const std::vector<int>& active, FreeMask* free) {
+  std::vector<std::vector<int>> choice(graph.view_count());
+  for (size_t a = 0; a < active.size(); ++a) {
+    for (int v = 0; v < graph.view_count(); ++v) choice[v] = assignment[v][a];
+    const TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
+    PersonTrack& track = tracks_[active[a]];
+    if (observed.valid_count < options_.min_tracked_joints) {
+      track.MarkMissed();
+      continue;
+    }
+    track.Update(observed, options_);
+    for (int v = 0; v < graph.view_count(); ++v)
+      for (int j = 0; j < layout_.joint_count(); ++j)
+        if (observed.inlier[v][j]) (*free)[v][j][choice[v][j]] = false;
+  }
+}
+
+void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats) {
+  auto start = std::chrono::steady_clock::now();
+  std::vector<ParsedPerson> parsed;
+  for (int v = 0; v < graph.view_count(); ++v) {
+    std::vector<ParsedPerson> view_people = ParseFreeCandidates(graph, limbs_, v, free, options_);
+    parsed.insert(parsed.end(), view_people.begin(), view_people.end());
+  }
+  const std::vector<PersonProposal> proposals = MatchAcrossViews(graph, parsed, options_);
+  stats->association_ms += MillisecondsSince(start);
+
+  for (const PersonProposal& proposal : proposals) {
+    start = std::chrono::steady_clock::now();
+    const TriangulatedSkeleton skeleton =
+        TriangulateSkeleton(cameras_, graph, proposal.candidate, options_.triangulation);
+    stats->triangulation_ms += MillisecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    if (skeleton.valid_count < options_.min_birth_joints) continue;
+    bool duplicate = false;
+    for (const PersonTrack& track : tracks_)
+      if (track.MeanDistance(skeleton) < options_.duplicate_distance) duplicate = true;
+    if (duplicate) continue;
+
+    PersonTrack born(next_id_, layout_.joint_count());
+    born.Update(skeleton, options_);
+    // Re-identification: the nearest person lost recently enough, close to where they left.
+    int best = -1;
+    double best_distance = options_.reid_distance;
+    for (size_t i = 0; i < lost_.size(); ++i) {
+      const double d = (lost_[i].track.Centroid() - born.Centroid()).norm();
+      if (d < best_distance) best = static_cast<int>(i), best_distance = d;
+    }
+    if (best >= 0) {
+      born.TakeIdentity(lost_[best].track);
+      lost_.erase(lost_.begin() + best);
+      ++stats->reidentified;
+    } else {
+      ++next_id_;
+      ++stats->born;
+    }
+    tracks_.push_back(std::move(born));
+    stats->tracking_ms += MillisecondsSince(start);
+  }
+}
+
+void FourDAssociator::RetireLostPeople(AssociationStats* stats) {
+  for (auto& lost : lost_) ++lost.frames_lost;
+  std::erase_if(lost_, [&](const LostPerson& p) { return p.frames_lost > options_.reid_frames; });
+  for (size_t k = 0; k < tracks_.size();) {
+    if (tracks_[k].missed_frames() > options_.max_missed_frames) {
+      lost_.push_back({std::move(tracks_[k]), 0});
+      tracks_.erase(tracks_.begin() + k);
+      ++stats->lost;
+    } else {
+      ++k;
+    }
+  }
+}
+
+}  // namespace tcap

@@ -1,0 +1,76 @@
+#pragma once
+/// @file Frame-by-frame 4D association: 2D candidates of all views plus the tracked 3D
+/// people of the previous frame in, tracked 3D skeletons with stable ids out.
+
+#include <memory>
+#include <vector>
+
+#include "common/geometry/camera.h"
+#include "common/skeleton/detections.h"
+#include "common/skeleton/layout.h"
+#include "fusion/association/association_options.h"
+#include "fusion/association/candidate_graph.h"
+#include "fusion/association/person_proposals.h"
+#include "fusion/association/track_assignment.h"
+#include "fusion/tracking/person_track.h"
+
+namespace tcap {
+
+/// Per-frame statistics of FourDAssociator::Process, for logs and benchmarks.
+struct AssociationStats {
+  int tracked = 0;    ///< people carried in from the previous frame
+  int born = 0;       ///< new ids this frame
+  int reidentified = 0;
+  int lost = 0;       ///< people dropped from the output this frame
+  double association_ms = 0;    ///< graph building, assignment, parsing, matching
+  double triangulation_ms = 0;  ///< every person-joint triangulation
+  double tracking_ms = 0;       ///< births, deaths, re-identification, smoothing
+};
+
+/// Multi-person 4D association and tracking (Zhang et al., CVPR 2020) over a fixed camera
+/// rig and skeleton layout. Each Process() call:
+///  1. builds the frame's candidate graph (rays of all 2D candidates);
+///  2. gives every view's candidates to the tracked people through tracking and parsing
+///     edges (AssignToTrackedPeople) and triangulates each person robustly;
+///  3. parses the unclaimed candidates into 2D people, matches them across views through
+///     matching edges (MatchAcrossViews) and triangulates new people;
+///  4. births new ids, re-identifies people who come back near where they were lost,
+///     drops people whose evidence ran out, and smooths the joints over time.
+/// Not thread-safe; one instance per sequence.
+class FourDAssociator {
+ public:
+  /// @throws std::invalid_argument on invalid options, an empty rig or a layout without limbs.
+  FourDAssociator(std::vector<Camera> cameras, const SkeletonLayout& layout, AssociationOptions options = {});
+
+  /// Processes the next frame (one ViewDetections per camera, in rig order) and returns
+  /// the people seen in it. Joint confidence 0 = not estimated.
+  /// @throws std::invalid_argument when the detections do not match the rig or layout.
+  std::vector<Skeleton3D> Process(const FrameDetections& frame, AssociationStats* stats = nullptr);
+
+  const std::vector<Camera>& cameras() const { return cameras_; }
+  const SkeletonLayout& layout() const { return layout_; }
+  const AssociationOptions& options() const { return options_; }
+
+ private:
+  /// Triangulates and updates the tracked people; marks their inlier candidates as used.
+  void UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
+                           const std::vector<int>& active, FreeMask* free);
+  /// Proposes, checks and births (or re-identifies) people from the free candidates.
+  void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
+  /// Retires people whose evidence ran out and forgets those lost too long ago.
+  void RetireLostPeople(AssociationStats* stats);
+
+  std::vector<Camera> cameras_;
+  SkeletonLayout layout_;
+  AssociationOptions options_;
+  LimbGraph limbs_;
+  std::vector<PersonTrack> tracks_;  ///< people currently followed (seen or briefly missed)
+  struct LostPerson {
+    PersonTrack track;
+    int frames_lost;
+  };
+  std::vector<LostPerson> lost_;  ///< people dropped from the output, kept for re-identification
+  int next_id_ = 0;
+};
+
+}  // namespace tcap

@@ -1,0 +1,27 @@
+#pragma once
+/// @file A person's 3D joints from the candidates chosen for them in each view.
+
+#include <vector>
+
+#include "common/geometry/camera.h"
+#include "common/geometry/triangulation.h"
+#include "fusion/association/candidate_graph.h"
+
+namespace tcap {
+
+/// A person's joints triangulated in one frame.
+struct TriangulatedSkeleton {
+  Eigen::Matrix3Xd position;          ///< world metres, one column per joint
+  Eigen::VectorXd quality;            ///< TriangulatedPoint::quality, 0 where invalid
+  std::vector<bool> valid;            ///< per joint
+  int valid_count = 0;
+  std::vector<std::vector<bool>> inlier;  ///< [view][joint]: the view's candidate was used
+};
+
+/// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
+/// -1) with the robust multi-view triangulation; the detector scores weight the views.
+TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,
+                                         const std::vector<std::vector<int>>& choice,
+                                         const TriangulationOptions& options);
+
+}  // namespace tcap

@@ -1,0 +1,68 @@
+#include "fusion/association/track_assignment.h"
+
+#include <algorithm>
+
+namespace tcap {
+namespace {
+
+struct Scored {
+  double score;
+  int person;
+  int candidate;
+};
+
+}  // namespace
+
+std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, const LimbGraph& limbs,
+                                                  const std::vector<PersonPrediction>& people,
+                                                  const AssociationOptions& options) {
+  const int joint_count = static_cast<int>(limbs.limbs_of_joint.size());
+  std::vector<ViewAssignment> result(graph.view_count(),
+                                     ViewAssignment(people.size(), std::vector<int>(joint_count, -1)));
+  std::vector<Scored> scored;
+  std::vector<bool> taken;
+  for (int v = 0; v < graph.view_count(); ++v) {
+    ViewAssignment& assignment = result[v];
+    for (int j : limbs.order) {
+      const auto& candidates = graph.Candidates(v, j);
+      if (candidates.empty()) continue;
+      scored.clear();
+      for (size_t k = 0; k < people.size(); ++k) {
+        const PersonPrediction& person = people[k];
+        for (size_t c = 0; c < candidates.size(); ++c) {
+          double sum = 0, weight = 0;
+          if (person.known[j]) {
+            const double d = PointRayDistance(person.joints.col(j), candidates[c].ray);
+            sum += options.track_weight * std::max(0.0, 1.0 - d / options.track_distance);
+            weight += options.track_weight;
+          }
+          double paf_sum = 0;
+          int paf_count = 0;
+          for (const LimbEnd& end : limbs.limbs_of_joint[j]) {
+            const int other = assignment[k][end.other_joint];
+            if (other < 0) continue;
+            paf_sum += graph.PafFrom(v, end, static_cast<int>(c), other);
+            ++paf_count;
+          }
+          if (paf_count > 0) {
+            sum += options.paf_weight * paf_sum / paf_count;
+            weight += options.paf_weight;
+          }
+          if (weight <= 0) continue;
+          const double score = sum / weight;
+          if (score >= options.min_assignment_score) scored.push_back({score, static_cast<int>(k), static_cast<int>(c)});
+        }
+      }
+      std::sort(scored.begin(), scored.end(), [](const Scored& a, const Scored& b) { return a.score > b.score; });
+      taken.assign(candidates.size(), false);
+      for (const Scored& s : scored) {
+        if (taken[s.candidate] || assignment[s.person][j] >= 0) continue;
+        taken[s.candidate] = true;
+        assignment[s.person][j] = s.candidate;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace tcap

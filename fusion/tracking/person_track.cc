@@ -1,0 +1,99 @@
+#include "fusion/tracking/person_track.h"
+
+#include <limits>
+
+namespace tcap {
+namespace {
+constexpr int kUnknownAge = std::numeric_limits<int>::max() / 2;
+}
+
+PersonTrack::PersonTrack(int id, int joint_count)
+    : id_(id),
+      position_(Eigen::Matrix3Xd::Zero(3, joint_count)),
+      velocity_(Eigen::Matrix3Xd::Zero(3, joint_count)),
+      quality_(Eigen::VectorXd::Zero(joint_count)),
+      joint_age_(joint_count, kUnknownAge),
+      filters_(joint_count) {}
+
+PersonPrediction PersonTrack::Predict(const AssociationOptions& options) const {
+  PersonPrediction p;
+  const int n = static_cast<int>(joint_age_.size());
+  p.joints = position_;
+  p.known.assign(n, false);
+  for (int j = 0; j < n; ++j) {
+    if (joint_age_[j] > options.joint_hold_frames) continue;
+    p.known[j] = true;
+    p.joints.col(j) += velocity_.col(j) * (missed_frames_ + 1);
+  }
+  return p;
+}
+
+void PersonTrack::Update(const TriangulatedSkeleton& observed, const AssociationOptions& options) {
+  const double dt = 1.0 / options.frame_rate_hz;
+  const int n = static_cast<int>(joint_age_.size());
+  for (int j = 0; j < n; ++j) {
+    if (!observed.valid[j]) {
+      if (joint_age_[j] < kUnknownAge) ++joint_age_[j];
+      if (joint_age_[j] > options.joint_hold_frames) {
+        filters_[j].Reset();
+        velocity_.col(j).setZero();
+      }
+      continue;
+    }
+    const bool continuing = joint_age_[j] <= options.joint_hold_frames;
+    const Eigen::Vector3d previous = position_.col(j);
+    Eigen::Vector3d x = observed.position.col(j);
+    if (!continuing) filters_[j].Reset();
+    if (options.smoothing) x = filters_[j].Filter(x, dt * (continuing ? joint_age_[j] + 1 : 1), options.smoothing_filter);
+    // Damped velocity: a single noisy frame should not throw the next prediction far.
+    velocity_.col(j) = continuing ? Eigen::Vector3d(0.5 * (x - previous) / (joint_age_[j] + 1)) : Eigen::Vector3d::Zero();
+    position_.col(j) = x;
+    quality_[j] = observed.quality[j];
+    joint_age_[j] = 0;
+  }
+  missed_frames_ = 0;
+}
+
+void PersonTrack::MarkMissed() {
+  ++missed_frames_;
+  for (int& age : joint_age_)
+    if (age < kUnknownAge) ++age;
+}
+
+Skeleton3D PersonTrack::Output() const {
+  Skeleton3D s;
+  s.id = id_;
+  const int n = static_cast<int>(joint_age_.size());
+  s.joints = Eigen::Matrix4Xd::Zero(4, n);
+  for (int j = 0; j < n; ++j) {
+    if (joint_age_[j] >= kUnknownAge) continue;
+    s.joints.col(j).head<3>() = position_.col(j);
+    const double q = std::max(0.05, quality_[j]);
+    s.joints(3, j) = joint_age_[j] == 0 ? q : 0.5 * q;
+  }
+  return s;
+}
+
+Eigen::Vector3d PersonTrack::Centroid() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (size_t j = 0; j < joint_age_.size(); ++j) {
+    if (joint_age_[j] >= kUnknownAge) continue;
+    sum += position_.col(j);
+    ++count;
+  }
+  return count > 0 ? Eigen::Vector3d(sum / count) : sum;
+}
+
+double PersonTrack::MeanDistance(const TriangulatedSkeleton& other) const {
+  double sum = 0;
+  int count = 0;
+  for (size_t j = 0; j < joint_age_.size(); ++j) {
+    if (joint_age_[j] >= kUnknownAge || !other.valid[j]) continue;
+    sum += (position_.col(j) - other.position.col(j)).norm();
+    ++count;
+  }
+  return count > 0 ? sum / count : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace tcap

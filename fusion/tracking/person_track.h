@@ -1,0 +1,51 @@
+#pragma once
+/// @file One tracked person: joint estimates over time, prediction, smoothing, lifetime.
+
+#include <vector>
+
+#include "common/skeleton/detections.h"
+#include "fusion/association/association_options.h"
+#include "fusion/association/skeleton_triangulation.h"
+#include "fusion/association/track_assignment.h"
+#include "fusion/tracking/one_euro_filter.h"
+
+namespace tcap {
+
+/// A person followed across frames. Joints are smoothed with a 1-euro filter; a joint
+/// without evidence keeps its last estimate for `joint_hold_frames` frames (and is
+/// predicted with its last velocity), after which it is unknown until seen again.
+class PersonTrack {
+ public:
+  PersonTrack(int id, int joint_count);
+
+  int id() const { return id_; }
+  /// Frames since the person was last seen (0 = seen in the latest frame).
+  int missed_frames() const { return missed_frames_; }
+  /// Joints expected in the next frame, for the tracking edges.
+  PersonPrediction Predict(const AssociationOptions& options) const;
+  /// Takes this frame's triangulation of the person.
+  void Update(const TriangulatedSkeleton& observed, const AssociationOptions& options);
+  /// Records a frame without enough evidence for the person.
+  void MarkMissed();
+  /// The person's skeleton: confidence = triangulation quality for joints seen this frame,
+  /// half of it for held joints, 0 for unknown ones.
+  Skeleton3D Output() const;
+  /// Mean position of the known joints (the person's whereabouts, for re-identification).
+  Eigen::Vector3d Centroid() const;
+  /// Mean distance between this person's known joints and the valid joints of `other`
+  /// (metres); infinity when they share no joint.
+  double MeanDistance(const TriangulatedSkeleton& other) const;
+  /// Keeps the id of a lost person: used when a new person is re-identified as `lost`.
+  void TakeIdentity(const PersonTrack& lost) { id_ = lost.id_; }
+
+ private:
+  int id_;
+  int missed_frames_ = 0;
+  Eigen::Matrix3Xd position_;
+  Eigen::Matrix3Xd velocity_;  ///< metres per frame
+  Eigen::VectorXd quality_;
+  std::vector<int> joint_age_;  ///< frames since the joint was last triangulated
+  std::vector<OneEuroFilter> filters_;
+};
+
+}  // namespace tcap

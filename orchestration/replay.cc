@@ -1,0 +1,62 @@
+#include "orchestration/replay.h"
+
+#include <chrono>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "common/io/calibration_io.h"
+#include "common/io/detection_io.h"
+#include "common/io/io_error.h"
+#include "common/io/keypoints3d_io.h"
+#include "fusion/association/four_d_associator.h"
+#include "orchestration/progress.h"
+
+namespace tcap {
+
+int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
+  std::vector<Camera> cameras;
+  std::vector<FrameDetections> frames;
+  try {
+    cameras = LoadCalibration(args.calibration);
+    frames = LoadDetectionSequence(args.detections, cameras);
+  } catch (const std::exception& e) {
+    err << "tcap replay: " << e.what() << "\n";
+    return 2;
+  }
+  const int total = static_cast<int>(frames.size());
+  const int first = std::max(0, args.first_frame);
+  const int last = args.last_frame < 0 ? total - 1 : std::min(args.last_frame, total - 1);
+  if (first > last) {
+    err << fmt::format("tcap replay: frame range {}..{} is empty (the sequence has {} frames)\n", args.first_frame,
+                       args.last_frame, total);
+    return 2;
+  }
+  const std::filesystem::path folder = std::filesystem::path(args.out) / "keypoints3d";
+  std::filesystem::create_directories(folder);
+
+  FourDAssociator associator(cameras, Body25Layout(), args.options);
+  ProgressBar progress("replay", last - first + 1);
+  std::set<int> ids;
+  double association_ms = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int f = first; f <= last; ++f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Skeleton3D> people = associator.Process(frames[f]);
+    association_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& p : people) ids.insert(p.id);
+    WriteKeypoints3D((folder / Keypoints3DFileName(f)).string(), people);
+    progress.Update(f - first + 1);
+  }
+  progress.Finish();
+  const int processed = last - first + 1;
+  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out << fmt::format("replay: {} frames, {} cameras, {} people (ids), {:.2f} ms/frame association+tracking, "
+                     "{:.2f} ms/frame total, output {}\n",
+                     processed, cameras.size(), ids.size(), association_ms / processed, wall_ms / processed,
+                     folder.string());
+  return 0;
+}
+
+}  // namespace tcap
