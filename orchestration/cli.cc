@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "orchestration/bench_association.h"
 #include "orchestration/eval_shelf.h"
 #include "orchestration/replay.h"
 
@@ -40,7 +41,16 @@ int RunCli(int argc, char** argv) {
   shelf_cmd->add_option("--json", shelf.json_out, "Also write the report as JSON to this file");
   shelf_cmd->add_flag("--fit-head", shelf.fit_head, "Fit the head-frame model on these frames and print it");
 
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks that print timings");
+  bench_cmd->require_subcommand(1);
+  BenchAssociationArgs bench;
+  CLI::App* bench_assoc = bench_cmd->add_subcommand("association", "Per-frame cost of association + triangulation + tracking");
+  bench_assoc->add_option("--calibration", bench.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
+  bench_assoc->add_option("--detections", bench.detections, "Detections folder")->required()->check(CLI::ExistingDirectory);
+  bench_assoc->add_option("--repeats", bench.repeats, "Passes over the sequence")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
+  if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
   if (replay_cmd->parsed()) return RunReplay(replay, std::cout, std::cerr);
   if (shelf_cmd->parsed()) {
     if (!frames.empty()) {

@@ -139,7 +139,7 @@ Shelf15Pose Body25ToShelf15(const Skeleton3D& s, HeadModelKind kind, const HeadM
     const Eigen::Vector3d shoulders = 0.5 * (P(s, kRShoulder) + P(s, kLShoulder));
     const Eigen::Vector3d ears = 0.5 * (P(s, kREar) + P(s, kLEar));
     out.col(12) = shoulders + 0.5 * (ears - shoulders);
-    out.col(13) = out.col(12) + 0.12 * face + 0.145 * Eigen::Vector3d::UnitZ();
+    out.col(13) = out.col(12) + 0.125 * face + 0.145 * Eigen::Vector3d::UnitZ();
   } else {
     const HeadFrame f = ComputeHeadFrame(s, model.up_blend);
     out.col(12) = f.origin + model.bottom_up * f.up + model.bottom_forward * f.forward;

@@ -40,8 +40,8 @@ std::pair<int, int> ScoredRange(int gt_frames, int pred_frames, const ShelfEvalO
     last = gt_frames - 1;
   }
   if (last > pred_frames - 1) {
-    if (notes) notes->push_back("the predictions cover only " + std::to_string(pred_frames) + " frames (GT range ends at " +
-                                std::to_string(last) + "); scoring the overlap only, up to frame " + std::to_string(pred_frames - 1));
+    if (notes) notes->push_back("the predictions end at frame " + std::to_string(pred_frames - 1) + " but the GT range ends at " +
+                                std::to_string(last) + "; scoring the overlap only");
     last = pred_frames - 1;
   }
   return {first, last};
