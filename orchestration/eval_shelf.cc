@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -38,6 +40,32 @@ void PrintFit(const HeadModelFit& fit, const ShelfReport& refit, std::ostream& o
   out << "\n";
 }
 
+// `tcap replay --out DIR` writes DIR/keypoints3d/NNNNNN.json; accept DIR or DIR/keypoints3d.
+std::string ResolvePredictionFolder(const std::string& dir) {
+  const std::filesystem::path nested = std::filesystem::path(dir) / "keypoints3d";
+  if (std::filesystem::is_directory(nested)) return nested.string();
+  if (!std::filesystem::is_directory(dir)) throw IoError(dir + ": prediction folder not found");
+  return dir;
+}
+
+// Reads the prediction files of frames [first, last], indexed by frame (earlier frames stay
+// empty and are not scored). A replay of a sub-range starts at its first frame, so the run of
+// files may begin after `first`; it ends at the first missing file. Notes what was clipped.
+std::vector<std::vector<Skeleton3D>> ReadPredictions(const std::string& dir, int first, int last,
+                                                     int* start, std::vector<std::string>* notes) {
+  namespace fs = std::filesystem;
+  auto file = [&](int f) { return (fs::path(dir) / Keypoints3DFileName(f)).string(); };
+  *start = first;
+  while (*start <= last && !fs::exists(file(*start))) ++*start;
+  if (*start > last)
+    throw IoError(fmt::format("{}: no prediction file for frames {}-{} (expected {} ...)", dir, first, last, file(first)));
+  if (*start > first)
+    notes->push_back(fmt::format("the predictions start at frame {} (requested {}); scoring from there", *start, first));
+  std::vector<std::vector<Skeleton3D>> pred(*start);
+  for (int f = *start; f <= last && fs::exists(file(f)); ++f) pred.push_back(ReadKeypoints3D(file(f)));
+  return pred;
+}
+
 }  // namespace
 
 int RunEvalShelf(const EvalShelfArgs& args, std::ostream& out, std::ostream& err) {
@@ -46,17 +74,21 @@ int RunEvalShelf(const EvalShelfArgs& args, std::ostream& out, std::ostream& err
     if (args.last_frame >= 0 && args.last_frame < args.first_frame)
       throw std::invalid_argument(fmt::format("empty frame range {}:{}", args.first_frame, args.last_frame));
     const ShelfGroundTruth gt = LoadShelfGroundTruth(args.gt_path);
-    const std::vector<std::vector<Skeleton3D>> pred = ReadKeypoints3DFolder(args.pred_dir);
-    if (pred.empty()) throw IoError(args.pred_dir + ": no prediction frames (expected 000000.json, 000001.json, ...)");
+    const int gt_last = static_cast<int>(gt.size()) - 1;
+    if (args.first_frame > gt_last)
+      throw std::invalid_argument(fmt::format("first frame {} is past the last GT frame {}", args.first_frame, gt_last));
+    std::vector<std::string> notes;
+    int start = 0;
+    const std::vector<std::vector<Skeleton3D>> pred = ReadPredictions(
+        ResolvePredictionFolder(args.pred_dir), args.first_frame,
+        args.last_frame < 0 ? gt_last : std::min(args.last_frame, gt_last), &start, &notes);
 
     ShelfEvalOptions options;
-    options.first_frame = args.first_frame;
+    options.first_frame = start;
     options.last_frame = args.last_frame;
     options.head = args.head;
-    const ShelfReport report = EvaluateShelf(gt, pred, options);
-    if (report.frames_scored == 0)
-      throw std::invalid_argument(fmt::format("no frame to score: requested {}:{}, GT has {} frames, predictions {}",
-                                              args.first_frame, args.last_frame, gt.size(), pred.size()));
+    ShelfReport report = EvaluateShelf(gt, pred, options);
+    report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
     PrintShelfReport(report, out);
 
     nlohmann::json json = nlohmann::json::parse(ShelfReportToJson(report));

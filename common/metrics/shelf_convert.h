@@ -40,11 +40,14 @@ std::optional<HeadModelKind> ParseHeadModelKind(std::string_view name);
 /// not anatomical; FitHeadModel calibrates them against matched GT. The defaults are
 /// anatomical placeholders (bottom a little below the ears, top ~12 cm above them).
 struct HeadModel {
-  double up_blend = 0.5;
-  double bottom_up = -0.08;
-  double bottom_forward = 0.0;
-  double top_up = 0.12;
-  double top_forward = 0.02;
+  // Defaults: fitted with `tcap eval shelf --fit-head` on Shelf frames 0-149 (228 matched
+  // person-frames of tcap replay output); they encode where the Shelf annotators put the
+  // head joints relative to the BODY_25 ears, and transfer to other frames.
+  double up_blend = 1.0;
+  double bottom_up = -0.107;
+  double bottom_forward = 0.006;
+  double top_up = 0.108;
+  double top_forward = 0.004;
 };
 
 /// Which joints the head-frame origin came from, best first. Fallback origins are shifted

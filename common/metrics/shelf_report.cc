@@ -72,11 +72,16 @@ void PrintShelfReport(const ShelfReport& r, std::ostream& out) {
   out << "\nA1-A3 mean:";
   for (const PcpTable& t : r.tables) out << fmt::format("  {} {}", PcpRuleName(t.rule), Num(t.a123_mean, 6, 4).substr(0));
   out << "\n";
+  // The left-out actors usually agree across rules; say it once then.
+  bool same = true;
+  for (const PcpTable& t : r.tables) same &= t.a123_left_out == r.tables[0].a123_left_out;
   for (const PcpTable& t : r.tables) {
     if (t.a123_left_out.empty()) continue;
-    out << fmt::format("  ({}: left out of the mean, no frames:", PcpRuleName(t.rule));
+    out << (same ? std::string("  (left out of the mean, no scored frames:")
+                 : fmt::format("  ({}: left out of the mean, no scored frames:", PcpRuleName(t.rule)));
     for (int id : t.a123_left_out) out << " A" << id + 1;
     out << ")\n";
+    if (same) break;
   }
 
   out << fmt::format("\nIdentity: matched prediction ids per GT actor (total switches {})\n", r.total_id_switches);

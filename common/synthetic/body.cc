@@ -59,14 +59,15 @@ struct Leg {
 // for the right leg (its midline side is +y) and -1 for the left.
 Leg PoseLeg(double H, const Eigen::Vector3d& hip, double phase, double amplitude, double medial) {
   // Sagittal-plane gait curves: hip flexion swings sinusoidally around a slight forward
-  // bias; the knee flexes mainly in mid-swing (hip moving forward, just before its
-  // maximum), staying nearly straight in stance.
+  // bias; the knee flexes strongly in mid-swing (hip moving forward, just before its
+  // maximum) and a little in mid-stance, which flattens the pelvis bob to a few cm.
   const double hip_flex = amplitude * (0.06 + 0.38 * std::sin(phase));
   const double swing = std::max(0.0, std::cos(phase + 0.35));
-  const double knee_flex = amplitude * (0.08 + 0.95 * swing * swing);
+  const double stance = std::max(0.0, -std::cos(phase));
+  const double knee_flex = amplitude * (0.08 + 0.95 * swing * swing + 0.15 * stance * stance);
   const double shank_pitch = hip_flex - knee_flex;
-  // Toes up at heel strike (shank forward), down at toe-off (shank behind).
-  const double foot_pitch = 0.7 * shank_pitch;
+  // Toes up at heel strike (phase pi/2), flat in mid-stance (pi), down at toe-off (3 pi/2).
+  const double foot_pitch = amplitude * 0.3 * std::sin(phase);
   Leg leg;
   leg.hip = hip;
   leg.knee = hip + P::kThigh * H * LimbDirection(hip_flex, 0.0);
@@ -74,11 +75,13 @@ Leg PoseLeg(double H, const Eigen::Vector3d& hip, double phase, double amplitude
   const Eigen::Vector3d fx(std::cos(foot_pitch), 0.0, std::sin(foot_pitch));
   const Eigen::Vector3d fy = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d fz(-std::sin(foot_pitch), 0.0, std::cos(foot_pitch));
-  auto foot = [&](double forward, double side, double up) { return leg.ankle + H * (forward * fx + side * fy + up * fz); };
+  auto foot = [&](double forward, double side, double up) {
+    return Eigen::Vector3d(leg.ankle + H * (forward * fx + side * fy + up * fz));
+  };
   const double sole = P::kSoleClearance - P::kAnkleHeight;  // keypoint height below the ankle
   leg.heel = foot(-0.25 * P::kFootLength, 0.0, sole);
   leg.big_toe = foot(0.75 * P::kFootLength, 0.012 * medial, sole);
-  leg.small_toe = foot(0.62 * P::kFootLength, -0.028 * medial, sole - 0.002);
+  leg.small_toe = foot(0.62 * P::kFootLength, -0.028 * medial, sole);
   return leg;
 }
 

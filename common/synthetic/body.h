@@ -39,7 +39,7 @@ struct BodyState {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< floor point under MidHip (m)
   double heading = 0.0;         ///< facing direction, radians counter-clockwise from world +x
   double gait_phase = 0.0;      ///< right-leg gait phase (rad); the left leg lags by pi
-  double gait_amplitude = 0.0;  ///< 0 when standing, about 1 for a brisk 1.2 m/s walk
+  double gait_amplitude = 0.0;  ///< 0 when standing, 1 for a brisk 1.3 m/s walk
   double head_yaw = 0.0;        ///< head rotation relative to the shoulders (rad)
 };
 

@@ -1,6 +1,7 @@
 #include "common/synthetic/detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -39,18 +40,27 @@ std::vector<int> MirrorMap(const SkeletonLayout& layout) {
   return mirror;
 }
 
-// Body segments that can hide other people's joints: the bones, and the torso sides so
-// the trunk occludes as an area rather than a single spine line.
-std::vector<std::pair<int, int>> OccluderSegments(const SkeletonLayout& layout) {
+// What of a person can hide other people's joints: the bones as segments, and the torso
+// (shoulders and hips) as a filled quadrilateral, since a joint seen through the middle
+// of a trunk is hidden although it is far from every bone.
+struct Occluders {
   std::vector<std::pair<int, int>> segments;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+Occluders MakeOccluders(const SkeletonLayout& layout) {
+  Occluders o;
   for (int j = 0; j < layout.joint_count(); ++j)
-    if (layout.parents[j] >= 0) segments.emplace_back(j, layout.parents[j]);
-  for (const char* side : {"L", "R"}) {
-    const int shoulder = layout.JointIndex(std::string(side) + "Shoulder");
-    const int hip = layout.JointIndex(std::string(side) + "Hip");
-    if (shoulder >= 0 && hip >= 0) segments.emplace_back(shoulder, hip);
+    if (layout.parents[j] >= 0) o.segments.emplace_back(j, layout.parents[j]);
+  const int rs = layout.JointIndex("RShoulder"), ls = layout.JointIndex("LShoulder");
+  const int rh = layout.JointIndex("RHip"), lh = layout.JointIndex("LHip");
+  if (rs >= 0 && ls >= 0 && rh >= 0 && lh >= 0) {
+    o.segments.emplace_back(rs, rh);  // the torso sides
+    o.segments.emplace_back(ls, lh);
+    o.triangles.push_back({rs, ls, lh});
+    o.triangles.push_back({rs, lh, rh});
   }
-  return segments;
+  return o;
 }
 
 // One person's joints as seen by one camera.
@@ -59,6 +69,10 @@ struct ViewOfPerson {
   Eigen::VectorXd depth;
   std::vector<char> projected;  // in front of the camera
   std::vector<char> visible;    // projected and inside the image
+  // Image bounding box of the projected joints: lets the occlusion test skip people far
+  // away in the image without looking at their segments.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
 };
 
 ViewOfPerson Look(const Camera& camera, const Eigen::Matrix3Xd& joints) {
@@ -72,26 +86,50 @@ ViewOfPerson Look(const Camera& camera, const Eigen::Matrix3Xd& joints) {
     v.pixel.col(j) = px;
     v.projected[j] = 1;
     v.visible[j] = camera.InImage(px) ? 1 : 0;
+    v.lo = v.lo.cwiseMin(px);
+    v.hi = v.hi.cwiseMax(px);
   }
   return v;
 }
 
-// Is joint j of person p hidden by a nearer segment of another person in this view?
-bool Occluded(const std::vector<ViewOfPerson>& views, int p, int j, const std::vector<std::pair<int, int>>& segments,
+// Barycentric coordinates of x in triangle (a, b, c); false when degenerate.
+bool Barycentric(const Eigen::Vector2d& x, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 const Eigen::Vector2d& c, Eigen::Vector3d* w) {
+  const Eigen::Vector2d u = b - a, v = c - a, d = x - a;
+  const double det = u.x() * v.y() - u.y() * v.x();
+  if (std::abs(det) < 1e-9) return false;
+  const double s = (d.x() * v.y() - d.y() * v.x()) / det;
+  const double t = (u.x() * d.y() - u.y() * d.x()) / det;
+  *w = Eigen::Vector3d(1.0 - s - t, s, t);
+  return true;
+}
+
+// Is joint j of person p hidden by a nearer part of another person in this view?
+bool Occluded(const std::vector<ViewOfPerson>& views, int p, int j, const Occluders& occluders,
               const DetectorErrorModel& m) {
   const Eigen::Vector2d x = views[p].pixel.col(j);
-  const double depth = views[p].depth[j];
+  const double limit = views[p].depth[j] - m.occlusion_depth_margin;
   const double r2 = m.occlusion_radius_px * m.occlusion_radius_px;
   for (size_t q = 0; q < views.size(); ++q) {
     if (static_cast<int>(q) == p) continue;
     const ViewOfPerson& o = views[q];
-    for (const auto& [a, b] : segments) {
+    if ((x.array() < o.lo.array() - m.occlusion_radius_px).any() ||
+        (x.array() > o.hi.array() + m.occlusion_radius_px).any())
+      continue;
+    for (const auto& [a, b] : occluders.segments) {
       if (!o.projected[a] || !o.projected[b]) continue;
       const Eigen::Vector2d pa = o.pixel.col(a), ab = o.pixel.col(b) - pa;
       const double len2 = ab.squaredNorm();
       const double s = len2 > 1e-12 ? std::clamp((x - pa).dot(ab) / len2, 0.0, 1.0) : 0.0;
       if ((pa + s * ab - x).squaredNorm() > r2) continue;
-      if ((1.0 - s) * o.depth[a] + s * o.depth[b] < depth - m.occlusion_depth_margin) return true;
+      if ((1.0 - s) * o.depth[a] + s * o.depth[b] < limit) return true;
+    }
+    for (const auto& tri : occluders.triangles) {
+      if (!o.projected[tri[0]] || !o.projected[tri[1]] || !o.projected[tri[2]]) continue;
+      Eigen::Vector3d w;
+      if (!Barycentric(x, o.pixel.col(tri[0]), o.pixel.col(tri[1]), o.pixel.col(tri[2]), &w) || w.minCoeff() < 0)
+        continue;
+      if (w[0] * o.depth[tri[0]] + w[1] * o.depth[tri[1]] + w[2] * o.depth[tri[2]] < limit) return true;
     }
   }
   return false;
@@ -123,7 +161,7 @@ LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const 
       throw std::invalid_argument("SimulateDetections: person " + std::to_string(p) + " must have " +
                                   std::to_string(J) + " finite joints");
   const std::vector<int> mirror = MirrorMap(layout);
-  const std::vector<std::pair<int, int>> segments = OccluderSegments(layout);
+  const Occluders occluders = MakeOccluders(layout);
   constexpr double kFar = std::numeric_limits<double>::infinity();
 
   LabelledDetections out;
@@ -152,7 +190,7 @@ LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const 
       for (int p = 0; p < P; ++p) {
         const int j = source[p][label];
         if (!views[p].visible[j]) continue;
-        if (model.occlusion_miss_rate > 0 && Occluded(views, p, j, segments, model) &&
+        if (model.occlusion_miss_rate > 0 && Occluded(views, p, j, occluders, model) &&
             rng.Bernoulli(model.occlusion_miss_rate))
           continue;
         if (rng.Bernoulli(model.miss_rate)) continue;

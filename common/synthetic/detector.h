@@ -8,12 +8,13 @@
 ///  2. Left/right flips. With probability `left_right_flip_rate` per person and view the
 ///     detector swaps every left/right joint pair of that person (names "L..."/"R..."),
 ///     as detectors do for people seen from behind. The PAFs stay self-consistent.
-///  3. Occlusion by depth order. A joint is occluded when a body segment of another
-///     person passes within `occlusion_radius_px` of it in the image and is nearer the
-///     camera there by more than `occlusion_depth_margin` (m). Segments are the layout's
-///     kinematic bones plus the torso sides (shoulder-hip) when the layout has them; the
-///     segment depth is interpolated linearly along its image projection. An occluded
-///     joint is missed with probability `occlusion_miss_rate`.
+///  3. Occlusion by depth order. A joint is occluded when a body part of another person
+///     covers it in the image and is nearer the camera there by more than
+///     `occlusion_depth_margin` (m). Body parts are the layout's kinematic bones as
+///     segments of radius `occlusion_radius_px`, plus, when the layout names shoulders
+///     and hips, the torso sides and the filled torso quadrilateral. Depth along a part
+///     is interpolated linearly in the image (along the segment, or barycentrically over
+///     the torso). An occluded joint is missed with probability `occlusion_miss_rate`.
 ///  4. Misses. Any remaining visible joint is missed with probability `miss_rate`.
 ///  5. True candidates: the projected pixel plus isotropic Gaussian noise of
 ///     `pixel_noise_sigma` pixels per axis (clamped into the image), score ~ U(0.5, 0.95).

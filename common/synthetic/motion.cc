@@ -108,7 +108,7 @@ std::vector<BodyState> IntegrateWalk(const FloorPath& path, const WalkStyle& sty
     s.position = p;
     s.heading = heading;
     s.gait_phase = style.initial_gait_phase + 2.0 * kPi * walked / stride;
-    s.gait_amplitude = std::clamp(speed / style.nominal_speed, 0.0, 1.15);
+    s.gait_amplitude = std::clamp(speed / style.nominal_speed, 0.0, 1.1);
     s.head_yaw = 0.15 * std::sin(0.9 * t + style.head_phase);
   }
   return states;

@@ -47,7 +47,7 @@ class FloorPath {
 struct WalkStyle {
   double stature = 1.75;      ///< m; sets the stride length
   double stride_per_stature = 0.8;  ///< stride (two steps) = 0.8 H: about 1.4 m at 1.75 m
-  double nominal_speed = 1.2;  ///< speed (m/s) at which the gait amplitude is 1
+  double nominal_speed = 1.3;  ///< speed (m/s) at which the gait amplitude is 1 (capped at 1.1)
   double turn_rate = 3.5;      ///< maximum heading change (rad/s): a turn on the spot takes about 1 s
   double initial_gait_phase = 0.0;  ///< rad
   double head_phase = 0.0;     ///< phase of the slow look-around head yaw (rad)

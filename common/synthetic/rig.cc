@@ -24,7 +24,8 @@ std::vector<Camera> MakeCircularRig(const CircularRigOptions& o) {
     // Right = forward x up and down = forward x right give a right-handed camera frame
     // with image x to the right and image y downwards.
     const Eigen::Vector3d right_raw = forward.cross(Eigen::Vector3d::UnitZ());
-    if (right_raw.norm() < 1e-6) throw std::invalid_argument("MakeCircularRig: a camera would look straight up or down");
+    if (right_raw.norm() < 1e-6)
+      throw std::invalid_argument("MakeCircularRig: a camera would look straight up or down");
     const Eigen::Vector3d right = right_raw.normalized();
     const Eigen::Vector3d down = forward.cross(right);
     Eigen::Matrix3d R;

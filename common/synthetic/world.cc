@@ -62,7 +62,7 @@ PairGeometry CrossingGeometry(const std::vector<Camera>& cams, const SyntheticWo
     g.c = Xy(cams[0].center()).normalized();  // a lone camera looks along the crossing
   }
   if (g.X.norm() < 0.3) {
-    g.X += 0.7 * g.c;  // even rigs: the chord passes the centre; keep X on it, off-centre
+    g.X += 0.9 * g.c;  // even rigs: the chord passes the centre; keep X on it, off-centre
     g.away = g.c;
   } else {
     g.away = g.X.normalized();
@@ -120,7 +120,8 @@ void SyntheticWorldOptions::Validate() const {
   Require(camera_count >= 1 && camera_count <= 64, "camera_count", "must lie in [1, 64]");
   Require(frame_count >= 1, "frame_count", "must be >= 1");
   Require(finite(fps) && fps > 0, "fps", "must be positive");
-  Require(finite(rig_radius) && rig_radius >= 3.0, "rig_radius", "must be >= 3 m (the scene spans about 2.1 m)");
+  Require(finite(rig_radius) && rig_radius >= 3.0, "rig_radius",
+          "must be >= 3 m (people walk up to about 2.3 m from the centre)");
   Require(finite(camera_height) && camera_height > 0, "camera_height", "must be positive");
   Require(finite(look_at_height), "look_at_height", "must be finite");
   Require(image_width > 0, "image_width", "must be positive");
@@ -198,15 +199,15 @@ SyntheticWorld::SyntheticWorld(const SyntheticWorldOptions& options) : options_(
                                 kHalfScript),
                        2.0 * kHalfScript);
   }
-  // Everybody else circles on the far side of the centre: rings of 0.5 m and 1 m radius,
+  // Everybody else circles on the far side of the centre: rings of 0.45 m and 0.9 m radius,
   // walked in opposite directions at one speed per ring so people on a ring keep their
   // spacing.
-  const Eigen::Vector2d ring_centre = -1.1 * g.away;
+  const Eigen::Vector2d ring_centre = -1.35 * g.away;
   const double ring_speed[2] = {rng.Uniform(0.9, 1.2), rng.Uniform(0.9, 1.2)};
   const int walkers = std::max(0, K - 2);
   for (int k = 0; k < walkers; ++k) {
     const int ring = k % 2, slot = k / 2, on_ring = (walkers - ring + 1) / 2;
-    const double radius = ring == 0 ? 0.5 : 1.0, direction = ring == 0 ? 1.0 : -1.0;
+    const double radius = ring == 0 ? 0.45 : 0.9, direction = ring == 0 ? 1.0 : -1.0;
     const double period = 2.0 * kPi * radius / ring_speed[ring];
     const double phase0 = 2.0 * kPi * slot / on_ring + 0.5 * ring + rng.Uniform(-0.25, 0.25);
     constexpr int kSides = 24;
@@ -226,7 +227,19 @@ SyntheticWorld::SyntheticWorld(const SyntheticWorldOptions& options) : options_(
     style.initial_gait_phase = rng.Uniform(0.0, 2.0 * kPi);
     style.head_phase = rng.Uniform(0.0, 2.0 * kPi);
     const FloorPath* partner = p < 2 && K >= 2 ? &paths[1 - p] : nullptr;
-    states_[p] = IntegrateWalk(paths[p], style, o.frame_count, o.fps, partner);
+    if (p < 2 && K >= 2 && o.crossing) {
+      // Both of the pair in mid-stance (phase 0.5 mod pi: pelvis near its highest) at
+      // the crossing, whatever their speeds: their pelvises then stand at nearly the
+      // same height and the superposition in the end views holds.
+      const int crossing_frame = static_cast<int>(std::lround(kCrossTime * o.fps));
+      states_[p] = IntegrateWalk(paths[p], style, std::max(o.frame_count, crossing_frame + 1), o.fps, partner);
+      const double phase = states_[p][crossing_frame].gait_phase;
+      const double shift = 0.5 - phase + kPi * std::round((phase - 0.5) / kPi);
+      for (BodyState& s : states_[p]) s.gait_phase += shift;
+      states_[p].resize(o.frame_count);
+    } else {
+      states_[p] = IntegrateWalk(paths[p], style, o.frame_count, o.fps, partner);
+    }
   }
   if (K >= 2 && o.interaction) {
     reach_start_[0] = 2.75;  // person 0 offers its hand, person 1 answers a moment later
@@ -237,7 +250,8 @@ SyntheticWorld::SyntheticWorld(const SyntheticWorldOptions& options) : options_(
 const SkeletonLayout& SyntheticWorld::layout() const { return Body25Layout(); }
 
 std::vector<Eigen::Matrix3Xd> SyntheticWorld::Pose(int t) const {
-  if (t < 0 || t >= options_.frame_count) throw std::out_of_range("SyntheticWorld: frame " + std::to_string(t) + " out of range");
+  if (t < 0 || t >= options_.frame_count)
+    throw std::out_of_range("SyntheticWorld: frame " + std::to_string(t) + " out of range");
   const int K = options_.person_count;
   std::vector<Eigen::Matrix3Xd> poses(K);
   for (int p = 0; p < K; ++p) poses[p] = PoseBody25(people_[p].stature, states_[p][t]);
@@ -251,7 +265,8 @@ std::vector<Eigen::Matrix3Xd> SyntheticWorld::Pose(int t) const {
       Eigen::Vector3d meet = 0.5 * (poses[0].col(kRShoulder) + poses[1].col(kRShoulder));
       meet.z() = 0.3 * (people_[0].stature + people_[1].stature);
       const Eigen::Vector2d d = states_[1][t].position - states_[0][t].position;
-      const Eigen::Vector3d u = d.norm() > 1e-6 ? Eigen::Vector3d(d.x(), d.y(), 0).normalized() : Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d u =
+          d.norm() > 1e-6 ? Eigen::Vector3d(d.x(), d.y(), 0).normalized() : Eigen::Vector3d::UnitX();
       const ReachTarget r0{meet - 0.035 * u, w0}, r1{meet + 0.035 * u, w1};
       poses[0] = PoseBody25(people_[0].stature, states_[0][t], &r0);
       poses[1] = PoseBody25(people_[1].stature, states_[1][t], &r1);

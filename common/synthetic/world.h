@@ -9,7 +9,7 @@
 ///    that path 0.3-0.5 m ahead of person 0 at t = 1 s, so for a moment both pelvises lie
 ///    on the chord: the two end cameras see the pair superimposed, one person hiding
 ///    the other (closest 3D approach about 0.26 m). The pair has similar statures (within
-///    4 cm) so the superposition holds at pelvis height. They then turn, walk towards each
+///    2 cm) so the superposition holds at pelvis height. They then turn, walk towards each
 ///    other and stand 0.55 m apart, face to face, from t = 2.6 s to 4.2 s; person 0 reaches
 ///    out its right hand and person 1 answers (hands meet between them, 7 cm apart) from
 ///    about t = 2.75 s to 4.15 s. The script then plays backwards (the pair walks away
@@ -17,7 +17,7 @@
 ///    parallel to person 0, 1 m aside, and never crosses; with `interaction` false the
 ///    pair still meets but nobody reaches.
 ///  - Persons 2.. walk circles on the far side of the rig centre (alternating rings of
-///    0.5 m and 1.0 m radius, opposite directions, 0.9-1.2 m/s), turning continuously.
+///    0.45 m and 0.9 m radius, opposite directions, 0.9-1.2 m/s), turning continuously.
 /// Statures are drawn in [1.6, 1.9] m; bone lengths follow BodyProportions.
 
 #include <Eigen/Core>
@@ -39,7 +39,7 @@ struct SyntheticWorldOptions {
   int camera_count = 5;        ///< cameras on the rig circle, 1..64, named "0", "1", ...
   int frame_count = 100;       ///< frames, >= 1
   double fps = 25.0;           ///< frame rate (Hz), > 0
-  double rig_radius = 4.0;     ///< camera circle radius (m), >= 3 (the scene spans about 2.1 m from the centre)
+  double rig_radius = 4.0;     ///< camera circle radius (m), >= 3 (people walk up to about 2.3 m from the centre)
   double camera_height = 2.5;  ///< camera height (m), > 0
   double look_at_height = 1.0; ///< every camera looks at (0, 0, look_at_height) (m)
   int image_width = 1032;      ///< pixels, > 0
@@ -49,7 +49,8 @@ struct SyntheticWorldOptions {
   double pixel_noise_sigma = 3.0;          ///< Gaussian 2D noise on true candidates (px per axis)
   double miss_rate = 0.05;                 ///< probability a visible, unoccluded joint has no candidate
   double false_positive_rate = 0.02;       ///< expected spurious candidates per joint type per view
-  double paf_confusion_distance_px = 40.0; ///< below this 2D distance between two people's joints, PAFs leak across people
+  /// Below this 2D distance (px) between two people's corresponding joints, PAFs leak across people.
+  double paf_confusion_distance_px = 40.0;
   double occlusion_radius_px = 15.0;       ///< a nearer person's segment within this distance hides a joint (px)
   double occlusion_miss_rate = 0.8;        ///< probability an occluded joint has no candidate
   double left_right_flip_rate = 0.0;       ///< probability per person and view of a whole-body left/right swap

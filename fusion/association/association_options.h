@@ -47,15 +47,25 @@ struct AssociationOptions {
   /// A new proposal whose mean joint distance to an existing person is below this is the
   /// same person (its evidence was simply not claimed) and is not born.
   double duplicate_distance = 0.30;
+  /// A proposal sharing fewer than min_common_joints joints with a person, but joined to
+  /// them by limbs all shorter than this, is a fragment of that person (metres; the
+  /// longest body limb, neck to mid-hip, is about 0.55 m).
+  double max_limb_length = 0.7;
   /// Triangulated joints a tracked person needs in a frame to count as seen.
   int min_tracked_joints = 4;
   /// Frames a person may go unseen before being dropped from the output (kept for re-id).
   int max_missed_frames = 10;
   /// Frames a lost person is remembered for re-identification.
   int reid_frames = 250;
-  /// A new person whose root is within this distance of where a lost person was last seen
-  /// takes over that person's id.
+  /// A new person whose centroid is within reid_distance + reid_speed * (time unseen) of
+  /// where a lost person was last seen takes over that person's id (metres, m/s: a
+  /// brisk walk, so someone who walked on while hidden is still recognised).
   double reid_distance = 0.6;
+  double reid_speed = 1.5;
+
+  /// A tracked joint seen in only one view is placed on that view's ray at the point
+  /// nearest its prediction (keeps wrists and elbows through occlusion by another person).
+  bool single_view_update = true;
 
   // --- Joints a tracked person keeps when a frame has no evidence for them.
   /// Frames a joint's last estimate is carried forward (output with halved confidence).

@@ -11,6 +11,9 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// Confidence scale of a joint placed from one view and the track's prediction.
+constexpr double kSingleViewQuality = 0.3;
+
 }  // namespace
 
 FourDAssociator::FourDAssociator(std::vector<Camera> cameras, const SkeletonLayout& layout,
@@ -45,7 +48,7 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
     for (int j = 0; j < layout_.joint_count(); ++j) free[v][j].assign(graph.Candidates(v, j).size(), true);
   }
   start = std::chrono::steady_clock::now();
-  UpdateTrackedPeople(graph, assignment, active, &free);
+  UpdateTrackedPeople(graph, assignment, predictions, active, &free);
   st.triangulation_ms += MillisecondsSince(start);
 
   BirthNewPeople(graph, free, &st);
@@ -60,11 +63,13 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
 }
 
 void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
+                                          const std::vector<PersonPrediction>& predictions,
                                           const std::vector<int>& active, FreeMask* free) {
   std::vector<std::vector<int>> choice(graph.view_count());
   for (size_t a = 0; a < active.size(); ++a) {
     for (int v = 0; v < graph.view_count(); ++v) choice[v] = assignment[v][a];
-    const TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
+    TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
+    if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], &observed);
     PersonTrack& track = tracks_[active[a]];
     if (observed.valid_count < options_.min_tracked_joints) {
       track.MarkMissed();
@@ -74,6 +79,28 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
     for (int v = 0; v < graph.view_count(); ++v)
       for (int j = 0; j < layout_.joint_count(); ++j)
         if (observed.inlier[v][j]) (*free)[v][j][choice[v][j]] = false;
+  }
+}
+
+void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
+                                          const PersonPrediction& prediction, TriangulatedSkeleton* observed) const {
+  for (int j = 0; j < layout_.joint_count(); ++j) {
+    if (observed->valid[j] || !prediction.known[j]) continue;
+    int view = -1, count = 0;
+    for (int v = 0; v < graph.view_count(); ++v)
+      if (choice[v][j] >= 0) view = v, ++count;
+    if (count != 1) continue;
+    // One ray and a prediction: the joint is where the ray passes closest to the prediction
+    // (depth from the track, direction from the detection).
+    const CandidateNode& node = graph.Candidates(view, j)[choice[view][j]];
+    const Eigen::Vector3d& x = prediction.joints.col(j);
+    const Eigen::Vector3d on_ray = node.ray.origin + (x - node.ray.origin).dot(node.ray.direction) * node.ray.direction;
+    if ((on_ray - x).norm() > options_.track_distance) continue;
+    observed->position.col(j) = on_ray;
+    observed->quality[j] = kSingleViewQuality * node.score;
+    observed->valid[j] = true;
+    observed->inlier[view][j] = true;
+    ++observed->valid_count;
   }
 }
 
@@ -94,19 +121,30 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     stats->triangulation_ms += MillisecondsSince(start);
     start = std::chrono::steady_clock::now();
     if (skeleton.valid_count < options_.min_birth_joints) continue;
-    bool duplicate = false;
-    for (const PersonTrack& track : tracks_)
-      if (track.MeanDistance(skeleton) < options_.duplicate_distance) duplicate = true;
-    if (duplicate) continue;
+    // Evidence of somebody already followed: a duplicate (shares joints, same place) is
+    // dropped; a fragment (the other part of a split 2D parse) completes that person.
+    bool known = false;
+    for (PersonTrack& track : tracks_) {
+      if (track.SharedJoints(skeleton) >= options_.min_common_joints) {
+        known = track.MeanDistance(skeleton) < options_.duplicate_distance;
+      } else if (track.Adjoins(skeleton, layout_.limbs, options_.max_limb_length)) {
+        track.MergeFragment(skeleton);
+        known = true;
+      }
+      if (known) break;
+    }
+    if (known) continue;
 
     PersonTrack born(next_id_, layout_.joint_count());
     born.Update(skeleton, options_);
     // Re-identification: the nearest person lost recently enough, close to where they left.
     int best = -1;
-    double best_distance = options_.reid_distance;
+    double best_margin = 0;
     for (size_t i = 0; i < lost_.size(); ++i) {
-      const double d = (lost_[i].track.Centroid() - born.Centroid()).norm();
-      if (d < best_distance) best = static_cast<int>(i), best_distance = d;
+      const double unseen_s = (lost_[i].frames_lost + lost_[i].track.missed_frames()) / options_.frame_rate_hz;
+      const double reach = options_.reid_distance + options_.reid_speed * unseen_s;
+      const double margin = reach - (lost_[i].track.Centroid() - born.Centroid()).norm();
+      if (margin > best_margin) best = static_cast<int>(i), best_margin = margin;
     }
     if (best >= 0) {
       born.TakeIdentity(lost_[best].track);

@@ -54,7 +54,11 @@ class FourDAssociator {
  private:
   /// Triangulates and updates the tracked people; marks their inlier candidates as used.
   void UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
-                           const std::vector<int>& active, FreeMask* free);
+                           const std::vector<PersonPrediction>& predictions, const std::vector<int>& active,
+                           FreeMask* free);
+  /// Places joints seen in a single view on that view's ray, nearest the prediction.
+  void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
+                           const PersonPrediction& prediction, TriangulatedSkeleton* observed) const;
   /// Proposes, checks and births (or re-identifies) people from the free candidates.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
   /// Retires people whose evidence ran out and forgets those lost too long ago.

@@ -54,6 +54,36 @@ void PersonTrack::Update(const TriangulatedSkeleton& observed, const Association
   missed_frames_ = 0;
 }
 
+void PersonTrack::MergeFragment(const TriangulatedSkeleton& fragment) {
+  for (size_t j = 0; j < joint_age_.size(); ++j) {
+    if (!fragment.valid[j] || joint_age_[j] == 0) continue;
+    filters_[j].Reset();
+    velocity_.col(j).setZero();
+    position_.col(j) = fragment.position.col(j);
+    quality_[j] = fragment.quality[j];
+    joint_age_[j] = 0;
+  }
+}
+
+int PersonTrack::SharedJoints(const TriangulatedSkeleton& other) const {
+  int shared = 0;
+  for (size_t j = 0; j < joint_age_.size(); ++j) shared += joint_age_[j] < kUnknownAge && other.valid[j];
+  return shared;
+}
+
+bool PersonTrack::Adjoins(const TriangulatedSkeleton& other, const std::vector<std::pair<int, int>>& limbs,
+                          double max_limb_length) const {
+  int joins = 0;
+  for (const auto& [a, b] : limbs) {
+    for (const auto& [mine, theirs] : {std::pair{a, b}, std::pair{b, a}}) {
+      if (joint_age_[mine] >= kUnknownAge || !other.valid[theirs] || joint_age_[theirs] < kUnknownAge) continue;
+      if ((position_.col(mine) - other.position.col(theirs)).norm() > max_limb_length) return false;
+      ++joins;
+    }
+  }
+  return joins > 0;
+}
+
 void PersonTrack::MarkMissed() {
   ++missed_frames_;
   for (int& age : joint_age_)

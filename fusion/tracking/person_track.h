@@ -35,6 +35,16 @@ class PersonTrack {
   /// Mean distance between this person's known joints and the valid joints of `other`
   /// (metres); infinity when they share no joint.
   double MeanDistance(const TriangulatedSkeleton& other) const;
+  /// Adds joints observed this frame by a separate fragment of the same person (a 2D
+  /// parse split in two); joints this frame already has are left alone.
+  void MergeFragment(const TriangulatedSkeleton& fragment);
+  /// Number of joints the track knows that `other` has valid too.
+  int SharedJoints(const TriangulatedSkeleton& other) const;
+  /// True when `other` could be the rest of this person: some limb joins a joint this
+  /// track knows to a valid joint of `other`, and every such limb is shorter than
+  /// `max_limb_length` (metres).
+  bool Adjoins(const TriangulatedSkeleton& other, const std::vector<std::pair<int, int>>& limbs,
+               double max_limb_length) const;
   /// Keeps the id of a lost person: used when a new person is re-identified as `lost`.
   void TakeIdentity(const PersonTrack& lost) { id_ = lost.id_; }
 

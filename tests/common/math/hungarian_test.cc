@@ -119,9 +119,9 @@ TEST(Hungarian, RejectsNonFiniteCosts) {
   EXPECT_THROW(SolveAssignment(c), std::invalid_argument);
 }
 
-TEST(Hungarian, LargerMatrixStaysOptimalAgainstGreedyLowerBound) {
-  // 60x40 random: check validity and that the dual bound holds (cost >= sum of row minima
-  // over the best rows cannot be checked cheaply, so compare against a 2-opt local search).
+TEST(Hungarian, LargerMatrixIsLocallyOptimalAndTransposeInvariant) {
+  // 40x60 is too big for brute force: check the optimality conditions that are cheap to
+  // check (no improving pair swap, no improving move to a free column) and the transpose.
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> value(0.0, 1.0);
   Eigen::MatrixXd c(40, 60);
