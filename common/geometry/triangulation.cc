@@ -33,7 +33,7 @@ bool SolveDlt(const std::vector<IdealObservation>& obs, const std::vector<int>& 
       Eigen::Matrix<double, 1, 4> row = obs[i].pixel[r] * P.row(2) - P.row(r);
       const double n = row.norm();
       if (n < 1e-12) continue;
-      row *= 1.0 / n;
+      row *= obs[i].weight / n;
       AtA += row.transpose() * row;
     }
   }

@@ -128,7 +128,8 @@ HeadFrame ComputeHeadFrame(const Skeleton3D& s, double up_blend) {
   return f;
 }
 
-Shelf15Pose Body25ToShelf15(const Skeleton3D& s, HeadModelKind kind, const HeadModel& model) {
+Shelf15Pose Body25ToShelf15(const Skeleton3D& s, HeadModelKind kind, const HeadModel& model,
+                            const ShelfJointOffsets& offsets) {
   CheckJoints(s);
   Shelf15Pose out;
   for (int i = 0; i < 15; ++i)
@@ -141,6 +142,12 @@ Shelf15Pose Body25ToShelf15(const Skeleton3D& s, HeadModelKind kind, const HeadM
     out.col(12) = shoulders + 0.5 * (ears - shoulders);
     out.col(13) = out.col(12) + 0.125 * face + 0.145 * Eigen::Vector3d::UnitZ();
   } else {
+    const Eigen::Vector3d torso = P(s, kNeck) - P(s, kMidHip);
+    if (s.joints(3, kNeck) > 0 && s.joints(3, kMidHip) > 0 && torso.norm() > 1e-6) {
+      const Eigen::Vector3d down = -torso.normalized();
+      for (int i : {2, 3, 14}) out.col(i) += offsets.hip_down * down;  // RHip, LHip, pelvis
+      for (int i : {8, 9}) out.col(i) += offsets.shoulder_down * down;  // RShoulder, LShoulder
+    }
     const HeadFrame f = ComputeHeadFrame(s, model.up_blend);
     out.col(12) = f.origin + model.bottom_up * f.up + model.bottom_forward * f.forward;
     out.col(13) = f.origin + model.top_up * f.up + model.top_forward * f.forward;

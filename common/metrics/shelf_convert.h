@@ -50,6 +50,16 @@ struct HeadModel {
   double top_forward = 0.004;
 };
 
+/// Where the Shelf annotators put hips and shoulders relative to OpenPose's BODY_25 ones:
+/// lower along the torso's up axis (MidHip -> Neck). Measured on Shelf frames 0-149 as the
+/// mean GT-minus-prediction offset in a body frame: hips 5.5-6.5 cm down, shoulders ~3 cm
+/// down, lateral and forward offsets under 2 cm (so left out). Applied by the kHeadFrame
+/// conversion only; kReference stays FORMAT.md 7 verbatim. Zero both to disable.
+struct ShelfJointOffsets {
+  double hip_down = 0.06;       ///< metres, RHip, LHip and the pelvis (MidHip)
+  double shoulder_down = 0.03;  ///< metres, RShoulder and LShoulder
+};
+
 /// Which joints the head-frame origin came from, best first. Fallback origins are shifted
 /// by fixed anthropometric offsets towards where the ear centre would be.
 enum class HeadOriginSource { kEars, kEyes, kNose, kOneEar, kNeck, kNone };
@@ -81,7 +91,8 @@ HeadFrame ComputeHeadFrame(const Skeleton3D& body25, double up_blend);
 /// and Shelf 12/13 come from the chosen head model. kReference uses the joints as stored,
 /// whatever their confidence, as the reference evaluator has no notion of missing joints.
 /// @throws std::invalid_argument if the skeleton has fewer than 19 joints.
-Shelf15Pose Body25ToShelf15(const Skeleton3D& body25, HeadModelKind kind, const HeadModel& model = HeadModel{});
+Shelf15Pose Body25ToShelf15(const Skeleton3D& body25, HeadModelKind kind, const HeadModel& model = HeadModel{},
+                            const ShelfJointOffsets& offsets = ShelfJointOffsets{});
 
 /// Result of a head-model calibration.
 struct HeadModelFit {

@@ -50,7 +50,7 @@ std::pair<int, int> ScoredRange(int gt_frames, int pred_frames, const ShelfEvalO
 std::vector<Shelf15Pose> ConvertFrame(const std::vector<Skeleton3D>& skeletons, const ShelfEvalOptions& o) {
   std::vector<Shelf15Pose> out;
   out.reserve(skeletons.size());
-  for (const Skeleton3D& s : skeletons) out.push_back(Body25ToShelf15(s, o.head, o.head_model));
+  for (const Skeleton3D& s : skeletons) out.push_back(Body25ToShelf15(s, o.head, o.head_model, o.joint_offsets));
   return out;
 }
 

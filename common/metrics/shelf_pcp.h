@@ -54,6 +54,7 @@ struct ShelfEvalOptions {
   int last_frame = -1;  ///< inclusive; -1 = the last GT frame
   HeadModelKind head = HeadModelKind::kHeadFrame;
   HeadModel head_model;
+  ShelfJointOffsets joint_offsets;
 };
 
 /// One GT actor's row of one PCP table.

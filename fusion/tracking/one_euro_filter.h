@@ -12,7 +12,7 @@ struct OneEuroOptions {
   /// Cutoff at rest (Hz). Lower = smoother and laggier.
   double min_cutoff_hz = 1.5;
   /// Speed coefficient (s/m for positions in metres): how fast the cutoff opens with speed.
-  double beta = 2.0;
+  double beta = 10.0;
   /// Cutoff of the derivative's own low-pass (Hz).
   double derivative_cutoff_hz = 1.0;
   /// @throws std::invalid_argument naming the offending field.
