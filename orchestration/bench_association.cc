@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-#include "common/io/calibration_io.h"
-#include "common/io/detection_io.h"
 #include "fusion/association/four_d_associator.h"
+#include "orchestration/recorded_sequence.h"
 
 namespace tcap {
 namespace {
@@ -23,15 +22,10 @@ Summary Summarise(std::vector<double> v) {
 }  // namespace
 
 int RunBenchAssociation(const BenchAssociationArgs& args, std::ostream& out, std::ostream& err) {
-  std::vector<Camera> cameras;
-  std::vector<FrameDetections> frames;
-  try {
-    cameras = LoadCalibration(args.calibration);
-    frames = LoadDetectionSequence(args.detections, cameras);
-  } catch (const std::exception& e) {
-    err << "tcap bench association: " << e.what() << "\n";
-    return 2;
-  }
+  std::optional<RecordedSequence> sequence = LoadRecordedSequence(args.calibration, args.detections, "tcap bench association", err);
+  if (!sequence) return 2;
+  const std::vector<Camera>& cameras = sequence->cameras;
+  const std::vector<FrameDetections>& frames = sequence->frames;
   if (frames.empty() || args.repeats < 1) {
     err << "tcap bench association: nothing to run (no frames or --repeats < 1)\n";
     return 2;

@@ -6,25 +6,19 @@
 
 #include <fmt/format.h>
 
-#include "common/io/calibration_io.h"
-#include "common/io/detection_io.h"
 #include "common/io/io_error.h"
 #include "common/io/keypoints3d_io.h"
 #include "fusion/association/four_d_associator.h"
+#include "orchestration/recorded_sequence.h"
 #include "orchestration/progress.h"
 
 namespace tcap {
 
 int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
-  std::vector<Camera> cameras;
-  std::vector<FrameDetections> frames;
-  try {
-    cameras = LoadCalibration(args.calibration);
-    frames = LoadDetectionSequence(args.detections, cameras);
-  } catch (const std::exception& e) {
-    err << "tcap replay: " << e.what() << "\n";
-    return 2;
-  }
+  std::optional<RecordedSequence> sequence = LoadRecordedSequence(args.calibration, args.detections, "tcap replay", err);
+  if (!sequence) return 2;
+  const std::vector<Camera>& cameras = sequence->cameras;
+  const std::vector<FrameDetections>& frames = sequence->frames;
   const int total = static_cast<int>(frames.size());
   const int first = std::max(0, args.first_frame);
   const int last = args.last_frame < 0 ? total - 1 : std::min(args.last_frame, total - 1);

@@ -32,6 +32,17 @@ TEST(GeometryRayTest, SkewLinesMidpointMatchesHandComputation) {
   EXPECT_LT((RayRayMidpoint(b, a) - expected).norm(), 1e-12);
 }
 
+// The same x axis against b: through (3, 1, -2) along (0, 1, 1)/sqrt(2). Now
+// (b.o - a.o) . n = (-1 - 2)/sqrt(2) is negative; the distance is its magnitude, 3/sqrt(2).
+// Closest points: (3, 0, 0) on a and (3, 1.5, -1.5) on b.
+TEST(GeometryRayTest, SkewLinesDistanceIsPositiveWhateverTheSideOfTheNormal) {
+  const Ray a = MakeRay({0, 0, 0}, {1, 0, 0});
+  const Ray b = MakeRay({3, 1, -2}, {0, 1, 1});
+  EXPECT_NEAR(RayRayDistance(a, b), 3.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(RayRayDistance(b, a), 3.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_LT((RayRayMidpoint(a, b) - Eigen::Vector3d(3.0, 0.75, -0.75)).norm(), 1e-12);
+}
+
 TEST(GeometryRayTest, SkewLinesDistanceIgnoresWhereOriginsSitOnTheLines) {
   // Moving an origin along its own line (even "behind" it) leaves the line distance alone.
   const Ray a = MakeRay({-10, 0, 0}, {1, 0, 0});

@@ -208,6 +208,49 @@ TEST(GeometryTriangulationTest, LowWeightViewPullsLessThanHighWeightView) {
   }
 }
 
+TEST(GeometryTriangulationTest, WeightsAlsoApplyToTheLinearSolution) {
+  // Without refinement the weighted DLT alone must discount the low-weight view.
+  const auto cams = CircleRig();
+  TriangulationOptions opt;
+  opt.outlier_threshold_px = 0.0;
+  opt.refine_iterations = 0;
+  std::mt19937 rng(8);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector3d X = RandomPoint(rng);
+    auto obs = Observe(cams, X);
+    obs[0].pixel += 25.0 * RandomDirection(rng);
+    obs[0].weight = 1.0;
+    const double err_high = (Triangulate(cams, obs, opt).position - X).norm();
+    obs[0].weight = 0.1;
+    const double err_low = (Triangulate(cams, obs, opt).position - X).norm();
+    EXPECT_GT(err_high, 0.01);
+    EXPECT_LT(err_low, 0.2 * err_high) << "point " << i;
+  }
+}
+
+TEST(GeometryTriangulationTest, ConsensusCountsInlierWeightNotViewCount) {
+  // Views 0 and 1 (weight 0.2) see Y, views 2 and 3 (weight 1) see X, 0.6 m away. Both
+  // camps have two views; the heavier one must win.
+  const auto cams = CircleRig();
+  const Eigen::Vector3d X(0.3, -0.2, 0.5), Y(-0.3, 0.2, 0.3);
+  std::vector<ViewObservation> obs(4);
+  for (int c = 0; c < 4; ++c) {
+    obs[c].camera = c;
+    obs[c].weight = c < 2 ? 0.2 : 1.0;
+    ASSERT_TRUE(cams[c].Project(c < 2 ? Y : X, &obs[c].pixel));
+  }
+  const TriangulatedPoint p = Triangulate(cams, obs);
+  ASSERT_TRUE(p.valid);
+  EXPECT_LT((p.position - X).norm(), 1e-6);
+  EXPECT_EQ(p.inlier, (std::vector<bool>{false, false, true, true}));
+  // Swap the weights: now Y wins.
+  for (auto& o : obs) o.weight = 1.2 - o.weight;
+  const TriangulatedPoint q = Triangulate(cams, obs);
+  ASSERT_TRUE(q.valid);
+  EXPECT_LT((q.position - Y).norm(), 1e-6);
+  EXPECT_EQ(q.inlier, (std::vector<bool>{true, true, false, false}));
+}
+
 TEST(GeometryTriangulationTest, QualityFollowsWeights) {
   const auto cams = CircleRig();
   auto obs = Observe(cams, {0.1, 0.2, 0.3});
@@ -240,6 +283,11 @@ TEST(GeometryTriangulationTest, TooFewValidObservationsIsInvalid) {
   EXPECT_EQ(p3.inlier, std::vector<bool>(3, false));
   const std::vector<ViewObservation> four(obs.begin(), obs.begin() + 4);
   EXPECT_TRUE(Triangulate(cams, four, opt).valid);
+  // Also without the robust step.
+  opt.outlier_threshold_px = 0.0;
+  EXPECT_FALSE(Triangulate(cams, three, opt).valid);
+  EXPECT_TRUE(Triangulate(cams, four, opt).valid);
+  opt.outlier_threshold_px = 30.0;
 
   // Robust: 4 views needed, but one of the four is an outlier -> only 3 inliers -> invalid.
   auto four_bad = four;
