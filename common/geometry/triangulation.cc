@@ -80,6 +80,7 @@ void Refine(const std::vector<IdealObservation>& obs, const std::vector<int>& us
 
 TriangulatedPoint Triangulate(const std::vector<Camera>& cameras, const std::vector<ViewObservation>& observations,
                               const TriangulationOptions& options) {
+  options.Validate();
   TriangulatedPoint result;
   const int n = static_cast<int>(observations.size());
   result.inlier.assign(n, false);

@@ -50,6 +50,7 @@ struct TriangulatedPoint {
 /// step, every view pair proposes a point, the proposal whose inliers (reprojection error
 /// below the threshold) carry the most weight wins, and the point is re-solved on those.
 /// Points behind an inlier camera are rejected. Observations must index into `cameras`.
+/// @throws std::invalid_argument for invalid options, std::out_of_range for a bad camera index.
 TriangulatedPoint Triangulate(const std::vector<Camera>& cameras, const std::vector<ViewObservation>& observations,
                               const TriangulationOptions& options = {});
 

@@ -49,6 +49,16 @@ void SkeletonLayout::Validate() const {
   }
 }
 
+std::vector<int> KinematicOrder(const SkeletonLayout& layout) {
+  std::vector<int> order;
+  for (int j = 0; j < layout.joint_count(); ++j)
+    if (layout.parents[j] < 0) order.push_back(j);
+  for (size_t i = 0; i < order.size(); ++i)
+    for (int j = 0; j < layout.joint_count(); ++j)
+      if (layout.parents[j] == order[i]) order.push_back(j);
+  return order;
+}
+
 const SkeletonLayout& Body25Layout() {
   static const SkeletonLayout layout = [] {
     SkeletonLayout l;

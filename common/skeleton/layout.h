@@ -30,6 +30,9 @@ struct SkeletonLayout {
   void Validate() const;
 };
 
+/// The layout's joints ordered parents-first through the kinematic tree (root first).
+std::vector<int> KinematicOrder(const SkeletonLayout& layout);
+
 /// OpenPose BODY_25: 25 joints and its 26 PAF pairs in the network's order (FORMAT.md 1.1).
 const SkeletonLayout& Body25Layout();
 /// COCO-17 keypoints and the 19 limbs of the COCO skeleton.

@@ -67,6 +67,18 @@ struct AssociationOptions {
   /// nearest its prediction (keeps wrists and elbows through occlusion by another person).
   bool single_view_update = true;
 
+  // --- Bone-length consistency of tracked people.
+  /// Check each triangulated joint against the person's learnt bone length (joint to
+  /// kinematic parent); a joint that stretches its bone too far is re-triangulated without
+  /// one of its views, or dropped for the frame.
+  bool enforce_bone_lengths = true;
+  /// Allowed deviation: max(bone_tolerance_min, bone_tolerance_fraction * learnt length).
+  double bone_tolerance_fraction = 0.3;
+  double bone_tolerance_min = 0.08;
+  /// Measurements before a bone length is trusted, and how many recent ones are kept.
+  int bone_min_samples = 5;
+  int bone_window = 50;
+
   // --- Joints a tracked person keeps when a frame has no evidence for them.
   /// Frames a joint's last estimate is carried forward (output with halved confidence).
   int joint_hold_frames = 5;

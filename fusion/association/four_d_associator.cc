@@ -1,5 +1,7 @@
 #include "fusion/association/four_d_associator.h"
 
+#include "fusion/association/bone_check.h"
+
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -23,6 +25,8 @@ FourDAssociator::FourDAssociator(std::vector<Camera> cameras, const SkeletonLayo
   layout_.Validate();
   if (cameras_.size() < 2) throw std::invalid_argument("FourDAssociator: the rig needs at least 2 cameras");
   if (layout_.limbs.empty()) throw std::invalid_argument("FourDAssociator: layout " + layout_.name + " has no limbs");
+  // Parents before children, so a bone is checked against an already checked parent.
+  kinematic_order_ = KinematicOrder(layout_);
 }
 
 std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, AssociationStats* stats) {
@@ -69,13 +73,16 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
   for (size_t a = 0; a < active.size(); ++a) {
     for (int v = 0; v < graph.view_count(); ++v) choice[v] = assignment[v][a];
     TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
-    if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], &observed);
     PersonTrack& track = tracks_[active[a]];
+    if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], track, &observed);
+    if (options_.enforce_bone_lengths)
+      EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);
     if (observed.valid_count < options_.min_tracked_joints) {
       track.MarkMissed();
       continue;
     }
     track.Update(observed, options_);
+    track.RecordBones(observed);
     for (int v = 0; v < graph.view_count(); ++v)
       for (int j = 0; j < layout_.joint_count(); ++j)
         if (observed.inlier[v][j]) (*free)[v][j][choice[v][j]] = false;
@@ -83,9 +90,12 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
 }
 
 void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
-                                          const PersonPrediction& prediction, TriangulatedSkeleton* observed) const {
+                                          const PersonPrediction& prediction, const PersonTrack& track,
+                                          TriangulatedSkeleton* observed) const {
   for (int j = 0; j < layout_.joint_count(); ++j) {
-    if (observed->valid[j] || !prediction.known[j]) continue;
+    // A ray near a stale prediction must not keep a joint alive forever: single views only
+    // bridge short gaps between multi-view triangulations.
+    if (observed->valid[j] || !prediction.known[j] || track.MultiViewAge(j) >= options_.joint_hold_frames) continue;
     int view = -1, count = 0;
     for (int v = 0; v < graph.view_count(); ++v)
       if (choice[v][j] >= 0) view = v, ++count;
@@ -135,8 +145,9 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     }
     if (known) continue;
 
-    PersonTrack born(next_id_, layout_.joint_count());
+    PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
+    born.RecordBones(skeleton);
     // Re-identification: the nearest person lost recently enough, close to where they left.
     int best = -1;
     double best_margin = 0;

@@ -58,7 +58,8 @@ class FourDAssociator {
                            FreeMask* free);
   /// Places joints seen in a single view on that view's ray, nearest the prediction.
   void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
-                           const PersonPrediction& prediction, TriangulatedSkeleton* observed) const;
+                           const PersonPrediction& prediction, const PersonTrack& track,
+                           TriangulatedSkeleton* observed) const;
   /// Proposes, checks and births (or re-identifies) people from the free candidates.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
   /// Retires people whose evidence ran out and forgets those lost too long ago.
@@ -68,6 +69,7 @@ class FourDAssociator {
   SkeletonLayout layout_;
   AssociationOptions options_;
   LimbGraph limbs_;
+  std::vector<int> kinematic_order_;  ///< joints, every parent before its children
   std::vector<PersonTrack> tracks_;  ///< people currently followed (seen or briefly missed)
   struct LostPerson {
     PersonTrack track;

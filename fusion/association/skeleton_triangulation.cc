@@ -2,38 +2,50 @@
 
 namespace tcap {
 
+TriangulatedSkeleton EmptyTriangulatedSkeleton(int view_count, int joint_count) {
+  TriangulatedSkeleton s;
+  s.position = Eigen::Matrix3Xd::Zero(3, joint_count);
+  s.quality = Eigen::VectorXd::Zero(joint_count);
+  s.valid.assign(joint_count, false);
+  s.inlier.assign(view_count, std::vector<bool>(joint_count, false));
+  return s;
+}
+
+void TriangulateJoint(const std::vector<Camera>& cameras, const CandidateGraph& graph,
+                      const std::vector<std::vector<int>>& choice, int joint, const std::vector<bool>& use_view,
+                      const TriangulationOptions& options, TriangulatedSkeleton* s) {
+  if (s->valid[joint]) --s->valid_count;
+  s->valid[joint] = false;
+  s->quality[joint] = 0;
+  std::vector<ViewObservation> observations;
+  std::vector<int> observation_view;
+  for (int v = 0; v < graph.view_count(); ++v) {
+    s->inlier[v][joint] = false;
+    const int c = choice[v][joint];
+    if (c < 0 || !use_view[v]) continue;
+    const CandidateNode& node = graph.Candidates(v, joint)[c];
+    observations.push_back({v, node.pixel, node.score});
+    observation_view.push_back(v);
+  }
+  if (static_cast<int>(observations.size()) < options.min_views) return;
+  const TriangulatedPoint point = Triangulate(cameras, observations, options);
+  if (!point.valid) return;
+  s->position.col(joint) = point.position;
+  s->quality[joint] = point.quality;
+  s->valid[joint] = true;
+  ++s->valid_count;
+  for (size_t i = 0; i < observations.size(); ++i)
+    if (point.inlier[i]) s->inlier[observation_view[i]][joint] = true;
+}
+
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                                          const std::vector<std::vector<int>>& choice,
                                          const TriangulationOptions& options) {
   const int views = graph.view_count();
   const int joints = views > 0 ? static_cast<int>(choice[0].size()) : 0;
-  TriangulatedSkeleton s;
-  s.position = Eigen::Matrix3Xd::Zero(3, joints);
-  s.quality = Eigen::VectorXd::Zero(joints);
-  s.valid.assign(joints, false);
-  s.inlier.assign(views, std::vector<bool>(joints, false));
-  std::vector<ViewObservation> observations;
-  std::vector<int> observation_view;
-  for (int j = 0; j < joints; ++j) {
-    observations.clear();
-    observation_view.clear();
-    for (int v = 0; v < views; ++v) {
-      const int c = choice[v][j];
-      if (c < 0) continue;
-      const CandidateNode& node = graph.Candidates(v, j)[c];
-      observations.push_back({v, node.pixel, node.score});
-      observation_view.push_back(v);
-    }
-    if (static_cast<int>(observations.size()) < options.min_views) continue;
-    const TriangulatedPoint point = Triangulate(cameras, observations, options);
-    if (!point.valid) continue;
-    s.position.col(j) = point.position;
-    s.quality[j] = point.quality;
-    s.valid[j] = true;
-    ++s.valid_count;
-    for (size_t i = 0; i < observations.size(); ++i)
-      if (point.inlier[i]) s.inlier[observation_view[i]][j] = true;
-  }
+  TriangulatedSkeleton s = EmptyTriangulatedSkeleton(views, joints);
+  const std::vector<bool> all_views(views, true);
+  for (int j = 0; j < joints; ++j) TriangulateJoint(cameras, graph, choice, j, all_views, options, &s);
   return s;
 }
 

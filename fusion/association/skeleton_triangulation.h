@@ -18,6 +18,15 @@ struct TriangulatedSkeleton {
   std::vector<std::vector<bool>> inlier;  ///< [view][joint]: the view's candidate was used
 };
 
+/// A skeleton with no valid joint, shaped for `view_count` views and `joint_count` joints.
+TriangulatedSkeleton EmptyTriangulatedSkeleton(int view_count, int joint_count);
+
+/// (Re-)triangulates one joint of `s` from the candidates `choice[v][joint]` of the views
+/// with use_view[v]; the joint ends invalid when they do not suffice.
+void TriangulateJoint(const std::vector<Camera>& cameras, const CandidateGraph& graph,
+                      const std::vector<std::vector<int>>& choice, int joint, const std::vector<bool>& use_view,
+                      const TriangulationOptions& options, TriangulatedSkeleton* s);
+
 /// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
 /// -1) with the robust multi-view triangulation; the detector scores weight the views.
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,

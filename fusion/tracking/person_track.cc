@@ -7,13 +7,31 @@ namespace {
 constexpr int kUnknownAge = std::numeric_limits<int>::max() / 2;
 }
 
-PersonTrack::PersonTrack(int id, int joint_count)
+PersonTrack::PersonTrack(int id, const SkeletonLayout& layout, const AssociationOptions& options)
     : id_(id),
-      position_(Eigen::Matrix3Xd::Zero(3, joint_count)),
-      velocity_(Eigen::Matrix3Xd::Zero(3, joint_count)),
-      quality_(Eigen::VectorXd::Zero(joint_count)),
-      joint_age_(joint_count, kUnknownAge),
-      filters_(joint_count) {}
+      parents_(layout.parents),
+      kinematic_order_(KinematicOrder(layout)),
+      position_(Eigen::Matrix3Xd::Zero(3, layout.joint_count())),
+      velocity_(Eigen::Matrix3Xd::Zero(3, layout.joint_count())),
+      quality_(Eigen::VectorXd::Zero(layout.joint_count())),
+      joint_age_(layout.joint_count(), kUnknownAge),
+      multi_view_age_(layout.joint_count(), kUnknownAge),
+      filters_(layout.joint_count()),
+      bones_(layout.joint_count(), options.bone_min_samples, options.bone_window) {}
+
+bool PersonTrack::Knows(int joint) const { return joint_age_[joint] < kUnknownAge; }
+
+void PersonTrack::RecordBones(const TriangulatedSkeleton& observed) {
+  for (size_t j = 0; j < parents_.size(); ++j) {
+    const int p = parents_[j];
+    // Single-view joints (no triangulation) would teach the model their own guess.
+    if (p < 0 || !observed.valid[j] || !observed.valid[p]) continue;
+    int views_j = 0, views_p = 0;
+    for (const auto& row : observed.inlier) views_j += row[j], views_p += row[p];
+    if (views_j < 2 || views_p < 2) continue;
+    bones_.Record(static_cast<int>(j), (observed.position.col(j) - observed.position.col(p)).norm());
+  }
+}
 
 PersonPrediction PersonTrack::Predict(const AssociationOptions& options) const {
   PersonPrediction p;
@@ -30,23 +48,33 @@ PersonPrediction PersonTrack::Predict(const AssociationOptions& options) const {
 
 void PersonTrack::Update(const TriangulatedSkeleton& observed, const AssociationOptions& options) {
   const double dt = 1.0 / options.frame_rate_hz;
-  const int n = static_cast<int>(joint_age_.size());
-  for (int j = 0; j < n; ++j) {
+  Eigen::Matrix3Xd displacement = Eigen::Matrix3Xd::Zero(3, position_.cols());
+  for (int j : kinematic_order_) {
+    int views = 0;
+    for (const auto& row : observed.inlier) views += observed.valid[j] && row[j];
+    if (views >= 2) multi_view_age_[j] = 0;
+    else if (multi_view_age_[j] < kUnknownAge) ++multi_view_age_[j];
+    const Eigen::Vector3d previous = position_.col(j);
     if (!observed.valid[j]) {
       if (joint_age_[j] < kUnknownAge) ++joint_age_[j];
       if (joint_age_[j] > options.joint_hold_frames) {
         filters_[j].Reset();
         velocity_.col(j).setZero();
+      } else if (parents_[j] >= 0) {
+        // Held: ride along with the parent, keeping the bone.
+        displacement.col(j) = displacement.col(parents_[j]);
+        position_.col(j) += displacement.col(j);
+        velocity_.col(j) = velocity_.col(parents_[j]);
       }
       continue;
     }
     const bool continuing = joint_age_[j] <= options.joint_hold_frames;
-    const Eigen::Vector3d previous = position_.col(j);
     Eigen::Vector3d x = observed.position.col(j);
     if (!continuing) filters_[j].Reset();
     if (options.smoothing) x = filters_[j].Filter(x, dt * (continuing ? joint_age_[j] + 1 : 1), options.smoothing_filter);
     // Damped velocity: a single noisy frame should not throw the next prediction far.
     velocity_.col(j) = continuing ? Eigen::Vector3d(0.5 * (x - previous) / (joint_age_[j] + 1)) : Eigen::Vector3d::Zero();
+    if (continuing) displacement.col(j) = x - previous;
     position_.col(j) = x;
     quality_[j] = observed.quality[j];
     joint_age_[j] = 0;
@@ -87,6 +115,8 @@ bool PersonTrack::Adjoins(const TriangulatedSkeleton& other, const std::vector<s
 void PersonTrack::MarkMissed() {
   ++missed_frames_;
   for (int& age : joint_age_)
+    if (age < kUnknownAge) ++age;
+  for (int& age : multi_view_age_)
     if (age < kUnknownAge) ++age;
 }
 

@@ -4,19 +4,22 @@
 #include <vector>
 
 #include "common/skeleton/detections.h"
+#include "common/skeleton/layout.h"
 #include "fusion/association/association_options.h"
 #include "fusion/association/skeleton_triangulation.h"
 #include "fusion/association/track_assignment.h"
+#include "fusion/tracking/bone_lengths.h"
 #include "fusion/tracking/one_euro_filter.h"
 
 namespace tcap {
 
 /// A person followed across frames. Joints are smoothed with a 1-euro filter; a joint
-/// without evidence keeps its last estimate for `joint_hold_frames` frames (and is
-/// predicted with its last velocity), after which it is unknown until seen again.
+/// without evidence is held for `joint_hold_frames` frames, carried rigidly with its
+/// kinematic parent (so bones keep their length while the body moves), after which it is
+/// unknown until seen again.
 class PersonTrack {
  public:
-  PersonTrack(int id, int joint_count);
+  PersonTrack(int id, const SkeletonLayout& layout, const AssociationOptions& options);
 
   int id() const { return id_; }
   /// Frames since the person was last seen (0 = seen in the latest frame).
@@ -25,6 +28,16 @@ class PersonTrack {
   PersonPrediction Predict(const AssociationOptions& options) const;
   /// Takes this frame's triangulation of the person.
   void Update(const TriangulatedSkeleton& observed, const AssociationOptions& options);
+  /// Frames since the joint was last triangulated from two or more views.
+  int MultiViewAge(int joint) const { return multi_view_age_[joint]; }
+  /// True when the joint has an estimate (seen now or held).
+  bool Knows(int joint) const;
+  /// The joint's latest estimate (meaningful when Knows(joint)).
+  Eigen::Vector3d Position(int joint) const { return position_.col(joint); }
+  /// The person's learnt bone lengths.
+  const BoneLengths& bones() const { return bones_; }
+  /// Learns bone lengths from this frame's joints seen in two or more views.
+  void RecordBones(const TriangulatedSkeleton& observed);
   /// Records a frame without enough evidence for the person.
   void MarkMissed();
   /// The person's skeleton: confidence = triangulation quality for joints seen this frame,
@@ -50,12 +63,16 @@ class PersonTrack {
 
  private:
   int id_;
+  std::vector<int> parents_;          ///< the layout's kinematic parents
+  std::vector<int> kinematic_order_;  ///< parents first
   int missed_frames_ = 0;
   Eigen::Matrix3Xd position_;
   Eigen::Matrix3Xd velocity_;  ///< metres per frame
   Eigen::VectorXd quality_;
   std::vector<int> joint_age_;  ///< frames since the joint was last triangulated
+  std::vector<int> multi_view_age_;  ///< frames since it was last seen in two or more views
   std::vector<OneEuroFilter> filters_;
+  BoneLengths bones_;
 };
 
 }  // namespace tcap

@@ -1,0 +1,26 @@
+#pragma once
+/// @file Bone-length consistency: a tracked person's joints checked against the bone
+/// lengths learnt for that person, and repaired where one view misleads.
+
+#include <vector>
+
+#include "common/geometry/camera.h"
+#include "fusion/association/association_options.h"
+#include "fusion/association/skeleton_triangulation.h"
+#include "fusion/tracking/person_track.h"
+
+namespace tcap {
+
+/// Visits joints parents-first (`kinematic_order`). A joint whose bone to its parent (this
+/// frame's estimate, else the track's) deviates from the track's learnt length by more than
+/// max(bone_tolerance_min, bone_tolerance_fraction * length) is re-triangulated leaving out
+/// each of its views in turn; the consistent result closest to the learnt length is kept,
+/// and when there is none the joint is dropped for this frame (the track holds it).
+/// Until a bone's length is learnt, it only has to be shorter than max_limb_length.
+/// `choice[v][j]` is the candidate of joint j used in view v, as for TriangulateSkeleton.
+void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph& graph,
+                        const std::vector<std::vector<int>>& choice, const std::vector<int>& kinematic_order,
+                        const std::vector<int>& parents, const PersonTrack& track, const AssociationOptions& options,
+                        TriangulatedSkeleton* observed);
+
+}  // namespace tcap
