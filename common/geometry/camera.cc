@@ -96,6 +96,23 @@ bool Camera::InImage(const Eigen::Vector2d& p) const {
   return p.x() >= 0 && p.y() >= 0 && p.x() <= width_ - 1 && p.y() <= height_ - 1;
 }
 
+Eigen::Matrix<double, 3, 4> CamFromWorldLookingAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d forward = (target - center).normalized();
+  // right = forward x up and down = forward x right: a right-handed camera frame.
+  const Eigen::Vector3d right_raw = forward.cross(Eigen::Vector3d::UnitZ());
+  if (!(right_raw.norm() >= 1e-6))
+    throw std::invalid_argument("CamFromWorldLookingAt: the camera would look straight up or down");
+  const Eigen::Vector3d right = right_raw.normalized();
+  const Eigen::Vector3d down = forward.cross(right);
+  Eigen::Matrix3d R;
+  R.row(0) = right.transpose();
+  R.row(1) = down.transpose();
+  R.row(2) = forward.transpose();
+  Eigen::Matrix<double, 3, 4> cam_from_world;
+  cam_from_world << R, -R * center;
+  return cam_from_world;
+}
+
 Eigen::Matrix3d FundamentalMatrix(const Camera& a, const Camera& b) {
   // Relative pose b_from_a, then F = K_b^-T [t]x R K_a^-1.
   const Eigen::Matrix3d R = b.R() * a.R().transpose();

@@ -55,6 +55,11 @@ class Camera {
   std::vector<double> distortion_;
 };
 
+/// The cam_from_world pose of a camera at `center` looking at `target`, with world z up:
+/// image x to the right and image y downwards.
+/// @throws std::invalid_argument when the view direction is (nearly) vertical.
+Eigen::Matrix<double, 3, 4> CamFromWorldLookingAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target);
+
 /// Fundamental matrix F with x_b^T F x_a = 0 for undistorted pixels x_a in `a`, x_b in `b`.
 Eigen::Matrix3d FundamentalMatrix(const Camera& a, const Camera& b);
 

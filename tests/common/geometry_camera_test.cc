@@ -33,14 +33,7 @@ Eigen::Matrix<double, 3, 4> Pose(const Eigen::Matrix3d& R, const Eigen::Vector3d
 // A camera at `center` looking at `target`, world z up, image y down.
 Camera LookAt(const std::string& name, const Eigen::Vector3d& center, const Eigen::Vector3d& target,
               std::vector<double> distortion = {}) {
-  const Eigen::Vector3d f = (target - center).normalized();
-  const Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d d = f.cross(r);
-  Eigen::Matrix3d R;
-  R.row(0) = r.transpose();
-  R.row(1) = d.transpose();
-  R.row(2) = f.transpose();
-  return Camera(name, MakeK(), Pose(R, -R * center), kWidth, kHeight, std::move(distortion));
+  return Camera(name, MakeK(), CamFromWorldLookingAt(center, target), kWidth, kHeight, std::move(distortion));
 }
 
 const std::vector<double> kDistortion = {-0.2, 0.05, 1e-3, -1e-3, 0.0};
@@ -365,6 +358,24 @@ TEST(GeometryCameraTest, SymmetricEpipolarDistanceForPointMovedOffItsLine) {
     EXPECT_NEAR(SymmetricEpipolarDistance(F, xa, moved), 0.5 * (d + da), 1e-6);
     EXPECT_GT(da, 0.1);
   }
+}
+
+}  // namespace
+}  // namespace tcap
+
+namespace tcap {
+namespace {
+
+TEST(GeometryCameraTest, LookingAtPutsTheTargetOnTheOpticalAxisUpright) {
+  const Eigen::Vector3d center(3.0, -2.0, 2.5), target(0.2, 0.1, 1.0);
+  const Camera cam("c", MakeK(), CamFromWorldLookingAt(center, target), kWidth, kHeight);
+  Eigen::Vector2d px, above;
+  ASSERT_TRUE(cam.Project(target, &px));
+  EXPECT_NEAR((px - cam.K().col(2).head<2>()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((cam.center() - center).norm(), 0.0, 1e-12);
+  ASSERT_TRUE(cam.Project(target + Eigen::Vector3d(0, 0, 0.5), &above));
+  EXPECT_LT(above.y(), px.y());  // world up is image up
+  EXPECT_THROW(CamFromWorldLookingAt({0, 0, 3}, {0, 0, 0}), std::invalid_argument);
 }
 
 }  // namespace

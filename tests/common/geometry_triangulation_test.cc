@@ -19,18 +19,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 Camera LookAt(const std::string& name, const Eigen::Vector3d& center, const Eigen::Vector3d& target,
               std::vector<double> distortion = {}) {
-  const Eigen::Vector3d f = (target - center).normalized();
-  const Eigen::Vector3d r = f.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d d = f.cross(r);
-  Eigen::Matrix3d R;
-  R.row(0) = r.transpose();
-  R.row(1) = d.transpose();
-  R.row(2) = f.transpose();
   Eigen::Matrix3d K;
   K << 1000, 0, 516, 0, 1000, 388, 0, 0, 1;
-  Eigen::Matrix<double, 3, 4> pose;
-  pose << R, -R * center;
-  return Camera(name, K, pose, kWidth, kHeight, std::move(distortion));
+  return Camera(name, K, CamFromWorldLookingAt(center, target), kWidth, kHeight, std::move(distortion));
 }
 
 // 5 cameras on a circle of radius `radius` at 2.5 m height, looking at the origin.
