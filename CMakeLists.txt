@@ -35,8 +35,8 @@ set(TCAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Path to the shar
 
 enable_testing()
 
-add_subdirectory(common)
 add_subdirectory(idl)
+add_subdirectory(common)
 add_subdirectory(edge)
 add_subdirectory(fusion)
 add_subdirectory(orchestration)

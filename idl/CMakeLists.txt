@@ -1,2 +1,8 @@
-# idl/: DDS wire types (Cyclone idlc) and the protobuf schemas of recordings.
-# The distributed runtime (issue 3) fills this folder; nothing is built from it yet.
+# idl/: wire and file schemas.
+#   idl/dds/    Cyclone DDS IDL types, compiled by idlc  -> target tcap_idl_dds
+#   idl/proto/  protobuf schemas of recordings, by protoc -> target tcap_idl_proto
+foreach(part dds proto)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -168,7 +169,6 @@ TEST(UnitPersonTrack, AHeldJointMovesRigidlyWithItsParent) {
   Eigen::Matrix3Xd X = unit::Person(0, 0);
   track.Update(Observed(X), o);
   const double forearm = (X.col(kRWrist) - X.col(kRElbow)).norm();
-  const double upper_arm = (X.col(kRElbow) - X.col(kRShoulder)).norm();
 
   // The elbow moves, the wrist is unseen: the wrist follows the elbow.
   const Eigen::Vector3d d(0.10, -0.05, 0.02);
@@ -185,14 +185,13 @@ TEST(UnitPersonTrack, AHeldJointMovesRigidlyWithItsParent) {
   // The whole body moves, elbow and wrist unseen: both ride with the shoulder.
   const Eigen::Vector3d e(-0.2, 0.1, 0.0);
   const Eigen::Vector3d elbow_before = track.Position(kRElbow), wrist_before = track.Position(kRWrist);
+  const double held_upper_arm = (elbow_before - track.Position(kRShoulder)).norm();
   X.colwise() += e;
   track.Update(Observed(X, AllBut({kRElbow, kRWrist})), o);
   EXPECT_LT((track.Position(kRElbow) - (elbow_before + e)).norm(), 1e-12);
   EXPECT_LT((track.Position(kRWrist) - (wrist_before + e)).norm(), 1e-12);
   EXPECT_NEAR((track.Position(kRWrist) - track.Position(kRElbow)).norm(), forearm, 1e-12);
-  EXPECT_NEAR((track.Position(kRElbow) - track.Position(kRShoulder)).norm(), (elbow_before - X.col(kRShoulder) + e).norm(),
-              1e-12);
-  EXPECT_GT(upper_arm, 0.0);
+  EXPECT_NEAR((track.Position(kRElbow) - track.Position(kRShoulder)).norm(), held_upper_arm, 1e-12);
 }
 
 TEST(UnitPersonTrack, PredictionExtrapolatesTheVelocity) {
