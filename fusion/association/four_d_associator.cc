@@ -37,12 +37,8 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
 
   const CandidateGraph graph(cameras_, layout_, frame);
   std::vector<PersonPrediction> predictions;
-  std::vector<int> active;
-  for (size_t k = 0; k < tracks_.size(); ++k) {
-    predictions.push_back(tracks_[k].Predict(options_));
-    active.push_back(static_cast<int>(k));
-  }
-  st.tracked = static_cast<int>(active.size());
+  for (const PersonTrack& track : tracks_) predictions.push_back(track.Predict(options_));
+  st.tracked = static_cast<int>(tracks_.size());
   const std::vector<ViewAssignment> assignment = AssignToTrackedPeople(graph, limbs_, predictions, options_);
   st.association_ms += MillisecondsSince(start);
 
@@ -52,7 +48,7 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
     for (int j = 0; j < layout_.joint_count(); ++j) free[v][j].assign(graph.Candidates(v, j).size(), true);
   }
   start = std::chrono::steady_clock::now();
-  UpdateTrackedPeople(graph, assignment, predictions, active, &free);
+  UpdateTrackedPeople(graph, assignment, predictions, &free);
   st.triangulation_ms += MillisecondsSince(start);
 
   BirthNewPeople(graph, free, &st);
@@ -67,13 +63,12 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
 }
 
 void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
-                                          const std::vector<PersonPrediction>& predictions,
-                                          const std::vector<int>& active, FreeMask* free) {
+                                          const std::vector<PersonPrediction>& predictions, FreeMask* free) {
   std::vector<std::vector<int>> choice(graph.view_count());
-  for (size_t a = 0; a < active.size(); ++a) {
+  for (size_t a = 0; a < predictions.size(); ++a) {
     for (int v = 0; v < graph.view_count(); ++v) choice[v] = assignment[v][a];
     TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
-    PersonTrack& track = tracks_[active[a]];
+    PersonTrack& track = tracks_[a];
     if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], track, &observed);
     if (options_.enforce_bone_lengths)
       EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);

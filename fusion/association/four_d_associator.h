@@ -54,8 +54,7 @@ class FourDAssociator {
  private:
   /// Triangulates and updates the tracked people; marks their inlier candidates as used.
   void UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
-                           const std::vector<PersonPrediction>& predictions, const std::vector<int>& active,
-                           FreeMask* free);
+                           const std::vector<PersonPrediction>& predictions, FreeMask* free);
   /// Places joints seen in a single view on that view's ray, nearest the prediction.
   void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                            const PersonPrediction& prediction, const PersonTrack& track,

@@ -58,8 +58,12 @@ class PersonTrack {
   /// `max_limb_length` (metres).
   bool Adjoins(const TriangulatedSkeleton& other, const std::vector<std::pair<int, int>>& limbs,
                double max_limb_length) const;
-  /// Keeps the id of a lost person: used when a new person is re-identified as `lost`.
-  void TakeIdentity(const PersonTrack& lost) { id_ = lost.id_; }
+  /// Becomes `lost`, a person re-identified in this new track: takes its id and the bone
+  /// lengths learnt for it.
+  void TakeIdentity(const PersonTrack& lost) {
+    id_ = lost.id_;
+    bones_ = lost.bones_;
+  }
 
  private:
   int id_;

@@ -1,0 +1,206 @@
+#include "fusion/association/track_assignment.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <vector>
+
+#include "common/geometry/ray.h"
+#include "tests/fusion/unit_test_util.h"
+
+namespace tcap {
+namespace {
+
+using unit::kNose;
+using unit::kRElbow;
+using unit::kRWrist;
+constexpr int kViews = 3;
+constexpr int kElbowWristLimb = 9;  // BODY_25 limb (3, 4)
+
+/// Two people in a 3-camera rig, candidates at their exact projections; optional clutter.
+struct Scene {
+  std::vector<Camera> cameras = unit::Rig(kViews);
+  const SkeletonLayout& layout = Body25Layout();
+  std::vector<Eigen::Matrix3Xd> people = {unit::Person(0.0, -0.8, 0.3), unit::Person(0.2, 0.8, -2.0)};
+  FrameDetections frame;
+  std::vector<std::vector<std::vector<int>>> index;  // [view][person][joint]
+  std::vector<int> clutter;                          // [view]: index of the clutter candidate, -1 = none
+
+  /// `paf(limb, owner_a, owner_b)`; a clutter candidate of `clutter_joint` at `clutter_pixel`
+  /// in view 0 when clutter_joint >= 0; people's candidates of `drop_joint` removed in view 0.
+  void Build(const std::function<double(int, int, int)>& paf, int clutter_joint = -1,
+             Eigen::Vector2d clutter_pixel = Eigen::Vector2d(40, 40), int drop_joint = -1) {
+    frame.clear();
+    index.assign(kViews, std::vector<std::vector<int>>(2, std::vector<int>(layout.joint_count(), -1)));
+    clutter.assign(kViews, -1);
+    for (int v = 0; v < kViews; ++v) {
+      unit::ViewBuilder b(layout);
+      for (int i = 0; i < 2; ++i) {
+        const int k = v % 2 == 0 ? i : 1 - i;
+        for (int j = 0; j < layout.joint_count(); ++j)
+          if (!(v == 0 && j == drop_joint)) index[v][k][j] = b.Add(j, unit::ProjectOrDie(cameras[v], people[k].col(j)), k);
+      }
+      if (v == 0 && clutter_joint >= 0) clutter[v] = b.Add(clutter_joint, clutter_pixel, -1);
+      frame.push_back(b.Build(paf));
+    }
+  }
+};
+
+/// Predictions 2 cm off the true joints.
+std::vector<PersonPrediction> Predictions(const std::vector<Eigen::Matrix3Xd>& people) {
+  std::vector<PersonPrediction> out;
+  for (const auto& X : people) {
+    PersonPrediction p;
+    p.joints = X.colwise() + Eigen::Vector3d(0.02, 0.0, 0.0);
+    p.known.assign(X.cols(), true);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::function<double(int, int, int)> UniformPaf(double value) {
+  return [value](int, int a, int b) { return a < 0 || b < 0 ? 0.0 : value; };
+}
+
+void ExpectNoCandidateTwice(const std::vector<ViewAssignment>& result) {
+  for (size_t v = 0; v < result.size(); ++v) {
+    const int joints = static_cast<int>(result[v][0].size());
+    for (int j = 0; j < joints; ++j) {
+      std::set<int> used;
+      for (const auto& person : result[v]) {
+        if (person[j] < 0) continue;
+        EXPECT_TRUE(used.insert(person[j]).second) << "view " << v << " joint " << j << " candidate " << person[j];
+      }
+    }
+  }
+}
+
+TEST(UnitTrackAssignment, EachCandidateGoesToThePersonWhosePredictionItsRayPasses) {
+  Scene scene;
+  scene.Build(UniformPaf(0.5));  // PAFs carry no information here
+  const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+  const LimbGraph limbs(scene.layout);
+  // The premise: each candidate's ray misses the other person's joint by far.
+  for (int v = 0; v < kViews; ++v)
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 25; ++j)
+        ASSERT_GT(PointRayDistance(scene.people[1 - k].col(j), graph.Candidates(v, j)[scene.index[v][k][j]].ray), 0.3)
+            << v << " " << k << " " << j;
+
+  const AssociationOptions o;
+  const std::vector<ViewAssignment> result = AssignToTrackedPeople(graph, limbs, Predictions(scene.people), o);
+  ASSERT_EQ(result.size(), 3u);
+  for (int v = 0; v < kViews; ++v) {
+    ASSERT_EQ(result[v].size(), 2u);
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 25; ++j) EXPECT_EQ(result[v][k][j], scene.index[v][k][j]) << v << " " << k << " " << j;
+  }
+  ExpectNoCandidateTwice(result);
+
+  // Swapping the predictions swaps the assignment: it is the prediction that decides.
+  const std::vector<ViewAssignment> swapped =
+      AssignToTrackedPeople(graph, limbs, Predictions({scene.people[1], scene.people[0]}), o);
+  for (int v = 0; v < kViews; ++v)
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 25; ++j) EXPECT_EQ(swapped[v][k][j], scene.index[v][1 - k][j]) << v << " " << k << " " << j;
+}
+
+TEST(UnitTrackAssignment, NoPredictionsNoPeopleNoAssignment) {
+  Scene scene;
+  scene.Build(UniformPaf(0.5));
+  const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+  const std::vector<ViewAssignment> none = AssignToTrackedPeople(graph, LimbGraph(scene.layout), {}, AssociationOptions{});
+  ASSERT_EQ(none.size(), 3u);
+  for (const auto& view : none) EXPECT_TRUE(view.empty());
+  // A person with no known joint has nothing to grow from.
+  PersonPrediction blind = Predictions({scene.people[0]})[0];
+  blind.known.assign(25, false);
+  const std::vector<ViewAssignment> r = AssignToTrackedPeople(graph, LimbGraph(scene.layout), {blind}, AssociationOptions{});
+  for (const auto& view : r)
+    for (int j = 0; j < 25; ++j) EXPECT_EQ(view[0][j], -1) << j;
+}
+
+TEST(UnitTrackAssignment, WithoutAPredictionThePafToTheAssignedNeighbourDecides) {
+  Scene scene;
+  // Uninformative PAFs except on the elbow-wrist limb.
+  auto paf = [](bool crossed) {
+    return [crossed](int limb, int a, int b) {
+      if (limb != kElbowWristLimb) return 0.5;
+      return ((a == b) != crossed) ? 0.9 : 0.1;
+    };
+  };
+  scene.Build(paf(false));
+  const LimbGraph limbs(scene.layout);
+  const AssociationOptions o;
+  {
+    const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+    std::vector<PersonPrediction> pred = Predictions(scene.people);
+    pred[0].known[kRWrist] = false;
+    const std::vector<ViewAssignment> r = AssignToTrackedPeople(graph, limbs, pred, o);
+    for (int v = 0; v < kViews; ++v)
+      for (int k = 0; k < 2; ++k) EXPECT_EQ(r[v][k][kRWrist], scene.index[v][k][kRWrist]) << v << " " << k;
+  }
+  // With the elbow-wrist PAFs crossed and no wrist prediction for anyone, each person takes
+  // the wrist their elbow's PAF points to, whatever the geometry says.
+  scene.Build(paf(true));
+  const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+  std::vector<PersonPrediction> pred = Predictions(scene.people);
+  pred[0].known[kRWrist] = pred[1].known[kRWrist] = false;
+  const std::vector<ViewAssignment> r = AssignToTrackedPeople(graph, limbs, pred, o);
+  for (int v = 0; v < kViews; ++v) {
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(r[v][k][kRElbow], scene.index[v][k][kRElbow]) << v << " " << k;
+      EXPECT_EQ(r[v][k][kRWrist], scene.index[v][1 - k][kRWrist]) << v << " " << k;
+    }
+  }
+  ExpectNoCandidateTwice(r);
+}
+
+TEST(UnitTrackAssignment, AFarCandidateWithoutPafSupportIsNotAssigned) {
+  Scene scene;
+  scene.Build(UniformPaf(0.5), kRWrist);  // clutter wrist in a corner of view 0, PAF 0
+  const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+  const LimbGraph limbs(scene.layout);
+  const AssociationOptions o;
+  std::vector<PersonPrediction> pred = Predictions(scene.people);
+  const Ray& clutter_ray = graph.Candidates(0, kRWrist)[scene.clutter[0]].ray;
+  for (const auto& p : pred) ASSERT_GT(PointRayDistance(p.joints.col(kRWrist), clutter_ray), o.track_distance);
+  std::vector<ViewAssignment> r = AssignToTrackedPeople(graph, limbs, pred, o);
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(r[0][k][kRWrist], scene.index[0][k][kRWrist]) << k;
+  // Even when the real wrists are out of reach, nobody takes the clutter.
+  pred[0].joints.col(kRWrist) += Eigen::Vector3d(0, 0, 1.0);
+  pred[1].joints.col(kRWrist) += Eigen::Vector3d(0, 0, 1.0);
+  r = AssignToTrackedPeople(graph, limbs, pred, o);
+  for (int k = 0; k < 2; ++k) EXPECT_NE(r[0][k][kRWrist], scene.clutter[0]) << k;
+
+  // A joint with only clutter in a view stays unassigned there.
+  scene.Build(UniformPaf(0.5), kNose, Eigen::Vector2d(1000, 40), /*drop_joint=*/kNose);
+  const CandidateGraph only_clutter(scene.cameras, scene.layout, scene.frame);
+  ASSERT_EQ(only_clutter.Candidates(0, kNose).size(), 1u);
+  for (const auto& p : pred)
+    ASSERT_GT(PointRayDistance(p.joints.col(kNose), only_clutter.Candidates(0, kNose)[0].ray), o.track_distance);
+  r = AssignToTrackedPeople(only_clutter, limbs, Predictions(scene.people), o);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(r[0][k][kNose], -1) << k;
+    EXPECT_EQ(r[1][k][kNose], scene.index[1][k][kNose]) << k;  // other views unaffected
+  }
+}
+
+TEST(UnitTrackAssignment, NoCandidateGoesToTwoPeople) {
+  Scene scene;
+  scene.Build(UniformPaf(0.5));
+  const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+  // Both tracked people predicted at person 0: they compete for the same candidates.
+  const std::vector<PersonPrediction> pred = Predictions({scene.people[0], scene.people[0]});
+  const std::vector<ViewAssignment> r = AssignToTrackedPeople(graph, LimbGraph(scene.layout), pred, AssociationOptions{});
+  ExpectNoCandidateTwice(r);
+  for (int v = 0; v < kViews; ++v) {
+    for (int j = 0; j < 25; ++j) {
+      const bool first = r[v][0][j] == scene.index[v][0][j], second = r[v][1][j] == scene.index[v][0][j];
+      EXPECT_TRUE(first != second) << "exactly one of them gets person 0's candidate, view " << v << " joint " << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tcap
