@@ -17,9 +17,10 @@ PersonTrack::PersonTrack(int id, const SkeletonLayout& layout, const Association
       joint_age_(layout.joint_count(), kUnknownAge),
       multi_view_age_(layout.joint_count(), kUnknownAge),
       filters_(layout.joint_count()),
+      hold_frames_(options.joint_hold_frames),
       bones_(layout.joint_count(), options.bone_min_samples, options.bone_window) {}
 
-bool PersonTrack::Knows(int joint) const { return joint_age_[joint] < kUnknownAge; }
+bool PersonTrack::Knows(int joint) const { return joint_age_[joint] <= hold_frames_; }
 
 void PersonTrack::RecordBones(const TriangulatedSkeleton& observed) {
   for (size_t j = 0; j < parents_.size(); ++j) {
@@ -95,7 +96,7 @@ void PersonTrack::MergeFragment(const TriangulatedSkeleton& fragment) {
 
 int PersonTrack::SharedJoints(const TriangulatedSkeleton& other) const {
   int shared = 0;
-  for (size_t j = 0; j < joint_age_.size(); ++j) shared += joint_age_[j] < kUnknownAge && other.valid[j];
+  for (size_t j = 0; j < joint_age_.size(); ++j) shared += Knows(static_cast<int>(j)) && other.valid[j];
   return shared;
 }
 
@@ -104,7 +105,7 @@ bool PersonTrack::Adjoins(const TriangulatedSkeleton& other, const std::vector<s
   int joins = 0;
   for (const auto& [a, b] : limbs) {
     for (const auto& [mine, theirs] : {std::pair{a, b}, std::pair{b, a}}) {
-      if (joint_age_[mine] >= kUnknownAge || !other.valid[theirs] || joint_age_[theirs] < kUnknownAge) continue;
+      if (!Knows(mine) || !other.valid[theirs] || Knows(theirs)) continue;
       if ((position_.col(mine) - other.position.col(theirs)).norm() > max_limb_length) return false;
       ++joins;
     }
@@ -126,7 +127,7 @@ Skeleton3D PersonTrack::Output() const {
   const int n = static_cast<int>(joint_age_.size());
   s.joints = Eigen::Matrix4Xd::Zero(4, n);
   for (int j = 0; j < n; ++j) {
-    if (joint_age_[j] >= kUnknownAge) continue;
+    if (!Knows(static_cast<int>(j))) continue;
     s.joints.col(j).head<3>() = position_.col(j);
     const double q = std::max(0.05, quality_[j]);
     s.joints(3, j) = joint_age_[j] == 0 ? q : 0.5 * q;
@@ -138,7 +139,7 @@ Eigen::Vector3d PersonTrack::Centroid() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int count = 0;
   for (size_t j = 0; j < joint_age_.size(); ++j) {
-    if (joint_age_[j] >= kUnknownAge) continue;
+    if (joint_age_[j] >= kUnknownAge) continue;  // never seen; stale estimates still count
     sum += position_.col(j);
     ++count;
   }
@@ -149,7 +150,7 @@ double PersonTrack::MeanDistance(const TriangulatedSkeleton& other) const {
   double sum = 0;
   int count = 0;
   for (size_t j = 0; j < joint_age_.size(); ++j) {
-    if (joint_age_[j] >= kUnknownAge || !other.valid[j]) continue;
+    if (!Knows(static_cast<int>(j)) || !other.valid[j]) continue;
     sum += (position_.col(j) - other.position.col(j)).norm();
     ++count;
   }

@@ -43,7 +43,8 @@ class PersonTrack {
   /// The person's skeleton: confidence = triangulation quality for joints seen this frame,
   /// half of it for held joints, 0 for unknown ones.
   Skeleton3D Output() const;
-  /// Mean position of the known joints (the person's whereabouts, for re-identification).
+  /// Mean of the last estimates of every joint ever seen: where the person was last, also
+  /// long after they were lost (for re-identification).
   Eigen::Vector3d Centroid() const;
   /// Mean distance between this person's known joints and the valid joints of `other`
   /// (metres); infinity when they share no joint.
@@ -76,6 +77,7 @@ class PersonTrack {
   std::vector<int> joint_age_;  ///< frames since the joint was last triangulated
   std::vector<int> multi_view_age_;  ///< frames since it was last seen in two or more views
   std::vector<OneEuroFilter> filters_;
+  int hold_frames_;  ///< AssociationOptions::joint_hold_frames
   BoneLengths bones_;
 };
 
