@@ -27,6 +27,7 @@ void AssociationOptions::Validate() const {
   require(reid_frames >= 0, "reid_frames must be >= 0");
   require(reid_distance >= 0, "reid_distance must be >= 0");
   require(reid_speed >= 0, "reid_speed must be >= 0 (m/s)");
+  require(reid_max_distance >= reid_distance, "reid_max_distance must be >= reid_distance");
   require(bone_tolerance_fraction >= 0 && bone_tolerance_min >= 0, "bone tolerances must be >= 0");
   require(bone_min_samples >= 1 && bone_window >= bone_min_samples, "need 1 <= bone_min_samples <= bone_window");
   require(joint_hold_frames >= 0, "joint_hold_frames must be >= 0");

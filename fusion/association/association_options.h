@@ -62,6 +62,9 @@ struct AssociationOptions {
   /// brisk walk, so someone who walked on while hidden is still recognised).
   double reid_distance = 0.6;
   double reid_speed = 1.5;
+  /// Cap of that radius: past it, position alone cannot tell a returning person from a
+  /// newcomer, and a newcomer gets a new id (metres).
+  double reid_max_distance = 1.5;
 
   /// A tracked joint seen in only one view is placed on that view's ray at the point
   /// nearest its prediction (keeps wrists and elbows through occlusion by another person).

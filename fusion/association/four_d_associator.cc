@@ -2,6 +2,7 @@
 
 #include "fusion/association/bone_check.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -148,7 +149,8 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     double best_margin = 0;
     for (size_t i = 0; i < lost_.size(); ++i) {
       const double unseen_s = (lost_[i].frames_lost + lost_[i].track.missed_frames()) / options_.frame_rate_hz;
-      const double reach = options_.reid_distance + options_.reid_speed * unseen_s;
+      const double reach =
+          std::min(options_.reid_max_distance, options_.reid_distance + options_.reid_speed * unseen_s);
       const double margin = reach - (lost_[i].track.Centroid() - born.Centroid()).norm();
       if (margin > best_margin) best = static_cast<int>(i), best_margin = margin;
     }
