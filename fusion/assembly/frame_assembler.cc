@@ -1,0 +1,129 @@
+#include "fusion/assembly/frame_assembler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace tcap {
+
+void FrameAssemblerOptions::Validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("FrameAssemblerOptions: ") + what);
+  };
+  require(camera_count >= 1, "camera_count must be >= 1");
+  require(deadline_ms >= 0, "deadline_ms must be >= 0");
+  require(drop_after_missed >= 1, "drop_after_missed must be >= 1");
+  require(max_pending_frames >= 1, "max_pending_frames must be >= 1");
+}
+
+FrameAssembler::FrameAssembler(const FrameAssemblerOptions& options, const SkeletonLayout& layout)
+    : options_(options), layout_(&layout), delivery_(options.camera_count) {
+  options_.Validate();
+  layout.Validate();
+}
+
+namespace {
+
+bool ShapedFor(const ViewDetections& d, const SkeletonLayout& layout) {
+  if (static_cast<int>(d.candidates.size()) != layout.joint_count() ||
+      static_cast<int>(d.pafs.size()) != layout.limb_count())
+    return false;
+  for (int k = 0; k < layout.limb_count(); ++k) {
+    const auto [a, b] = layout.limbs[k];
+    if (d.pafs[k].rows() != static_cast<Eigen::Index>(d.candidates[a].size()) ||
+        d.pafs[k].cols() != static_cast<Eigen::Index>(d.candidates[b].size()) || !d.pafs[k].allFinite())
+      return false;
+  }
+  for (const auto& joint : d.candidates)
+    for (const JointCandidate& c : joint)
+      if (!c.pixel.allFinite() || !std::isfinite(c.score)) return false;
+  return true;
+}
+
+}  // namespace
+
+SampleVerdict FrameAssembler::Add(int camera, int64_t frame_id, ViewDetections detections, Clock::time_point now) {
+  if (camera < 0 || camera >= options_.camera_count) return SampleVerdict::kBadCamera;
+  CameraDelivery& cam = delivery_[camera];
+  if (frame_id <= last_assembled_) {
+    ++cam.late;
+    return SampleVerdict::kLate;
+  }
+  if (!ShapedFor(detections, *layout_)) {
+    ++cam.rejected;
+    return SampleVerdict::kMalformed;
+  }
+  auto it = std::lower_bound(pending_.begin(), pending_.end(), frame_id,
+                             [](const Pending& p, int64_t id) { return p.frame_id < id; });
+  if (it == pending_.end() || it->frame_id != frame_id) {
+    const auto deadline = now + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double, std::milli>(options_.deadline_ms));
+    it = pending_.insert(it, Pending{frame_id, deadline, std::vector<std::optional<ViewDetections>>(options_.camera_count)});
+  }
+  if (it->views[camera]) {
+    ++cam.rejected;
+    return SampleVerdict::kDuplicate;
+  }
+  it->views[camera] = std::move(detections);
+  if (!cam.expected) cam.expected = true;  // a dropped camera is back
+  return SampleVerdict::kAccepted;
+}
+
+bool FrameAssembler::Complete(const Pending& p) const {
+  for (int c = 0; c < options_.camera_count; ++c)
+    if (delivery_[c].expected && !p.views[c]) return false;
+  return true;
+}
+
+AssembledFrame FrameAssembler::Assemble(Pending&& p) {
+  AssembledFrame frame;
+  frame.frame_id = p.frame_id;
+  frame.complete = true;
+  frame.present.assign(options_.camera_count, false);
+  frame.views.reserve(options_.camera_count);
+  for (int c = 0; c < options_.camera_count; ++c) {
+    CameraDelivery& cam = delivery_[c];
+    if (p.views[c]) {
+      frame.views.push_back(std::move(*p.views[c]));
+      frame.present[c] = true;
+      ++cam.received;
+      cam.consecutive_missed = 0;
+    } else {
+      frame.views.push_back(ViewDetections::Empty(layout_->joint_count(), layout_->limb_count()));
+      ++cam.missing;
+      if (cam.expected) frame.complete = false;
+      if (++cam.consecutive_missed >= options_.drop_after_missed) cam.expected = false;
+    }
+  }
+  last_assembled_ = p.frame_id;
+  return frame;
+}
+
+std::vector<AssembledFrame> FrameAssembler::Poll(Clock::time_point now) {
+  std::vector<AssembledFrame> ready;
+  while (!pending_.empty()) {
+    Pending& oldest = pending_.front();
+    const bool overfull = static_cast<int>(pending_.size()) > options_.max_pending_frames;
+    if (!Complete(oldest) && now < oldest.deadline && !overfull) break;
+    ready.push_back(Assemble(std::move(oldest)));
+    pending_.pop_front();
+  }
+  return ready;
+}
+
+std::vector<AssembledFrame> FrameAssembler::Flush() {
+  std::vector<AssembledFrame> ready;
+  while (!pending_.empty()) {
+    ready.push_back(Assemble(std::move(pending_.front())));
+    pending_.pop_front();
+  }
+  return ready;
+}
+
+std::optional<FrameAssembler::Clock::time_point> FrameAssembler::NextDeadline() const {
+  if (pending_.empty()) return std::nullopt;
+  return pending_.front().deadline;
+}
+
+}  // namespace tcap

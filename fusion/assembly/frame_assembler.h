@@ -1,0 +1,101 @@
+#pragma once
+/// @file Frame assembly in the fusion node: per-camera samples in, whole frames out, with a
+/// deadline so that a slow or dead camera never blocks the rig.
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "common/skeleton/detections.h"
+#include "common/skeleton/layout.h"
+
+namespace tcap {
+
+/// Options of FrameAssembler.
+struct FrameAssemblerOptions {
+  /// Cameras in the rig (indices 0..camera_count-1).
+  int camera_count = 0;
+  /// How long a frame waits for its missing views after its first view arrived (ms).
+  double deadline_ms = 40.0;
+  /// Consecutive frames a camera may miss before it leaves the expected set (it rejoins
+  /// with its next sample). Until then frames wait for it up to the deadline.
+  int drop_after_missed = 10;
+  /// Frames waiting at once; beyond this the oldest is completed at once (bounded memory
+  /// and latency even when the clock stalls).
+  int max_pending_frames = 8;
+  /// @throws std::invalid_argument naming the offending field.
+  void Validate() const;
+};
+
+/// What happened to a sample given to FrameAssembler::Add.
+enum class SampleVerdict {
+  kAccepted,
+  kLate,          ///< its frame was already assembled: too late to use
+  kDuplicate,     ///< the camera already delivered this frame
+  kBadCamera,     ///< camera index outside the rig
+  kMalformed,     ///< detections not shaped for the layout
+};
+
+/// One assembled frame: every camera's detections (empty where it did not deliver).
+struct AssembledFrame {
+  int64_t frame_id = 0;
+  FrameDetections views;
+  std::vector<bool> present;  ///< per camera: its sample arrived in time
+  bool complete = false;      ///< every expected camera delivered
+};
+
+/// Per-camera delivery counters.
+struct CameraDelivery {
+  int64_t received = 0;   ///< samples used in a frame
+  int64_t late = 0;       ///< samples that came after their frame was assembled
+  int64_t missing = 0;    ///< frames assembled without this camera
+  int64_t rejected = 0;   ///< duplicates, malformed samples
+  int consecutive_missed = 0;
+  bool expected = true;   ///< part of the set frames wait for
+};
+
+/// Collects the per-camera samples of each frame and hands out frames in frame-id order:
+/// a frame is ready when every expected camera delivered, or when its deadline (first
+/// arrival + deadline_ms) passed, or when too many frames wait. Cameras that keep missing
+/// frames are dropped from the expected set and re-admitted when they deliver again.
+/// Time is passed in explicitly, so the class runs the same live, in replay and in tests.
+class FrameAssembler {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// @throws std::invalid_argument on invalid options or layout.
+  FrameAssembler(const FrameAssemblerOptions& options, const SkeletonLayout& layout);
+
+  /// Offers camera `camera`'s detections of frame `frame_id`, received at `now`.
+  SampleVerdict Add(int camera, int64_t frame_id, ViewDetections detections, Clock::time_point now);
+  /// Frames ready at `now`, oldest first.
+  std::vector<AssembledFrame> Poll(Clock::time_point now);
+  /// Assembles every waiting frame now (end of stream).
+  std::vector<AssembledFrame> Flush();
+  /// The earliest deadline among waiting frames, to bound a wait.
+  std::optional<Clock::time_point> NextDeadline() const;
+
+  const std::vector<CameraDelivery>& delivery() const { return delivery_; }
+  int pending_frames() const { return static_cast<int>(pending_.size()); }
+  /// Frame id of the last assembled frame (-1 before the first).
+  int64_t last_assembled() const { return last_assembled_; }
+
+ private:
+  struct Pending {
+    int64_t frame_id;
+    Clock::time_point deadline;
+    std::vector<std::optional<ViewDetections>> views;
+  };
+  bool Complete(const Pending& p) const;
+  AssembledFrame Assemble(Pending&& p);
+
+  FrameAssemblerOptions options_;
+  const SkeletonLayout* layout_;
+  std::deque<Pending> pending_;  ///< ascending frame id
+  std::vector<CameraDelivery> delivery_;
+  int64_t last_assembled_ = -1;
+};
+
+}  // namespace tcap

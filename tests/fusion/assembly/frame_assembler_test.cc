@@ -1,0 +1,139 @@
+// Frame assembly: complete frames at once, deadlines for late views, dead cameras dropped
+// and re-admitted, bad samples rejected and counted.
+#include "fusion/assembly/frame_assembler.h"
+
+#include <gtest/gtest.h>
+
+namespace tcap {
+namespace {
+
+using Clock = FrameAssembler::Clock;
+using std::chrono::milliseconds;
+
+ViewDetections Sample(double x = 10) {
+  ViewDetections d = ViewDetections::Empty(Body25Layout().joint_count(), Body25Layout().limb_count());
+  d.candidates[1].push_back({Eigen::Vector2d(x, 20), 0.9});  // one neck candidate
+  for (int k = 0; k < Body25Layout().limb_count(); ++k) {
+    const auto [a, b] = Body25Layout().limbs[k];
+    d.pafs[k] = Eigen::MatrixXd::Zero(d.candidates[a].size(), d.candidates[b].size());
+  }
+  return d;
+}
+
+FrameAssemblerOptions Options(int cameras) {
+  FrameAssemblerOptions o;
+  o.camera_count = cameras;
+  o.deadline_ms = 40;
+  o.drop_after_missed = 3;
+  return o;
+}
+
+TEST(FrameAssembler, CompleteFrameIsReadyAtOnceWithEveryView) {
+  FrameAssembler a(Options(3), Body25Layout());
+  const auto t0 = Clock::now();
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(a.Add(c, 0, Sample(c), t0), SampleVerdict::kAccepted);
+  const auto frames = a.Poll(t0);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_TRUE(frames[0].complete);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_TRUE(frames[0].present[c]);
+    EXPECT_EQ(frames[0].views[c].candidates[1][0].pixel.x(), c);  // views in camera order
+  }
+}
+
+TEST(FrameAssembler, IncompleteFrameWaitsUntilItsDeadlineThenGoesWithoutTheMissingView) {
+  FrameAssembler a(Options(3), Body25Layout());
+  const auto t0 = Clock::now();
+  a.Add(0, 0, Sample(), t0);
+  a.Add(1, 0, Sample(), t0 + milliseconds(5));
+  EXPECT_TRUE(a.Poll(t0 + milliseconds(39)).empty());
+  ASSERT_TRUE(a.NextDeadline().has_value());
+  EXPECT_EQ(*a.NextDeadline(), t0 + milliseconds(40));
+  const auto frames = a.Poll(t0 + milliseconds(40));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_FALSE(frames[0].complete);
+  EXPECT_FALSE(frames[0].present[2]);
+  EXPECT_EQ(frames[0].views[2].candidates.size(), 25u);  // an empty view, shaped for the layout
+  EXPECT_EQ(a.delivery()[2].missing, 1);
+  // The straggler is late now: rejected and counted, never crashes the frame.
+  EXPECT_EQ(a.Add(2, 0, Sample(), t0 + milliseconds(50)), SampleVerdict::kLate);
+  EXPECT_EQ(a.delivery()[2].late, 1);
+}
+
+TEST(FrameAssembler, FramesComeOutInOrderEvenWhenALaterOneCompletesFirst) {
+  FrameAssembler a(Options(2), Body25Layout());
+  const auto t0 = Clock::now();
+  a.Add(0, 0, Sample(), t0);
+  a.Add(0, 1, Sample(), t0 + milliseconds(1));
+  a.Add(1, 1, Sample(), t0 + milliseconds(2));  // frame 1 complete, frame 0 not
+  EXPECT_TRUE(a.Poll(t0 + milliseconds(3)).empty());
+  a.Add(1, 0, Sample(), t0 + milliseconds(4));
+  const auto frames = a.Poll(t0 + milliseconds(4));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].frame_id, 0);
+  EXPECT_EQ(frames[1].frame_id, 1);
+}
+
+TEST(FrameAssembler, DeadCameraLeavesTheExpectedSetAndRejoinsWhenBack) {
+  FrameAssembler a(Options(2), Body25Layout());
+  auto t = Clock::now();
+  for (int f = 0; f < 3; ++f, t += milliseconds(100)) {  // camera 1 silent for 3 frames
+    a.Add(0, f, Sample(), t);
+    ASSERT_EQ(a.Poll(t + milliseconds(40)).size(), 1u);
+  }
+  EXPECT_FALSE(a.delivery()[1].expected);
+  a.Add(0, 3, Sample(), t);  // without camera 1 expected, frame 3 is complete at once
+  auto frames = a.Poll(t);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_TRUE(frames[0].complete);
+  t += milliseconds(100);
+  EXPECT_EQ(a.Add(1, 4, Sample(), t), SampleVerdict::kAccepted);  // back
+  EXPECT_TRUE(a.delivery()[1].expected);
+  a.Add(0, 4, Sample(), t);
+  frames = a.Poll(t);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_TRUE(frames[0].present[1]);
+  EXPECT_EQ(a.delivery()[1].missing, 4);
+  EXPECT_EQ(a.delivery()[1].received, 1);
+}
+
+TEST(FrameAssembler, RejectsDuplicatesBadCamerasAndMalformedSamples) {
+  FrameAssembler a(Options(2), Body25Layout());
+  const auto t0 = Clock::now();
+  EXPECT_EQ(a.Add(0, 0, Sample(), t0), SampleVerdict::kAccepted);
+  EXPECT_EQ(a.Add(0, 0, Sample(), t0), SampleVerdict::kDuplicate);
+  EXPECT_EQ(a.Add(5, 0, Sample(), t0), SampleVerdict::kBadCamera);
+  EXPECT_EQ(a.Add(-1, 0, Sample(), t0), SampleVerdict::kBadCamera);
+  ViewDetections wrong_shape = Sample();
+  wrong_shape.pafs[0] = Eigen::MatrixXd::Zero(3, 3);
+  EXPECT_EQ(a.Add(1, 0, wrong_shape, t0), SampleVerdict::kMalformed);
+  ViewDetections nan = Sample(std::nan(""));
+  EXPECT_EQ(a.Add(1, 0, nan, t0), SampleVerdict::kMalformed);
+  EXPECT_EQ(a.delivery()[0].rejected, 1);
+  EXPECT_EQ(a.delivery()[1].rejected, 2);
+}
+
+TEST(FrameAssembler, TooManyWaitingFramesForceTheOldestOut) {
+  FrameAssemblerOptions o = Options(2);
+  o.max_pending_frames = 2;
+  FrameAssembler a(o, Body25Layout());
+  const auto t0 = Clock::now();
+  for (int f = 0; f < 3; ++f) a.Add(0, f, Sample(), t0);
+  const auto frames = a.Poll(t0);  // no deadline passed, but 3 > 2 frames wait
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].frame_id, 0);
+  EXPECT_EQ(a.pending_frames(), 2);
+  EXPECT_EQ(a.Flush().size(), 2u);
+  EXPECT_EQ(a.last_assembled(), 2);
+}
+
+TEST(FrameAssembler, OptionsAreValidated) {
+  FrameAssemblerOptions o;
+  EXPECT_THROW(FrameAssembler(o, Body25Layout()), std::invalid_argument);
+  o = Options(2);
+  o.deadline_ms = -1;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tcap
