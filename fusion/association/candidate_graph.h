@@ -36,6 +36,8 @@ struct CandidateNode {
 
 /// All candidates of one frame. `views[v][j][c]` is candidate c of joint j in view v;
 /// `Paf(v, limb, a, b)` reads the view's PAF matrix (a indexes the limb's A joint).
+/// The graph refers to the PAF matrices of `frame` without copying them: the detections
+/// must outlive the graph.
 class CandidateGraph {
  public:
   /// @throws std::invalid_argument when the detections do not fit the cameras or the

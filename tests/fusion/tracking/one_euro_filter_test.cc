@@ -115,6 +115,15 @@ TEST(UnitOneEuroFilter, ResetForgetsTheHistory) {
   EXPECT_LT((f.Filter(z, kDt, o) - z).norm(), 1e-12);
 }
 
+TEST(UnitOneEuroFilter, AfterResetItBehavesLikeAFreshFilter) {
+  const OneEuroOptions o;
+  OneEuroFilter used, fresh;
+  for (int i = 0; i < 20; ++i) used.Filter(Eigen::Vector3d(0.2 * i, 0, 0), kDt, o);  // 5 m/s: a large derivative
+  used.Reset();
+  const Eigen::Vector3d inputs[] = {{1, 1, 1}, {1.05, 1, 1}, {1.1, 1.02, 1}, {1.1, 1.02, 1}};
+  for (const Eigen::Vector3d& x : inputs) EXPECT_LT((used.Filter(x, kDt, o) - fresh.Filter(x, kDt, o)).norm(), 1e-12);
+}
+
 TEST(UnitOneEuroFilter, ValidateAcceptsTheDefaultsAndNamesTheBadField) {
   EXPECT_NO_THROW(OneEuroOptions{}.Validate());
   OneEuroOptions zero_beta;

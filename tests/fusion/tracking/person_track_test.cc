@@ -331,6 +331,38 @@ TEST(UnitPersonTrack, SharedJointsMeanDistanceAndCentroid) {
   EXPECT_EQ(track.MeanDistance(disjoint), std::numeric_limits<double>::infinity());
 }
 
+TEST(UnitPersonTrack, ExpiredJointsNoLongerCountAsKnownButStillLocateThePerson) {
+  const AssociationOptions o = Options();  // joint_hold_frames = 2
+  PersonTrack track(0, Body25Layout(), o);
+  const Eigen::Matrix3Xd X = unit::Person(0, 0);
+  track.Update(Observed(X, {kNeck, kRShoulder, kRElbow, kRWrist, kMidHip}), o);
+  for (int i = 0; i <= o.joint_hold_frames; ++i) track.Update(Observed(X, {kNeck, kRShoulder, kMidHip}), o);
+  ASSERT_FALSE(track.Knows(kRElbow));
+  // Not shared, not compared, and free to be adjoined again.
+  EXPECT_EQ(track.SharedJoints(Observed(X, {kNeck, kRElbow, kRWrist})), 1);
+  Eigen::Matrix3Xd Y = X;
+  Y.col(kRElbow) += Eigen::Vector3d(0, 0, 3.0);
+  EXPECT_NEAR(track.MeanDistance(Observed(Y, {kNeck, kRElbow})), 0.0, 1e-12);
+  EXPECT_TRUE(track.Adjoins(Observed(X, {kRElbow}), Body25Layout().limbs, 0.7));
+  // The centroid still uses every joint's last estimate (where the person was last seen).
+  const Eigen::Vector3d centroid =
+      (X.col(kNeck) + X.col(kRShoulder) + X.col(kRElbow) + X.col(kRWrist) + X.col(kMidHip)) / 5;
+  EXPECT_LT((track.Centroid() - centroid).norm(), 1e-12);
+}
+
+TEST(UnitPersonTrack, TakeIdentityKeepsTheLostPersonsBones) {
+  const AssociationOptions o = Options();  // bone_min_samples = 1
+  const Eigen::Matrix3Xd X = unit::Person(0, 0);
+  PersonTrack lost(4, Body25Layout(), o);
+  lost.RecordBones(Observed(X));
+  PersonTrack born(9, Body25Layout(), o);
+  ASSERT_FALSE(born.bones().Expected(kRElbow).has_value());
+  born.TakeIdentity(lost);
+  EXPECT_EQ(born.id(), 4);
+  ASSERT_TRUE(born.bones().Expected(kRElbow).has_value());
+  EXPECT_NEAR(*born.bones().Expected(kRElbow), (X.col(kRElbow) - X.col(kRShoulder)).norm(), 1e-12);
+}
+
 TEST(UnitPersonTrack, AdjoinsNeedsAShortLimbToAJointTheTrackLacks) {
   const AssociationOptions o = Options();
   PersonTrack track(0, Body25Layout(), o);

@@ -1,0 +1,173 @@
+#include "fusion/association/bone_check.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "tests/fusion/unit_test_util.h"
+
+namespace tcap {
+namespace {
+
+using unit::kRElbow;
+using unit::kRShoulder;
+using unit::kRWrist;
+constexpr int kViews = 4;
+constexpr int kJoints = 25;
+
+struct Scene {
+  std::vector<Camera> cameras = unit::Rig(kViews);
+  const SkeletonLayout& layout = Body25Layout();
+  Eigen::Matrix3Xd X = unit::Person(0.2, 0.1, 0.4);  // the truth
+  std::vector<int> order = KinematicOrder(layout);
+  std::vector<std::vector<int>> choice = std::vector<std::vector<int>>(kViews, std::vector<int>(kJoints, 0));
+
+  /// Detections at the exact projections of `detected` (one candidate per joint and view).
+  FrameDetections Project(const Eigen::Matrix3Xd& detected) const {
+    return unit::ProjectPeople(cameras, layout, {detected}, unit::OwnerPaf(1.0, 0.0)).frame;
+  }
+
+  /// A track that saw the truth once in all views and learnt every bone from it.
+  PersonTrack LearntTrack(const AssociationOptions& o) const {
+    PersonTrack track(0, layout, o);
+    const FrameDetections frame = Project(X);
+    const CandidateGraph graph(cameras, layout, frame);
+    const TriangulatedSkeleton s = TriangulateSkeleton(cameras, graph, choice, o.triangulation);
+    track.Update(s, o);
+    track.RecordBones(s);
+    return track;
+  }
+
+  double Forearm(const TriangulatedSkeleton& s) const {
+    return (s.position.col(kRWrist) - s.position.col(kRElbow)).norm();
+  }
+};
+
+AssociationOptions Options() {
+  AssociationOptions o;
+  o.smoothing = false;
+  o.bone_min_samples = 1;
+  return o;
+}
+
+TEST(UnitBoneCheck, ConsistentBonesAreLeftAlone) {
+  const Scene scene;
+  const AssociationOptions o = Options();
+  const PersonTrack track = scene.LearntTrack(o);
+  ASSERT_TRUE(track.bones().Expected(kRWrist).has_value());
+  const FrameDetections frame = scene.Project(scene.X);
+  const CandidateGraph graph(scene.cameras, scene.layout, frame);
+  TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
+  const TriangulatedSkeleton before = s;
+  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, track, o, &s);
+  EXPECT_EQ(s.valid_count, kJoints);
+  EXPECT_EQ(s.position, before.position);
+  EXPECT_EQ(s.inlier, before.inlier);
+}
+
+TEST(UnitBoneCheck, OneMisleadingViewIsDropped) {
+  const Scene scene;
+  AssociationOptions o = Options();
+  o.bone_tolerance_fraction = 0.05;  // about 13 mm on a 0.26 m forearm
+  o.bone_tolerance_min = 0.005;
+  const PersonTrack track = scene.LearntTrack(o);
+  const double forearm = (scene.X.col(kRWrist) - scene.X.col(kRElbow)).norm();
+  ASSERT_NEAR(*track.bones().Expected(kRWrist), forearm, 1e-6);
+  const double tolerance = std::max(o.bone_tolerance_min, o.bone_tolerance_fraction * forearm);
+
+  // View 0's wrist 25 px further along the forearm: under the 30 px outlier threshold, so the
+  // robust 4-view triangulation keeps it, yet the bone comes out too long.
+  FrameDetections frame = scene.Project(scene.X);
+  auto& wrist = frame[0].candidates[kRWrist][0].pixel;
+  const Eigen::Vector2d along = (wrist - frame[0].candidates[kRElbow][0].pixel).normalized();
+  wrist += 25.0 * along;
+  const CandidateGraph graph(scene.cameras, scene.layout, frame);
+  TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
+  ASSERT_TRUE(s.valid[kRWrist]);
+  ASSERT_TRUE(s.inlier[0][kRWrist]) << "the displaced view must survive the robust triangulation";
+  ASSERT_GT(std::abs(scene.Forearm(s) - forearm), tolerance) << "the displaced view must stretch the bone";
+
+  const Eigen::Vector3d elbow = s.position.col(kRElbow);
+  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, track, o, &s);
+  ASSERT_TRUE(s.valid[kRWrist]);
+  EXPECT_LT((s.position.col(kRWrist) - scene.X.col(kRWrist)).norm(), 1e-6);
+  EXPECT_FALSE(s.inlier[0][kRWrist]);
+  for (int v = 1; v < kViews; ++v) EXPECT_TRUE(s.inlier[v][kRWrist]) << v;
+  EXPECT_EQ(s.valid_count, kJoints);
+  EXPECT_EQ(s.position.col(kRElbow), elbow);
+  EXPECT_TRUE(s.inlier[0][kRElbow]);
+}
+
+TEST(UnitBoneCheck, AJointNoViewSubsetCanFixIsDropped) {
+  const Scene scene;
+  const AssociationOptions o = Options();  // default tolerances: max(0.08 m, 30 %)
+  const PersonTrack track = scene.LearntTrack(o);
+  // Every view sees the wrist at one wrong place, the forearm 50 % too long.
+  Eigen::Matrix3Xd detected = scene.X;
+  detected.col(kRWrist) = scene.X.col(kRElbow) + 1.5 * (scene.X.col(kRWrist) - scene.X.col(kRElbow));
+  const FrameDetections frame = scene.Project(detected);
+  const CandidateGraph graph(scene.cameras, scene.layout, frame);
+  TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
+  ASSERT_TRUE(s.valid[kRWrist]);
+  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, track, o, &s);
+  EXPECT_FALSE(s.valid[kRWrist]);
+  EXPECT_EQ(s.quality[kRWrist], 0.0);
+  EXPECT_EQ(s.valid_count, kJoints - 1);
+  EXPECT_TRUE(s.valid[kRElbow]);
+  EXPECT_TRUE(s.valid[kRShoulder]);
+}
+
+TEST(UnitBoneCheck, TheTracksParentStandsInForAnUnseenOne) {
+  const Scene scene;
+  const AssociationOptions o = Options();
+  Eigen::Matrix3Xd detected = scene.X;
+  detected.col(kRWrist) = scene.X.col(kRElbow) + 1.5 * (scene.X.col(kRWrist) - scene.X.col(kRElbow));
+  const FrameDetections frame = scene.Project(detected);
+  const CandidateGraph graph(scene.cameras, scene.layout, frame);
+  std::vector<std::vector<int>> choice = scene.choice;
+  for (int v = 0; v < kViews; ++v) choice[v][kRElbow] = -1;  // the elbow is not seen this frame
+
+  // The learnt track knows the elbow: the too-long forearm is caught against it.
+  TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, choice, o.triangulation);
+  ASSERT_FALSE(s.valid[kRElbow]);
+  ASSERT_TRUE(s.valid[kRWrist]);
+  EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, scene.LearntTrack(o), o, &s);
+  EXPECT_FALSE(s.valid[kRWrist]);
+  EXPECT_EQ(s.valid_count, kJoints - 2);
+
+  // A track that never saw the elbow cannot judge the wrist: it stays.
+  TriangulatedSkeleton t = TriangulateSkeleton(scene.cameras, graph, choice, o.triangulation);
+  EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, PersonTrack(1, scene.layout, o), o,
+                     &t);
+  EXPECT_TRUE(t.valid[kRWrist]);
+  EXPECT_EQ(t.valid_count, kJoints - 1);
+}
+
+TEST(UnitBoneCheck, AnUnlearntBoneOnlyHasToBeShorterThanMaxLimbLength) {
+  const Scene scene;
+  const AssociationOptions o = Options();  // max_limb_length = 0.7
+  const PersonTrack fresh(0, scene.layout, o);
+  {  // The real skeleton passes.
+    const FrameDetections frame = scene.Project(scene.X);
+    const CandidateGraph graph(scene.cameras, scene.layout, frame);
+    TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
+    EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, fresh, o, &s);
+    EXPECT_EQ(s.valid_count, kJoints);
+  }
+  // A wrist 0.6 m from the elbow passes, one 1.0 m away is dropped.
+  const Eigen::Vector3d down = (scene.X.col(kRWrist) - scene.X.col(kRElbow)).normalized();
+  for (const double length : {0.6, 1.0}) {
+    Eigen::Matrix3Xd detected = scene.X;
+    detected.col(kRWrist) = scene.X.col(kRElbow) + length * down;
+    const FrameDetections frame = scene.Project(detected);
+    const CandidateGraph graph(scene.cameras, scene.layout, frame);
+    TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
+    ASSERT_TRUE(s.valid[kRWrist]) << length;
+    EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, fresh, o, &s);
+    EXPECT_EQ(s.valid[kRWrist], length < o.max_limb_length) << length;
+    EXPECT_EQ(s.valid_count, length < o.max_limb_length ? kJoints : kJoints - 1) << length;
+  }
+}
+
+}  // namespace
+}  // namespace tcap
