@@ -1,0 +1,117 @@
+#pragma once
+/// @file Conversions between the generated wire structs (idl/dds/tcap.idl) and the tcap
+/// C++ types, in one place. ToWire returns an Owned<T> whose sequences it allocated
+/// (freed by Owned); FromWire copies out of a sample (which may be a loan) and checks it,
+/// throwing MalformedSample for anything inconsistent, so nodes can count and skip bad
+/// samples instead of crashing on them.
+///
+/// Precision: pixel coordinates, scores, PAF values, occupancy priors and 3D joints travel
+/// as 32-bit floats (sub-millipixel / sub-micrometre at tcap's scales); calibration as
+/// doubles.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/dds/sequence.h"
+#include "common/dds/topics.h"
+#include "common/geometry/camera.h"
+#include "common/skeleton/detections.h"
+
+namespace tcap::dds {
+
+/// C++ form of tcap::SampleHeader (see the IDL for the meaning of each field).
+struct Header {
+  int camera_id = -1;
+  uint64_t frame_id = 0;
+  int64_t capture_time_ns = 0;
+  int64_t send_time_ns = 0;
+  std::string node_id;
+
+  bool operator==(const Header&) const = default;
+};
+
+/// Fills a wire header.
+/// @throws std::invalid_argument when node_id is longer than 63 characters.
+void ToWire(const Header& header, tcap_SampleHeader* out);
+/// Copies a wire header.
+Header FromWire(const tcap_SampleHeader& header);
+
+/// Occupancy priors per candidate: tau[j][c] holds one value per person of
+/// DetectionsMessage::tau_person_ids for candidate c of joint j, or is empty (no prior).
+using CandidateTau = std::vector<std::vector<std::vector<float>>>;
+
+/// One view's detections of one frame, as published by an edge.
+struct DetectionsMessage {
+  Header header;                 ///< header.camera_id is the view
+  std::string layout = "BODY25"; ///< a layout FindLayout knows (common/skeleton/layout.h)
+  ViewDetections view;           ///< candidates and PAF matrices, shaped for `layout`
+  std::vector<int> tau_person_ids; ///< persons the tau values refer to
+  CandidateTau tau;              ///< empty, or shaped like view.candidates
+};
+
+/// Checks that a DetectionsMessage is consistent: known layout, one candidate list per
+/// joint and one PAF per limb, PAF sizes equal to the limb's candidate counts, tau shaped
+/// like the candidates with one value per tau person, finite numbers.
+/// @throws MalformedSample naming the first inconsistent field.
+void ValidateDetections(const DetectionsMessage& message);
+
+/// @throws MalformedSample when the message fails ValidateDetections; std::invalid_argument
+/// for a node id or layout name too long for the wire.
+Owned<tcap_BodyDetections> ToWire(const DetectionsMessage& message);
+/// @throws MalformedSample when the sample's sizes disagree or it fails ValidateDetections.
+DetectionsMessage FromWire(const tcap_BodyDetections& sample);
+
+/// The fused 3D skeletons of one frame.
+struct SkeletonsMessage {
+  Header header;                  ///< camera_id -1
+  std::string layout = "BODY25";  ///< joint order of every person
+  std::vector<Skeleton3D> persons;
+};
+
+/// @throws std::invalid_argument for strings too long for the wire.
+Owned<tcap_Skeletons> ToWire(const SkeletonsMessage& message);
+/// @throws MalformedSample for persons with different joint counts, a joint count that
+/// does not match a known layout, or non-finite values.
+SkeletonsMessage FromWire(const tcap_Skeletons& sample);
+
+/// Calibration of one camera; `header.camera_id` is the key (its index in the rig).
+/// @throws std::invalid_argument for names too long for the wire.
+Owned<tcap_CameraCalibration> ToWire(const Camera& camera, const Header& header);
+/// @throws MalformedSample naming the camera id when the values do not make a valid Camera.
+Camera FromWire(const tcap_CameraCalibration& sample);
+
+/// Latency percentiles of one pipeline stage over a report interval.
+struct StageLatency {
+  std::string name;
+  double p50_ms = 0, p90_ms = 0, p99_ms = 0, max_ms = 0;
+  uint32_t count = 0;
+
+  bool operator==(const StageLatency&) const = default;
+};
+
+/// A named counter or gauge (queue depth, per-camera late count, ...).
+using NamedCount = std::pair<std::string, uint64_t>;
+
+/// One node's health report (see NodeHealth in the IDL).
+struct HealthReport {
+  std::string node_id;
+  std::string role;
+  int64_t send_time_ns = 0;
+  uint64_t last_frame_id = 0;
+  uint64_t frames = 0;
+  double fps = 0;
+  std::vector<StageLatency> stages;
+  std::vector<NamedCount> queue_depths;
+  uint64_t dropped = 0;
+  uint64_t late = 0;
+  std::vector<NamedCount> counters;
+};
+
+/// @throws std::invalid_argument for names too long for the wire (ids 63, others 31).
+Owned<tcap_NodeHealth> ToWire(const HealthReport& report);
+/// Copies a health report.
+HealthReport FromWire(const tcap_NodeHealth& sample);
+
+}  // namespace tcap::dds
