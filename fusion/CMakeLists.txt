@@ -1,5 +1,11 @@
 # fusion/: 4D association, tracking and (later) fitting. Plain algorithms: no DDS here.
 file(GLOB_RECURSE TCAP_FUSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/node/.*")
 add_library(tcap_fusion ${TCAP_FUSION_SOURCES})
 target_include_directories(tcap_fusion PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tcap_fusion PUBLIC tcap_common)
+
+# The fusion node: the same algorithms behind DDS.
+file(GLOB TCAP_FUSION_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/node/*.cc)
+add_library(tcap_fusion_node ${TCAP_FUSION_NODE_SOURCES})
+target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_dds)

@@ -49,6 +49,10 @@ Qos MakeQos(QosPreset preset) {
       KeepLast(q, 1);
       break;
     case QosPreset::kDetections:
+      Reliable(q);
+      dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+      KeepLast(q, 4);
+      break;
     case QosPreset::kSkeletons:
     case QosPreset::kPartObservations:
       Reliable(q);

@@ -5,7 +5,7 @@
 /// | preset             | reliability            | durability      | history     | extra                        |
 /// |--------------------|------------------------|-----------------|-------------|------------------------------|
 /// | kCalibration       | reliable               | transient-local | keep-last 1 |                              |
-/// | kDetections        | reliable, block <=20ms | volatile        | keep-last 4 |                              |
+/// | kDetections        | reliable, block <=20ms | transient-local | keep-last 4 |                              |
 /// | kSkeletons         | reliable, block <=20ms | volatile        | keep-last 4 |                              |
 /// | kPartObservations  | reliable, block <=20ms | volatile        | keep-last 4 |                              |
 /// | kBodyModels        | reliable, block <=20ms | volatile        | keep-last 8 |                              |
@@ -22,7 +22,10 @@
 ///   keyed) absorbs a few frames of jitter at 30 fps, and a slow reader then loses the
 ///   oldest frames rather than stalling the writer. A writer blocks at most 20 ms (less than
 ///   a frame at 30 fps) when its resend buffer is full; then Writer::Write reports the
-///   sample as dropped instead of holding up the pipeline.
+///   sample as dropped instead of holding up the pipeline. Detections are also
+///   transient-local: discovery is not symmetric, so an edge may see the fusion reader a
+///   moment before the reader sees the edge, and the first frames would be lost; a
+///   (re)starting fusion node likewise gets each camera's last 4 frames.
 /// - Body models are the system's output (recorders, viewers): reliable, a little deeper.
 /// - Masks are the largest samples (a label image per view) and only the newest one is
 ///   useful (edges apply it to the next frame): best-effort keep-last 1 means no
@@ -43,7 +46,7 @@ namespace tcap::dds {
 /// The named QoS presets (see the table above).
 enum class QosPreset {
   kCalibration,       ///< reliable, transient-local, keep-last 1
-  kDetections,        ///< reliable, volatile, keep-last 4
+  kDetections,        ///< reliable, transient-local, keep-last 4
   kSkeletons,         ///< reliable, volatile, keep-last 4
   kPartObservations,  ///< reliable, volatile, keep-last 4
   kBodyModels,        ///< reliable, volatile, keep-last 8

@@ -118,7 +118,7 @@ TEST(DdsQosTest, PresetsSetTheDocumentedPolicies) {
   };
   const Expect table[] = {
       {QosPreset::kCalibration, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, 1},
-      {QosPreset::kDetections, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 4},
+      {QosPreset::kDetections, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, 4},
       {QosPreset::kSkeletons, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 4},
       {QosPreset::kPartObservations, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 4},
       {QosPreset::kBodyModels, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 8},

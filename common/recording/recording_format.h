@@ -1,0 +1,63 @@
+#pragma once
+/// @file The constants of the recording file layout (idl/proto/recording.proto explains
+/// the layout) and exact conversions between tcap's in-memory types and the messages.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "common/geometry/camera.h"
+#include "common/skeleton/detections.h"
+#include "common/skeleton/layout.h"
+#include "idl/proto/recording.pb.h"
+
+namespace tcap {
+
+/// The first 8 bytes of every recording. The digit is the major file layout: a reader
+/// refuses any other, since framing itself may differ.
+inline constexpr std::string_view kRecordingMagic = "TCAPREC1";
+/// The last 8 bytes of a recording that was closed properly (after the Index offset).
+inline constexpr std::string_view kRecordingFooterMagic = "TCAPIDX1";
+/// Footer size: the Index record's byte offset (uint64, little-endian) plus the footer magic.
+inline constexpr std::uint64_t kRecordingFooterBytes = 16;
+/// Header.format_version this code writes, and the newest it reads.
+inline constexpr std::uint32_t kRecordingFormatVersion = 1;
+/// Largest record accepted (64 MiB). A BODY25 sample with the most candidates
+/// kMaxCandidatesPerJoint allows is under 1 MiB, so a larger byte count is corruption; the
+/// bound also lets a reader without an index tell a corrupt length from a cut file.
+inline constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{64} << 20;
+
+/// Copies a camera into its message; every double is copied, never recomputed.
+void CameraToProto(const Camera& camera, recording::Camera* out);
+/// Builds a Camera from its message.
+/// @throws IoError "<where>: camera 'name': <field> has n values, expected m" for a wrong
+/// value count, and with the Camera constructor's reason for an invalid K or rotation.
+Camera CameraFromProto(const recording::Camera& in, const std::string& where);
+
+/// Copies a skeleton layout into its message.
+void LayoutToProto(const SkeletonLayout& layout, recording::Layout* out);
+/// Builds a layout from its message. @throws IoError "<where>: layout 'name': <reason>"
+/// when the stored layout is inconsistent (SkeletonLayout::Validate()).
+SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& where);
+
+/// Checks that `detections` is shaped for `layout`: one candidate list per joint, one PAF
+/// per limb, each PAF (candidates of limb end a) x (candidates of end b). Values are not
+/// judged (a recording keeps what the detector said); the shape is what consumers index by.
+/// @throws std::invalid_argument naming the joint or limb and the sizes found.
+void CheckViewDetectionsShape(const ViewDetections& detections, const SkeletonLayout& layout);
+/// Fills `out`'s joints and pafs from `detections` (other fields untouched). Doubles are
+/// copied bit for bit; ViewDetections carries no occupancy prior, so tau stays empty.
+void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out);
+/// Builds ViewDetections from a message, checking its shape against `layout` (tau values
+/// are not part of ViewDetections and are dropped).
+/// @throws IoError "<where>: <what is inconsistent>" for wrong joint, limb, row, column or
+/// value counts.
+ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, const SkeletonLayout& layout,
+                                       const std::string& where);
+
+/// Copies a 3D skeleton (id and per-joint x, y, z, confidence) into its message.
+void SkeletonToProto(const Skeleton3D& skeleton, recording::Person* out);
+/// Builds a 3D skeleton from its message (always well-formed: every joint has 4 values).
+Skeleton3D SkeletonFromProto(const recording::Person& in);
+
+}  // namespace tcap

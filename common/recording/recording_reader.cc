@@ -1,0 +1,358 @@
+#include "common/recording/recording_reader.h"
+
+#include <algorithm>
+
+#include "common/io/io_error.h"
+#include "common/recording/record_file.h"
+#include "common/recording/recording_format.h"
+#include "idl/proto/recording.pb.h"
+
+namespace tcap {
+namespace {
+
+std::string Printable(const std::string& bytes) {
+  std::string out;
+  for (unsigned char c : bytes) {
+    if (c >= 0x20 && c < 0x7f && c != '"' && c != '\\') {
+      out.push_back(static_cast<char>(c));
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out.push_back(hex[c >> 4]);
+      out.push_back(hex[c & 15]);
+    }
+  }
+  return "\"" + out + "\"";
+}
+
+std::string At(std::uint64_t offset) { return "record at byte " + std::to_string(offset); }
+
+std::string KindName(const recording::Record& record) {
+  switch (record.body_case()) {
+    case recording::Record::kHeader:
+      return "header";
+    case recording::Record::kBodyDetections:
+      return "body-detections sample";
+    case recording::Record::kSkeletons:
+      return "skeletons sample";
+    case recording::Record::kIndex:
+      return "index";
+    default:
+      return "record of no known type";
+  }
+}
+
+std::string WholeSamples(std::size_t n) { return std::to_string(n) + (n == 1 ? " whole sample" : " whole samples"); }
+
+}  // namespace
+
+RecordingReader::RecordingReader(const std::string& path) : path_(path) {
+  RecordFile file(path);
+  const std::uint64_t size = file.size();
+  std::string magic(kRecordingMagic.size(), '\0');
+  magic.resize(file.ReadAt(0, magic.size(), magic.data()));
+  if (magic.size() < kRecordingMagic.size() && kRecordingMagic.substr(0, magic.size()) == magic) {
+    warnings_.push_back(path + ": truncated at byte " + std::to_string(size) +
+                        " inside the magic: the file holds no header, so no cameras and no samples");
+    return;
+  }
+  if (magic != kRecordingMagic) {
+    if (magic.rfind("TCAPREC", 0) == 0) {
+      throw IoError(path + ": file layout " + Printable(magic) +
+                    " is not the \"TCAPREC1\" this tcap reads; a newer tcap wrote it");
+    }
+    throw IoError(path + ": not a tcap recording: it starts with " + Printable(magic) +
+                  ", expected the magic \"TCAPREC1\"");
+  }
+
+  recording::Record record;
+  std::string why;
+  std::uint64_t header_end = 0;
+  const std::uint64_t header_at = kRecordingMagic.size();
+  switch (file.Read(header_at, &record, &why, &header_end)) {
+    case Framing::kEnd:
+    case Framing::kTruncated:
+      warnings_.push_back(path + ": truncated at byte " + std::to_string(size) +
+                          " inside the header (which starts at byte 8): the file holds no cameras and no samples");
+      return;
+    case Framing::kCorrupt:
+      throw IoError(path + ": header " + At(header_at) + ": " + why);
+    case Framing::kWhole:
+      break;
+  }
+  if (!record.has_header())
+    throw IoError(path + ": the " + At(header_at) + " is a " + KindName(record) + ", expected the header");
+  const recording::Header& header = record.header();
+  if (header.format_version() == 0) throw IoError(path + ": header: format_version is missing (0)");
+  if (header.format_version() > kRecordingFormatVersion) {
+    throw IoError(path + ": header: format version " + std::to_string(header.format_version()) + " (written by tcap " +
+                  header.tcap_version() + ") is newer than this reader, which reads versions up to " +
+                  std::to_string(kRecordingFormatVersion) + "; read it with a newer tcap");
+  }
+  layout_ = LayoutFromProto(header.layout(), path + ": header");
+  if (header.layout_name() != layout_.name) {
+    throw IoError(path + ": header: layout_name '" + header.layout_name() + "' differs from the stored layout '" +
+                  layout_.name + "'");
+  }
+  for (const recording::Camera& c : header.calibration().cameras())
+    cameras_.push_back(CameraFromProto(c, path + ": header"));
+  if (cameras_.empty()) throw IoError(path + ": header: the calibration holds no cameras");
+  format_version_ = header.format_version();
+  tcap_version_ = header.tcap_version();
+  creation_time_ns_ = header.creation_time_ns();
+  has_header_ = true;
+
+  if (!LoadIndex(file, header_end)) Scan(file, header_end);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].kind == RecordedSampleKind::kBodyDetections) frame_entries_[entries_[i].frame_id].push_back(i);
+  }
+}
+
+bool RecordingReader::LoadIndex(RecordFile& file, std::uint64_t header_end) {
+  const std::uint64_t size = file.size();
+  if (size < header_end + kRecordingFooterBytes) return false;
+  char footer[kRecordingFooterBytes];
+  file.ReadAt(size - kRecordingFooterBytes, sizeof footer, footer);
+  if (std::string_view(footer + 8, 8) != kRecordingFooterMagic) return false;
+  std::uint64_t index_at = 0;
+  for (int i = 7; i >= 0; --i) index_at = (index_at << 8) | static_cast<unsigned char>(footer[i]);
+
+  auto unusable = [&](const std::string& why) {
+    warnings_.push_back(path_ + ": the index is unusable (" + why + "); read the file by scanning instead");
+    return false;
+  };
+  const std::uint64_t footer_at = size - kRecordingFooterBytes;
+  if (index_at < header_end || index_at >= footer_at) {
+    return unusable("the footer points to byte " + std::to_string(index_at) + ", outside the records");
+  }
+  recording::Record record;
+  std::string why;
+  std::uint64_t end = 0;
+  if (file.Read(index_at, &record, &why, &end) != Framing::kWhole) return unusable(At(index_at) + ": " + why);
+  if (!record.has_index()) return unusable("the " + At(index_at) + " is a " + KindName(record));
+  if (end != footer_at) return unusable("it ends at byte " + std::to_string(end) + ", not at the footer");
+
+  std::vector<Entry> entries;
+  for (const recording::FrameIndex& frame : record.index().frames()) {
+    for (std::uint64_t o : frame.detection_offsets())
+      entries.push_back({o, 0, RecordedSampleKind::kBodyDetections, frame.frame_id()});
+    for (std::uint64_t o : frame.skeleton_offsets())
+      entries.push_back({o, 0, RecordedSampleKind::kSkeletons, frame.frame_id()});
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.offset < b.offset; });
+  if (entries.size() != record.index().sample_count()) {
+    return unusable("it lists " + std::to_string(entries.size()) + " samples but counts " +
+                    std::to_string(record.index().sample_count()));
+  }
+  // Records are contiguous, so the offsets must tile the bytes between the header and the
+  // index: that gives every record's end, which reads check against its byte count.
+  if ((entries.empty() ? index_at : entries.front().offset) != header_end) {
+    return unusable("the first sample is not right after the header at byte " + std::to_string(header_end));
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    entries[i].end = i + 1 < entries.size() ? entries[i + 1].offset : index_at;
+    if (entries[i].end <= entries[i].offset) return unusable("sample offsets repeat or pass the index");
+  }
+  entries_ = std::move(entries);
+  used_index_ = true;
+  return true;
+}
+
+void RecordingReader::Scan(RecordFile& file, std::uint64_t header_end) {
+  const std::uint64_t size = file.size();
+  recording::Record record;
+  std::string why;
+  for (std::uint64_t offset = header_end;;) {
+    std::uint64_t end = 0;
+    const Framing framing = file.Read(offset, &record, &why, &end);
+    if (framing == Framing::kEnd) {
+      warnings_.push_back(path_ + ": ends at byte " + std::to_string(size) +
+                          " without an index: the recording was not closed; replaying the " +
+                          WholeSamples(entries_.size()));
+      return;
+    }
+    if (framing == Framing::kCorrupt) {
+      const std::uint64_t data_end = file.EndOfData();
+      const bool runs_into_zeros = data_end < size && data_end < std::max(end, offset + 1);
+      if (!runs_into_zeros) throw IoError(path_ + ": " + At(offset) + ": " + why);
+    }
+    if (framing != Framing::kWhole) {
+      warnings_.push_back(path_ + ": truncated at byte " + std::to_string(size) + ": the last " +
+                          std::to_string(size - offset) + " bytes do not form a whole message; replaying the " +
+                          WholeSamples(entries_.size()) + " before it");
+      return;
+    }
+    switch (record.body_case()) {
+      case recording::Record::kBodyDetections:
+        entries_.push_back({offset, end, RecordedSampleKind::kBodyDetections, record.body_detections().frame_id()});
+        break;
+      case recording::Record::kSkeletons:
+        entries_.push_back({offset, end, RecordedSampleKind::kSkeletons, record.skeletons().frame_id()});
+        break;
+      case recording::Record::kIndex: {
+        // Only the footer may follow the index; a cut one is the writer's last write, cut.
+        std::string footer;
+        for (int i = 0; i < 8; ++i) footer.push_back(static_cast<char>((offset >> (8 * i)) & 0xff));
+        footer.append(kRecordingFooterMagic);
+        std::string tail(static_cast<std::size_t>(std::min<std::uint64_t>(size - end, footer.size() + 1)), '\0');
+        tail.resize(file.ReadAt(end, tail.size(), tail.data()));
+        // A whole footer with a wrong offset was already reported by LoadIndex.
+        const bool rejected_footer = tail.size() == footer.size() && tail.ends_with(kRecordingFooterMagic);
+        if (!rejected_footer && (tail.size() > footer.size() || footer.compare(0, tail.size(), tail) != 0)) {
+          throw IoError(path_ + ": the " + std::to_string(size - end) + " bytes after the index at byte " +
+                        std::to_string(offset) + " are not its footer");
+        }
+        if (tail.size() < footer.size()) {
+          warnings_.push_back(path_ + ": truncated at byte " + std::to_string(size) + ": the footer has " +
+                              std::to_string(tail.size()) + " of its 16 bytes; the index was rebuilt by scanning, " +
+                              "replaying all the " + WholeSamples(entries_.size()));
+        }
+        return;
+      }
+      default:
+        throw IoError(path_ + ": " + At(offset) + ": a second header");
+    }
+    offset = end;
+  }
+}
+
+std::vector<std::int64_t> RecordingReader::DetectionFrameIds() const {
+  std::vector<std::int64_t> ids;
+  ids.reserve(frame_entries_.size());
+  for (const auto& [id, entries] : frame_entries_) ids.push_back(id);
+  return ids;
+}
+
+namespace {
+
+/// Reads the whole record of `offset`..`end` that the index or the scan promised, of the
+/// expected kind and frame. @throws IoError naming the byte offset otherwise.
+void ReadPromised(RecordFile& file, const std::string& path, std::uint64_t offset, std::uint64_t end,
+                  recording::Record::BodyCase kind, std::int64_t frame_id, recording::Record* record) {
+  std::string why;
+  std::uint64_t actual_end = 0;
+  const Framing framing = file.Read(offset, record, &why, &actual_end);
+  if (framing != Framing::kWhole) throw IoError(path + ": " + At(offset) + ": " + (why.empty() ? "missing" : why));
+  if (actual_end != end) {
+    throw IoError(path + ": " + At(offset) + ": its byte count ends it at byte " + std::to_string(actual_end) +
+                  " but the next record starts at byte " + std::to_string(end) + " (a corrupt length or index)");
+  }
+  const std::int64_t id =
+      kind == recording::Record::kSkeletons ? record->skeletons().frame_id() : record->body_detections().frame_id();
+  if (record->body_case() != kind || id != frame_id) {
+    throw IoError(path + ": " + At(offset) + ": the index promised another sample than this " + KindName(*record));
+  }
+}
+
+}  // namespace
+
+std::vector<RecordedSampleInfo> RecordingReader::Samples() const {
+  std::vector<RecordedSampleInfo> out;
+  if (entries_.empty()) return out;
+  RecordFile file(path_);
+  recording::Record record;
+  for (const Entry& e : entries_) {
+    RecordedSampleInfo info;
+    info.kind = e.kind;
+    info.frame_id = e.frame_id;
+    info.byte_offset = e.offset;
+    info.byte_size = e.end - e.offset;
+    if (e.kind == RecordedSampleKind::kBodyDetections) {
+      ReadPromised(file, path_, e.offset, e.end, recording::Record::kBodyDetections, e.frame_id, &record);
+      info.camera_index = static_cast<int>(record.body_detections().camera_index());
+      info.capture_time_ns = record.body_detections().capture_time_ns();
+      info.send_time_ns = record.body_detections().send_time_ns();
+    } else {
+      ReadPromised(file, path_, e.offset, e.end, recording::Record::kSkeletons, e.frame_id, &record);
+      info.capture_time_ns = record.skeletons().capture_time_ns();
+      info.send_time_ns = record.skeletons().publish_time_ns();
+    }
+    out.push_back(info);
+  }
+  return out;
+}
+
+FrameDetections RecordingReader::EmptyFrame() const {
+  return FrameDetections(cameras_.size(), ViewDetections::Empty(layout_.joint_count(), layout_.limb_count()));
+}
+
+void RecordingReader::ReadDetections(RecordFile& file, const Entry& e, FrameDetections* frame,
+                                     std::vector<bool>* filled) const {
+  recording::Record record;
+  ReadPromised(file, path_, e.offset, e.end, recording::Record::kBodyDetections, e.frame_id, &record);
+  const recording::BodyDetections& sample = record.body_detections();
+  const std::string where = path_ + ": " + At(e.offset) + " (frame " + std::to_string(e.frame_id) + ", camera " +
+                            std::to_string(sample.camera_index()) + ")";
+  if (sample.camera_index() >= cameras_.size()) {
+    throw IoError(where + ": camera index outside the rig of " + std::to_string(cameras_.size()) + " cameras");
+  }
+  const Camera& camera = cameras_[sample.camera_index()];
+  if (sample.camera_name() != camera.name()) {
+    throw IoError(where + ": camera name '" + sample.camera_name() + "' differs from the header's '" + camera.name() +
+                  "'");
+  }
+  if (sample.layout_name() != layout_.name) {
+    throw IoError(where + ": layout '" + sample.layout_name() + "' differs from the header's '" + layout_.name + "'");
+  }
+  ViewDetections view = ViewDetectionsFromProto(sample, layout_, where);
+  if ((*filled)[sample.camera_index()]) return;  // a repeated sample: the first one stands
+  (*filled)[sample.camera_index()] = true;
+  (*frame)[sample.camera_index()] = std::move(view);
+}
+
+std::vector<FrameDetections> RecordingReader::DetectionsByFrame() const {
+  std::vector<FrameDetections> frames;
+  if (frame_entries_.empty()) return frames;
+  frames.reserve(frame_entries_.size());
+  RecordFile file(path_);
+  for (const auto& [id, entries] : frame_entries_) {
+    frames.push_back(EmptyFrame());
+    std::vector<bool> filled(cameras_.size(), false);
+    for (std::size_t i : entries) ReadDetections(file, entries_[i], &frames.back(), &filled);
+  }
+  return frames;
+}
+
+FrameDetections RecordingReader::DetectionsOfFrame(std::int64_t frame_id) const {
+  FrameDetections frame = EmptyFrame();
+  const auto it = frame_entries_.find(frame_id);
+  if (it == frame_entries_.end()) return frame;
+  RecordFile file(path_);
+  std::vector<bool> filled(cameras_.size(), false);
+  for (std::size_t i : it->second) ReadDetections(file, entries_[i], &frame, &filled);
+  return frame;
+}
+
+std::vector<RecordedSkeletons> RecordingReader::Skeletons() const {
+  std::vector<RecordedSkeletons> out;
+  RecordFile file(path_);
+  recording::Record record;
+  for (const Entry& e : entries_) {
+    if (e.kind != RecordedSampleKind::kSkeletons) continue;
+    ReadPromised(file, path_, e.offset, e.end, recording::Record::kSkeletons, e.frame_id, &record);
+    const recording::Skeletons& sample = record.skeletons();
+    RecordedSkeletons s;
+    s.frame_id = sample.frame_id();
+    s.capture_time_ns = sample.capture_time_ns();
+    s.publish_time_ns = sample.publish_time_ns();
+    for (const recording::Person& p : sample.people()) s.people.push_back(SkeletonFromProto(p));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+RecordingSequence ReadRecordingSequence(const std::string& path) {
+  const RecordingReader reader(path);
+  if (!reader.has_header()) {
+    throw IoError(path + ": the recording was cut before its header was whole; there is nothing to replay");
+  }
+  RecordingSequence sequence;
+  sequence.cameras = reader.cameras();
+  sequence.layout = reader.layout();
+  sequence.frame_ids = reader.DetectionFrameIds();
+  sequence.frames = reader.DetectionsByFrame();
+  sequence.warnings = reader.warnings();
+  return sequence;
+}
+
+}  // namespace tcap

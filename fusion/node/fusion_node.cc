@@ -1,0 +1,151 @@
+#include "fusion/node/fusion_node.h"
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "common/dds/convert.h"
+#include "common/dds/error.h"
+#include "common/dds/topics.h"
+#include "common/dds/waitset.h"
+#include "common/io/keypoints3d_io.h"
+#include "common/metrics/latency.h"
+#include "fusion/association/four_d_associator.h"
+
+namespace tcap {
+
+void FusionNodeOptions::Validate() const {
+  if (!(idle_timeout_s > 0)) throw std::invalid_argument("FusionNodeOptions: idle_timeout_s must be > 0");
+  association.Validate();
+}
+
+FusionNode::FusionNode(FusionNodeOptions options, std::vector<Camera> cameras)
+    : options_(std::move(options)), cameras_(std::move(cameras)) {
+  if (cameras_.empty()) throw std::invalid_argument("FusionNode: the rig has no camera");
+  options_.assembly.camera_count = static_cast<int>(cameras_.size());
+  options_.Validate();
+  options_.assembly.Validate();
+}
+
+FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
+  using Clock = std::chrono::steady_clock;
+  FusionRunSummary summary;
+  dds::Participant participant(options_.dds);
+  dds::Topic<tcap_BodyDetections> detections_topic(participant);
+  dds::Topic<tcap_Skeletons> skeletons_topic(participant);
+  dds::Topic<tcap_NodeHealth> health_topic(participant);
+  dds::Reader<tcap_BodyDetections> detections_reader(participant, detections_topic);
+  dds::Writer<tcap_Skeletons> skeletons_writer(participant, skeletons_topic);
+  dds::Writer<tcap_NodeHealth> health_writer(participant, health_topic);
+  dds::ReadCondition data(detections_reader);
+  dds::WaitSet waitset(participant);
+  waitset.Attach(data, 1);
+
+  const SkeletonLayout& layout = Body25Layout();
+  FrameAssembler assembler(options_.assembly, layout);
+  FourDAssociator associator(cameras_, layout, options_.association);
+  std::filesystem::path folder;
+  if (!options_.out.empty()) {
+    folder = std::filesystem::path(options_.out) / "keypoints3d";
+    std::filesystem::create_directories(folder);
+  }
+  LatencyWindow end_to_end(100000), processing(100000);
+  std::map<int64_t, int64_t> capture_ns_of_frame;  ///< earliest capture time per waiting frame
+  const auto start = Clock::now();
+  auto last_sample = start;
+  bool any_sample = false;
+  auto next_health = start + std::chrono::seconds(1);
+
+  auto report_health = [&] {
+    dds::HealthReport report;
+    report.node_id = options_.node_id;
+    report.role = "fusion";
+    report.last_frame_id = static_cast<uint64_t>(std::max<int64_t>(0, assembler.last_assembled()));
+    report.frames = static_cast<uint64_t>(summary.frames);
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    report.fps = elapsed > 0 ? summary.frames / elapsed : 0;
+    for (const auto& [name, window] : {std::pair{"processing", &processing}, std::pair{"end_to_end", &end_to_end}}) {
+      const LatencySummary s = window->Summary();
+      report.stages.push_back({name, s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
+    }
+    report.queue_depths.push_back({"pending_frames", static_cast<uint64_t>(assembler.pending_frames())});
+    for (size_t c = 0; c < cameras_.size(); ++c) {
+      const CameraDelivery& d = assembler.delivery()[c];
+      report.late += static_cast<uint64_t>(d.late);
+      report.counters.push_back({"missing_" + cameras_[c].name(), static_cast<uint64_t>(d.missing)});
+    }
+    report.dropped = static_cast<uint64_t>(summary.malformed);
+    auto wire = dds::ToWire(report);
+    health_writer.WriteStamped(*wire);
+  };
+
+  auto process = [&](std::vector<AssembledFrame> frames) {
+    for (AssembledFrame& frame : frames) {
+      const auto t0 = Clock::now();
+      dds::SkeletonsMessage message;
+      message.persons = associator.Process(frame.views);
+      processing.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      if (!folder.empty())
+        WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(frame.frame_id))).string(), message.persons);
+      message.header.frame_id = static_cast<uint64_t>(frame.frame_id);
+      message.header.node_id = options_.node_id;
+      if (const auto it = capture_ns_of_frame.find(frame.frame_id); it != capture_ns_of_frame.end()) {
+        message.header.capture_time_ns = it->second;
+        capture_ns_of_frame.erase(it);
+      }
+      auto wire = dds::ToWire(message);
+      skeletons_writer.WriteStamped(*wire);
+      // Capture (edge clock) to publish (this clock): across hosts this needs synchronised clocks.
+      if (message.header.capture_time_ns > 0)
+        end_to_end.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
+      ++summary.frames;
+      summary.complete_frames += frame.complete;
+    }
+  };
+
+  while (!stop) {
+    if (options_.expected_frames >= 0 && summary.frames >= options_.expected_frames) break;
+    const auto now = Clock::now();
+    if (any_sample && now - last_sample > std::chrono::duration<double>(options_.idle_timeout_s)) break;
+    if (!any_sample && now - start > std::chrono::duration<double>(options_.idle_timeout_s * 6)) break;
+    auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(100));
+    if (const auto deadline = assembler.NextDeadline())
+      wait = std::max(std::chrono::nanoseconds(0), std::min(wait, std::chrono::nanoseconds(*deadline - now)));
+    waitset.Wait(wait);
+    detections_reader.Take([&](const tcap_BodyDetections& sample, const dds_sample_info_t&) {
+      try {
+        dds::DetectionsMessage message = dds::FromWire(sample);
+        const int64_t capture_ns = message.header.capture_time_ns;
+        const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
+        if (assembler.Add(message.header.camera_id, frame_id, std::move(message.view), Clock::now()) ==
+            SampleVerdict::kAccepted) {
+          auto [it, inserted] = capture_ns_of_frame.emplace(frame_id, capture_ns);
+          if (!inserted) it->second = std::min(it->second, capture_ns);
+        }
+      } catch (const dds::MalformedSample&) {
+        ++summary.malformed;
+      }
+      any_sample = true;
+      last_sample = Clock::now();
+    });
+    process(assembler.Poll(Clock::now()));
+    if (Clock::now() >= next_health) {
+      report_health();
+      next_health += std::chrono::seconds(1);
+    }
+  }
+  process(assembler.Flush());
+  report_health();
+  skeletons_writer.WaitForAcks(std::chrono::milliseconds(2000));
+  summary.cameras = assembler.delivery();
+  const LatencySummary p = processing.Summary();
+  summary.processing_p50_ms = p.p50;
+  summary.processing_max_ms = p.max;
+  const LatencySummary e = end_to_end.Summary();
+  summary.end_to_end_p50_ms = e.p50;
+  summary.end_to_end_p99_ms = e.p99;
+  return summary;
+}
+
+}  // namespace tcap

@@ -1,0 +1,57 @@
+#pragma once
+/// @file The fusion node: detections of every camera in over DDS, frames assembled up to a
+/// deadline, 4D association and tracking, skeletons out over DDS and to EasyMocap files.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/dds/participant.h"
+#include "common/geometry/camera.h"
+#include "fusion/assembly/frame_assembler.h"
+#include "fusion/association/association_options.h"
+
+namespace tcap {
+
+/// Options of FusionNode.
+struct FusionNodeOptions {
+  std::string node_id = "fusion";
+  /// Output folder; keypoints3d/NNNNNN.json are written there (empty: no files).
+  std::string out;
+  /// Stop after this many frames were assembled (-1: run until idle or stopped).
+  int64_t expected_frames = -1;
+  /// Stop when no detection arrived for this long after the first one (s).
+  double idle_timeout_s = 5.0;
+  FrameAssemblerOptions assembly;  ///< camera_count is set from the rig
+  AssociationOptions association;
+  dds::ParticipantOptions dds;
+  /// @throws std::invalid_argument naming the offending field.
+  void Validate() const;
+};
+
+/// What a fusion run did.
+struct FusionRunSummary {
+  int64_t frames = 0;            ///< frames assembled and processed
+  int64_t complete_frames = 0;   ///< of those, with every expected camera
+  int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data)
+  std::vector<CameraDelivery> cameras;
+  double end_to_end_p50_ms = 0, end_to_end_p99_ms = 0;  ///< capture time to skeletons published
+  double processing_p50_ms = 0, processing_max_ms = 0;  ///< association + tracking per frame
+};
+
+/// Runs the fusion loop until `expected_frames` frames are done, the edges fall silent for
+/// idle_timeout_s, or `stop` becomes true; every frame goes out, in order, within its
+/// deadline, with whatever views arrived. Publishes a health report every second.
+class FusionNode {
+ public:
+  /// @throws std::invalid_argument on invalid options or an empty rig.
+  FusionNode(FusionNodeOptions options, std::vector<Camera> cameras);
+  FusionRunSummary Run(const std::atomic<bool>& stop);
+
+ private:
+  FusionNodeOptions options_;
+  std::vector<Camera> cameras_;
+};
+
+}  // namespace tcap

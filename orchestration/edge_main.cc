@@ -1,0 +1,24 @@
+// tcap-edge: one camera's edge node (thin main over orchestration/node_commands.h).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "orchestration/node_commands.h"
+
+int main(int argc, char** argv) {
+  tcap::EdgeArgs args;
+  CLI::App app{"tcap-edge: publishes one camera's body detections over DDS"};
+  app.add_option("--camera", args.camera, "Camera name (a key of the calibration)")->required();
+  app.add_option("--calibration", args.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
+  app.add_option("--detections", args.detections, "Recorded detections folder (as for tcap replay)")
+      ->required()->check(CLI::ExistingDirectory);
+  app.add_option("--fps", args.fps, "Publishing rate (Hz)")->capture_default_str();
+  app.add_option("--first-frame", args.first_frame, "First frame")->capture_default_str();
+  app.add_option("--last-frame", args.last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();
+  app.add_option("--start-at-ns", args.start_wall_ns,
+                 "Wall-clock capture time of the first frame, ns since the epoch (same for every edge of a rig)");
+  app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
+  app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
+  app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");
+  CLI11_PARSE(app, argc, argv);
+  return tcap::RunEdgeCommand(args, std::cout, std::cerr);
+}

@@ -1,0 +1,44 @@
+#pragma once
+/// @file The node executables' commands: `tcap-edge` and `tcap-fusion` (thin mains call these).
+
+#include <ostream>
+#include <string>
+
+namespace tcap {
+
+/// Transport arguments shared by every node.
+struct DdsArgs {
+  int domain = 0;                    ///< DDS domain id
+  std::string config = "loopback";   ///< "loopback", "lan-unicast" (with peers) or an XML file
+  std::string peers;                 ///< unicast peers for lan-unicast, comma separated
+};
+
+/// Arguments of `tcap-edge`.
+struct EdgeArgs {
+  std::string camera;       ///< camera name in the calibration
+  std::string calibration;
+  std::string detections;   ///< the replay source: a detection folder as for `tcap replay`
+  double fps = 25.0;
+  int first_frame = 0, last_frame = -1;
+  long long start_wall_ns = 0;  ///< common capture time of the first frame (0: now)
+  DdsArgs dds;
+};
+
+/// Arguments of `tcap-fusion`.
+struct FusionArgs {
+  std::string calibration;
+  std::string out;
+  long long frames = -1;     ///< stop after this many frames (-1: until the edges fall silent)
+  double deadline_ms = 40;   ///< frame assembly deadline
+  double idle_timeout_s = 5;
+  double fps = 25.0;         ///< the rig's frame rate (tracking time step)
+  DdsArgs dds;
+};
+
+/// Runs an edge node until its source ends or SIGINT/SIGTERM. Returns the exit code (2 on bad input).
+int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err);
+/// Runs the fusion node until `frames` frames are done, the edges fall silent, or
+/// SIGINT/SIGTERM; prints a per-camera delivery table. Returns the exit code.
+int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace tcap
