@@ -15,11 +15,20 @@ int RunCli(int argc, char** argv) {
 
   ReplayArgs replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "Run the body pipeline over a recorded sequence");
-  replay_cmd->add_option("--calibration", replay.calibration, "Calibration (4D-association JSON or OpenCV YAML)")
-      ->required()->check(CLI::ExistingFile);
-  replay_cmd->add_option("--detections", replay.detections,
-                         "Folder of detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
-      ->required()->check(CLI::ExistingDirectory);
+  auto* calibration_opt =
+      replay_cmd->add_option("--calibration", replay.calibration, "Calibration (4D-association JSON or OpenCV YAML)")
+          ->check(CLI::ExistingFile);
+  auto* detections_opt =
+      replay_cmd
+          ->add_option("--detections", replay.detections,
+                       "Folder of detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
+          ->check(CLI::ExistingDirectory);
+  auto* recording_opt =
+      replay_cmd->add_option("--recording", replay.recording, "A tcap recording of a live run (holds the rig)")
+          ->check(CLI::ExistingFile);
+  calibration_opt->needs(detections_opt);
+  detections_opt->needs(calibration_opt);
+  recording_opt->excludes(calibration_opt)->excludes(detections_opt);
   replay_cmd->add_option("--out", replay.out, "Output folder (keypoints3d/NNNNNN.json are written in it)")->required();
   replay_cmd->add_option("--first-frame", replay.first_frame, "First frame to process")->capture_default_str();
   replay_cmd->add_option("--last-frame", replay.last_frame, "Last frame to process (inclusive, -1 = end)")
@@ -55,7 +64,13 @@ int RunCli(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
-  if (replay_cmd->parsed()) return RunReplay(replay, std::cout, std::cerr);
+  if (replay_cmd->parsed()) {
+    if (replay.recording.empty() && replay.detections.empty()) {
+      std::cerr << "tcap replay: give --calibration and --detections, or --recording\n";
+      return 2;
+    }
+    return RunReplay(replay, std::cout, std::cerr);
+  }
   if (shelf_cmd->parsed()) {
     if (!frames.empty()) {
       const auto colon = frames.find(':');

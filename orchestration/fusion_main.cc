@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout", args.idle_timeout_s, "Stop when no detection arrived for this long (s)")
       ->capture_default_str();
   app.add_option("--fps", args.fps, "Frame rate of the rig (Hz)")->capture_default_str();
+  app.add_option("--record", args.record, "Write a tcap recording of every sample (replay it with tcap replay --recording)");
   app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
   app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");

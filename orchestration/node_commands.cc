@@ -74,6 +74,7 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     std::vector<Camera> cameras = LoadCalibration(args.calibration);
     FusionNodeOptions options;
     options.out = args.out;
+    options.record = args.record;
     options.expected_frames = args.frames;
     options.idle_timeout_s = args.idle_timeout_s;
     options.assembly.deadline_ms = args.deadline_ms;

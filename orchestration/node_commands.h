@@ -32,6 +32,7 @@ struct FusionArgs {
   double deadline_ms = 40;   ///< frame assembly deadline
   double idle_timeout_s = 5;
   double fps = 25.0;         ///< the rig's frame rate (tracking time step)
+  std::string record;        ///< write a tcap recording of the run here
   DdsArgs dds;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file A recorded sequence as the offline commands read it: the rig and every frame.
 
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -15,11 +16,16 @@ namespace tcap {
 struct RecordedSequence {
   std::vector<Camera> cameras;
   std::vector<FrameDetections> frames;
+  std::vector<int64_t> frame_ids;  ///< frame_ids[i] numbers frames[i] (0, 1, ... for folders)
 };
 
 /// Loads a calibration file and a detection folder (common/io). On failure prints
 /// "<command>: <what went wrong>" to `err` and returns nothing.
 std::optional<RecordedSequence> LoadRecordedSequence(const std::string& calibration, const std::string& detections,
                                                      const std::string& command, std::ostream& err);
+
+/// Loads a tcap recording (common/recording: rig and detections of a live run); warnings
+/// about a truncated file go to `err`. BODY_25 recordings only.
+std::optional<RecordedSequence> LoadRecording(const std::string& path, const std::string& command, std::ostream& err);
 
 }  // namespace tcap

@@ -15,7 +15,9 @@
 namespace tcap {
 
 int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
-  std::optional<RecordedSequence> sequence = LoadRecordedSequence(args.calibration, args.detections, "tcap replay", err);
+  std::optional<RecordedSequence> sequence =
+      args.recording.empty() ? LoadRecordedSequence(args.calibration, args.detections, "tcap replay", err)
+                             : LoadRecording(args.recording, "tcap replay", err);
   if (!sequence) return 2;
   const std::vector<Camera>& cameras = sequence->cameras;
   const std::vector<FrameDetections>& frames = sequence->frames;
@@ -40,7 +42,7 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
     const std::vector<Skeleton3D> people = associator.Process(frames[f]);
     association_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const auto& p : people) ids.insert(p.id);
-    WriteKeypoints3D((folder / Keypoints3DFileName(f)).string(), people);
+    WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(sequence->frame_ids[f]))).string(), people);
     progress.Update(f - first + 1);
   }
   progress.Finish();

@@ -12,6 +12,7 @@ namespace tcap {
 struct ReplayArgs {
   std::string calibration;  ///< 4D-association JSON or OpenCV YAML calibration
   std::string detections;   ///< folder: <camera>.txt (4D-association text) or <camera>/ of OpenPose JSON
+  std::string recording;    ///< or a tcap recording (rig included): then calibration/detections are unused
   std::string out;          ///< output folder; keypoints3d/NNNNNN.json are written in it
   int first_frame = 0;
   int last_frame = -1;      ///< inclusive; -1 = the last frame

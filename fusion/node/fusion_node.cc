@@ -11,6 +11,7 @@
 #include "common/dds/waitset.h"
 #include "common/io/keypoints3d_io.h"
 #include "common/metrics/latency.h"
+#include "common/recording/recording_writer.h"
 #include "fusion/association/four_d_associator.h"
 
 namespace tcap {
@@ -50,6 +51,10 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     folder = std::filesystem::path(options_.out) / "keypoints3d";
     std::filesystem::create_directories(folder);
   }
+  // Process crash safety without a disk flush per sample: each record still reaches the OS
+  // at once; a power cut may lose the last records, and the reader recovers the rest.
+  RecordingWriter recorder;
+  if (!options_.record.empty()) recorder.Open(options_.record, cameras_, layout, RecordingWriterOptions{false});
   LatencyWindow end_to_end(100000), processing(100000);
   std::map<int64_t, int64_t> capture_ns_of_frame;  ///< earliest capture time per waiting frame
   const auto start = Clock::now();
@@ -96,6 +101,8 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
       }
       auto wire = dds::ToWire(message);
       skeletons_writer.WriteStamped(*wire);
+      if (recorder.is_open())
+        recorder.Append(frame.frame_id, message.header.capture_time_ns, wire->header.send_time_ns, message.persons);
       // Capture (edge clock) to publish (this clock): across hosts this needs synchronised clocks.
       if (message.header.capture_time_ns > 0)
         end_to_end.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
@@ -118,8 +125,11 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
         dds::DetectionsMessage message = dds::FromWire(sample);
         const int64_t capture_ns = message.header.capture_time_ns;
         const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
-        if (assembler.Add(message.header.camera_id, frame_id, std::move(message.view), Clock::now()) ==
-            SampleVerdict::kAccepted) {
+        const int camera = message.header.camera_id;
+        if (recorder.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
+            frame_id > assembler.last_assembled())
+          recorder.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
+        if (assembler.Add(camera, frame_id, std::move(message.view), Clock::now()) == SampleVerdict::kAccepted) {
           auto [it, inserted] = capture_ns_of_frame.emplace(frame_id, capture_ns);
           if (!inserted) it->second = std::min(it->second, capture_ns);
         }
@@ -138,6 +148,7 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   process(assembler.Flush());
   report_health();
   skeletons_writer.WaitForAcks(std::chrono::milliseconds(2000));
+  recorder.Close();
   summary.cameras = assembler.delivery();
   const LatencySummary p = processing.Summary();
   summary.processing_p50_ms = p.p50;

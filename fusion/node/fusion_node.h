@@ -19,6 +19,9 @@ struct FusionNodeOptions {
   std::string node_id = "fusion";
   /// Output folder; keypoints3d/NNNNNN.json are written there (empty: no files).
   std::string out;
+  /// If set, every accepted detection sample and every skeletons output is written to this
+  /// tcap recording (common/recording), so the run can be replayed offline with its inputs.
+  std::string record;
   /// Stop after this many frames were assembled (-1: run until idle or stopped).
   int64_t expected_frames = -1;
   /// Stop when no detection arrived for this long after the first one (s).
