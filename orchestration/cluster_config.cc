@@ -1,0 +1,151 @@
+#include "orchestration/cluster_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "common/io/io_error.h"
+
+namespace tcap {
+namespace {
+
+class ConfigReader {
+ public:
+  explicit ConfigReader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw IoError(path_ + ": " + key + ": " + what);
+  }
+
+  template <typename T>
+  T Get(const YAML::Node& node, const std::string& key, const std::string& where, T fallback) const {
+    const YAML::Node value = node[key];
+    if (!value) return fallback;
+    try {
+      return value.as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(where + key, "expected " + Expected<T>() + ", found '" + YAML::Dump(value) + "'");
+    }
+  }
+
+  std::string Resolve(const std::string& relative) const {
+    if (relative.empty()) return relative;
+    const std::filesystem::path p(relative);
+    if (p.is_absolute()) return relative;
+    return (std::filesystem::path(path_).parent_path() / p).lexically_normal().string();
+  }
+
+ private:
+  template <typename T>
+  static std::string Expected() {
+    if constexpr (std::is_same_v<T, std::string>) return "a string";
+    else if constexpr (std::is_floating_point_v<T>) return "a number";
+    else if constexpr (std::is_same_v<T, bool>) return "true or false";
+    else return "an integer";
+  }
+  std::string path_;
+};
+
+}  // namespace
+
+ClusterConfig LoadClusterConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw IoError(path + ": cannot open the cluster config");
+  } catch (const YAML::Exception& e) {
+    throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  const ConfigReader r(path);
+  if (!root.IsMap()) r.Fail("(top level)", "expected a mapping with name, rig, cameras, fusion, dds");
+  static const std::set<std::string> kKeys = {"name", "fps", "frames", "rig", "cameras", "fusion", "dds", "image"};
+  for (const auto& kv : root)
+    if (!kKeys.count(kv.first.as<std::string>()))
+      r.Fail(kv.first.as<std::string>(), "unknown key (expected one of name, fps, frames, rig, cameras, fusion, dds, image)");
+
+  ClusterConfig c;
+  c.name = r.Get<std::string>(root, "name", "", "");
+  if (c.name.empty()) r.Fail("name", "missing: give the cluster a name (used for containers and outputs)");
+  c.fps = r.Get<double>(root, "fps", "", c.fps);
+  if (!(c.fps > 0 && c.fps <= 1000)) r.Fail("fps", "must be in (0, 1000]");
+  c.frames = r.Get<int64_t>(root, "frames", "", c.frames);
+  c.image = r.Get<std::string>(root, "image", "", c.image);
+
+  const YAML::Node rig = root["rig"];
+  if (!rig || !rig.IsMap()) r.Fail("rig", "missing: give rig.calibration (a file) or rig.synthetic");
+  if (rig["synthetic"]) {
+    const YAML::Node s = rig["synthetic"];
+    c.synthetic = true;
+    c.synthetic_rig.cameras = r.Get<int>(s, "cameras", "rig.synthetic.", c.synthetic_rig.cameras);
+    c.synthetic_rig.people = r.Get<int>(s, "people", "rig.synthetic.", c.synthetic_rig.people);
+    c.synthetic_rig.seed = r.Get<uint64_t>(s, "seed", "rig.synthetic.", c.synthetic_rig.seed);
+    if (c.synthetic_rig.cameras < 2 || c.synthetic_rig.cameras > 64) r.Fail("rig.synthetic.cameras", "must be 2..64");
+    if (c.synthetic_rig.people < 1 || c.synthetic_rig.people > 10) r.Fail("rig.synthetic.people", "must be 1..10");
+  } else {
+    c.calibration = r.Resolve(r.Get<std::string>(rig, "calibration", "rig.", ""));
+    if (c.calibration.empty()) r.Fail("rig", "give rig.calibration (a file) or rig.synthetic");
+  }
+
+  const YAML::Node cameras = root["cameras"];
+  if (cameras && !cameras.IsSequence()) r.Fail("cameras", "expected a list of {id, host, source}");
+  std::set<std::string> ids;
+  for (size_t i = 0; cameras && i < cameras.size(); ++i) {
+    const YAML::Node cam = cameras[i];
+    const std::string where = "cameras[" + std::to_string(i) + "].";
+    CameraNodeConfig node;
+    node.id = r.Get<std::string>(cam, "id", where, "");
+    if (node.id.empty()) r.Fail(where + "id", "missing camera id");
+    if (!ids.insert(node.id).second) r.Fail(where + "id", "camera '" + node.id + "' listed twice");
+    node.host = r.Get<std::string>(cam, "host", where, node.host);
+    const YAML::Node source = cam["source"];
+    if (source && source["replay"]) {
+      node.source.kind = CameraSourceConfig::Kind::kReplay;
+      node.source.detections = r.Resolve(r.Get<std::string>(source, "replay", where + "source.", ""));
+    } else if (source && source["synthetic"]) {
+      node.source.kind = CameraSourceConfig::Kind::kSynthetic;
+    } else if (source) {
+      r.Fail(where + "source", "expected {replay: FOLDER} or {synthetic: true}");
+    } else if (!c.synthetic) {
+      r.Fail(where + "source", "missing: a camera of a calibrated rig needs {replay: FOLDER}");
+    }
+    if (c.synthetic && node.source.kind == CameraSourceConfig::Kind::kReplay)
+      r.Fail(where + "source", "a synthetic rig's cameras take synthetic sources");
+    c.cameras.push_back(node);
+  }
+  if (c.synthetic && c.cameras.empty()) {  // every camera of the synthetic rig, on this host
+    for (int i = 0; i < c.synthetic_rig.cameras; ++i) c.cameras.push_back({std::to_string(i), "localhost", {}});
+  }
+  if (c.cameras.empty()) r.Fail("cameras", "no camera: list the rig's cameras with their sources");
+  if (c.synthetic) {
+    for (const auto& cam : c.cameras) {
+      const bool number = !cam.id.empty() && cam.id.find_first_not_of("0123456789") == std::string::npos;
+      if (!number || std::stoi(cam.id) >= c.synthetic_rig.cameras)
+        r.Fail("cameras", "synthetic camera ids are 0.." + std::to_string(c.synthetic_rig.cameras - 1) + ", got '" +
+                              cam.id + "'");
+    }
+  }
+
+  if (const YAML::Node fusion = root["fusion"]) {
+    c.fusion_host = r.Get<std::string>(fusion, "host", "fusion.", c.fusion_host);
+    c.deadline_ms = r.Get<double>(fusion, "deadline_ms", "fusion.", c.deadline_ms);
+    c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
+    if (!(c.deadline_ms >= 0)) r.Fail("fusion.deadline_ms", "must be >= 0");
+  }
+  if (const YAML::Node dds = root["dds"]) {
+    c.dds_domain = r.Get<int>(dds, "domain", "dds.", c.dds_domain);
+    c.dds_config = r.Get<std::string>(dds, "config", "dds.", c.dds_config);
+    if (c.dds_config != "loopback" && c.dds_config != "lan-unicast") c.dds_config = r.Resolve(c.dds_config);
+    if (const YAML::Node peers = dds["peers"]) {
+      if (!peers.IsSequence()) r.Fail("dds.peers", "expected a list of host names or addresses");
+      for (const auto& p : peers) c.dds_peers.push_back(p.as<std::string>());
+    }
+    if (c.dds_domain < 0 || c.dds_domain > 232) r.Fail("dds.domain", "must be 0..232 (Cyclone's port mapping)");
+    if (c.dds_config == "lan-unicast" && c.dds_peers.empty())
+      r.Fail("dds.peers", "lan-unicast needs the peers (every host of the cluster)");
+  }
+  return c;
+}
+
+}  // namespace tcap
