@@ -10,7 +10,7 @@ function(tcap_module_tests module)
   add_executable(tcap_${module}_tests ${sources})
   target_link_libraries(tcap_${module}_tests PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(tcap_${module}_tests PRIVATE
-    TCAP_SHARED_DIR="${TCAP_SHARED_DIR}" TCAP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+    TCAP_SHARED_DIR="${TCAP_SHARED_DIR}" TCAP_BIN_DIR="${CMAKE_BINARY_DIR}/bin" TCAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(tcap_${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

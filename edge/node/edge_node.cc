@@ -50,10 +50,18 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   const int last = options_.last_frame < 0 ? static_cast<int>(frames_.size()) - 1
                                            : std::min(options_.last_frame, static_cast<int>(frames_.size()) - 1);
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.fps));
+  const int64_t period_ns = static_cast<int64_t>(1e9 / options_.fps);
   int64_t start_ns = dds::WallClockNs();
+  int first = options_.first_frame;
   if (options_.start_wall_ns > start_ns) {  // wait for the rig's common start
     std::this_thread::sleep_for(std::chrono::nanoseconds(options_.start_wall_ns - start_ns));
     start_ns = options_.start_wall_ns;
+  } else if (options_.start_wall_ns > 0) {
+    // Joining a running rig (a restarted edge): the frames already due are gone, as they
+    // would be for a live camera; carry on with the next one on the rig's schedule.
+    const int64_t due = (start_ns - options_.start_wall_ns + period_ns - 1) / period_ns;
+    first += static_cast<int>(due);
+    start_ns = options_.start_wall_ns + due * period_ns;
   }
   const auto start = Clock::now();
   LatencyWindow publish(1000);
@@ -74,14 +82,14 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     health_writer.WriteStamped(*wire);
   };
 
-  for (int f = options_.first_frame; f <= last && !stop; ++f) {
-    const int k = f - options_.first_frame;
+  for (int f = first; f <= last && !stop; ++f) {
+    const int k = f - first;
     std::this_thread::sleep_until(start + k * period);
     const auto t0 = Clock::now();
     dds::DetectionsMessage message;
     message.header = header;
     message.header.frame_id = static_cast<uint64_t>(f);
-    message.header.capture_time_ns = start_ns + static_cast<int64_t>(k * 1e9 / options_.fps);
+    message.header.capture_time_ns = start_ns + k * period_ns;
     message.view = frames_[f];
     auto wire = dds::ToWire(message);
     if (detections_writer.WriteStamped(*wire)) ++summary.published;

@@ -22,7 +22,8 @@ struct EdgeNodeOptions {
   int last_frame = -1;        ///< inclusive; -1 = the source's last frame
   /// Wall-clock time (ns since the epoch, dds::WallClockNs) of frame first_frame's capture;
   /// edges replaying one rig get the same value so their frames line up as a synchronised
-  /// rig's would. 0: as soon as the fusion node is found.
+  /// rig's would. 0: as soon as the fusion node is found. A start already past (an edge
+  /// restarted mid-run) skips to the next frame due on that schedule.
   int64_t start_wall_ns = 0;
   /// How long to wait for the fusion node's reader before publishing anyway (s).
   double wait_for_fusion_s = 10.0;

@@ -1,0 +1,145 @@
+#include "orchestration/cluster_run.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "common/io/io_error.h"
+
+namespace tcap {
+namespace {
+
+std::atomic<bool> g_cluster_stop{false};
+void OnClusterSignal(int) { g_cluster_stop = true; }
+
+std::string BinDir(const ClusterRunArgs& args) {
+  if (!args.bin_dir.empty()) return args.bin_dir;
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("build/bin") : self.parent_path().string();
+}
+
+/// The flags every node shares: the DDS domain and profile, and the rig.
+std::vector<std::string> CommonFlags(const ClusterConfig& c, long long frames) {
+  std::vector<std::string> flags = {"--fps", fmt::format("{}", c.fps), "--domain", std::to_string(c.dds_domain),
+                                    "--dds-config", c.dds_config};
+  if (!c.dds_peers.empty()) {
+    std::string peers;
+    for (const auto& p : c.dds_peers) peers += (peers.empty() ? "" : ",") + p;
+    flags.insert(flags.end(), {"--peers", peers});
+  }
+  if (c.synthetic) {
+    flags.insert(flags.end(), {"--synthetic-cameras", std::to_string(c.synthetic_rig.cameras), "--synthetic-people",
+                               std::to_string(c.synthetic_rig.people), "--synthetic-seed",
+                               std::to_string(c.synthetic_rig.seed), "--synthetic-frames",
+                               std::to_string(frames > 0 ? frames : 250)});
+  } else {
+    flags.insert(flags.end(), {"--calibration", c.calibration});
+  }
+  return flags;
+}
+
+}  // namespace
+
+std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterRunArgs& args, long long start_wall_ns) {
+  const std::filesystem::path out(args.out), logs = out / "logs";
+  const std::string bin = BinDir(args);
+  const long long frames = args.frames > 0 ? args.frames : c.frames;
+  std::vector<ProcessSpec> specs;
+
+  ProcessSpec fusion{"fusion", {bin + "/tcap-fusion", "--out", out.string(), "--record", (out / "run.tcaprec").string(),
+                                "--summary", (out / "fusion_summary.json").string(), "--deadline-ms",
+                                fmt::format("{}", c.deadline_ms)},
+                     (logs / "fusion.log").string(), true};
+  if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
+  if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
+  for (auto& f : CommonFlags(c, frames)) fusion.argv.push_back(f);
+  specs.push_back(std::move(fusion));
+
+  for (const CameraNodeConfig& cam : c.cameras) {
+    ProcessSpec edge{"edge-" + cam.id,
+                     {bin + "/tcap-edge", "--camera", cam.id, "--start-at-ns", std::to_string(start_wall_ns),
+                      "--summary", (out / ("edge-" + cam.id + "_summary.json")).string()},
+                     (logs / ("edge-" + cam.id + ".log")).string(), true};
+    if (frames > 0) edge.argv.insert(edge.argv.end(), {"--last-frame", std::to_string(frames - 1)});
+    if (cam.source.kind == CameraSourceConfig::Kind::kReplay)
+      edge.argv.insert(edge.argv.end(), {"--detections", cam.source.detections});
+    for (auto& f : CommonFlags(c, frames)) edge.argv.push_back(f);
+    specs.push_back(std::move(edge));
+  }
+  return specs;
+}
+
+int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err) {
+  ClusterConfig config;
+  try {
+    config = LoadClusterConfig(args.config);
+  } catch (const std::exception& e) {
+    err << "tcap cluster: " << e.what() << "\n";
+    return 2;
+  }
+  std::filesystem::create_directories(std::filesystem::path(args.out) / "logs");
+  for (const CameraNodeConfig& cam : config.cameras)
+    if (cam.host != "localhost" && cam.host != config.fusion_host)
+      out << "tcap cluster: note: camera " << cam.id << " is placed on host '" << cam.host
+          << "'; a local run starts every node on this machine\n";
+
+  // Edges start their frame clocks together, a few seconds out, once everyone is up.
+  const long long start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 (std::chrono::system_clock::now() + std::chrono::seconds(3)).time_since_epoch())
+                                 .count();
+  Supervisor supervisor;
+  std::signal(SIGINT, OnClusterSignal);
+  std::signal(SIGTERM, OnClusterSignal);
+  try {
+    for (ProcessSpec& spec : ClusterProcesses(config, args, start_ns)) supervisor.Start(std::move(spec));
+  } catch (const std::exception& e) {
+    err << "tcap cluster: " << e.what() << "\n";
+    return 2;
+  }
+  out << fmt::format("tcap cluster '{}': fusion + {} edges started, logs in {}/logs\n", config.name,
+                     config.cameras.size(), args.out);
+  while (!g_cluster_stop && !supervisor.processes()[0].finished) {
+    supervisor.Poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  supervisor.StopAll();
+
+  // summary.json: the fusion node's own summary plus each node's restarts and exit.
+  nlohmann::json summary;
+  summary["cluster"] = config.name;
+  if (std::ifstream in(std::filesystem::path(args.out) / "fusion_summary.json"); in) summary["fusion"] = nlohmann::json::parse(in, nullptr, false);
+  for (const ProcessState& p : supervisor.processes()) {
+    nlohmann::json node = {{"name", p.spec.name}, {"restarts", p.restarts}, {"exit_code", p.last_exit_code}};
+    if (std::ifstream in(std::filesystem::path(args.out) / (p.spec.name + "_summary.json")); in)
+      node["summary"] = nlohmann::json::parse(in, nullptr, false);
+    summary["nodes"].push_back(node);
+  }
+  std::ofstream(std::filesystem::path(args.out) / "summary.json") << summary.dump(2) << "\n";
+
+  out << fmt::format("{:<12} {:>9} {:>10}\n", "node", "restarts", "exit code");
+  for (const ProcessState& p : supervisor.processes())
+    out << fmt::format("{:<12} {:>9} {:>10}\n", p.spec.name, p.restarts, p.last_exit_code);
+  if (summary.contains("fusion") && summary["fusion"].is_object()) {
+    const auto& f = summary["fusion"];
+    out << fmt::format("frames {} ({} complete); capture-to-skeletons p50 {:.2f} ms p99 {:.2f} ms\n",
+                       f.value("frames", 0), f.value("complete_frames", 0), f.value("end_to_end_p50_ms", 0.0),
+                       f.value("end_to_end_p99_ms", 0.0));
+    out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", "camera", "received", "late", "missing");
+    for (const auto& cam : f.value("cameras", nlohmann::json::array()))
+      out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", cam.value("name", std::string("?")), cam.value("received", 0),
+                         cam.value("late", 0), cam.value("missing", 0));
+  }
+  out << "summary: " << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
+  return g_cluster_stop ? 130 : (supervisor.processes()[0].last_exit_code == 0 ? 0 : 1);
+}
+
+}  // namespace tcap
