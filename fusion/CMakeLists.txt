@@ -8,4 +8,8 @@ target_link_libraries(tcap_fusion PUBLIC tcap_common)
 # The fusion node: the same algorithms behind DDS.
 file(GLOB TCAP_FUSION_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/node/*.cc)
 add_library(tcap_fusion_node ${TCAP_FUSION_NODE_SOURCES})
-target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_dds tcap_recording)
+# prometheus-cpp (Debian's prometheus-cpp-dev): the health exporter's /metrics endpoint.
+if(NOT TARGET prometheus-cpp::pull)
+  find_package(prometheus-cpp CONFIG REQUIRED)
+endif()
+target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_dds tcap_recording PRIVATE prometheus-cpp::pull)

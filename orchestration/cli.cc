@@ -4,7 +4,9 @@
 #include <iostream>
 
 #include "orchestration/bench_association.h"
+#include "orchestration/bench_transport.h"
 #include "orchestration/eval_shelf.h"
+#include "orchestration/monitor.h"
 #include "orchestration/replay.h"
 
 namespace tcap {
@@ -61,9 +63,39 @@ int RunCli(int argc, char** argv) {
   bench_assoc->add_option("--calibration", bench.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
   bench_assoc->add_option("--detections", bench.detections, "Detections folder")->required()->check(CLI::ExistingDirectory);
   bench_assoc->add_option("--repeats", bench.repeats, "Passes over the sequence")->capture_default_str();
+  BenchTransportArgs transport;
+  CLI::App* bench_transport =
+      bench_cmd->add_subcommand("transport", "Latency the DDS path adds to the pipeline (synthetic rig, loopback), vs ddsperf");
+  bench_transport->add_option("--cameras", transport.cameras, "Cameras, one edge node each")
+      ->check(CLI::Range(1, 64))->capture_default_str();
+  bench_transport->add_option("--people", transport.people, "People in the synthetic world")
+      ->check(CLI::Range(1, 10))->capture_default_str();
+  bench_transport->add_option("--fps", transport.fps, "Frame rate of every edge (Hz)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  bench_transport->add_option("--seconds", transport.seconds, "Length of each run (s)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  bench_transport->add_option("--repeats", transport.repeats, "Independent runs")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  bench_transport->add_option("--domain", transport.domain, "DDS domain id (-1: derived from the process id)")
+      ->check(CLI::Range(-1, 231))->capture_default_str();
+  bench_transport->add_option("--ddsperf-seconds", transport.ddsperf_seconds,
+                              "Length of each ddsperf ping-pong (s, 0: skip; statistics start after 2 s)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+
+  MonitorArgs monitor;
+  CLI::App* monitor_cmd = app.add_subcommand("monitor", "Live per-node health table of a running cluster");
+  monitor_cmd->add_flag("--once", monitor.once, "Print the table once and exit (1 if no node reported)");
+  monitor_cmd->add_option("--wait", monitor.wait_s, "With --once: longest wait for reports (s)")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  monitor_cmd->add_option("--domain", monitor.dds.domain, "DDS domain id")->capture_default_str();
+  monitor_cmd->add_option("--dds-config", monitor.dds.config, "loopback, lan-unicast or a Cyclone XML file")
+      ->capture_default_str();
+  monitor_cmd->add_option("--peers", monitor.dds.peers, "Unicast peers for lan-unicast (comma separated)");
 
   CLI11_PARSE(app, argc, argv);
+  if (monitor_cmd->parsed()) return RunMonitor(monitor, std::cout, std::cerr);
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
+  if (bench_transport->parsed()) return RunBenchTransport(transport, std::cout, std::cerr);
   if (replay_cmd->parsed()) {
     if (replay.recording.empty() && replay.detections.empty()) {
       std::cerr << "tcap replay: give --calibration and --detections, or --recording\n";

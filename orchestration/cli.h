@@ -1,5 +1,5 @@
 #pragma once
-/// @file The `tcap` command-line interface: subcommands replay, eval, bench.
+/// @file The `tcap` command-line interface: subcommands replay, eval, bench, monitor.
 
 namespace tcap {
 

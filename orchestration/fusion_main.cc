@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "fusion/node/health_exporter.h"
 #include "orchestration/node_commands.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--fps", args.fps, "Frame rate of the rig (Hz)")->capture_default_str();
   app.add_option("--record", args.record, "Write a tcap recording of every sample (replay it with tcap replay --recording)");
+  // Off unless asked: several fusion nodes on one machine (tests, local clusters) would
+  // otherwise race for the same port. A bare --metrics means the default address.
+  app.add_option("--metrics", args.metrics,
+                 "Serve the cluster's health as Prometheus metrics on HOST:PORT (bare flag: " +
+                     std::string(tcap::kDefaultMetricsAddress) + "; port 0: off)")
+      ->expected(0, 1)
+      ->default_str(std::string(tcap::kDefaultMetricsAddress));
   app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
   app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");

@@ -4,7 +4,6 @@
 #include <csignal>
 #include <fmt/format.h>
 
-#include "common/dds/config.h"
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
 #include "edge/node/edge_node.h"
@@ -21,16 +20,6 @@ void OnSignal(int) { g_stop = true; }
 void InstallSignalHandlers() {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-}
-
-dds::ParticipantOptions ParticipantFrom(const DdsArgs& args) {
-  dds::ParticipantOptions o;
-  o.domain_id = args.domain;
-  if (args.config == "loopback" || args.config == "lan-unicast")
-    o.config = dds::ConfigXmlByName(args.config, dds::ParsePeerList(args.peers));
-  else
-    o.config = args.config;
-  return o;
 }
 
 }  // namespace
@@ -75,6 +64,7 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     FusionNodeOptions options;
     options.out = args.out;
     options.record = args.record;
+    options.metrics_address = args.metrics;
     options.expected_frames = args.frames;
     options.idle_timeout_s = args.idle_timeout_s;
     options.assembly.deadline_ms = args.deadline_ms;

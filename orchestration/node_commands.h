@@ -4,14 +4,9 @@
 #include <ostream>
 #include <string>
 
-namespace tcap {
+#include "orchestration/dds_args.h"
 
-/// Transport arguments shared by every node.
-struct DdsArgs {
-  int domain = 0;                    ///< DDS domain id
-  std::string config = "loopback";   ///< "loopback", "lan-unicast" (with peers) or an XML file
-  std::string peers;                 ///< unicast peers for lan-unicast, comma separated
-};
+namespace tcap {
 
 /// Arguments of `tcap-edge`.
 struct EdgeArgs {
@@ -33,6 +28,7 @@ struct FusionArgs {
   double idle_timeout_s = 5;
   double fps = 25.0;         ///< the rig's frame rate (tracking time step)
   std::string record;        ///< write a tcap recording of the run here
+  std::string metrics;       ///< serve Prometheus /metrics here, e.g. 127.0.0.1:9464 (empty: off)
   DdsArgs dds;
 };
 

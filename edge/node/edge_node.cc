@@ -51,19 +51,23 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
                                            : std::min(options_.last_frame, static_cast<int>(frames_.size()) - 1);
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.fps));
   const int64_t period_ns = static_cast<int64_t>(1e9 / options_.fps);
-  int64_t start_ns = dds::WallClockNs();
+  const int64_t now_ns = dds::WallClockNs();
+  int64_t start_ns = now_ns;
   int first = options_.first_frame;
-  if (options_.start_wall_ns > start_ns) {  // wait for the rig's common start
-    std::this_thread::sleep_for(std::chrono::nanoseconds(options_.start_wall_ns - start_ns));
+  if (options_.start_wall_ns > 0) {
     start_ns = options_.start_wall_ns;
-  } else if (options_.start_wall_ns > 0) {
-    // Joining a running rig (a restarted edge): the frames already due are gone, as they
-    // would be for a live camera; carry on with the next one on the rig's schedule.
-    const int64_t due = (start_ns - options_.start_wall_ns + period_ns - 1) / period_ns;
-    first += static_cast<int>(due);
-    start_ns = options_.start_wall_ns + due * period_ns;
+    if (start_ns < now_ns) {
+      // Joining a running rig (a restarted edge): the frames already due are gone, as they
+      // would be for a live camera; carry on with the next one on the rig's schedule.
+      const int64_t due = (now_ns - start_ns + period_ns - 1) / period_ns;
+      first += static_cast<int>(due);
+      start_ns += due * period_ns;
+    }
   }
-  const auto start = Clock::now();
+  // The schedule is anchored to the wall-clock start itself, not to when this thread woke
+  // up, so publishing never lags the capture stamps by the sleep's own delay.
+  const auto start = Clock::now() + std::chrono::nanoseconds(start_ns - now_ns);
+  std::this_thread::sleep_until(start);
   LatencyWindow publish(1000);
   auto next_health = start + std::chrono::seconds(1);
   auto report_health = [&](uint64_t frame_id) {

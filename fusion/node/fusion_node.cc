@@ -1,8 +1,10 @@
 #include "fusion/node/fusion_node.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "common/dds/convert.h"
@@ -13,11 +15,13 @@
 #include "common/metrics/latency.h"
 #include "common/recording/recording_writer.h"
 #include "fusion/association/four_d_associator.h"
+#include "fusion/node/health_exporter.h"
 
 namespace tcap {
 
 void FusionNodeOptions::Validate() const {
   if (!(idle_timeout_s > 0)) throw std::invalid_argument("FusionNodeOptions: idle_timeout_s must be > 0");
+  if (!metrics_address.empty()) MetricsPort(metrics_address);  // throws naming a malformed address
   association.Validate();
 }
 
@@ -42,6 +46,14 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   dds::ReadCondition data(detections_reader);
   dds::WaitSet waitset(participant);
   waitset.Attach(data, 1);
+  // The health reader is not on the waitset: the loop wakes at least every 100 ms anyway,
+  // soon enough for 1 Hz reports, and detections keep the wake-ups they had.
+  std::optional<HealthExporter> exporter;
+  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
+  if (!options_.metrics_address.empty()) {
+    exporter.emplace(options_.metrics_address);
+    health_reader.emplace(participant, health_topic);
+  }
 
   const SkeletonLayout& layout = Body25Layout();
   FrameAssembler assembler(options_.assembly, layout);
@@ -83,6 +95,14 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     report.dropped = static_cast<uint64_t>(summary.malformed);
     auto wire = dds::ToWire(report);
     health_writer.WriteStamped(*wire);
+  };
+
+  // Every node's report, this node's own included (DDS delivers it locally too).
+  auto export_health = [&] {
+    health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
+      exporter->Update(dds::FromWire(sample), Clock::now());
+    });
+    exporter->ExpireStale(Clock::now());
   };
 
   auto process = [&](std::vector<AssembledFrame> frames) {
@@ -139,7 +159,9 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
       any_sample = true;
       last_sample = Clock::now();
     });
+    summary.max_pending_frames = std::max(summary.max_pending_frames, assembler.pending_frames());
     process(assembler.Poll(Clock::now()));
+    if (exporter) export_health();
     if (Clock::now() >= next_health) {
       report_health();
       next_health += std::chrono::seconds(1);
@@ -152,10 +174,13 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   summary.cameras = assembler.delivery();
   const LatencySummary p = processing.Summary();
   summary.processing_p50_ms = p.p50;
+  summary.processing_p99_ms = p.p99;
   summary.processing_max_ms = p.max;
   const LatencySummary e = end_to_end.Summary();
   summary.end_to_end_p50_ms = e.p50;
+  summary.end_to_end_p90_ms = e.p90;
   summary.end_to_end_p99_ms = e.p99;
+  summary.end_to_end_max_ms = e.max;
   return summary;
 }
 

@@ -22,6 +22,10 @@ struct FusionNodeOptions {
   /// If set, every accepted detection sample and every skeletons output is written to this
   /// tcap recording (common/recording), so the run can be replayed offline with its inputs.
   std::string record;
+  /// If set, serve the cluster's health (every node's reports from the health topic) as
+  /// Prometheus metrics on this address, e.g. "127.0.0.1:9464" (see health_exporter.h).
+  /// Empty, or port 0: no endpoint.
+  std::string metrics_address;
   /// Stop after this many frames were assembled (-1: run until idle or stopped).
   int64_t expected_frames = -1;
   /// Stop when no detection arrived for this long after the first one (s).
@@ -39,8 +43,13 @@ struct FusionRunSummary {
   int64_t complete_frames = 0;   ///< of those, with every expected camera
   int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data)
   std::vector<CameraDelivery> cameras;
-  double end_to_end_p50_ms = 0, end_to_end_p99_ms = 0;  ///< capture time to skeletons published
-  double processing_p50_ms = 0, processing_max_ms = 0;  ///< association + tracking per frame
+  /// Capture time to skeletons published.
+  double end_to_end_p50_ms = 0, end_to_end_p90_ms = 0, end_to_end_p99_ms = 0, end_to_end_max_ms = 0;
+  /// Association + tracking per frame.
+  double processing_p50_ms = 0, processing_p99_ms = 0, processing_max_ms = 0;
+  /// Most frames waiting in the assembler at once (seen before each poll): a value that
+  /// keeps climbing towards FrameAssemblerOptions::max_pending_frames means fusion falls behind.
+  int max_pending_frames = 0;
 };
 
 /// Runs the fusion loop until `expected_frames` frames are done, the edges fall silent for
