@@ -6,6 +6,7 @@
 #include "orchestration/bench_association.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/eval_shelf.h"
+#include "orchestration/cluster_run.h"
 #include "orchestration/monitor.h"
 #include "orchestration/replay.h"
 
@@ -82,6 +83,14 @@ int RunCli(int argc, char** argv) {
                               "Length of each ddsperf ping-pong (s, 0: skip; statistics start after 2 s)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
 
+  ClusterRunArgs cluster;
+  CLI::App* cluster_cmd = app.add_subcommand("cluster", "Run a whole rig on this machine from its cluster config");
+  cluster_cmd->add_option("--config", cluster.config, "Cluster YAML (see orchestration/configs/)")
+      ->required()->check(CLI::ExistingFile);
+  cluster_cmd->add_option("--out", cluster.out, "Output folder: keypoints3d/, logs/, run.tcaprec, summary.json")
+      ->required();
+  cluster_cmd->add_option("--frames", cluster.frames, "Frames to run (overrides the config)");
+
   MonitorArgs monitor;
   CLI::App* monitor_cmd = app.add_subcommand("monitor", "Live per-node health table of a running cluster");
   monitor_cmd->add_flag("--once", monitor.once, "Print the table once and exit (1 if no node reported)");
@@ -94,6 +103,7 @@ int RunCli(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (monitor_cmd->parsed()) return RunMonitor(monitor, std::cout, std::cerr);
+  if (cluster_cmd->parsed()) return RunCluster(cluster, std::cout, std::cerr);
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
   if (bench_transport->parsed()) return RunBenchTransport(transport, std::cout, std::cerr);
   if (replay_cmd->parsed()) {

@@ -8,9 +8,9 @@ int main(int argc, char** argv) {
   tcap::EdgeArgs args;
   CLI::App app{"tcap-edge: publishes one camera's body detections over DDS"};
   app.add_option("--camera", args.camera, "Camera name (a key of the calibration)")->required();
-  app.add_option("--calibration", args.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
+  app.add_option("--calibration", args.calibration, "Calibration file (with --detections)")->check(CLI::ExistingFile);
   app.add_option("--detections", args.detections, "Recorded detections folder (as for tcap replay)")
-      ->required()->check(CLI::ExistingDirectory);
+      ->check(CLI::ExistingDirectory);
   app.add_option("--fps", args.fps, "Publishing rate (Hz)")->capture_default_str();
   app.add_option("--first-frame", args.first_frame, "First frame")->capture_default_str();
   app.add_option("--last-frame", args.last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();
@@ -19,6 +19,12 @@ int main(int argc, char** argv) {
   app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
   app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");
+  tcap::AddSyntheticRigFlags(app, &args.synthetic);
+  app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
+  if (!args.synthetic.enabled() && (args.calibration.empty() || args.detections.empty())) {
+    std::cerr << "tcap-edge: give --calibration and --detections, or --synthetic-cameras N\n";
+    return 2;
+  }
   return tcap::RunEdgeCommand(args, std::cout, std::cerr);
 }

@@ -8,7 +8,7 @@
 int main(int argc, char** argv) {
   tcap::FusionArgs args;
   CLI::App app{"tcap-fusion: assembles frames from every camera over DDS and tracks people in 3D"};
-  app.add_option("--calibration", args.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
+  app.add_option("--calibration", args.calibration, "Calibration file")->check(CLI::ExistingFile);
   app.add_option("--out", args.out, "Output folder (keypoints3d/NNNNNN.json)");
   app.add_option("--frames", args.frames, "Stop after this many frames (-1: until the edges fall silent)")
       ->capture_default_str();
@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
   app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
   app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");
+  tcap::AddSyntheticRigFlags(app, &args.synthetic);
+  app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
+  if (!args.synthetic.enabled() && args.calibration.empty()) {
+    std::cerr << "tcap-fusion: give --calibration, or --synthetic-cameras N\n";
+    return 2;
+  }
   return tcap::RunFusionCommand(args, std::cout, std::cerr);
 }

@@ -3,6 +3,8 @@
 #include <atomic>
 #include <csignal>
 #include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
@@ -22,22 +24,45 @@ void InstallSignalHandlers() {
   std::signal(SIGTERM, OnSignal);
 }
 
+/// Writes `summary` to `path` when one was asked for.
+void WriteSummary(const std::string& path, const nlohmann::json& summary) {
+  if (path.empty()) return;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write the summary to " + path);
+  out << summary.dump(2) << "\n";
+}
+
 }  // namespace
+
+void AddSyntheticRigFlags(CLI::App& app, SyntheticRigArgs* args) {
+  app.add_option("--synthetic-cameras", args->cameras, "Use the synthetic world with this many cameras as the rig");
+  app.add_option("--synthetic-people", args->people, "People in the synthetic world")->capture_default_str();
+  app.add_option("--synthetic-seed", args->seed, "Seed of the synthetic world")->capture_default_str();
+  app.add_option("--synthetic-frames", args->frames, "Frames of the synthetic world")->capture_default_str();
+}
 
 int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
   try {
-    const std::vector<Camera> cameras = LoadCalibration(args.calibration);
+    SyntheticRigArgs synthetic = args.synthetic;
+    synthetic.fps = args.fps;
+    const std::vector<Camera> cameras =
+        synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
     int index = -1;
     for (size_t c = 0; c < cameras.size(); ++c)
       if (cameras[c].name() == args.camera) index = static_cast<int>(c);
     if (index < 0) {
-      err << "tcap-edge: camera '" << args.camera << "' is not in " << args.calibration << "\n";
+      err << "tcap-edge: camera '" << args.camera << "' is not in the rig ("
+          << (synthetic.enabled() ? "synthetic" : args.calibration) << ")\n";
       return 2;
     }
-    std::vector<FrameDetections> all = LoadDetectionSequence(args.detections, cameras);
     std::vector<ViewDetections> frames;
-    frames.reserve(all.size());
-    for (FrameDetections& f : all) frames.push_back(std::move(f[index]));
+    if (synthetic.enabled()) {
+      frames = SyntheticCameraFrames(synthetic, index);
+    } else {
+      std::vector<FrameDetections> all = LoadDetectionSequence(args.detections, cameras);
+      frames.reserve(all.size());
+      for (FrameDetections& f : all) frames.push_back(std::move(f[index]));
+    }
     EdgeNodeOptions options;
     options.camera_index = index;
     options.fps = args.fps;
@@ -51,6 +76,12 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     out << fmt::format("tcap-edge {}: published {} samples, dropped {}, publish p50 {:.3f} ms max {:.3f} ms, "
                        "{} skeleton samples received\n",
                        args.camera, s.published, s.dropped, s.publish_p50_ms, s.publish_max_ms, s.skeletons_received);
+    WriteSummary(args.summary, {{"camera", args.camera},
+                                {"published", s.published},
+                                {"dropped", s.dropped},
+                                {"publish_p50_ms", s.publish_p50_ms},
+                                {"publish_max_ms", s.publish_max_ms},
+                                {"skeletons_received", s.skeletons_received}});
     return 0;
   } catch (const std::exception& e) {
     err << "tcap-edge: " << e.what() << "\n";
@@ -60,7 +91,9 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
 
 int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& err) {
   try {
-    std::vector<Camera> cameras = LoadCalibration(args.calibration);
+    SyntheticRigArgs synthetic = args.synthetic;
+    synthetic.fps = args.fps;
+    std::vector<Camera> cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
     FusionNodeOptions options;
     options.out = args.out;
     options.record = args.record;
@@ -81,6 +114,21 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     for (size_t c = 0; c < s.cameras.size(); ++c)
       out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", cameras[c].name(), s.cameras[c].received,
                          s.cameras[c].late, s.cameras[c].missing, s.cameras[c].rejected);
+    nlohmann::json summary = {{"frames", s.frames},
+                              {"complete_frames", s.complete_frames},
+                              {"malformed", s.malformed},
+                              {"processing_p50_ms", s.processing_p50_ms},
+                              {"processing_max_ms", s.processing_max_ms},
+                              {"end_to_end_p50_ms", s.end_to_end_p50_ms},
+                              {"end_to_end_p99_ms", s.end_to_end_p99_ms},
+                              {"cameras", nlohmann::json::array()}};
+    for (size_t c = 0; c < s.cameras.size(); ++c)
+      summary["cameras"].push_back({{"name", cameras[c].name()},
+                                    {"received", s.cameras[c].received},
+                                    {"late", s.cameras[c].late},
+                                    {"missing", s.cameras[c].missing},
+                                    {"rejected", s.cameras[c].rejected}});
+    WriteSummary(args.summary, summary);
     return 0;
   } catch (const std::exception& e) {
     err << "tcap-fusion: " << e.what() << "\n";

@@ -1,10 +1,12 @@
 #pragma once
 /// @file The node executables' commands: `tcap-edge` and `tcap-fusion` (thin mains call these).
 
+#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
 
 #include "orchestration/dds_args.h"
+#include "orchestration/synthetic_rig.h"
 
 namespace tcap {
 
@@ -16,6 +18,8 @@ struct EdgeArgs {
   double fps = 25.0;
   int first_frame = 0, last_frame = -1;
   long long start_wall_ns = 0;  ///< common capture time of the first frame (0: now)
+  SyntheticRigArgs synthetic;   ///< instead of calibration + detections
+  std::string summary;          ///< write the run's summary as JSON here
   DdsArgs dds;
 };
 
@@ -29,8 +33,13 @@ struct FusionArgs {
   double fps = 25.0;         ///< the rig's frame rate (tracking time step)
   std::string record;        ///< write a tcap recording of the run here
   std::string metrics;       ///< serve Prometheus /metrics here, e.g. 127.0.0.1:9464 (empty: off)
+  SyntheticRigArgs synthetic;  ///< instead of a calibration file
+  std::string summary;       ///< write the run's summary as JSON here
   DdsArgs dds;
 };
+
+/// Adds the `--synthetic-*` flags of a synthetic rig to a node's command line parser.
+void AddSyntheticRigFlags(CLI::App& app, SyntheticRigArgs* args);
 
 /// Runs an edge node until its source ends or SIGINT/SIGTERM. Returns the exit code (2 on bad input).
 int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err);

@@ -132,7 +132,7 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   };
 
   while (!stop) {
-    if (options_.expected_frames >= 0 && summary.frames >= options_.expected_frames) break;
+    if (options_.expected_frames >= 0 && assembler.last_assembled() >= options_.expected_frames - 1) break;
     const auto now = Clock::now();
     if (any_sample && now - last_sample > std::chrono::duration<double>(options_.idle_timeout_s)) break;
     if (!any_sample && now - start > std::chrono::duration<double>(options_.idle_timeout_s * 6)) break;

@@ -26,7 +26,8 @@ struct FusionNodeOptions {
   /// Prometheus metrics on this address, e.g. "127.0.0.1:9464" (see health_exporter.h).
   /// Empty, or port 0: no endpoint.
   std::string metrics_address;
-  /// Stop after this many frames were assembled (-1: run until idle or stopped).
+  /// Stop once frame id expected_frames - 1 (the rig's last) was assembled (-1: run until
+  /// idle or stopped). A restarted fusion node thus ends where the rig does.
   int64_t expected_frames = -1;
   /// Stop when no detection arrived for this long after the first one (s).
   double idle_timeout_s = 5.0;
