@@ -6,6 +6,7 @@
 #include "orchestration/bench_association.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/eval_shelf.h"
+#include "orchestration/cluster_render.h"
 #include "orchestration/cluster_run.h"
 #include "orchestration/monitor.h"
 #include "orchestration/replay.h"
@@ -90,6 +91,12 @@ int RunCli(int argc, char** argv) {
   cluster_cmd->add_option("--out", cluster.out, "Output folder: keypoints3d/, logs/, run.tcaprec, summary.json")
       ->required();
   cluster_cmd->add_option("--frames", cluster.frames, "Frames to run (overrides the config)");
+  // `render` uses --config too; --out is then not needed.
+  cluster_cmd->get_option("--out")->required(false);
+  bool compose = false, kubernetes = false;
+  CLI::App* render_cmd = cluster_cmd->add_subcommand("render", "Print the deployment files for the config's rig");
+  auto* compose_flag = render_cmd->add_flag("--compose", compose, "docker compose file");
+  render_cmd->add_flag("--kubernetes", kubernetes, "Kubernetes manifests")->excludes(compose_flag);
 
   MonitorArgs monitor;
   CLI::App* monitor_cmd = app.add_subcommand("monitor", "Live per-node health table of a running cluster");
@@ -103,7 +110,27 @@ int RunCli(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (monitor_cmd->parsed()) return RunMonitor(monitor, std::cout, std::cerr);
-  if (cluster_cmd->parsed()) return RunCluster(cluster, std::cout, std::cerr);
+  if (render_cmd->parsed()) {
+    if (!compose && !kubernetes) {
+      std::cerr << "tcap cluster render: choose --compose or --kubernetes\n";
+      return 2;
+    }
+    try {
+      const ClusterConfig config = LoadClusterConfig(cluster.config);
+      std::cout << (compose ? RenderCompose(config) : RenderKubernetes(config));
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "tcap cluster render: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (cluster_cmd->parsed()) {
+    if (cluster.out.empty()) {
+      std::cerr << "tcap cluster: --out is required\n";
+      return 2;
+    }
+    return RunCluster(cluster, std::cout, std::cerr);
+  }
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
   if (bench_transport->parsed()) return RunBenchTransport(transport, std::cout, std::cerr);
   if (replay_cmd->parsed()) {

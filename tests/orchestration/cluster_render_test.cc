@@ -1,0 +1,65 @@
+// Deployment files come from the cluster config: the checked-in ones must be current, and
+// what is rendered must describe the rig (a service or Deployment per node).
+#include "orchestration/cluster_render.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace tcap {
+namespace {
+
+const std::string kRoot = TCAP_SOURCE_DIR;
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ClusterRender, CheckedInComposeAndKubernetesFilesAreCurrent) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  EXPECT_EQ(Slurp(kRoot + "/docker/compose.synthetic-8.yaml"), RenderCompose(c))
+      << "docker/compose.synthetic-8.yaml is stale: run build/bin/tcap cluster --config "
+         "orchestration/configs/synthetic-8.yaml render --compose > docker/compose.synthetic-8.yaml";
+  EXPECT_EQ(Slurp(kRoot + "/docker/kubernetes.synthetic-8.yaml"), RenderKubernetes(c))
+      << "docker/kubernetes.synthetic-8.yaml is stale: render it again with --kubernetes";
+}
+
+TEST(ClusterRender, ComposeHasFusionEveryEdgeAndPrometheusTalkingUnicast) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  const YAML::Node compose = YAML::Load(RenderCompose(c));
+  const YAML::Node services = compose["services"];
+  ASSERT_TRUE(services["fusion"]);
+  ASSERT_TRUE(services["prometheus"]);
+  for (int i = 0; i < 8; ++i) {
+    const YAML::Node edge = services["edge-" + std::to_string(i)];
+    ASSERT_TRUE(edge) << i;
+    EXPECT_EQ(edge["image"].as<std::string>(), "tcap-edge:latest");
+    std::vector<std::string> args = edge["command"].as<std::vector<std::string>>();
+    const auto peers = std::find(args.begin(), args.end(), "--peers");
+    ASSERT_NE(peers, args.end());
+    EXPECT_NE((peers + 1)->find("fusion,edge-0"), std::string::npos);  // every service is a peer
+    EXPECT_NE(std::find(args.begin(), args.end(), "lan-unicast"), args.end());
+  }
+}
+
+TEST(ClusterRender, KubernetesPinsEachNodeToItsHost) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  const std::vector<YAML::Node> docs = YAML::LoadAll(RenderKubernetes(c));
+  ASSERT_EQ(docs.size(), 10u);  // fusion, 8 edges, the metrics Service
+  int on_b = 0;
+  for (const YAML::Node& d : docs) {
+    if (d["kind"].as<std::string>() != "Deployment") continue;
+    const std::string host = d["spec"]["template"]["spec"]["nodeSelector"]["kubernetes.io/hostname"].as<std::string>();
+    on_b += host == "capture-b";
+    EXPECT_TRUE(d["spec"]["template"]["spec"]["hostNetwork"].as<bool>());
+  }
+  EXPECT_EQ(on_b, 4);
+}
+
+}  // namespace
+}  // namespace tcap
