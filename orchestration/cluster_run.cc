@@ -10,9 +10,14 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
+#include "common/dds/convert.h"
+#include "common/dds/topics.h"
 #include "common/io/io_error.h"
+#include "orchestration/dds_args.h"
+#include "orchestration/monitor.h"
 
 namespace tcap {
 namespace {
@@ -87,10 +92,16 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
     return 2;
   }
   std::filesystem::create_directories(std::filesystem::path(args.out) / "logs");
-  for (const CameraNodeConfig& cam : config.cameras)
-    if (cam.host != "localhost" && cam.host != config.fusion_host)
-      out << "tcap cluster: note: camera " << cam.id << " is placed on host '" << cam.host
-          << "'; a local run starts every node on this machine\n";
+  bool remote_hosts = config.fusion_host != "localhost";
+  for (const CameraNodeConfig& cam : config.cameras) remote_hosts |= cam.host != "localhost";
+  if (remote_hosts && config.dds_config == "lan-unicast") {
+    // The config places nodes on several machines; this run puts them all here, where the
+    // LAN peers may not even resolve: loopback carries the same traffic.
+    out << "tcap cluster: note: the config spreads the nodes over several hosts; this local run starts "
+           "every node on this machine and uses the loopback DDS profile\n";
+    config.dds_config = "loopback";
+    config.dds_peers.clear();
+  }
 
   // Edges start their frame clocks together, a few seconds out, once everyone is up.
   const long long start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -107,8 +118,30 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
   }
   out << fmt::format("tcap cluster '{}': fusion + {} edges started, logs in {}/logs\n", config.name,
                      config.cameras.size(), args.out);
+  // The live per-node table, on a terminal: the same health reports `tcap monitor` shows.
+  const bool live_table = isatty(STDOUT_FILENO) != 0;
+  std::optional<dds::Participant> participant;
+  std::optional<dds::Topic<tcap_NodeHealth>> health_topic;
+  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
+  if (live_table) {
+    participant.emplace(ParticipantFrom(DdsArgs{config.dds_domain, config.dds_config, ""}));
+    health_topic.emplace(*participant);
+    health_reader.emplace(*participant, *health_topic);
+  }
+  HealthTable table;
+  auto next_draw = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   while (!g_cluster_stop && !supervisor.processes()[0].finished) {
     supervisor.Poll();
+    if (live_table) {
+      health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
+        table.Update(dds::FromWire(sample), std::chrono::steady_clock::now());
+      });
+      if (std::chrono::steady_clock::now() >= next_draw) {
+        out << "\033[H\033[2J" << fmt::format("tcap cluster '{}'\n", config.name)
+            << table.Render(std::chrono::steady_clock::now()) << std::flush;
+        next_draw += std::chrono::seconds(1);
+      }
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   supervisor.StopAll();
