@@ -149,7 +149,9 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
         if (recorder.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
             frame_id > assembler.last_assembled())
           recorder.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
-        if (assembler.Add(camera, frame_id, std::move(message.view), Clock::now()) == SampleVerdict::kAccepted) {
+        const SampleVerdict verdict = assembler.Add(camera, frame_id, std::move(message.view), Clock::now());
+        if (verdict == SampleVerdict::kBadCamera) ++summary.malformed;  // no camera to count it against
+        if (verdict == SampleVerdict::kAccepted) {
           auto [it, inserted] = capture_ns_of_frame.emplace(frame_id, capture_ns);
           if (!inserted) it->second = std::min(it->second, capture_ns);
         }

@@ -42,7 +42,7 @@ struct FusionNodeOptions {
 struct FusionRunSummary {
   int64_t frames = 0;            ///< frames assembled and processed
   int64_t complete_frames = 0;   ///< of those, with every expected camera
-  int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data)
+  int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data, unknown camera)
   std::vector<CameraDelivery> cameras;
   /// Capture time to skeletons published.
   double end_to_end_p50_ms = 0, end_to_end_p90_ms = 0, end_to_end_p99_ms = 0, end_to_end_max_ms = 0;

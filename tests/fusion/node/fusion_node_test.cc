@@ -1,0 +1,70 @@
+// The fusion node over DDS (loopback, a domain of this test alone): malformed, out-of-range
+// and out-of-order samples are rejected and counted, the good ones still make frames.
+#include "fusion/node/fusion_node.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <thread>
+
+#include "common/dds/config.h"
+#include "common/dds/convert.h"
+#include "common/dds/topics.h"
+#include "common/synthetic/world.h"
+
+namespace tcap {
+namespace {
+
+TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
+  SyntheticWorldOptions wo;
+  wo.camera_count = 2;
+  wo.person_count = 1;
+  wo.frame_count = 12;
+  const SyntheticWorld world(wo);
+
+  dds::ParticipantOptions po;
+  po.domain_id = 160 + getpid() % 20;
+  po.config = dds::LoopbackConfigXml();
+  FusionNodeOptions options;
+  options.expected_frames = 12;
+  options.idle_timeout_s = 3;
+  options.assembly.deadline_ms = 50;
+  options.dds = po;
+  FusionNode node(options, world.cameras());
+  std::atomic<bool> stop{false};
+  FusionRunSummary summary;
+  std::thread fusion([&] { summary = node.Run(stop); });
+
+  dds::Participant participant(po);
+  dds::Topic<tcap_BodyDetections> topic(participant);
+  dds::Writer<tcap_BodyDetections> writer(participant, topic);
+  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  auto send = [&](int camera, int frame, bool break_paf) {
+    dds::DetectionsMessage m;
+    m.header.camera_id = camera;
+    m.header.frame_id = static_cast<uint64_t>(frame);
+    m.header.node_id = "test";
+    m.view = world.Frame(frame).detections[std::max(0, std::min(camera, 1))];
+    auto wire = dds::ToWire(m);
+    if (break_paf) wire->pafs._buffer[0].rows += 3;  // sizes no longer match the candidates
+    writer.WriteStamped(*wire);
+  };
+  for (int f = 0; f < 12; ++f) {
+    send(0, f, false);
+    send(1, f, false);
+    if (f == 3) send(0, 4, true);   // malformed
+    if (f == 5) send(7, 5, false);  // a camera the rig does not have
+    if (f == 8) send(1, 2, false);  // long done: out of order
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  fusion.join();
+  EXPECT_EQ(summary.frames, 12);
+  EXPECT_EQ(summary.malformed, 2);
+  ASSERT_EQ(summary.cameras.size(), 2u);
+  EXPECT_EQ(summary.cameras[1].late, 1);
+  EXPECT_EQ(summary.cameras[0].received, 12);
+  EXPECT_EQ(summary.cameras[1].received, 12);
+}
+
+}  // namespace
+}  // namespace tcap
