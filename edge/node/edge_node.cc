@@ -38,6 +38,17 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   dds::Writer<tcap_BodyDetections> detections_writer(participant, detections_topic);
   dds::Writer<tcap_NodeHealth> health_writer(participant, health_topic);
   dds::Reader<tcap_Skeletons> skeletons_reader(participant, skeletons_topic);
+  dds::Topic<tcap_VisibilityMask> masks_topic(participant);
+  dds::Reader<tcap_VisibilityMask> masks_reader(participant, masks_topic);
+  // Skeletons and this camera's masks come back from fusion; the RoI and occupancy stages
+  // (issues 5 and 6) will use them, for now they are received and counted.
+  auto take_feedback = [&] {
+    summary.skeletons_received +=
+        static_cast<int64_t>(skeletons_reader.Take([](const tcap_Skeletons&, const dds_sample_info_t&) {}));
+    masks_reader.Take([&](const tcap_VisibilityMask& mask, const dds_sample_info_t&) {
+      if (mask.header.camera_id == options_.camera_index) ++summary.masks_received;
+    });
+  };
 
   dds::Header header;
   header.camera_id = options_.camera_index;
@@ -82,6 +93,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     report.stages.push_back({"publish", s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
     report.dropped = static_cast<uint64_t>(summary.dropped);
     report.counters.push_back({"skeletons_received", static_cast<uint64_t>(summary.skeletons_received)});
+    report.counters.push_back({"masks_received", static_cast<uint64_t>(summary.masks_received)});
     auto wire = dds::ToWire(report);
     health_writer.WriteStamped(*wire);
   };
@@ -99,7 +111,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     if (detections_writer.WriteStamped(*wire)) ++summary.published;
     else ++summary.dropped;
     publish.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    summary.skeletons_received += static_cast<int64_t>(skeletons_reader.Take([](const tcap_Skeletons&, const dds_sample_info_t&) {}));
+    take_feedback();
     if (Clock::now() >= next_health) {
       report_health(static_cast<uint64_t>(f));
       next_health += std::chrono::seconds(1);
@@ -107,7 +119,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   }
   report_health(static_cast<uint64_t>(std::max(last, 0)));
   detections_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
-  summary.skeletons_received += static_cast<int64_t>(skeletons_reader.Take([](const tcap_Skeletons&, const dds_sample_info_t&) {}));
+  take_feedback();
   const LatencySummary s = publish.Summary();
   summary.publish_p50_ms = s.p50;
   summary.publish_max_ms = s.max;

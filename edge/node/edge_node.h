@@ -39,13 +39,14 @@ struct EdgeRunSummary {
   int64_t published = 0;       ///< detection samples written
   int64_t dropped = 0;         ///< samples the transport refused (reliable writer full)
   int64_t skeletons_received = 0;
+  int64_t masks_received = 0;  ///< visibility masks for this camera
   double publish_p50_ms = 0, publish_max_ms = 0;  ///< ToWire + write per sample
 };
 
 /// Publishes one camera's detections frame by frame at `fps` (capture time = start +
 /// frame / fps), its calibration once (transient-local, for late joiners), and a health
-/// report every second; counts the skeletons the fusion node sends back. Stops at the end
-/// of the source or when `stop` becomes true.
+/// report every second; takes the skeletons and this camera's visibility masks that the
+/// fusion node sends back. Stops at the end of the source or when `stop` becomes true.
 class EdgeNode {
  public:
   /// @throws std::invalid_argument on invalid options or a camera index outside the rig.
