@@ -20,8 +20,7 @@
 #include "common/io/keypoints3d_io.h"
 #include "fusion/association/four_d_associator.h"
 #include "orchestration/replay.h"
-
-extern char** environ;
+#include "tests/orchestration/process_test_util.h"
 
 namespace tcap {
 namespace {
@@ -29,33 +28,8 @@ namespace {
 const std::string kShelf = std::string(TCAP_SHARED_DIR) + "/data/shelf";
 const std::string kBin = TCAP_BIN_DIR;
 
-/// Starts a program with its stdout and stderr sent to `log`.
-pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
-}
-
-/// Waits for a process; kills it after `timeout`. Returns its exit code (-1 if killed).
-int WaitFor(pid_t pid, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < end) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return -1;
-}
+using testing_process::SpawnLogged;
+using testing_process::WaitExit;
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path);
@@ -79,7 +53,7 @@ Cluster StartCluster(const std::string& name, int domain_base, double fps, doubl
   std::filesystem::create_directories(c.dir);
   const std::string domain = std::to_string(domain_base + getpid() % 15);
   const std::string calibration = kShelf + "/calibration.json";
-  c.fusion = Spawn({kBin + "/tcap-fusion", "--calibration", calibration, "--out", (c.dir / "out").string(), "--frames",
+  c.fusion = SpawnLogged({kBin + "/tcap-fusion", "--calibration", calibration, "--out", (c.dir / "out").string(), "--frames",
                     "301", "--deadline-ms", std::to_string(deadline_ms), "--idle-timeout", "10", "--record",
                     (c.dir / "run.tcaprec").string(), "--domain", domain},
                    (c.dir / "fusion.log").string());
@@ -87,7 +61,7 @@ Cluster StartCluster(const std::string& name, int domain_base, double fps, doubl
   const std::string start_ns =
       std::to_string(std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count());
   for (int cam = 0; cam < 5; ++cam)
-    c.edges.push_back(Spawn({kBin + "/tcap-edge", "--camera", std::to_string(cam), "--calibration", calibration,
+    c.edges.push_back(SpawnLogged({kBin + "/tcap-edge", "--camera", std::to_string(cam), "--calibration", calibration,
                              "--detections", kShelf + "/detection", "--fps", std::to_string(fps), "--start-at-ns",
                              start_ns, "--domain", domain},
                             (c.dir / ("edge" + std::to_string(cam) + ".log")).string()));
@@ -113,8 +87,8 @@ double MaxDifference(const std::vector<std::vector<Skeleton3D>>& a, const std::v
 TEST(ClusterDds, ShelfOverDdsEqualsTheOfflinePipelineAndItsRecordingReplaysExactly) {
   Cluster c = StartCluster("equal", 201, 100, 1000);
   ASSERT_GT(c.fusion, 0);
-  for (pid_t e : c.edges) EXPECT_EQ(WaitFor(e, std::chrono::seconds(90)), 0);
-  ASSERT_EQ(WaitFor(c.fusion, std::chrono::seconds(60)), 0) << Slurp((c.dir / "fusion.log").string());
+  for (pid_t e : c.edges) EXPECT_EQ(WaitExit(e, std::chrono::seconds(90)), 0);
+  ASSERT_EQ(WaitExit(c.fusion, std::chrono::seconds(60)), 0) << Slurp((c.dir / "fusion.log").string());
   const std::string log = Slurp((c.dir / "fusion.log").string());
   EXPECT_NE(log.find("301 frames (301 complete)"), std::string::npos) << log;
 
@@ -145,10 +119,12 @@ TEST(ClusterDds, AKilledEdgeCostsOnlyItsViewsAndEveryFrameStillComesOut) {
   std::this_thread::sleep_for(std::chrono::seconds(5));  // 3 s to the common start, then ~100 frames
   kill(c.edges[2], SIGKILL);
   for (size_t e = 0; e < c.edges.size(); ++e) {
-    const int rc = WaitFor(c.edges[e], std::chrono::seconds(60));
-    if (e != 2) EXPECT_EQ(rc, 0) << "edge " << e;
+    const int rc = WaitExit(c.edges[e], std::chrono::seconds(60));
+    if (e != 2) {
+      EXPECT_EQ(rc, 0) << "edge " << e;
+    }
   }
-  ASSERT_EQ(WaitFor(c.fusion, std::chrono::seconds(60)), 0) << Slurp((c.dir / "fusion.log").string());
+  ASSERT_EQ(WaitExit(c.fusion, std::chrono::seconds(60)), 0) << Slurp((c.dir / "fusion.log").string());
   const std::string log = Slurp((c.dir / "fusion.log").string());
   EXPECT_NE(log.find("301 frames"), std::string::npos) << log;
   const auto live = ReadOutput(c.dir / "out" / "keypoints3d");

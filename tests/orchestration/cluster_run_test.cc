@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-extern char** environ;
+#include "tests/orchestration/process_test_util.h"
 
 namespace tcap {
 namespace {
@@ -37,19 +37,9 @@ ClusterProcess StartCluster(const std::string& name, int domain_base) {
                                     << "rig: {synthetic: {cameras: 4, people: 2, seed: 5}}\n"
                                     << "fusion: {deadline_ms: 100, metrics: ''}\n"
                                     << "dds: {domain: " << r.domain << ", config: loopback}\n";
-  const std::string log = (r.dir / "cluster.log").string();
-  std::vector<std::string> args = {kBin + "/tcap", "cluster", "--config", (r.dir / "rig.yaml").string(), "--out",
-                                   (r.dir / "out").string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  r.pid = -1;
-  posix_spawn(&r.pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  r.pid = testing_process::SpawnLogged({kBin + "/tcap", "cluster", "--config", (r.dir / "rig.yaml").string(), "--out",
+                                        (r.dir / "out").string()},
+                                       (r.dir / "cluster.log").string());
   return r;
 }
 
@@ -57,18 +47,6 @@ ClusterProcess StartCluster(const std::string& name, int domain_base) {
 void KillNode(const ClusterProcess& r, const std::string& program_and_args) {
   const std::string cmd = "pkill -KILL -f '" + program_and_args + ".*--domain " + std::to_string(r.domain) + "( |$)'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-}
-
-int Wait(pid_t pid, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (std::chrono::steady_clock::now() < end) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  kill(pid, SIGTERM);
-  waitpid(pid, &status, 0);
-  return -1;
 }
 
 nlohmann::json Node(const nlohmann::json& summary, const std::string& name) {
@@ -82,7 +60,7 @@ TEST(ClusterRun, AKilledEdgeIsRestartedAndRejoins) {
   ASSERT_GT(r.pid, 0);
   std::this_thread::sleep_for(std::chrono::seconds(5));  // 3 s to the start, then ~50 frames
   KillNode(r, "tcap-edge --camera 2 ");
-  ASSERT_EQ(Wait(r.pid, std::chrono::seconds(90)), 0);
+  ASSERT_EQ(testing_process::WaitExit(r.pid, std::chrono::seconds(90)), 0);
   std::ifstream in(r.dir / "out" / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
   EXPECT_EQ(Node(summary, "edge-2")["restarts"], 1);
@@ -100,7 +78,7 @@ TEST(ClusterRun, AKilledFusionIsRestartedAndTheEdgesCarryOn) {
   ASSERT_GT(r.pid, 0);
   std::this_thread::sleep_for(std::chrono::seconds(5));
   KillNode(r, "tcap-fusion ");
-  ASSERT_EQ(Wait(r.pid, std::chrono::seconds(90)), 0);
+  ASSERT_EQ(testing_process::WaitExit(r.pid, std::chrono::seconds(90)), 0);
   std::ifstream in(r.dir / "out" / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
   EXPECT_EQ(Node(summary, "fusion")["restarts"], 1);

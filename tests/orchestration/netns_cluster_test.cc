@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-extern char** environ;
+#include "tests/orchestration/process_test_util.h"
 
 namespace tcap {
 namespace {
@@ -51,7 +51,9 @@ class NetnsCluster : public ::testing::Test {
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override {
-    for (pid_t p : pids_) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+    for (pid_t p : pids_) {  // only children still running: a reaped pid may be reused
+      if (p > 0 && waitpid(p, nullptr, WNOHANG) == 0) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+    }
     for (const auto& ns : made_) Sh("ip netns del " + ns);
     if (!dir_.empty()) std::filesystem::remove_all(dir_);
   }
@@ -64,28 +66,9 @@ class NetnsCluster : public ::testing::Test {
   pid_t SpawnIn(int host, std::vector<std::string> args, const std::string& log) {
     args.insert(args.begin(), {"/usr/sbin/ip", "netns", "exec", Host(host)});
     if (!std::filesystem::exists(args[0])) args[0] = "/sbin/ip";
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = -1;
-    posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
+    const pid_t pid = testing_process::SpawnLogged(std::move(args), log);
     pids_.push_back(pid);
     return pid;
-  }
-
-  static int Wait(pid_t pid, std::chrono::seconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return -2;
   }
 
   std::string tag_, hub_;
@@ -120,8 +103,8 @@ TEST_F(NetnsCluster, EightEdgesOnTheirOwnHostsOverUnicastSurviveALinkCut) {
   std::this_thread::sleep_for(std::chrono::seconds(2));
   ASSERT_TRUE(Sh("ip -n " + hub_ + " link set " + Veth(4) + " up"));
 
-  for (pid_t e : edges) Wait(e, std::chrono::seconds(60));
-  ASSERT_EQ(Wait(fusion_pid, std::chrono::seconds(60)), 0);
+  for (pid_t e : edges) testing_process::WaitExit(e, std::chrono::seconds(60));
+  ASSERT_EQ(testing_process::WaitExit(fusion_pid, std::chrono::seconds(60)), 0);
   std::ifstream in(dir_ / "fusion.json");
   ASSERT_TRUE(in) << "fusion wrote no summary";
   const nlohmann::json s = nlohmann::json::parse(in);
