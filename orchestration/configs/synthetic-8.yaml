@@ -17,7 +17,7 @@ cameras:
 fusion:
   host: capture-a
   deadline_ms: 30
-  metrics: 0.0.0.0:9464
+  metrics: 127.0.0.1:9464
 dds:
   domain: 0
   config: lan-unicast
