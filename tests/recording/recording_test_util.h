@@ -2,6 +2,7 @@
 /// @file Helpers shared by the recording tests: a scratch folder, the Shelf data loaded
 /// once, recordings written from it, byte-level file surgery and bit-exact comparisons.
 
+#include "tests/common/io_test_util.h"
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -22,29 +23,8 @@
 
 namespace tcap::testing_rec {
 
-/// A fresh folder under the system temp dir, removed with its contents on destruction.
-class ScratchDir {
- public:
-  ScratchDir() {
-    static std::atomic<int> counter{0};
-    root_ = std::filesystem::temp_directory_path() /
-            ("tcap_rec_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::remove_all(root_);
-    std::filesystem::create_directories(root_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(root_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  /// Absolute path of `name` inside the folder.
-  std::string Path(const std::string& name) const { return (root_ / name).string(); }
-
- private:
-  std::filesystem::path root_;
-};
+/// Scratch folders: the one helper of the I/O tests.
+using testing_io::ScratchDir;
 
 /// The Shelf rig and its 301 x 5 detections, loaded once per test binary (the load is the
 /// slowest part of these tests).
