@@ -55,12 +55,7 @@ void ValidateDetections(const DetectionsMessage& m) {
                            std::to_string(m.header.frame_id) + ")";
   const SkeletonLayout& layout = RequireLayout(m.layout, type);
   const auto& cands = m.view.candidates;
-  if (static_cast<int>(cands.size()) != layout.joint_count())
-    Malformed(type, "joints: " + std::to_string(cands.size()) + " candidate lists for the " +
-                        std::to_string(layout.joint_count()) + " joints of " + layout.name);
-  if (static_cast<int>(m.view.pafs.size()) != layout.limb_count())
-    Malformed(type, "pafs: " + std::to_string(m.view.pafs.size()) + " matrices for the " +
-                        std::to_string(layout.limb_count()) + " limbs of " + layout.name);
+  if (const auto error = DetectionsShapeError(m.view, layout)) Malformed(type, *error);
   if (m.tau_person_ids.size() > kMaxPersons) Malformed(type, "tau_person_ids: too many persons");
   if (!m.tau.empty() && m.tau.size() != cands.size())
     Malformed(type, "tau: " + std::to_string(m.tau.size()) + " joints, expected " + std::to_string(cands.size()));
@@ -82,15 +77,8 @@ void ValidateDetections(const DetectionsMessage& m) {
       for (const float t : tau) CheckFinite(t, type, field + " tau");
     }
   }
-  for (size_t k = 0; k < m.view.pafs.size(); ++k) {
-    const auto& paf = m.view.pafs[k];
-    const auto [a, b] = layout.limbs[k];
-    if (static_cast<size_t>(paf.rows()) != cands[a].size() || static_cast<size_t>(paf.cols()) != cands[b].size())
-      Malformed(type, Where("paf", k) + ": " + std::to_string(paf.rows()) + "x" + std::to_string(paf.cols()) +
-                          ", expected " + std::to_string(cands[a].size()) + "x" + std::to_string(cands[b].size()) +
-                          " (candidates of joints " + std::to_string(a) + " and " + std::to_string(b) + ")");
-    if (!paf.allFinite()) Malformed(type, Where("paf", k) + " has non-finite values");
-  }
+  for (size_t k = 0; k < m.view.pafs.size(); ++k)
+    if (!m.view.pafs[k].allFinite()) Malformed(type, Where("paf", k) + " has non-finite values");
 }
 
 Owned<tcap_BodyDetections> ToWire(const DetectionsMessage& m) {

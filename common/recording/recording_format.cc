@@ -72,28 +72,6 @@ SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& w
   return layout;
 }
 
-void CheckViewDetectionsShape(const ViewDetections& detections, const SkeletonLayout& layout) {
-  if (static_cast<int>(detections.candidates.size()) != layout.joint_count()) {
-    throw std::invalid_argument("detections have " + Count(detections.candidates.size()) + " candidate lists, layout " +
-                                layout.name + " has " + std::to_string(layout.joint_count()) + " joints");
-  }
-  if (static_cast<int>(detections.pafs.size()) != layout.limb_count()) {
-    throw std::invalid_argument("detections have " + Count(detections.pafs.size()) + " PAF matrices, layout " +
-                                layout.name + " has " + std::to_string(layout.limb_count()) + " limbs");
-  }
-  for (int k = 0; k < layout.limb_count(); ++k) {
-    const auto [a, b] = layout.limbs[k];
-    const Eigen::MatrixXd& m = detections.pafs[k];
-    if (m.rows() != static_cast<Eigen::Index>(detections.candidates[a].size()) ||
-        m.cols() != static_cast<Eigen::Index>(detections.candidates[b].size())) {
-      throw std::invalid_argument(
-          "PAF " + std::to_string(k) + " (" + layout.joint_names[a] + "-" + layout.joint_names[b] + ") is " +
-          std::to_string(m.rows()) + "x" + std::to_string(m.cols()) + " but its joints have " +
-          Count(detections.candidates[a].size()) + " and " + Count(detections.candidates[b].size()) + " candidates");
-    }
-  }
-}
-
 void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out) {
   out->clear_joints();
   out->clear_pafs();

@@ -40,11 +40,6 @@ void LayoutToProto(const SkeletonLayout& layout, recording::Layout* out);
 /// when the stored layout is inconsistent (SkeletonLayout::Validate()).
 SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& where);
 
-/// Checks that `detections` is shaped for `layout`: one candidate list per joint, one PAF
-/// per limb, each PAF (candidates of limb end a) x (candidates of end b). Values are not
-/// judged (a recording keeps what the detector said); the shape is what consumers index by.
-/// @throws std::invalid_argument naming the joint or limb and the sizes found.
-void CheckViewDetectionsShape(const ViewDetections& detections, const SkeletonLayout& layout);
 /// Fills `out`'s joints and pafs from `detections` (other fields untouched). Doubles are
 /// copied bit for bit; ViewDetections carries no occupancy prior, so tau stays empty.
 void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out);

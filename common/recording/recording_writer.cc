@@ -134,7 +134,7 @@ void RecordingWriter::Append(int camera_index, std::int64_t frame_id, std::int64
     throw std::invalid_argument(path_ + ": camera index " + std::to_string(camera_index) + " is outside the rig of " +
                                 std::to_string(cameras_.size()) + " cameras");
   }
-  CheckViewDetectionsShape(detections, layout_);
+  if (const auto error = DetectionsShapeError(detections, layout_)) throw std::invalid_argument(*error);
   recording::Record record;
   recording::BodyDetections* sample = record.mutable_body_detections();
   sample->set_camera_index(static_cast<std::uint32_t>(camera_index));

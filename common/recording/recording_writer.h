@@ -55,7 +55,7 @@ class RecordingWriter {
   /// Appends the body detections of camera `camera_index` for frame `frame_id`, captured
   /// at `capture_time_ns` and sent by the edge at `send_time_ns` (ns since the Unix epoch).
   /// @throws std::invalid_argument (nothing written) for a camera index outside the rig or
-  /// detections not shaped for the layout (CheckViewDetectionsShape); std::logic_error
+  /// detections not shaped for the layout (DetectionsShapeError); std::logic_error
   /// when no file is open; IoError when the write fails (the writer then refuses further
   /// appends: the file ends with at most one partial record, which readers skip).
   void Append(int camera_index, std::int64_t frame_id, std::int64_t capture_time_ns, std::int64_t send_time_ns,

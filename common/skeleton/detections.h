@@ -2,7 +2,11 @@
 /// @file 2D body detections of one frame: per-joint candidates and limb (PAF) scores.
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include "common/skeleton/layout.h"
 
 namespace tcap {
 
@@ -28,6 +32,11 @@ struct ViewDetections {
     return d;
   }
 };
+
+/// Why `detections` do not fit `layout` (one candidate list per joint, one PAF matrix per
+/// limb, each PAF sized by its joints' candidate counts), or nothing when they do. The one
+/// shape check of detections: the association graph, frame assembly and recordings use it.
+std::optional<std::string> DetectionsShapeError(const ViewDetections& detections, const SkeletonLayout& layout);
 
 /// All views of one frame, indexed like the camera rig.
 using FrameDetections = std::vector<ViewDetections>;

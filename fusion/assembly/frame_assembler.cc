@@ -25,16 +25,11 @@ FrameAssembler::FrameAssembler(const FrameAssemblerOptions& options, const Skele
 
 namespace {
 
-bool ShapedFor(const ViewDetections& d, const SkeletonLayout& layout) {
-  if (static_cast<int>(d.candidates.size()) != layout.joint_count() ||
-      static_cast<int>(d.pafs.size()) != layout.limb_count())
-    return false;
-  for (int k = 0; k < layout.limb_count(); ++k) {
-    const auto [a, b] = layout.limbs[k];
-    if (d.pafs[k].rows() != static_cast<Eigen::Index>(d.candidates[a].size()) ||
-        d.pafs[k].cols() != static_cast<Eigen::Index>(d.candidates[b].size()) || !d.pafs[k].allFinite())
-      return false;
-  }
+/// Shaped for the layout, and every number finite (a sample off the wire can be anything).
+bool Acceptable(const ViewDetections& d, const SkeletonLayout& layout) {
+  if (DetectionsShapeError(d, layout)) return false;
+  for (const Eigen::MatrixXd& paf : d.pafs)
+    if (!paf.allFinite()) return false;
   for (const auto& joint : d.candidates)
     for (const JointCandidate& c : joint)
       if (!c.pixel.allFinite() || !std::isfinite(c.score)) return false;
@@ -50,7 +45,7 @@ SampleVerdict FrameAssembler::Add(int camera, int64_t frame_id, ViewDetections d
     ++cam.late;
     return SampleVerdict::kLate;
   }
-  if (!ShapedFor(detections, *layout_)) {
+  if (!Acceptable(detections, *layout_)) {
     ++cam.rejected;
     return SampleVerdict::kMalformed;
   }

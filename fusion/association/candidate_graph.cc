@@ -37,22 +37,7 @@ CandidateGraph::CandidateGraph(const std::vector<Camera>& cameras, const Skeleto
   for (size_t v = 0; v < frame.size(); ++v) {
     const ViewDetections& det = frame[v];
     const std::string where = "view " + std::to_string(v) + " (camera '" + cameras[v].name() + "'): ";
-    if (static_cast<int>(det.candidates.size()) != layout.joint_count())
-      throw std::invalid_argument(where + "expected " + std::to_string(layout.joint_count()) + " joints of layout " +
-                                  layout.name + ", got " + std::to_string(det.candidates.size()));
-    if (static_cast<int>(det.pafs.size()) != layout.limb_count())
-      throw std::invalid_argument(where + "expected " + std::to_string(layout.limb_count()) + " PAF matrices, got " +
-                                  std::to_string(det.pafs.size()));
-    for (int k = 0; k < layout.limb_count(); ++k) {
-      const auto [a, b] = layout.limbs[k];
-      const auto& m = det.pafs[k];
-      if (m.rows() != static_cast<Eigen::Index>(det.candidates[a].size()) ||
-          m.cols() != static_cast<Eigen::Index>(det.candidates[b].size()))
-        throw std::invalid_argument(where + "PAF " + std::to_string(k) + " is " + std::to_string(m.rows()) + "x" +
-                                    std::to_string(m.cols()) + " but joints " + std::to_string(a) + " and " +
-                                    std::to_string(b) + " have " + std::to_string(det.candidates[a].size()) + " and " +
-                                    std::to_string(det.candidates[b].size()) + " candidates");
-    }
+    if (const auto error = DetectionsShapeError(det, layout)) throw std::invalid_argument(where + *error);
     pafs_[v] = &det.pafs;
     views_[v].resize(layout.joint_count());
     for (int j = 0; j < layout.joint_count(); ++j) {

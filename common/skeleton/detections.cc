@@ -1,0 +1,25 @@
+#include "common/skeleton/detections.h"
+
+namespace tcap {
+
+std::optional<std::string> DetectionsShapeError(const ViewDetections& d, const SkeletonLayout& layout) {
+  if (static_cast<int>(d.candidates.size()) != layout.joint_count())
+    return std::to_string(d.candidates.size()) + " candidate lists, but layout " + layout.name + " has " +
+           std::to_string(layout.joint_count()) + " joints";
+  if (static_cast<int>(d.pafs.size()) != layout.limb_count())
+    return std::to_string(d.pafs.size()) + " PAF matrices, but layout " + layout.name + " has " +
+           std::to_string(layout.limb_count()) + " PAF pairs";
+  for (int k = 0; k < layout.limb_count(); ++k) {
+    const auto [a, b] = layout.limbs[k];
+    const Eigen::MatrixXd& m = d.pafs[k];
+    if (m.rows() != static_cast<Eigen::Index>(d.candidates[a].size()) ||
+        m.cols() != static_cast<Eigen::Index>(d.candidates[b].size()))
+      return "PAF " + std::to_string(k) + " (" + layout.joint_names[a] + "-" + layout.joint_names[b] + ") is " +
+             std::to_string(m.rows()) + "x" + std::to_string(m.cols()) + " but its joints have " +
+             std::to_string(d.candidates[a].size()) + " and " + std::to_string(d.candidates[b].size()) +
+             " candidates";
+  }
+  return std::nullopt;
+}
+
+}  // namespace tcap
