@@ -5,6 +5,7 @@
 
 #include "orchestration/bench_association.h"
 #include "orchestration/bench_transport.h"
+#include "orchestration/dds_args.h"
 #include "orchestration/eval_shelf.h"
 #include "orchestration/cluster_render.h"
 #include "orchestration/cluster_run.h"
@@ -103,10 +104,7 @@ int RunCli(int argc, char** argv) {
   monitor_cmd->add_flag("--once", monitor.once, "Print the table once and exit (1 if no node reported)");
   monitor_cmd->add_option("--wait", monitor.wait_s, "With --once: longest wait for reports (s)")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
-  monitor_cmd->add_option("--domain", monitor.dds.domain, "DDS domain id")->capture_default_str();
-  monitor_cmd->add_option("--dds-config", monitor.dds.config, "loopback, lan-unicast or a Cyclone XML file")
-      ->capture_default_str();
-  monitor_cmd->add_option("--peers", monitor.dds.peers, "Unicast peers for lan-unicast (comma separated)");
+  AddDdsFlags(*monitor_cmd, &monitor.dds);
 
   CLI11_PARSE(app, argc, argv);
   if (monitor_cmd->parsed()) return RunMonitor(monitor, std::cout, std::cerr);

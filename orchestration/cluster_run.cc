@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -21,9 +20,6 @@
 
 namespace tcap {
 namespace {
-
-std::atomic<bool> g_cluster_stop{false};
-void OnClusterSignal(int) { g_cluster_stop = true; }
 
 std::string BinDir(const ClusterRunArgs& args) {
   if (!args.bin_dir.empty()) return args.bin_dir;
@@ -108,8 +104,7 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
                                  (std::chrono::system_clock::now() + std::chrono::seconds(3)).time_since_epoch())
                                  .count();
   Supervisor supervisor;
-  std::signal(SIGINT, OnClusterSignal);
-  std::signal(SIGTERM, OnClusterSignal);
+  const std::atomic<bool>& stop = StopOnSignals();
   try {
     for (ProcessSpec& spec : ClusterProcesses(config, args, start_ns)) supervisor.Start(std::move(spec));
   } catch (const std::exception& e) {
@@ -130,7 +125,7 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
   }
   HealthTable table;
   auto next_draw = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-  while (!g_cluster_stop && !supervisor.processes()[0].finished) {
+  while (!stop && !supervisor.processes()[0].finished) {
     supervisor.Poll();
     if (live_table) {
       health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
@@ -172,7 +167,7 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
                          cam.value("late", 0), cam.value("missing", 0));
   }
   out << "summary: " << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
-  return g_cluster_stop ? 130 : (supervisor.processes()[0].last_exit_code == 0 ? 0 : 1);
+  return stop ? 130 : (supervisor.processes()[0].last_exit_code == 0 ? 0 : 1);
 }
 
 }  // namespace tcap

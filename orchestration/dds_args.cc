@@ -1,5 +1,7 @@
 #include "orchestration/dds_args.h"
 
+#include <csignal>
+
 #include "common/dds/config.h"
 
 namespace tcap {
@@ -12,6 +14,23 @@ dds::ParticipantOptions ParticipantFrom(const DdsArgs& args) {
   else
     o.config = args.config;
   return o;
+}
+
+void AddDdsFlags(CLI::App& app, DdsArgs* args) {
+  app.add_option("--domain", args->domain, "DDS domain id")->capture_default_str();
+  app.add_option("--dds-config", args->config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
+  app.add_option("--peers", args->peers, "Unicast peers for lan-unicast (comma separated)");
+}
+
+namespace {
+std::atomic<bool> g_stop_requested{false};
+void OnStopSignal(int) { g_stop_requested = true; }
+}  // namespace
+
+const std::atomic<bool>& StopOnSignals() {
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  return g_stop_requested;
 }
 
 }  // namespace tcap

@@ -1,7 +1,10 @@
 #pragma once
-/// @file The DDS transport arguments every tcap command shares (--domain, --dds-config,
-/// --peers), and their one translation into participant options.
+/// @file What every long-running tcap command shares: the DDS transport arguments
+/// (--domain, --dds-config, --peers) and their one translation into participant options,
+/// and the clean stop on SIGINT/SIGTERM.
 
+#include <CLI/CLI.hpp>
+#include <atomic>
 #include <string>
 
 #include "common/dds/participant.h"
@@ -19,5 +22,12 @@ struct DdsArgs {
 /// `peers`), anything else passed on as inline XML or a file path (see ParticipantOptions).
 /// @throws std::invalid_argument for lan-unicast with a missing or malformed peer list.
 dds::ParticipantOptions ParticipantFrom(const DdsArgs& args);
+
+/// Adds --domain, --dds-config and --peers to a command line parser.
+void AddDdsFlags(CLI::App& app, DdsArgs* args);
+
+/// Makes SIGINT and SIGTERM set the returned flag (a command then finishes its frame and
+/// stops cleanly instead of dying mid-write). One flag for the process.
+const std::atomic<bool>& StopOnSignals();
 
 }  // namespace tcap

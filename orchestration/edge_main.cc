@@ -16,9 +16,7 @@ int main(int argc, char** argv) {
   app.add_option("--last-frame", args.last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();
   app.add_option("--start-at-ns", args.start_wall_ns,
                  "Wall-clock capture time of the first frame, ns since the epoch (same for every edge of a rig)");
-  app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
-  app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
-  app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");
+  tcap::AddDdsFlags(app, &args.dds);
   tcap::AddSyntheticRigFlags(app, &args.synthetic);
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);

@@ -24,9 +24,7 @@ int main(int argc, char** argv) {
                      std::string(tcap::kDefaultMetricsAddress) + "; port 0: off)")
       ->expected(0, 1)
       ->default_str(std::string(tcap::kDefaultMetricsAddress));
-  app.add_option("--domain", args.dds.domain, "DDS domain id")->capture_default_str();
-  app.add_option("--dds-config", args.dds.config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
-  app.add_option("--peers", args.dds.peers, "Unicast peers for lan-unicast (comma separated)");
+  tcap::AddDdsFlags(app, &args.dds);
   tcap::AddSyntheticRigFlags(app, &args.synthetic);
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);

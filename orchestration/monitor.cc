@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <csignal>
 #include <iostream>
 #include <optional>
 #include <vector>
@@ -101,8 +100,6 @@ std::string HealthTable::Render(Clock::time_point now) const {
 
 namespace {
 
-std::atomic<bool> g_monitor_stop{false};
-void OnMonitorSignal(int) { g_monitor_stop = true; }
 
 /// One report period of the nodes (they publish health once a second).
 constexpr std::chrono::seconds kReportPeriod{1};
@@ -110,9 +107,7 @@ constexpr std::chrono::seconds kReportPeriod{1};
 }  // namespace
 
 int RunMonitor(const MonitorArgs& args, std::ostream& out, std::ostream& err) {
-  std::signal(SIGINT, OnMonitorSignal);
-  std::signal(SIGTERM, OnMonitorSignal);
-  return RunMonitor(args, out, err, g_monitor_stop);
+  return RunMonitor(args, out, err, StopOnSignals());
 }
 
 int RunMonitor(const MonitorArgs& args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop) {

@@ -1,7 +1,6 @@
 #include "orchestration/node_commands.h"
 
 #include <atomic>
-#include <csignal>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,16 +12,6 @@
 
 namespace tcap {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-void OnSignal(int) { g_stop = true; }
-
-/// SIGINT/SIGTERM end the run cleanly: the node finishes its frame and flushes.
-void InstallSignalHandlers() {
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-}
 
 /// Writes `summary` to `path` when one was asked for.
 void WriteSummary(const std::string& path, const nlohmann::json& summary) {
@@ -70,9 +59,8 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     options.last_frame = args.last_frame;
     options.start_wall_ns = args.start_wall_ns;
     options.dds = ParticipantFrom(args.dds);
-    InstallSignalHandlers();
     EdgeNode node(options, cameras[index], std::move(frames));
-    const EdgeRunSummary s = node.Run(g_stop);
+    const EdgeRunSummary s = node.Run(StopOnSignals());
     out << fmt::format("tcap-edge {}: published {} samples, dropped {}, publish p50 {:.3f} ms max {:.3f} ms, "
                        "{} skeleton samples received\n",
                        args.camera, s.published, s.dropped, s.publish_p50_ms, s.publish_max_ms, s.skeletons_received);
@@ -103,9 +91,8 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     options.assembly.deadline_ms = args.deadline_ms;
     options.association.frame_rate_hz = args.fps;
     options.dds = ParticipantFrom(args.dds);
-    InstallSignalHandlers();
     FusionNode node(options, cameras);
-    const FusionRunSummary s = node.Run(g_stop);
+    const FusionRunSummary s = node.Run(StopOnSignals());
     out << fmt::format("tcap-fusion: {} frames ({} complete), {} malformed samples, processing p50 {:.3f} ms "
                        "max {:.3f} ms, capture-to-skeletons p50 {:.3f} ms p99 {:.3f} ms\n",
                        s.frames, s.complete_frames, s.malformed, s.processing_p50_ms, s.processing_max_ms,
