@@ -1,6 +1,5 @@
 #include "orchestration/cluster_run.h"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -14,7 +13,6 @@
 
 #include "common/dds/convert.h"
 #include "common/dds/topics.h"
-#include "common/io/io_error.h"
 #include "orchestration/dds_args.h"
 #include "orchestration/monitor.h"
 

@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "common/io/io_error.h"
 #include "common/io/keypoints3d_io.h"
 #include "fusion/association/four_d_associator.h"
 #include "orchestration/recorded_sequence.h"
