@@ -70,6 +70,27 @@ bool Camera::Project(const Eigen::Vector3d& world_point, Eigen::Vector2d* pixel)
   return true;
 }
 
+bool Camera::Project(const Eigen::Vector3d& world_point, Eigen::Vector2d* pixel,
+                     Eigen::Matrix<double, 2, 3>* jacobian) const {
+  const Eigen::Vector3d c = R_ * world_point + t_;
+  if (c.z() <= 1e-3) return false;
+  const Eigen::Vector2d n = c.head<2>() / c.z();
+  *pixel = (K_ * Distort(n).homogeneous()).head<2>();
+  Eigen::Matrix<double, 2, 3> normalized_from_cam;
+  normalized_from_cam << 1.0 / c.z(), 0, -n.x() / c.z(), 0, 1.0 / c.z(), -n.y() / c.z();
+  Eigen::Matrix2d lens = Eigen::Matrix2d::Identity();
+  if (!distortion_.empty()) {
+    const double h = 1e-7;
+    for (int a = 0; a < 2; ++a) {
+      Eigen::Vector2d step = Eigen::Vector2d::Zero();
+      step(a) = h;
+      lens.col(a) = (Distort(n + step) - Distort(n - step)) / (2 * h);
+    }
+  }
+  *jacobian = K_.topLeftCorner<2, 2>() * lens * normalized_from_cam * R_;
+  return true;
+}
+
 Eigen::Vector2d Camera::Undistort(const Eigen::Vector2d& pixel) const {
   if (distortion_.empty()) return pixel;
   const Eigen::Vector2d distorted = (K_inv_ * pixel.homogeneous()).head<2>();

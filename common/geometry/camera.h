@@ -37,6 +37,9 @@ class Camera {
   /// Projects a world point to a (distorted) pixel. Returns false when the point is
   /// behind the camera (depth <= 1 mm); `pixel` is then left unchanged.
   bool Project(const Eigen::Vector3d& world_point, Eigen::Vector2d* pixel) const;
+  /// Project() plus d pixel / d world_point (2 x 3). The lens part of the derivative is
+  /// taken by central differences on the normalised image plane (exact for no distortion).
+  bool Project(const Eigen::Vector3d& world_point, Eigen::Vector2d* pixel, Eigen::Matrix<double, 2, 3>* jacobian) const;
   /// Removes lens distortion from a measured pixel (iterative inverse of the model).
   Eigen::Vector2d Undistort(const Eigen::Vector2d& pixel) const;
   /// The world ray through a measured pixel (distortion removed).

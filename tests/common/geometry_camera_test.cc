@@ -380,3 +380,29 @@ TEST(GeometryCameraTest, LookingAtPutsTheTargetOnTheOpticalAxisUpright) {
 
 }  // namespace
 }  // namespace tcap
+
+namespace tcap {
+namespace {
+
+TEST(GeometryCameraTest, ProjectionJacobianMatchesCentralDifferences) {
+  for (const auto& distortion : {std::vector<double>{}, kDistortion}) {
+    const Camera camera = LookAt("j", Eigen::Vector3d(4, 1, 2.5), Eigen::Vector3d(0, 0, 1), distortion);
+    const Eigen::Vector3d X(0.3, -0.4, 1.2);
+    Eigen::Vector2d pixel, plain;
+    Eigen::Matrix<double, 2, 3> jacobian;
+    ASSERT_TRUE(camera.Project(X, &pixel, &jacobian));
+    ASSERT_TRUE(camera.Project(X, &plain));
+    EXPECT_LT((pixel - plain).norm(), 1e-12);
+    for (int a = 0; a < 3; ++a) {
+      Eigen::Vector3d h = Eigen::Vector3d::Zero();
+      h(a) = 1e-6;
+      Eigen::Vector2d plus, minus;
+      camera.Project(X + h, &plus);
+      camera.Project(X - h, &minus);
+      EXPECT_LT((jacobian.col(a) - (plus - minus) / 2e-6).norm(), 1e-3) << "axis " << a;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tcap
