@@ -1,0 +1,60 @@
+#pragma once
+/// @file The two-stage fit of every tracked person of a frame, people in parallel, each
+/// warm-started from its own previous fit (persistent ids from the 4D association).
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "common/body_model/body_model.h"
+#include "common/geometry/camera.h"
+#include "common/parts/part_observation.h"
+#include "common/skeleton/detections.h"
+#include "fusion/fitting/fitting_options.h"
+#include "fusion/fitting/person_fitter.h"
+
+namespace tcap {
+
+/// One fitted person of a frame.
+struct FittedBody {
+  int id = -1;
+  BodyModelParams params;
+  double stage1_ms = 0.0;
+  double stage2_ms = 0.0;
+  int hand_views = 0;
+  int face_views = 0;
+};
+
+/// Fits the people of successive frames. Not thread-safe itself; it runs its own worker
+/// threads, one PersonFitter each.
+class TotalFitter {
+ public:
+  /// `model` must outlive the fitter.
+  /// @throws std::invalid_argument for invalid options, an empty rig or a model without BODY_25 keypoints.
+  TotalFitter(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options = {});
+  ~TotalFitter();
+
+  /// Fits every skeleton (BODY_25) with the part observations whose person_id equals its
+  /// id. Returns one FittedBody per skeleton, in the same order. People not seen for
+  /// `forget_after_frames` calls lose their warm start.
+  std::vector<FittedBody> Fit(const std::vector<Skeleton3D>& skeletons, const std::vector<PartObservation>& parts);
+
+  const FittingOptions& options() const { return options_; }
+  const BodyModel& model() const { return model_; }
+
+  static constexpr int forget_after_frames = 25;
+
+ private:
+  const BodyModel& model_;
+  std::vector<Camera> cameras_;
+  FittingOptions options_;
+  std::vector<std::unique_ptr<PersonFitter>> fitters_;  // one per worker
+  struct Memory {
+    BodyModelParams params;
+    int last_frame = 0;
+  };
+  std::map<int, Memory> previous_;
+  int frame_ = 0;
+};
+
+}  // namespace tcap
