@@ -1,9 +1,9 @@
-# fusion/: 4D association, tracking and (later) fitting. Plain algorithms: no DDS here.
+# fusion/: 4D association, tracking, two-stage fitting (Ceres), output writers. Plain algorithms: no DDS here.
 file(GLOB_RECURSE TCAP_FUSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/node/.*")
 add_library(tcap_fusion ${TCAP_FUSION_SOURCES})
 target_include_directories(tcap_fusion PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_fusion PUBLIC tcap_common)
+target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres PRIVATE nlohmann_json::nlohmann_json)
 
 # The fusion node: the same algorithms behind DDS.
 file(GLOB TCAP_FUSION_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/node/*.cc)

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "orchestration/bench_association.h"
+#include "orchestration/bench_total.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/dds_args.h"
 #include "orchestration/eval_shelf.h"
@@ -61,6 +62,20 @@ int RunCli(int argc, char** argv) {
 
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks that print timings");
   bench_cmd->require_subcommand(1);
+  BenchTotalArgs total;
+  CLI::App* bench_total = bench_cmd->add_subcommand(
+      "total", "Synthetic total capture end to end: MPJPE of body, head, hands, face; fitting ms per person");
+  bench_total->add_option("--scenario", total.scenario, "gestures (2 people, 6 cameras), interaction (4, 8), crowd (7, 8)")
+      ->capture_default_str();
+  bench_total->add_option("--seed", total.seed, "Seed of shapes and detector noise")->capture_default_str();
+  bench_total->add_option("--frames", total.frames, "Frames at 25 fps")->capture_default_str()->check(CLI::PositiveNumber);
+  bench_total->add_option("--mode", total.mode, "all (ablation: regression, keypoints, two-stage) or one of them")
+      ->capture_default_str();
+  bench_total->add_option("--threads", total.threads, "Fitting threads (1 = per-person timing on one core)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  bench_total->add_option("--smplx-model", total.smplx_model, "An official SMPL-X .npz instead of the built-in model")
+      ->check(CLI::ExistingFile);
+  bench_total->add_option("--out", total.out, "Write the two-stage fit as <out>/smpl/000000.json ...");
   BenchAssociationArgs bench;
   CLI::App* bench_assoc = bench_cmd->add_subcommand("association", "Per-frame cost of association + triangulation + tracking");
   bench_assoc->add_option("--calibration", bench.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
@@ -130,6 +145,7 @@ int RunCli(int argc, char** argv) {
     return RunCluster(cluster, std::cout, std::cerr);
   }
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
+  if (bench_total->parsed()) return RunBenchTotal(total, std::cout, std::cerr);
   if (bench_transport->parsed()) return RunBenchTransport(transport, std::cout, std::cerr);
   if (replay_cmd->parsed()) {
     if (replay.recording.empty() && replay.detections.empty()) {

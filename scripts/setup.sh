@@ -11,6 +11,7 @@ packages=(
   libprotobuf-dev protobuf-compiler
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
+  zlib1g-dev
 )
 
 missing=()

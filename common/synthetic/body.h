@@ -5,33 +5,9 @@
 
 #include <Eigen/Core>
 
-namespace tcap {
+#include "common/body_model/anthropometry.h"
 
-/// Segment proportions as fractions of stature H (Drillis & Contini 1966, as tabulated in
-/// Winter, "Biomechanics and Motor Control of Human Movement", Fig. 4.1). Heights are
-/// above the floor for an upright stance; lengths are joint-to-joint. The head and foot
-/// keypoint offsets are not in that table: they are set from typical adult head and foot
-/// dimensions so the OpenPose keypoints sit plausibly.
-struct BodyProportions {
-  static constexpr double kShoulderHeight = 0.818;  ///< acromion height
-  static constexpr double kNeckHeight = 0.830;      ///< OpenPose neck: just above the shoulder line
-  static constexpr double kHipHeight = 0.530;       ///< hip joint (and MidHip) height
-  static constexpr double kAnkleHeight = 0.039;     ///< malleolus height
-  static constexpr double kShoulderWidth = 0.259;   ///< biacromial breadth
-  static constexpr double kHipWidth = 0.191;        ///< hip breadth
-  /// OpenPose/COCO hip keypoints lie between the joint centres and the trochanters:
-  /// about 0.7 of the hip breadth apart.
-  static constexpr double kHipKeypointSpacing = 0.7 * kHipWidth;
-  static constexpr double kUpperArm = 0.186;  ///< shoulder to elbow
-  static constexpr double kForearm = 0.146;   ///< elbow to wrist
-  static constexpr double kThigh = kHipHeight - 0.285;     ///< hip to knee (knee height 0.285): 0.245
-  static constexpr double kShank = 0.285 - kAnkleHeight;   ///< knee to ankle: 0.246
-  static constexpr double kTrunk = kNeckHeight - kHipHeight;  ///< MidHip to neck, upright
-  static constexpr double kShoulderDrop = kNeckHeight - kShoulderHeight;  ///< neck above shoulders
-  static constexpr double kFootLength = 0.152;  ///< heel to toe tip
-  /// Heel and toe keypoints sit this far above the floor when the foot is flat.
-  static constexpr double kSoleClearance = 0.005;
-};
+namespace tcap {
 
 /// The motion state that determines one pose. The body frame has x forward, y to the
 /// person's left and z up; `heading` rotates it about the world z axis.

@@ -61,9 +61,11 @@ class PersonFitter {
   const BodyModel& model_;
   const std::vector<Camera>& cameras_;
   FittingOptions options_;
+  // Point index of each keypoint set in total_state_; declared before the states, whose
+  // construction sets them.
+  int left_hand_offset_ = -1, right_hand_offset_ = -1, face_offset_ = -1;
   ModelState body_state_;   // BODY_25 keypoints only
   ModelState total_state_;  // BODY_25, both hands, face
-  int left_hand_offset_ = -1, right_hand_offset_ = -1, face_offset_ = -1;  // point index of each set in total_state_
 };
 
 }  // namespace tcap
