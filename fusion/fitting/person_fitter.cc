@@ -1,11 +1,11 @@
 #include "fusion/fitting/person_fitter.h"
 
-#include <ceres/loss_function.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -32,35 +32,127 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<double*> BlockPointers(ModelState& state, int point) {
-  std::vector<double*> blocks;
-  for (const ParameterBlockSpan& span : state.BlocksOf(point)) blocks.push_back(state.Block(span));
-  return blocks;
+// Adds `points` (with their targets and weights) as residual blocks, one per group of
+// points that move with the same segments (see ModelPointCost).
+void AddPointResiduals(ceres::Problem* problem, ModelState* state, const std::vector<int>& points, const Camera* camera,
+                       const Eigen::MatrixXd& targets, const std::vector<double>& sqrt_weights, double huber_pixels) {
+  std::vector<bool> done(points.size(), false);
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (done[i]) continue;
+    std::vector<int> group;
+    std::vector<double> weights;
+    std::vector<int> columns;
+    for (size_t k = i; k < points.size(); ++k) {
+      if (done[k] || state->SegmentsOf(points[k]) != state->SegmentsOf(points[i])) continue;
+      done[k] = true;
+      group.push_back(points[k]);
+      weights.push_back(sqrt_weights[k]);
+      columns.push_back(static_cast<int>(k));
+    }
+    Eigen::MatrixXd group_targets(targets.rows(), group.size());
+    for (size_t g = 0; g < group.size(); ++g) group_targets.col(g) = targets.col(columns[g]);
+    std::vector<double*> blocks;
+    for (int s : state->SegmentsOf(group[0])) blocks.push_back(state->SegmentBlock(s));
+    problem->AddResidualBlock(new ModelPointCost(state, group, camera, group_targets, weights, huber_pixels), nullptr,
+                              blocks);
+  }
 }
 
-// Joints whose rotation some data residual of `points` moves.
-std::set<int> ObservedJoints(const ModelState& state, const std::vector<int>& points) {
-  std::set<int> joints;
-  for (int i : points) {
-    for (const ParameterBlockSpan& span : state.BlocksOf(i)) {
-      if (span.offset >= smplx::kPoseOffset && span.offset < smplx::kBetasOffset) {
-        joints.insert((span.offset - smplx::kPoseOffset) / 3);
+// E_b3d: the BODY_25 keypoints against the tracked skeleton, weighted by confidence.
+// Appends the keypoints used to `used`.
+void AddBody3dTerm(ceres::Problem* problem, ModelState* state, const Skeleton3D& skeleton,
+                   const FittingOptions& options, std::vector<int>* used) {
+  std::vector<int> points;
+  std::vector<double> weights;
+  Eigen::MatrixXd targets(3, 25);
+  for (int j = 0; j < 25; ++j) {
+    const double confidence = skeleton.joints(3, j);
+    if (!(confidence >= options.min_body_confidence)) continue;
+    targets.col(points.size()) = skeleton.joints.col(j).head<3>();
+    points.push_back(j);
+    weights.push_back(std::sqrt(options.body_3d_weight * confidence));
+  }
+  if (points.empty()) return;
+  targets.conservativeResize(3, points.size());
+  AddPointResiduals(problem, state, points, nullptr, targets, weights, 0.0);
+  used->insert(used->end(), points.begin(), points.end());
+}
+
+// The segments some data residual of `points` moves.
+std::set<int> SegmentsUsed(const ModelState& state, const std::vector<int>& points) {
+  std::set<int> segments;
+  for (int i : points) segments.insert(state.SegmentsOf(i).begin(), state.SegmentsOf(i).end());
+  return segments;
+}
+
+bool IsHandEntry(int entry);
+
+// The regularisers of every segment in `segments`: the pose prior (E_pri, towards zero for
+// the body, jaw and eyes), the hand prior (E_theta_h, towards `hand_target`), the shape
+// and expression priors (E_beta, E_eps), temporal smoothness towards `previous`, and the
+// anatomical joint limits. Two quadratic pulls on one entry are merged into one residual:
+// w1 (x - a)^2 + w2 (x - b)^2 = (w1 + w2) (x - (w1 a + w2 b) / (w1 + w2))^2 + const.
+void AddRegularisers(ceres::Problem* problem, ModelState* state, const std::set<int>& segments,
+                     const FittingOptions& o, const BodyModelParams& hand_target, const BodyModelParams* previous) {
+  const auto hand = hand_target.ToVector();
+  const Eigen::Matrix<double, smplx::kParamCount, 1> last =
+      previous ? previous->ToVector() : Eigen::Matrix<double, smplx::kParamCount, 1>::Zero();
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Matrix<double, smplx::kParamCount, 1> lower, upper;
+  lower.setConstant(-inf);
+  upper.setConstant(inf);
+  for (const JointLimit& limit : AnatomicalJointLimits()) {
+    lower.segment<3>(smplx::kPoseOffset + 3 * limit.joint) = limit.lower;
+    upper.segment<3>(smplx::kPoseOffset + 3 * limit.joint) = limit.upper;
+  }
+  for (int s : segments) {
+    const std::vector<int>& entries = ModelState::Segments()[s].entries;
+    const int n = static_cast<int>(entries.size());
+    Eigen::VectorXd target(n), sqrt_weight(n), lo(n), hi(n);
+    for (int k = 0; k < n; ++k) {
+      const int e = entries[k];
+      double w1 = 0, a = 0, w2 = 0;
+      if (e >= smplx::kExpressionOffset) {
+        w1 = o.expression_prior_weight;
+      } else if (e >= smplx::kBetasOffset) {
+        w1 = o.shape_prior_weight;
+        w2 = previous ? o.temporal_shape_weight : 0.0;
+      } else {
+        if (IsHandEntry(e)) {
+          w1 = o.hand_prior_weight;
+          a = hand(e);
+        } else if (e >= smplx::kPoseOffset + 3) {
+          w1 = o.pose_prior_weight;
+        }
+        w2 = previous ? o.temporal_pose_weight : 0.0;
       }
+      const double w = w1 + w2;
+      target(k) = w > 0 ? (w1 * a + w2 * last(e)) / w : 0.0;
+      sqrt_weight(k) = std::sqrt(w);
+      lo(k) = lower(e);
+      hi(k) = upper(e);
+    }
+    double* block = state->SegmentBlock(s);
+    if (sqrt_weight.maxCoeff() > 0) problem->AddResidualBlock(new LinearPriorCost(target, sqrt_weight), nullptr, block);
+    if (lo.maxCoeff() > -inf || hi.minCoeff() < inf) {
+      problem->AddResidualBlock(new JointLimitCost(lo, hi, std::sqrt(o.joint_limit_weight)), nullptr, block);
     }
   }
-  return joints;
 }
 
-bool IsHandJoint(int j) { return j >= smplx::kLeftHandFirstJoint; }
+bool IsHandEntry(int entry) { return entry >= smplx::kPoseOffset + 3 * smplx::kLeftHandFirstJoint && entry < smplx::kBetasOffset; }
 
 ceres::Solver::Options SolverOptions(int iterations) {
   ceres::Solver::Options o;
-  o.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  // Sparse normal equations (each keypoint couples only its own chain); Eigen's simplicial
+  // Cholesky has less set-up than CHOLMOD for a system this small (188 unknowns).
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   o.max_num_iterations = iterations;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   o.minimizer_progress_to_stdout = false;
-  o.function_tolerance = 1e-6;
+  o.function_tolerance = 1e-4;  // relative cost decrease: warm-started fits settle in a few steps
   o.parameter_tolerance = 1e-7;
   return o;
 }
@@ -68,6 +160,7 @@ ceres::Solver::Options SolverOptions(int iterations) {
 ceres::Problem::Options ProblemOptions(ModelState* state) {
   ceres::Problem::Options o;
   o.evaluation_callback = state;
+  o.disable_all_safety_checks = true;  // the residual blocks are built here, consistently
   return o;
 }
 
@@ -112,44 +205,20 @@ PersonFitResult PersonFitter::Fit(const PersonFitInput& input) {
 
 void PersonFitter::RunStage1(const Skeleton3D& skeleton, const BodyModelParams* previous, PersonFitResult* result) {
   const auto start = std::chrono::steady_clock::now();
-  BodyModelParams init = previous ? *previous : InitializeFromSkeleton(model_, skeleton);
-  const auto init_vector = init.ToVector();
-  std::copy(init_vector.data(), init_vector.data() + smplx::kParamCount, body_state_.params());
-
+  const BodyModelParams init = previous ? *previous : InitializeFromSkeleton(model_, skeleton);
+  body_state_.SetParams(init);
   ceres::Problem problem(ProblemOptions(&body_state_));
   std::vector<int> used;
-  for (int j = 0; j < 25; ++j) {
-    const double confidence = skeleton.joints(3, j);
-    if (!(confidence >= options_.min_body_confidence)) continue;
-    problem.AddResidualBlock(new ModelPointCost(&body_state_, j, nullptr, skeleton.joints.col(j).head<3>(),
-                                                std::sqrt(options_.body_3d_weight * confidence)),
-                             nullptr, BlockPointers(body_state_, j));
-    used.push_back(j);
-  }
+  AddBody3dTerm(&problem, &body_state_, skeleton, options_, &used);
   if (used.empty()) {
     result->params = init;
     return;
   }
-  for (int j : ObservedJoints(body_state_, used)) {
-    double* block = body_state_.Block(ModelState::JointRotation(j));
-    if (j > 0) problem.AddResidualBlock(new LinearPriorCost(Eigen::Vector3d::Zero(), std::sqrt(options_.pose_prior_weight)), nullptr, block);
-    if (previous) {
-      problem.AddResidualBlock(new LinearPriorCost(previous->pose.col(j), std::sqrt(options_.temporal_pose_weight)), nullptr, block);
-    }
-  }
-  for (const JointLimit& limit : AnatomicalJointLimits()) {
-    if (IsHandJoint(limit.joint)) continue;
-    problem.AddResidualBlock(new JointLimitCost(limit.lower, limit.upper, std::sqrt(options_.joint_limit_weight)), nullptr,
-                             body_state_.Block(ModelState::JointRotation(limit.joint)));
-  }
-  double* betas = body_state_.Block(ModelState::Betas());
-  problem.AddResidualBlock(new LinearPriorCost(Eigen::VectorXd::Zero(smplx::kShapeCount), std::sqrt(options_.shape_prior_weight)), nullptr, betas);
-  if (previous) {
-    problem.AddResidualBlock(new LinearPriorCost(previous->betas, std::sqrt(options_.temporal_shape_weight)), nullptr, betas);
-  }
+  // Stage 1 holds the hands where they are: their own prior targets are their current values.
+  AddRegularisers(&problem, &body_state_, SegmentsUsed(body_state_, used), options_, init, previous);
   ceres::Solver::Summary summary;
   ceres::Solve(SolverOptions(options_.stage1_iterations), &problem, &summary);
-  result->params = BodyModelParams::FromVector(body_state_.params());
+  result->params = body_state_.Params();
   result->final_cost = summary.final_cost;
   result->stage1_ms = MillisecondsSince(start);
 }
@@ -186,19 +255,10 @@ void PersonFitter::InitialiseHands(const std::vector<const PartObservation*>& pa
 
 void PersonFitter::RunStage2(const PersonFitInput& input, const BodyModelParams& hand_target, PersonFitResult* result) {
   const auto start = std::chrono::steady_clock::now();
-  const auto init_vector = result->params.ToVector();
-  std::copy(init_vector.data(), init_vector.data() + smplx::kParamCount, total_state_.params());
+  total_state_.SetParams(result->params);
   ceres::Problem problem(ProblemOptions(&total_state_));
   std::vector<int> used;
-  const Skeleton3D& skeleton = *input.skeleton;
-  for (int j = 0; j < 25; ++j) {
-    const double confidence = skeleton.joints(3, j);
-    if (!(confidence >= options_.min_body_confidence)) continue;
-    problem.AddResidualBlock(new ModelPointCost(&total_state_, j, nullptr, skeleton.joints.col(j).head<3>(),
-                                                std::sqrt(options_.body_3d_weight * confidence)),
-                             nullptr, BlockPointers(total_state_, j));
-    used.push_back(j);
-  }
+  AddBody3dTerm(&problem, &total_state_, *input.skeleton, options_, &used);
   for (const PartObservation* part : input.parts) {
     const bool face = part->part == BodyPart::kFace;
     if (face ? (!options_.use_face_landmarks || face_offset_ < 0)
@@ -212,50 +272,28 @@ void PersonFitter::RunStage2(const PersonFitInput& input, const BodyModelParams&
       weight = options_.hand_2d_weight * score;
     }
     const int offset = face ? face_offset_ : part->part == BodyPart::kLeftHand ? left_hand_offset_ : right_hand_offset_;
-    const Camera* camera = &cameras_[part->view];
-    int added = 0;
+    std::vector<int> points;
+    std::vector<double> weights;
+    Eigen::MatrixXd targets(2, part->keypoints.cols());
     for (int k = 0; k < part->keypoints.cols(); ++k) {
       const double confidence = part->keypoints(2, k);
       if (!(confidence >= options_.min_part_confidence)) continue;
-      const double sqrt_weight = std::sqrt(weight * confidence);
-      problem.AddResidualBlock(
-          new ModelPointCost(&total_state_, offset + k, camera, part->keypoints.col(k).head<2>(), sqrt_weight),
-          new ceres::HuberLoss(sqrt_weight * options_.huber_pixels), BlockPointers(total_state_, offset + k));
-      used.push_back(offset + k);
-      ++added;
+      targets.col(points.size()) = part->keypoints.col(k).head<2>();
+      points.push_back(offset + k);
+      weights.push_back(std::sqrt(weight * confidence));
     }
-    if (added > 0) ++(face ? result->face_views : result->hand_views);
+    if (points.empty()) continue;
+    targets.conservativeResize(2, points.size());
+    AddPointResiduals(&problem, &total_state_, points, &cameras_[part->view], targets, weights, options_.huber_pixels);
+    used.insert(used.end(), points.begin(), points.end());
+    ++(face ? result->face_views : result->hand_views);
   }
   if (result->hand_views + result->face_views == 0) return;  // nothing beyond stage 1 to fit
 
-  const BodyModelParams* previous = input.previous;
-  for (int j : ObservedJoints(total_state_, used)) {
-    double* block = total_state_.Block(ModelState::JointRotation(j));
-    if (IsHandJoint(j)) {
-      problem.AddResidualBlock(new LinearPriorCost(hand_target.pose.col(j), std::sqrt(options_.hand_prior_weight)), nullptr, block);
-    } else if (j > 0) {
-      problem.AddResidualBlock(new LinearPriorCost(Eigen::Vector3d::Zero(), std::sqrt(options_.pose_prior_weight)), nullptr, block);
-    }
-    if (previous) {
-      problem.AddResidualBlock(new LinearPriorCost(previous->pose.col(j), std::sqrt(options_.temporal_pose_weight)), nullptr, block);
-    }
-  }
-  for (const JointLimit& limit : AnatomicalJointLimits()) {
-    problem.AddResidualBlock(new JointLimitCost(limit.lower, limit.upper, std::sqrt(options_.joint_limit_weight)), nullptr,
-                             total_state_.Block(ModelState::JointRotation(limit.joint)));
-  }
-  double* betas = total_state_.Block(ModelState::Betas());
-  problem.AddResidualBlock(new LinearPriorCost(Eigen::VectorXd::Zero(smplx::kShapeCount), std::sqrt(options_.shape_prior_weight)), nullptr, betas);
-  if (previous) {
-    problem.AddResidualBlock(new LinearPriorCost(previous->betas, std::sqrt(options_.temporal_shape_weight)), nullptr, betas);
-  }
-  if (problem.HasParameterBlock(total_state_.Block(ModelState::Expression()))) {
-    problem.AddResidualBlock(new LinearPriorCost(Eigen::VectorXd::Zero(smplx::kExpressionCount), std::sqrt(options_.expression_prior_weight)),
-                             nullptr, total_state_.Block(ModelState::Expression()));
-  }
+  AddRegularisers(&problem, &total_state_, SegmentsUsed(total_state_, used), options_, hand_target, input.previous);
   ceres::Solver::Summary summary;
   ceres::Solve(SolverOptions(options_.stage2_iterations), &problem, &summary);
-  result->params = BodyModelParams::FromVector(total_state_.params());
+  result->params = total_state_.Params();
   result->final_cost = summary.final_cost;
   result->stage2_ms = MillisecondsSince(start);
 }
