@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -46,9 +47,9 @@ bool ToFixed(const Eigen::Vector2d& pixel, double sx, double sy, ScreenVertex* o
   return true;
 }
 
-/// Edge function of the directed edge a -> b at p (twice the signed area of a, b, p):
-/// positive for p on the interior side of a counter-clockwise (in y-down pixels: positive
-/// area) triangle.
+/// Edge function of the directed edge a -> b at p (twice the signed area of a, b, p). For a
+/// triangle v0, v1, v2 with EdgeFunction(v0, v1, v2) > 0 ("positive orientation": clockwise
+/// on screen, image y pointing down) it is positive on the interior side of every edge.
 int64_t EdgeFunction(const ScreenVertex& a, const ScreenVertex& b, int64_t px, int64_t py) {
   return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
 }
@@ -124,57 +125,64 @@ class Rasterizer {
       inv_z_dy = (dw * ux - du * wx) * inv_det;
     }
     double inv_z_row = v0->inv_z + inv_z_dx * (x0 - v0->gx) + inv_z_dy * (y0 - v0->gy);
+    // Covered centres may lie up to 1/512 px outside the unsnapped triangle; clamping to the
+    // vertices' range keeps such extrapolations (on nearly edge-on triangles) from leaving
+    // it, in particular from turning negative, which the integer depth test would misorder.
+    const float inv_z_lo = static_cast<float>(std::min(v0->inv_z, std::min(v1->inv_z, v2->inv_z)));
+    const float inv_z_hi = static_cast<float>(std::max(v0->inv_z, std::max(v1->inv_z, v2->inv_z)));
 
     // Walk the box along its longer side in the inner loop: body triangles at reduced
     // resolution are often one or two pixels wide and several tall, and the per-line
     // overhead (setup, a mispredicted loop exit) would dominate short inner loops.
-    const bool rows_inner = x1 - x0 >= y1 - y0;
-    const int inner_count = rows_inner ? x1 - x0 + 1 : y1 - y0 + 1;
-    const int outer_count = rows_inner ? y1 - y0 + 1 : x1 - x0 + 1;
-    const ptrdiff_t inner_stride = rows_inner ? 1 : width_, outer_stride = rows_inner ? width_ : 1;
-    const int64_t* inner_step = rows_inner ? step_x : step_y;
-    const int64_t* outer_step = rows_inner ? step_y : step_x;
-    const double inv_z_inner = rows_inner ? inv_z_dx : inv_z_dy, inv_z_outer = rows_inner ? inv_z_dy : inv_z_dx;
-    const int64_t in0 = inner_step[0], in1 = inner_step[1], in2 = inner_step[2];
-    ptrdiff_t line = static_cast<ptrdiff_t>(y0) * width_ + x0;
-    for (int o = 0; o < outer_count; ++o) {
-      int64_t e0 = row[0], e1 = row[1], e2 = row[2];
-      double inv_z = inv_z_row;
-      float* depth = inv_depth_ + line;
-      int16_t* labels = labels_ + line;
-      for (int i = 0; i < inner_count; ++i, depth += inner_stride, labels += inner_stride) {
-        // Branch-free: for triangles of a few pixels whether a centre is covered, or nearer,
-        // is a coin toss, and mispredicted branches cost more than the whole test. Positive
-        // floats order like their bit patterns, so the depth test is on integers; `covered`
-        // is the sign bit of the three (biased) edge functions, clear when all are >= 0.
-        const uint32_t covered = static_cast<uint32_t>(~(e0 | e1 | e2) >> 63) & 1u;
-        uint32_t new_bits, old_bits;
-        const float new_inv_z = static_cast<float>(inv_z);
-        std::memcpy(&new_bits, &new_inv_z, sizeof new_bits);
-        std::memcpy(&old_bits, depth, sizeof old_bits);
-        const int16_t old_label = *labels;
-        const uint32_t take =
-            covered & (static_cast<uint32_t>(new_bits > old_bits) |
-                       (static_cast<uint32_t>(new_bits == old_bits) & static_cast<uint32_t>(label < old_label)));
-        const uint32_t mask = 0u - take;
-        const uint32_t bits = (new_bits & mask) | (old_bits & ~mask);
-        std::memcpy(depth, &bits, sizeof bits);
-        *labels = static_cast<int16_t>((static_cast<uint32_t>(static_cast<uint16_t>(label)) & mask) |
-                                       (static_cast<uint32_t>(static_cast<uint16_t>(old_label)) & ~mask));
-        e0 += in0;
-        e1 += in1;
-        e2 += in2;
-        inv_z += inv_z_inner;
-      }
-      row[0] += outer_step[0];
-      row[1] += outer_step[1];
-      row[2] += outer_step[2];
-      inv_z_row += inv_z_outer;
-      line += outer_stride;
+    const ptrdiff_t start = static_cast<ptrdiff_t>(y0) * width_ + x0;
+    if (x1 - x0 >= y1 - y0) {
+      Scan(start, x1 - x0 + 1, y1 - y0 + 1, 1, width_, row, step_x, step_y, inv_z_row, inv_z_dx, inv_z_dy, inv_z_lo,
+           inv_z_hi, label);
+    } else {
+      Scan(start, y1 - y0 + 1, x1 - x0 + 1, width_, 1, row, step_y, step_x, inv_z_row, inv_z_dy, inv_z_dx, inv_z_lo,
+           inv_z_hi, label);
     }
   }
 
  private:
+  /// The z-test over `outer` lines of `inner` pixels from buffer index `start`; `row` holds
+  /// the biased edge functions at the first pixel, `in`/`out` their steps along and across
+  /// the lines, and the inverse depth starts at `w` with steps `w_in`/`w_out`.
+  void Scan(ptrdiff_t start, int inner, int outer, ptrdiff_t in_stride, ptrdiff_t out_stride, const int64_t* row,
+            const int64_t* in, const int64_t* out, double w, double w_in, double w_out, float w_lo, float w_hi,
+            int16_t label) {
+    const int64_t in0 = in[0], in1 = in[1], in2 = in[2];
+    const int64_t out0 = out[0], out1 = out[1], out2 = out[2];
+    int64_t r0 = row[0], r1 = row[1], r2 = row[2];
+    const uint32_t label_bits = static_cast<uint16_t>(label);
+    for (int o = 0; o < outer; ++o, start += out_stride, r0 += out0, r1 += out1, r2 += out2, w += w_out) {
+      int64_t e0 = r0, e1 = r1, e2 = r2;
+      double inv_z = w;
+      float* depth = inv_depth_ + start;
+      int16_t* labels = labels_ + start;
+      for (int i = 0; i < inner; ++i, depth += in_stride, labels += in_stride, e0 += in0, e1 += in1, e2 += in2,
+               inv_z += w_in) {
+        // Branch-free: for triangles of a few pixels whether a centre is covered, or nearer,
+        // is a coin toss, and mispredicted branches cost more than the whole test. Positive
+        // floats order like their bit patterns, so the depth test is on integers. `covered`
+        // is 1 when the three (biased) edge functions are all >= 0 (their OR's sign is clear).
+        const uint32_t covered = static_cast<uint32_t>(~(e0 | e1 | e2) >> 63) & 1u;
+        const float new_inv_z = std::min(std::max(static_cast<float>(inv_z), w_lo), w_hi);
+        uint32_t new_bits, old_bits;
+        std::memcpy(&new_bits, &new_inv_z, sizeof new_bits);
+        std::memcpy(&old_bits, depth, sizeof old_bits);
+        const uint32_t old_label = static_cast<uint16_t>(*labels);
+        const uint32_t take = covered & (static_cast<uint32_t>(new_bits > old_bits) |
+                                         (static_cast<uint32_t>(new_bits == old_bits) &
+                                          static_cast<uint32_t>(label < static_cast<int16_t>(old_label))));
+        const uint32_t mask = 0u - take;
+        const uint32_t bits = (new_bits & mask) | (old_bits & ~mask);
+        std::memcpy(depth, &bits, sizeof bits);
+        *labels = static_cast<int16_t>((label_bits & mask) | (old_label & ~mask));
+      }
+    }
+  }
+
   int width_, height_;
   float* inv_depth_;
   int16_t* labels_;

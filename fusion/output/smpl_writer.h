@@ -23,8 +23,9 @@
 ///    skins with a zero root rotation and then rotates about the model origin:
 ///    x = R v + Th (its body_model.py; its convert_from_standard_smpl does the same
 ///    conversion). Both place every vertex identically when Th = transl + J0 - R J0. J0
-///    depends on the shape (about 0.35 m below the model origin for SMPL-X), so the writer
-///    derives it from the posed pelvis, which the root rotation leaves fixed:
+///    depends on the shape and lies a few decimetres from the model origin (the SMPL-X
+///    template's pelvis is well below its origin), so the writer derives it from the posed
+///    pelvis, which the root rotation leaves fixed:
 ///    J0 = joints3d[0] - transl, hence Th = joints3d[0] - R (joints3d[0] - transl).
 ///    Th equals transl only for R = I (or a model whose rest pelvis is at its origin).
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tcap {
@@ -220,15 +221,16 @@ Reference RayCast(const std::vector<std::pair<int, const Mesh*>>& meshes, int wi
   return ref;
 }
 
-/// Pixels whose label differs from the reference; depths of agreeing pixels must match.
+/// Pixels where the renderer and the reference disagree on the label or (by more than float
+/// precision) on the depth. Only pixel centres exactly on an edge or vertex may legitimately
+/// differ: the reference counts them as covered, the top-left rule gives them to at most one
+/// of the triangles meeting there, possibly a farther one of the same label.
 int Mismatches(const LabelImage& image, const Reference& ref) {
   int bad = 0;
   for (size_t i = 0; i < image.labels.size(); ++i) {
-    if (image.labels[i] != ref.labels[i]) {
-      ++bad;
-    } else if (ref.labels[i] >= 0) {
-      EXPECT_NEAR(image.depth[i], ref.depth[i], 1e-5 * ref.depth[i]) << "pixel index " << i;
-    }
+    const bool same_depth =
+        ref.labels[i] < 0 || std::abs(image.depth[i] - ref.depth[i]) <= 1e-5 * ref.depth[i];
+    bad += image.labels[i] != ref.labels[i] || !same_depth;
   }
   return bad;
 }
