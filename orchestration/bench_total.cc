@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 
 #include "common/body_model/builtin_model.h"
@@ -83,7 +84,10 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
   TotalCaptureErrors out;
   double total_sum = 0.0;
   long total_count = 0;
+  std::optional<ProgressBar> bar;
+  if (!run.progress.empty()) bar.emplace(run.progress, world.frame_count());
   for (int t = 0; t < world.frame_count(); ++t) {
+    if (bar) bar->Update(t);
     const TotalFrame frame = world.Frame(t);
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections);
@@ -136,6 +140,7 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
     out.person_frames += matched;
     out.missed_person_frames += static_cast<long>(frame.truth.size()) - matched;
   }
+  if (bar) bar->Finish();
   out.body_mm = body.MeanMm();
   out.head_mm = head.MeanMm();
   out.left_hand_mm = left.MeanMm();
@@ -186,7 +191,7 @@ int RunBenchTotal(const BenchTotalArgs& args, std::ostream& out, std::ostream& e
     for (HandFitMode mode : modes) {
       run.mode = mode;
       run.smpl_out = mode == HandFitMode::kTwoStage ? args.out : std::string();
-      err << "  running " << HandFitModeName(mode) << " ...\n";
+      run.progress = std::string("bench total ") + HandFitModeName(mode);
       results.emplace_back(mode, RunTotalCapture(model, run));
     }
   } catch (const std::exception& e) {

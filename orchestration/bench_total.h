@@ -49,6 +49,7 @@ struct TotalCaptureRun {
   HandFitMode mode = HandFitMode::kTwoStage;
   int warmup_frames = 5;  ///< first frames left out of the errors (tracks forming)
   std::string smpl_out;   ///< when set, writes smpl/000000.json per frame there
+  std::string progress;   ///< when set, a progress bar with this label (on a terminal only)
 };
 
 /// Runs it. Fitting runs on `fitting.threads` threads; timings are per person.

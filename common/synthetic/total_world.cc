@@ -6,7 +6,6 @@
 #include "common/render/label_renderer.h"
 #include "common/skeleton/layout.h"
 #include "common/synthetic/random.h"
-#include "common/synthetic/rig.h"
 
 namespace tcap {
 namespace {
@@ -21,14 +20,8 @@ TotalScenario ScenarioFor(const TotalWorldOptions& o) {
 }
 
 std::vector<Camera> RigFor(const TotalWorldOptions& o, const TotalScenario& s) {
-  CircularRigOptions rig;
-  rig.camera_count = o.camera_count > 0 ? o.camera_count : s.camera_count;
-  rig.radius = o.rig_radius;
-  rig.height = o.camera_height;
-  rig.look_at = Eigen::Vector3d(0, 0, o.look_at_height);
-  rig.image_width = o.image_width;
-  rig.image_height = o.image_height;
-  rig.focal_px = o.focal_px;
+  CircularRigOptions rig = o.rig;
+  if (rig.camera_count == 0) rig.camera_count = s.camera_count;
   return MakeCircularRig(rig);
 }
 
@@ -36,13 +29,24 @@ constexpr int kRWrist = 4, kLWrist = 7;  // BODY_25
 
 }  // namespace
 
+CircularRigOptions TotalWorldOptions::DefaultRig() {
+  CircularRigOptions rig;
+  rig.camera_count = 0;
+  rig.look_at = Eigen::Vector3d(0, 0, 1.1);
+  rig.image_width = 1280;
+  rig.image_height = 960;
+  rig.focal_px = 1150.0;
+  return rig;
+}
+
 void TotalWorldOptions::Validate() const {
-  Require(camera_count >= 0 && camera_count <= 64, "camera_count", "must be 0..64");
+  Require(rig.camera_count >= 0 && rig.camera_count <= 64, "rig.camera_count", "must be 0..64");
   Require(frame_count >= 1, "frame_count", "must be >= 1");
   Require(fps > 0, "fps", "must be > 0");
-  Require(rig_radius >= 3.0, "rig_radius", "must be >= 3 m (people stand up to 2 m from the centre)");
-  Require(camera_height > 0 && look_at_height > 0, "camera_height", "heights must be > 0");
-  Require(image_width > 0 && image_height > 0 && focal_px > 0, "image_width", "image size and focal must be > 0");
+  Require(rig.radius >= 3.0, "rig.radius", "must be >= 3 m (people stand up to 2 m from the centre)");
+  Require(rig.height > 0 && rig.look_at.z() > 0, "rig.height", "heights must be > 0");
+  Require(rig.image_width > 0 && rig.image_height > 0 && rig.focal_px > 0, "rig.image_width",
+          "image size and focal must be > 0");
   Require(render_scale > 0 && render_scale <= 1, "render_scale", "must be in (0, 1]");
   body_errors.Validate();
   part_errors.Validate();

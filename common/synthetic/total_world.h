@@ -18,6 +18,7 @@
 #include "common/skeleton/detections.h"
 #include "common/synthetic/detector.h"
 #include "common/synthetic/part_detectors.h"
+#include "common/synthetic/rig.h"
 #include "common/synthetic/total_motion.h"
 
 namespace tcap {
@@ -25,15 +26,11 @@ namespace tcap {
 /// Everything that defines a total-capture world.
 struct TotalWorldOptions {
   std::string scenario = "gestures";  ///< see TotalScenarioNames()
-  int camera_count = 0;               ///< 0 = the scenario's own count; otherwise 1..64
   int frame_count = 100;              ///< >= 1
   double fps = 25.0;                  ///< > 0
-  double rig_radius = 4.0;            ///< m
-  double camera_height = 2.5;         ///< m
-  double look_at_height = 1.1;        ///< m
-  int image_width = 1280;             ///< px
-  int image_height = 960;             ///< px
-  double focal_px = 1150.0;           ///< px
+  /// The camera rig; camera_count 0 takes the scenario's own count. Default: 4 m radius,
+  /// 2.5 m high, aimed 1.1 m above the centre, 1280 x 960 px, f = 1150 px.
+  CircularRigOptions rig = DefaultRig();
   DetectorErrorModel body_errors;     ///< the BODY_25 detector
   PartDetectorErrorModel part_errors; ///< hands and faces
   double render_scale = 0.25;         ///< resolution of the occlusion render (x image size)
@@ -41,6 +38,7 @@ struct TotalWorldOptions {
 
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
+  static CircularRigOptions DefaultRig();
 };
 
 /// Ground truth of one person in one frame.
