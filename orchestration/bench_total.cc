@@ -37,8 +37,9 @@ struct ErrorSum {
   double MeanMm() const { return count > 0 ? 1000.0 * sum / count : 0.0; }
 };
 
-// For each skeleton, the true person it is (pelvis within kMatchDistance, one to one), or -1.
-std::vector<int> MatchToTruth(const std::vector<Skeleton3D>& skeletons, const std::vector<TotalTruth>& truth) {
+}  // namespace
+
+std::vector<int> MatchTracksToTruth(const std::vector<Skeleton3D>& skeletons, const std::vector<TotalTruth>& truth) {
   constexpr int kMidHip = 8;
   Eigen::MatrixXd cost(skeletons.size(), truth.size());
   for (size_t s = 0; s < skeletons.size(); ++s) {
@@ -53,6 +54,8 @@ std::vector<int> MatchToTruth(const std::vector<Skeleton3D>& skeletons, const st
   }
   return match;
 }
+
+namespace {
 
 double Median(LatencyWindow& w) { return w.Summary().p50; }
 
@@ -92,7 +95,7 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections);
     association.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    const std::vector<int> match = MatchToTruth(skeletons, frame.truth);
+    const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);
     std::vector<int> track_of_person(frame.truth.size(), -1);
     for (size_t s = 0; s < match.size(); ++s) {
       if (match[s] >= 0) track_of_person[match[s]] = skeletons[s].id;

@@ -52,6 +52,9 @@ struct TotalCaptureRun {
   std::string progress;   ///< when set, a progress bar with this label (on a terminal only)
 };
 
+/// For each skeleton, the true person it is (pelvises within 0.5 m, one to one), or -1.
+std::vector<int> MatchTracksToTruth(const std::vector<Skeleton3D>& skeletons, const std::vector<TotalTruth>& truth);
+
 /// Runs it. Fitting runs on `fitting.threads` threads; timings are per person.
 /// @throws std::invalid_argument for invalid options.
 TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun& run);

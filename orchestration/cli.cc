@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "orchestration/bench_association.h"
+#include "orchestration/bench_hands.h"
 #include "orchestration/bench_total.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/dds_args.h"
@@ -62,6 +63,12 @@ int RunCli(int argc, char** argv) {
 
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmarks that print timings");
   bench_cmd->require_subcommand(1);
+  BenchHandsArgs hands;
+  CLI::App* bench_hands = bench_cmd->add_subcommand(
+      "hands", "Hand and face bootstrapping (RoIs, double-check NMS) vs a per-wrist baseline on hard synthetic scenes");
+  bench_hands->add_option("--scenario", hands.scenario, "all, handshake, clap, cross or small")->capture_default_str();
+  bench_hands->add_option("--seed", hands.seed, "Seed of shapes and detector noise")->capture_default_str();
+  bench_hands->add_option("--frames", hands.frames, "Frames per scenario at 25 fps")->capture_default_str()->check(CLI::PositiveNumber);
   BenchTotalArgs total;
   CLI::App* bench_total = bench_cmd->add_subcommand(
       "total", "Synthetic total capture end to end: MPJPE of body, head, hands, face; fitting ms per person");
@@ -146,6 +153,7 @@ int RunCli(int argc, char** argv) {
   }
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
   if (bench_total->parsed()) return RunBenchTotal(total, std::cout, std::cerr);
+  if (bench_hands->parsed()) return RunBenchHands(hands, std::cout, std::cerr);
   if (bench_transport->parsed()) return RunBenchTransport(transport, std::cout, std::cerr);
   if (replay_cmd->parsed()) {
     if (replay.recording.empty() && replay.detections.empty()) {

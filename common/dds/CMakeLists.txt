@@ -22,6 +22,7 @@ configure_file(config_files.cc.in ${CMAKE_CURRENT_BINARY_DIR}/config_files.cc @O
 add_library(tcap_dds
   config.cc
   convert.cc
+  convert_parts.cc
   error.cc
   participant.cc
   qos.cc

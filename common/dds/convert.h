@@ -17,6 +17,7 @@
 #include "common/dds/sequence.h"
 #include "common/dds/topics.h"
 #include "common/geometry/camera.h"
+#include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
 
 namespace tcap::dds {
@@ -75,6 +76,35 @@ Owned<tcap_Skeletons> ToWire(const SkeletonsMessage& message);
 /// @throws MalformedSample for persons with different joint counts, a joint count that
 /// does not match a known layout, or non-finite values.
 SkeletonsMessage FromWire(const tcap_Skeletons& sample);
+
+/// One view's hand and face observations of one frame, as published by an edge
+/// (implemented in convert_parts.cc).
+///
+/// Wire form: PixelBox (x, y, width, height) travels as Box2D (x_min, y_min, x_max, y_max);
+/// keypoints as 32-bit floats; PartObservation::view is not sent (it is header.camera_id);
+/// regressed_orientation travels when regressed_pose is set or it is non-zero, and an empty
+/// wire orientation reads back as zero (faces, hands without a regressor).
+struct PartObservationsMessage {
+  Header header;                       ///< header.camera_id is the view; frame id and capture time name the frame
+  std::vector<PartObservation> parts;  ///< each with view == header.camera_id
+};
+
+/// Checks that a PartObservationsMessage is consistent, naming the offending field by its
+/// wire name ("part 2 keypoints", "part 0 pose", "part 1 orientation", "part 3 zeta", ...):
+/// every part of the header's view, a known kind, person_id >= -1, 21 keypoints for a hand
+/// and 68 for a face, pose of 45 values or empty, finite numbers everywhere, a box with
+/// width and height >= 0, keypoint scores, zeta and xi in [0, 1].
+/// @throws MalformedSample naming the first inconsistent field.
+void ValidatePartObservations(const PartObservationsMessage& message);
+
+/// @throws MalformedSample when the message fails ValidatePartObservations;
+/// std::invalid_argument for a node id too long for the wire.
+Owned<tcap_PartObservations> ToWire(const PartObservationsMessage& message);
+/// Copies a received sample (which may be a loan) and checks it: a known kind and the
+/// keypoint, pose (45 or 0) and orientation (3 or 0) lengths before anything is allocated,
+/// then ValidatePartObservations.
+/// @throws MalformedSample naming the part and field.
+PartObservationsMessage FromWire(const tcap_PartObservations& sample);
 
 /// Calibration of one camera; `header.camera_id` is the key (its index in the rig).
 /// @throws std::invalid_argument for names too long for the wire.

@@ -29,6 +29,13 @@ struct PixelBox {
 /// Intersection over union of two boxes (0 when either is empty).
 double IntersectionOverUnion(const PixelBox& a, const PixelBox& b);
 
+/// What a hand pose regressor returns for one crop: the 45 hand parameters (SMPL-X hand
+/// joint order, absolute) and the hand's global orientation (axis-angle, camera frame).
+struct HandRegression {
+  Eigen::Matrix<double, 45, 1> pose = Eigen::Matrix<double, 45, 1>::Zero();
+  Eigen::Vector3d orientation = Eigen::Vector3d::Zero();
+};
+
 /// One retained part proposal.
 struct PartObservation {
   int view = -1;       ///< camera index in the rig

@@ -9,6 +9,24 @@ namespace {
 
 std::string Count(std::size_t n) { return std::to_string(n); }
 
+/// Values of a regressed hand pose: 15 joints x axis-angle.
+constexpr int kHandPoseValues = 45;
+
+/// Whether `part` is one of the BodyPart enumerators (a cast integer may be anything).
+bool KnownPart(BodyPart part) {
+  return part == BodyPart::kLeftHand || part == BodyPart::kRightHand || part == BodyPart::kFace;
+}
+
+/// The message enumerator of a (known) part.
+recording::PartKind PartToProto(BodyPart part) {
+  switch (part) {
+    case BodyPart::kLeftHand: return recording::PART_LEFT_HAND;
+    case BodyPart::kRightHand: return recording::PART_RIGHT_HAND;
+    case BodyPart::kFace: return recording::PART_FACE;
+  }
+  return recording::PART_FACE;  // unreachable: PartShapeError refuses unknown parts
+}
+
 }  // namespace
 
 void CameraToProto(const Camera& camera, recording::Camera* out) {
@@ -157,6 +175,84 @@ Skeleton3D SkeletonFromProto(const recording::Person& in) {
     s.joints.col(j) << p.x(), p.y(), p.z(), p.confidence();
   }
   return s;
+}
+
+std::optional<std::string> PartShapeError(const PartObservation& part) {
+  if (!KnownPart(part.part)) return "part kind " + std::to_string(static_cast<int>(part.part)) + " is not a BodyPart";
+  const int expected = BodyPartKeypointCount(part.part);
+  if (part.keypoints.cols() != expected) {
+    return std::string(BodyPartName(part.part)) + " keypoints: " + std::to_string(part.keypoints.cols()) +
+           " keypoints, expected " + std::to_string(expected);
+  }
+  if (part.regressed_pose.size() != 0 && part.regressed_pose.size() != kHandPoseValues) {
+    return std::string(BodyPartName(part.part)) + " regressed_pose: " + std::to_string(part.regressed_pose.size()) +
+           " values, expected " + std::to_string(kHandPoseValues) + " or none";
+  }
+  return std::nullopt;
+}
+
+void PartObservationToProto(const PartObservation& part, recording::PartObservation* out) {
+  out->Clear();
+  out->set_person_id(part.person_id);
+  out->set_part(PartToProto(part.part));
+  recording::PixelBox* box = out->mutable_box();
+  box->set_x(part.box.x);
+  box->set_y(part.box.y);
+  box->set_width(part.box.width);
+  box->set_height(part.box.height);
+  out->mutable_keypoints()->Reserve(static_cast<int>(part.keypoints.cols()));
+  for (Eigen::Index k = 0; k < part.keypoints.cols(); ++k) {
+    recording::Keypoint2D* kp = out->add_keypoints();
+    kp->set_x(part.keypoints(0, k));
+    kp->set_y(part.keypoints(1, k));
+    kp->set_confidence(part.keypoints(2, k));
+  }
+  for (Eigen::Index i = 0; i < part.regressed_pose.size(); ++i) out->add_regressed_pose(part.regressed_pose(i));
+  for (int i = 0; i < 3; ++i) out->add_regressed_orientation(part.regressed_orientation(i));
+  out->set_zeta(part.zeta);
+  out->set_xi(part.xi);
+}
+
+PartObservation PartObservationFromProto(const recording::PartObservation& in, int view, const std::string& where) {
+  PartObservation out;
+  out.view = view;
+  out.person_id = in.person_id();
+  switch (in.part()) {
+    case recording::PART_LEFT_HAND: out.part = BodyPart::kLeftHand; break;
+    case recording::PART_RIGHT_HAND: out.part = BodyPart::kRightHand; break;
+    case recording::PART_FACE: out.part = BodyPart::kFace; break;
+    default:
+      throw IoError(where + ": part: kind " + std::to_string(static_cast<int>(in.part())) +
+                    " is not PART_LEFT_HAND, PART_RIGHT_HAND or PART_FACE");
+  }
+  const std::string name(BodyPartName(out.part));
+  const int expected = BodyPartKeypointCount(out.part);
+  if (in.keypoints_size() != expected) {
+    throw IoError(where + ": " + name + " keypoints: " + Count(in.keypoints_size()) + " keypoints, expected " +
+                  std::to_string(expected));
+  }
+  if (in.regressed_pose_size() != 0 && in.regressed_pose_size() != kHandPoseValues) {
+    throw IoError(where + ": " + name + " regressed_pose: " + Count(in.regressed_pose_size()) + " values, expected " +
+                  std::to_string(kHandPoseValues) + " or none");
+  }
+  if (in.regressed_orientation_size() != 0 && in.regressed_orientation_size() != 3) {
+    throw IoError(where + ": " + name + " regressed_orientation: " + Count(in.regressed_orientation_size()) +
+                  " values, expected 3 (axis-angle) or none");
+  }
+  out.box = PixelBox{in.box().x(), in.box().y(), in.box().width(), in.box().height()};
+  out.keypoints.resize(3, expected);
+  for (int k = 0; k < expected; ++k) {
+    const recording::Keypoint2D& kp = in.keypoints(k);
+    out.keypoints.col(k) << kp.x(), kp.y(), kp.confidence();
+  }
+  out.regressed_pose.resize(in.regressed_pose_size());
+  for (int i = 0; i < in.regressed_pose_size(); ++i) out.regressed_pose(i) = in.regressed_pose(i);
+  if (in.regressed_orientation_size() == 3) {
+    out.regressed_orientation << in.regressed_orientation(0), in.regressed_orientation(1), in.regressed_orientation(2);
+  }
+  out.zeta = in.zeta();
+  out.xi = in.xi();
+  return out;
 }
 
 }  // namespace tcap

@@ -3,10 +3,12 @@
 /// the layout) and exact conversions between tcap's in-memory types and the messages.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "common/geometry/camera.h"
+#include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
 #include "common/skeleton/layout.h"
 #include "idl/proto/recording.pb.h"
@@ -54,5 +56,20 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
 void SkeletonToProto(const Skeleton3D& skeleton, recording::Person* out);
 /// Builds a 3D skeleton from its message (always well-formed: every joint has 4 values).
 Skeleton3D SkeletonFromProto(const recording::Person& in);
+
+/// Why `part` cannot be recorded, or nothing: a BodyPart outside the enumeration, a
+/// keypoint count other than BodyPartKeypointCount(part), or a regressed pose that is
+/// neither empty nor 45 values. Values are not range-checked: recordings store them as
+/// written, bit for bit.
+std::optional<std::string> PartShapeError(const PartObservation& part);
+/// Copies a part observation (all but `view`, which is its sample's camera index) into its
+/// message; every double is copied bit for bit, the orientation always as 3 values.
+/// The part must have no PartShapeError.
+void PartObservationToProto(const PartObservation& part, recording::PartObservation* out);
+/// Builds a part observation of view `view` from its message.
+/// @throws IoError "<where>: <field>: <what is wrong>" for an unknown part kind, a keypoint
+/// count that does not fit the part, a pose that is neither empty nor 45 values, or an
+/// orientation that is neither empty (read as zero) nor 3 values.
+PartObservation PartObservationFromProto(const recording::PartObservation& in, int view, const std::string& where);
 
 }  // namespace tcap

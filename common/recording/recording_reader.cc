@@ -35,6 +35,8 @@ std::string KindName(const recording::Record& record) {
       return "body-detections sample";
     case recording::Record::kSkeletons:
       return "skeletons sample";
+    case recording::Record::kPartObservations:
+      return "part-observations sample";
     case recording::Record::kIndex:
       return "index";
     default:
@@ -105,6 +107,7 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path) {
   if (!LoadIndex(file, header_end)) Scan(file, header_end);
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     if (entries_[i].kind == RecordedSampleKind::kBodyDetections) frame_entries_[entries_[i].frame_id].push_back(i);
+    if (entries_[i].kind == RecordedSampleKind::kPartObservations) part_entries_[entries_[i].frame_id].push_back(i);
   }
 }
 
@@ -138,6 +141,8 @@ bool RecordingReader::LoadIndex(RecordFile& file, std::uint64_t header_end) {
       entries.push_back({o, 0, RecordedSampleKind::kBodyDetections, frame.frame_id()});
     for (std::uint64_t o : frame.skeleton_offsets())
       entries.push_back({o, 0, RecordedSampleKind::kSkeletons, frame.frame_id()});
+    for (std::uint64_t o : frame.part_offsets())
+      entries.push_back({o, 0, RecordedSampleKind::kPartObservations, frame.frame_id()});
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.offset < b.offset; });
   if (entries.size() != record.index().sample_count()) {
@@ -189,6 +194,10 @@ void RecordingReader::Scan(RecordFile& file, std::uint64_t header_end) {
       case recording::Record::kSkeletons:
         entries_.push_back({offset, end, RecordedSampleKind::kSkeletons, record.skeletons().frame_id()});
         break;
+      case recording::Record::kPartObservations:
+        entries_.push_back(
+            {offset, end, RecordedSampleKind::kPartObservations, record.part_observations().frame_id()});
+        break;
       case recording::Record::kIndex: {
         // Only the footer may follow the index; a cut one is the writer's last write, cut.
         std::string footer;
@@ -225,6 +234,26 @@ std::vector<std::int64_t> RecordingReader::DetectionFrameIds() const {
 
 namespace {
 
+/// The frame id of a sample record of kind `kind` (0 for a record of another kind).
+std::int64_t FrameIdOf(const recording::Record& record, recording::Record::BodyCase kind) {
+  switch (kind) {
+    case recording::Record::kBodyDetections: return record.body_detections().frame_id();
+    case recording::Record::kSkeletons: return record.skeletons().frame_id();
+    case recording::Record::kPartObservations: return record.part_observations().frame_id();
+    default: return 0;
+  }
+}
+
+/// The record type of a sample kind.
+recording::Record::BodyCase BodyCaseOf(RecordedSampleKind kind) {
+  switch (kind) {
+    case RecordedSampleKind::kBodyDetections: return recording::Record::kBodyDetections;
+    case RecordedSampleKind::kSkeletons: return recording::Record::kSkeletons;
+    case RecordedSampleKind::kPartObservations: return recording::Record::kPartObservations;
+  }
+  return recording::Record::BODY_NOT_SET;
+}
+
 /// Reads the whole record of `offset`..`end` that the index or the scan promised, of the
 /// expected kind and frame. @throws IoError naming the byte offset otherwise.
 void ReadPromised(RecordFile& file, const std::string& path, std::uint64_t offset, std::uint64_t end,
@@ -237,9 +266,7 @@ void ReadPromised(RecordFile& file, const std::string& path, std::uint64_t offse
     throw IoError(path + ": " + At(offset) + ": its byte count ends it at byte " + std::to_string(actual_end) +
                   " but the next record starts at byte " + std::to_string(end) + " (a corrupt length or index)");
   }
-  const std::int64_t id =
-      kind == recording::Record::kSkeletons ? record->skeletons().frame_id() : record->body_detections().frame_id();
-  if (record->body_case() != kind || id != frame_id) {
+  if (record->body_case() != kind || FrameIdOf(*record, kind) != frame_id) {
     throw IoError(path + ": " + At(offset) + ": the index promised another sample than this " + KindName(*record));
   }
 }
@@ -257,15 +284,22 @@ std::vector<RecordedSampleInfo> RecordingReader::Samples() const {
     info.frame_id = e.frame_id;
     info.byte_offset = e.offset;
     info.byte_size = e.end - e.offset;
-    if (e.kind == RecordedSampleKind::kBodyDetections) {
-      ReadPromised(file, path_, e.offset, e.end, recording::Record::kBodyDetections, e.frame_id, &record);
-      info.camera_index = static_cast<int>(record.body_detections().camera_index());
-      info.capture_time_ns = record.body_detections().capture_time_ns();
-      info.send_time_ns = record.body_detections().send_time_ns();
-    } else {
-      ReadPromised(file, path_, e.offset, e.end, recording::Record::kSkeletons, e.frame_id, &record);
-      info.capture_time_ns = record.skeletons().capture_time_ns();
-      info.send_time_ns = record.skeletons().publish_time_ns();
+    ReadPromised(file, path_, e.offset, e.end, BodyCaseOf(e.kind), e.frame_id, &record);
+    switch (e.kind) {
+      case RecordedSampleKind::kBodyDetections:
+        info.camera_index = static_cast<int>(record.body_detections().camera_index());
+        info.capture_time_ns = record.body_detections().capture_time_ns();
+        info.send_time_ns = record.body_detections().send_time_ns();
+        break;
+      case RecordedSampleKind::kSkeletons:
+        info.capture_time_ns = record.skeletons().capture_time_ns();
+        info.send_time_ns = record.skeletons().publish_time_ns();
+        break;
+      case RecordedSampleKind::kPartObservations:
+        info.camera_index = static_cast<int>(record.part_observations().camera_index());
+        info.capture_time_ns = record.part_observations().capture_time_ns();
+        info.send_time_ns = record.part_observations().send_time_ns();
+        break;
     }
     out.push_back(info);
   }
@@ -337,6 +371,81 @@ std::vector<RecordedSkeletons> RecordingReader::Skeletons() const {
     s.publish_time_ns = sample.publish_time_ns();
     for (const recording::Person& p : sample.people()) s.people.push_back(SkeletonFromProto(p));
     out.push_back(std::move(s));
+  }
+  return out;
+}
+
+RecordedPartObservations RecordingReader::ReadParts(RecordFile& file, const Entry& e) const {
+  recording::Record record;
+  ReadPromised(file, path_, e.offset, e.end, recording::Record::kPartObservations, e.frame_id, &record);
+  const recording::PartObservations& sample = record.part_observations();
+  const std::string where = path_ + ": " + At(e.offset) + " (frame " + std::to_string(e.frame_id) + ", camera " +
+                            std::to_string(sample.camera_index()) + ")";
+  if (sample.camera_index() >= cameras_.size()) {
+    throw IoError(where + ": camera index outside the rig of " + std::to_string(cameras_.size()) + " cameras");
+  }
+  const Camera& camera = cameras_[sample.camera_index()];
+  if (sample.camera_name() != camera.name()) {
+    throw IoError(where + ": camera name '" + sample.camera_name() + "' differs from the header's '" + camera.name() +
+                  "'");
+  }
+  RecordedPartObservations out;
+  out.camera_index = static_cast<int>(sample.camera_index());
+  out.frame_id = sample.frame_id();
+  out.capture_time_ns = sample.capture_time_ns();
+  out.send_time_ns = sample.send_time_ns();
+  out.parts.reserve(static_cast<std::size_t>(sample.parts_size()));
+  for (int i = 0; i < sample.parts_size(); ++i) {
+    out.parts.push_back(
+        PartObservationFromProto(sample.parts(i), out.camera_index, where + ": part " + std::to_string(i)));
+  }
+  return out;
+}
+
+void RecordingReader::ReadFrameParts(RecordFile& file, const std::vector<std::size_t>& entries,
+                                     FrameParts* frame) const {
+  frame->assign(cameras_.size(), {});
+  std::vector<bool> filled(cameras_.size(), false);
+  for (std::size_t i : entries) {
+    RecordedPartObservations sample = ReadParts(file, entries_[i]);
+    const auto c = static_cast<std::size_t>(sample.camera_index);
+    if (filled[c]) continue;  // a repeated sample: the first one stands
+    filled[c] = true;
+    (*frame)[c] = std::move(sample.parts);
+  }
+}
+
+std::vector<std::int64_t> RecordingReader::PartFrameIds() const {
+  std::vector<std::int64_t> ids;
+  ids.reserve(part_entries_.size());
+  for (const auto& [id, entries] : part_entries_) ids.push_back(id);
+  return ids;
+}
+
+std::vector<FrameParts> RecordingReader::PartsByFrame() const {
+  std::vector<FrameParts> frames;
+  if (part_entries_.empty()) return frames;
+  frames.reserve(part_entries_.size());
+  RecordFile file(path_);
+  for (const auto& [id, entries] : part_entries_) ReadFrameParts(file, entries, &frames.emplace_back());
+  return frames;
+}
+
+FrameParts RecordingReader::PartsOfFrame(std::int64_t frame_id) const {
+  FrameParts frame(cameras_.size());
+  const auto it = part_entries_.find(frame_id);
+  if (it == part_entries_.end()) return frame;
+  RecordFile file(path_);
+  ReadFrameParts(file, it->second, &frame);
+  return frame;
+}
+
+std::vector<RecordedPartObservations> RecordingReader::PartObservations() const {
+  std::vector<RecordedPartObservations> out;
+  if (part_entries_.empty()) return out;
+  RecordFile file(path_);
+  for (const Entry& e : entries_) {
+    if (e.kind == RecordedSampleKind::kPartObservations) out.push_back(ReadParts(file, e));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/geometry/camera.h"
+#include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
 #include "common/skeleton/layout.h"
 
@@ -15,19 +16,19 @@ namespace tcap {
 class RecordFile;
 
 /// What a sample record holds.
-enum class RecordedSampleKind { kBodyDetections, kSkeletons };
+enum class RecordedSampleKind { kBodyDetections, kSkeletons, kPartObservations };
 
 /// Where and when one sample was recorded (no payload).
 struct RecordedSampleInfo {
-  /// Detections or skeletons.
+  /// Detections, skeletons or part observations.
   RecordedSampleKind kind = RecordedSampleKind::kBodyDetections;
   /// Frame the sample belongs to.
   std::int64_t frame_id = 0;
-  /// Camera of a body-detections sample; -1 for skeletons.
+  /// Camera of a body-detections or part-observations sample; -1 for skeletons.
   int camera_index = -1;
   /// When the frame was captured, ns since the Unix epoch.
   std::int64_t capture_time_ns = 0;
-  /// When the sample was sent (detections) or published (skeletons), ns since the epoch.
+  /// When the sample was sent (detections, parts) or published (skeletons), ns since the epoch.
   std::int64_t send_time_ns = 0;
   /// Byte offset of the record (its length prefix) in the file, and its size with prefix.
   std::uint64_t byte_offset = 0, byte_size = 0;
@@ -40,6 +41,20 @@ struct RecordedSkeletons {
   std::int64_t publish_time_ns = 0;  ///< ns since the Unix epoch
   std::vector<Skeleton3D> people;
 };
+
+/// One recorded PartObservations sample: the hands and faces one camera's edge reported
+/// for a frame.
+struct RecordedPartObservations {
+  int camera_index = -1;             ///< the view; every part's `view` equals it
+  std::int64_t frame_id = 0;         ///< frame the parts were observed in
+  std::int64_t capture_time_ns = 0;  ///< ns since the Unix epoch
+  std::int64_t send_time_ns = 0;     ///< ns since the Unix epoch
+  std::vector<PartObservation> parts;  ///< in the order the edge sent them
+};
+
+/// The part observations of one frame: entry c holds camera c's parts (empty when that
+/// camera sent none or no sample).
+using FrameParts = std::vector<std::vector<PartObservation>>;
 
 /// Reads a recording. The constructor checks the magic, reads the header (rig, layout) and
 /// the index: from the footer when the file was closed, otherwise by scanning the records
@@ -81,7 +96,7 @@ class RecordingReader {
   /// When the writer opened the file, ns since the Unix epoch.
   std::int64_t creation_time_ns() const { return creation_time_ns_; }
 
-  /// Number of whole sample records (detections and skeletons).
+  /// Number of whole sample records (detections, skeletons and part observations).
   std::size_t sample_count() const { return entries_.size(); }
   /// Frame ids with at least one body-detections sample, increasing; entry i is the frame
   /// id of DetectionsByFrame()[i].
@@ -102,6 +117,22 @@ class RecordingReader {
   /// Every Skeletons sample, in arrival order. @throws IoError as DetectionsByFrame().
   std::vector<RecordedSkeletons> Skeletons() const;
 
+  /// Frame ids with at least one part-observations sample, increasing; entry i is the
+  /// frame id of PartsByFrame()[i]. Empty for recordings without parts (older files too).
+  std::vector<std::int64_t> PartFrameIds() const;
+  /// The part observations of every frame that has some, in increasing frame id; views in
+  /// camera order. Of two samples for the same camera and frame the first one is kept.
+  /// @throws IoError naming the byte offset of a corrupt record or of a sample whose
+  /// camera does not match the header or whose parts are misshapen (kind, keypoint count,
+  /// pose or orientation length; see PartObservationFromProto).
+  std::vector<FrameParts> PartsByFrame() const;
+  /// The part observations of one frame (all views; empty where a camera has none),
+  /// reading only that frame's records. @throws IoError as PartsByFrame().
+  FrameParts PartsOfFrame(std::int64_t frame_id) const;
+  /// Every PartObservations sample, repeats included, in arrival order.
+  /// @throws IoError as PartsByFrame().
+  std::vector<RecordedPartObservations> PartObservations() const;
+
  private:
   /// One whole sample record, from the index or the scan.
   struct Entry {
@@ -112,6 +143,12 @@ class RecordingReader {
   bool LoadIndex(RecordFile& file, std::uint64_t header_end);
   void Scan(RecordFile& file, std::uint64_t header_end);
   void ReadDetections(RecordFile& file, const Entry& entry, FrameDetections* frame, std::vector<bool>* filled) const;
+  /// Reads and checks one part-observations record (camera against the header, parts'
+  /// shapes). @throws IoError naming the record's byte offset.
+  RecordedPartObservations ReadParts(RecordFile& file, const Entry& entry) const;
+  /// Fills `frame` (one entry per camera) from one frame's part-observation entries, the
+  /// first sample of a camera standing. @throws IoError as ReadParts.
+  void ReadFrameParts(RecordFile& file, const std::vector<std::size_t>& entries, FrameParts* frame) const;
   FrameDetections EmptyFrame() const;
 
   std::string path_;
@@ -125,6 +162,7 @@ class RecordingReader {
   std::int64_t creation_time_ns_ = 0;
   std::vector<Entry> entries_;                                      // increasing offset = arrival order
   std::map<std::int64_t, std::vector<std::size_t>> frame_entries_;  // frame id -> detection entries
+  std::map<std::int64_t, std::vector<std::size_t>> part_entries_;   // frame id -> part-observation entries
 };
 
 /// A recording as the offline pipeline consumes it (cf. orchestration's RecordedSequence).

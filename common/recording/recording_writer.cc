@@ -105,6 +105,13 @@ void RecordingWriter::RequireOpen(const char* what) const {
   if (failed_) throw IoError(path_ + ": an earlier write failed; the recording accepts no more samples");
 }
 
+void RecordingWriter::RequireCamera(int camera_index) const {
+  if (camera_index < 0 || camera_index >= static_cast<int>(cameras_.size())) {
+    throw std::invalid_argument(path_ + ": camera index " + std::to_string(camera_index) + " is outside the rig of " +
+                                std::to_string(cameras_.size()) + " cameras");
+  }
+}
+
 void RecordingWriter::WriteBytes(const std::string& bytes) {
   const char* p = bytes.data();
   std::size_t left = bytes.size();
@@ -130,10 +137,7 @@ void RecordingWriter::Append(int camera_index, std::int64_t frame_id, std::int64
                              std::int64_t send_time_ns, const ViewDetections& detections) {
   std::lock_guard lock(mutex_);
   RequireOpen("Append");
-  if (camera_index < 0 || camera_index >= static_cast<int>(cameras_.size())) {
-    throw std::invalid_argument(path_ + ": camera index " + std::to_string(camera_index) + " is outside the rig of " +
-                                std::to_string(cameras_.size()) + " cameras");
-  }
+  RequireCamera(camera_index);
   if (const auto error = DetectionsShapeError(detections, layout_)) throw std::invalid_argument(*error);
   recording::Record record;
   recording::BodyDetections* sample = record.mutable_body_detections();
@@ -170,6 +174,35 @@ void RecordingWriter::Append(std::int64_t frame_id, std::int64_t capture_time_ns
   ++samples_;
 }
 
+void RecordingWriter::AppendPartObservations(int camera_index, std::int64_t frame_id, std::int64_t capture_time_ns,
+                                             std::int64_t send_time_ns, const std::vector<PartObservation>& parts) {
+  std::lock_guard lock(mutex_);
+  RequireOpen("AppendPartObservations");
+  RequireCamera(camera_index);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string what = path_ + ": part " + std::to_string(i) + " of camera " + std::to_string(camera_index);
+    if (parts[i].view != camera_index) {
+      throw std::invalid_argument(what + ": view " + std::to_string(parts[i].view) + " is not the camera index");
+    }
+    if (const auto error = PartShapeError(parts[i])) throw std::invalid_argument(what + ": " + *error);
+  }
+  recording::Record record;
+  recording::PartObservations* sample = record.mutable_part_observations();
+  sample->set_camera_index(static_cast<std::uint32_t>(camera_index));
+  sample->set_camera_name(cameras_[camera_index].name());
+  sample->set_frame_id(frame_id);
+  sample->set_capture_time_ns(capture_time_ns);
+  sample->set_send_time_ns(send_time_ns);
+  sample->mutable_parts()->Reserve(static_cast<int>(parts.size()));
+  for (const PartObservation& part : parts) PartObservationToProto(part, sample->add_parts());
+  buffer_.clear();
+  AppendDelimited(record, &buffer_);
+  const std::uint64_t at = offset_;
+  WriteBytes(buffer_);
+  index_[frame_id].parts.push_back(at);
+  ++samples_;
+}
+
 void RecordingWriter::Close() {
   std::lock_guard lock(mutex_);
   CloseLocked();
@@ -188,6 +221,7 @@ void RecordingWriter::CloseLocked() {
         entry->set_frame_id(frame_id);
         for (std::uint64_t o : offsets.detections) entry->add_detection_offsets(o);
         for (std::uint64_t o : offsets.skeletons) entry->add_skeleton_offsets(o);
+        for (std::uint64_t o : offsets.parts) entry->add_part_offsets(o);
       }
       buffer_.clear();
       AppendDelimited(record, &buffer_);

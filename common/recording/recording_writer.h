@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/geometry/camera.h"
+#include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
 #include "common/skeleton/layout.h"
 
@@ -67,6 +68,17 @@ class RecordingWriter {
   void Append(std::int64_t frame_id, std::int64_t capture_time_ns, std::int64_t publish_time_ns,
               const std::vector<Skeleton3D>& people);
 
+  /// Appends the hand and face observations of camera `camera_index` for frame `frame_id`
+  /// (captured at `capture_time_ns`, sent by the edge at `send_time_ns`, ns since the Unix
+  /// epoch); an empty `parts` is still a sample (the edge saw no hand or face). Values are
+  /// stored bit for bit; every part's `view` must be `camera_index`.
+  /// @throws std::invalid_argument (nothing written) for a camera index outside the rig, or
+  /// a part, named by its index, of another view or with a PartShapeError
+  /// (recording_format.h); std::logic_error when no file is open; IoError when the write
+  /// fails (as for the detections Append).
+  void AppendPartObservations(int camera_index, std::int64_t frame_id, std::int64_t capture_time_ns,
+                              std::int64_t send_time_ns, const std::vector<PartObservation>& parts);
+
   /// Writes the index and the footer, syncs and closes the file. Does nothing when no file
   /// is open. After a failed write only the file descriptor is closed (no index: readers
   /// scan the file instead).
@@ -83,11 +95,12 @@ class RecordingWriter {
  private:
   /// Where one frame's sample records start (the Index record's content).
   struct FrameOffsets {
-    std::vector<std::uint64_t> detections, skeletons;
+    std::vector<std::uint64_t> detections, skeletons, parts;
   };
 
   void WriteBytes(const std::string& bytes);
   void RequireOpen(const char* what) const;
+  void RequireCamera(int camera_index) const;
   void CloseLocked();
 
   mutable std::mutex mutex_;

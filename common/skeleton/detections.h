@@ -41,6 +41,15 @@ std::optional<std::string> DetectionsShapeError(const ViewDetections& detections
 /// All views of one frame, indexed like the camera rig.
 using FrameDetections = std::vector<ViewDetections>;
 
+/// The 2D detections a 3D person was built from: per view, a 3 x J matrix of the associated
+/// candidate's (pixel x, pixel y, score), score 0 where the person has no candidate of that
+/// joint in that view. The edge's hand and face RoIs start only where a wrist or head was
+/// associated (Zhang et al., ICCV 2021, Eq. 1).
+struct AssociatedDetections {
+  int id = -1;
+  std::vector<Eigen::Matrix3Xd> views;
+};
+
 /// A 3D skeleton: a persistent person id and, per joint, (x, y, z, confidence) in world
 /// metres. Confidence 0 means "not estimated".
 struct Skeleton3D {

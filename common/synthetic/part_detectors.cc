@@ -59,107 +59,111 @@ void PartDetectorErrorModel::Validate() const {
   Require(min_visible_face_landmarks >= 1 && min_visible_face_landmarks <= 68, "min_visible_face_landmarks");
 }
 
-Eigen::Matrix2Xd ProjectRegressedHand(const BodyModel& model, const Camera& camera, bool left,
-                                      const Eigen::Matrix<double, 45, 1>& hand_pose, const Eigen::Vector3d& orientation,
-                                      const Eigen::Vector3d& wrist_world) {
-  BodyModelParams params;
-  params.pose.col(0) = MatrixToAxisAngle(camera.R().transpose() * AxisAngleToMatrix(orientation));
-  params.SetJoints(left ? smplx::kLeftHandFirstJoint : smplx::kRightHandFirstJoint, hand_pose);
-  const Eigen::Matrix3Xd hand = model.Points(params, left ? model.keypoints().left_hand : model.keypoints().right_hand);
-  Eigen::Matrix2Xd pixels(2, hand.cols());
-  for (int k = 0; k < hand.cols(); ++k) {
-    Eigen::Vector2d p(-1e6, -1e6);
-    camera.Project(wrist_world + hand.col(k) - hand.col(0), &p);
-    pixels.col(k) = p;
+PartInView ObservePart(const Camera& camera, const LabelImage& image, const PartTruth& truth, BodyPart part,
+                       const PartDetectorErrorModel& errors) {
+  PartInView out;
+  out.person = truth.label;
+  out.part = part;
+  const bool face = part == BodyPart::kFace;
+  const bool left = part == BodyPart::kLeftHand;
+  out.world = face ? *truth.face : *truth.hand[left ? 0 : 1];
+  out.regression_bias[0] = truth.regression_bias[0];
+  out.regression_bias[1] = truth.regression_bias[1];
+  if (!face) {
+    const int first = left ? smplx::kLeftHandFirstJoint : smplx::kRightHandFirstJoint;
+    out.pose = truth.params->Joints(first, 15);
+    out.camera_from_part = camera.R() * truth.posed->rotations[left ? smplx::kLeftWrist : smplx::kRightWrist];
+  } else {
+    out.camera_from_part = camera.R() * truth.posed->rotations[smplx::kHead];
   }
-  return pixels;
+  if (!PaddedBox(camera, out.world, errors.box_padding, &out.box, &out.pixels, &out.projected)) {
+    out.visible.assign(out.world.cols(), false);
+    return out;
+  }
+  out.visible.assign(out.world.cols(), false);
+  for (int k = 0; k < out.world.cols(); ++k) {
+    out.visible[k] = out.projected[k] && PointVisible(image, camera, out.world.col(k), truth.label, errors.depth_tolerance_m);
+    out.visible_count += out.visible[k];
+  }
+  if (face) {
+    const Eigen::Vector3d head = truth.posed->joints.col(smplx::kHead);
+    const Eigen::Vector3d forward = truth.posed->rotations[smplx::kHead] * Eigen::Vector3d::UnitZ();
+    const bool facing = forward.dot((camera.center() - head).normalized()) >= std::cos(errors.face_max_angle_deg * kPi / 180);
+    out.detectable = facing && out.visible_count >= errors.min_visible_face_landmarks &&
+                     std::min(out.box.width, out.box.height) >= errors.min_face_box_px;
+  } else {
+    out.detectable = out.visible_count >= errors.min_visible_hand_keypoints && out.box.Diagonal() >= errors.min_hand_box_px;
+  }
+  return out;
 }
 
-std::optional<PartObservation> DetectHand(const BodyModel& model, const Camera& camera, int view, const LabelImage& image,
-                                          const PartTruth& truth, BodyPart side, BodyPart regressor_side,
-                                          const std::optional<Eigen::Vector2d>& body_wrist,
-                                          const PartDetectorErrorModel& errors, SyntheticRng& rng) {
-  const bool left = side == BodyPart::kLeftHand;
-  const Eigen::Matrix3Xd& keypoints = *truth.hand[left ? 0 : 1];
-  PartObservation out;
-  Eigen::Matrix2Xd pixels;
-  std::vector<bool> projected;
-  if (!PaddedBox(camera, keypoints, errors.box_padding, &out.box, &pixels, &projected)) return std::nullopt;
-  std::vector<bool> visible(keypoints.cols());
-  int visible_count = 0;
-  for (int k = 0; k < keypoints.cols(); ++k) {
-    visible[k] = projected[k] && PointVisible(image, camera, keypoints.col(k), truth.label, errors.depth_tolerance_m);
-    visible_count += visible[k];
-  }
-  const double diag = out.box.Diagonal();
-  if (visible_count < errors.min_visible_hand_keypoints || diag < errors.min_hand_box_px) return std::nullopt;
-
-  out.view = view;
-  out.part = side;
-  double sigma = errors.hand_pixel_noise + errors.hand_relative_noise * diag;
-  if (diag < 30.0) sigma *= 2.0;
-  out.keypoints = Eigen::Matrix3Xd::Zero(3, keypoints.cols());
-  for (int k = 0; k < keypoints.cols(); ++k) {
-    if (!projected[k]) continue;
-    if (visible[k]) {
-      out.keypoints.col(k) << pixels.col(k) + sigma * Eigen::Vector2d(rng.Gaussian(), rng.Gaussian()), rng.Uniform(0.55, 0.95);
+Eigen::Matrix3Xd SimulatePartKeypoints(const PartInView& part, const PixelBox& crop, const PartDetectorErrorModel& errors,
+                                       SyntheticRng& rng) {
+  const bool face = part.part == BodyPart::kFace;
+  const double diag = part.box.Diagonal();
+  double sigma = face ? errors.face_pixel_noise + errors.face_relative_noise * diag
+                      : errors.hand_pixel_noise + errors.hand_relative_noise * diag;
+  if (!face && diag < 30.0) sigma *= 2.0;
+  Eigen::Matrix3Xd out = Eigen::Matrix3Xd::Zero(3, part.world.cols());
+  for (int k = 0; k < part.world.cols(); ++k) {
+    if (!part.projected[k]) continue;
+    const Eigen::Vector2d p = part.pixels.col(k);
+    if (p.x() < crop.x || p.y() < crop.y || p.x() > crop.x + crop.width || p.y() > crop.y + crop.height) continue;
+    const Eigen::Vector2d noise(rng.Gaussian(), rng.Gaussian());
+    if (part.visible[k]) {
+      out.col(k) << p + sigma * noise, face ? rng.Uniform(0.6, 0.95) : rng.Uniform(0.55, 0.95);
+    } else if (face) {
+      out.col(k) << p + 4 * sigma * noise, rng.Uniform(0.05, 0.3);
     } else if (!rng.Bernoulli(errors.occluded_miss_rate)) {
-      out.keypoints.col(k) << pixels.col(k) + errors.occluded_noise_factor * sigma * Eigen::Vector2d(rng.Gaussian(), rng.Gaussian()),
-          rng.Uniform(0.1, 0.35);
+      out.col(k) << p + errors.occluded_noise_factor * sigma * noise, rng.Uniform(0.1, 0.35);
     }
   }
+  return out;
+}
 
-  // The regression of the crop by a regressor built for `regressor_side`.
+HandRegression SimulateHandRegression(const PartInView& hand, BodyPart regressor_side,
+                                      const PartDetectorErrorModel& errors, SyntheticRng& rng) {
   const bool regressor_left = regressor_side == BodyPart::kLeftHand;
-  const int first = left ? smplx::kLeftHandFirstJoint : smplx::kRightHandFirstJoint;
-  const int wrist = left ? smplx::kLeftWrist : smplx::kRightWrist;
-  Eigen::Matrix<double, 45, 1> pose = truth.params->Joints(first, 15);
-  const Eigen::Matrix3d camera_from_hand = camera.R() * truth.posed->rotations[wrist];
-  if (regressor_left != left) pose = MirrorHandPose(pose);  // read as the other hand: thumb on the wrong side
-  Eigen::Matrix<double, 45, 1> noise;
-  for (int i = 0; i < 45; ++i) noise(i) = errors.regression_noise_rad * rng.Gaussian();
-  out.regressed_pose = pose + *truth.regression_bias[regressor_left ? 0 : 1] + noise;
-  out.regressed_orientation = MatrixToAxisAngle(RandomRotation(rng, errors.regression_orientation_rad) * camera_from_hand);
+  // Fed the other hand, it reads the crop as its own side: thumb on the wrong side.
+  Eigen::Matrix<double, 45, 1> pose = regressor_side == hand.part ? hand.pose : MirrorHandPose(hand.pose);
+  for (int i = 0; i < 45; ++i) pose(i) += errors.regression_noise_rad * rng.Gaussian();
+  if (hand.regression_bias[regressor_left ? 0 : 1]) pose += *hand.regression_bias[regressor_left ? 0 : 1];
+  HandRegression out;
+  out.pose = pose;
+  out.orientation = MatrixToAxisAngle(RandomRotation(rng, errors.regression_orientation_rad) * hand.camera_from_part);
+  return out;
+}
+
+std::optional<PartObservation> DetectHand(const BodyModel& model, const Camera& camera, int view, const PartInView& hand,
+                                          const std::optional<Eigen::Vector2d>& body_wrist,
+                                          const PartDetectorErrorModel& errors, SyntheticRng& rng) {
+  if (!hand.detectable) return std::nullopt;
+  PartObservation out;
+  out.view = view;
+  out.part = hand.part;
+  out.box = hand.box;
+  out.keypoints = SimulatePartKeypoints(hand, hand.box, errors, rng);
+  const HandRegression regression = SimulateHandRegression(hand, hand.part, errors, rng);
+  out.regressed_pose = regression.pose;
+  out.regressed_orientation = regression.orientation;
   const Eigen::Vector3d wrist_guess =
-      keypoints.col(0) + errors.regression_alignment_m * Eigen::Vector3d(rng.Gaussian(), rng.Gaussian(), rng.Gaussian());
-  const Eigen::Matrix2Xd regressed = ProjectRegressedHand(model, camera, regressor_left, out.regressed_pose,
-                                                          out.regressed_orientation, wrist_guess);
-  out.zeta = CrossModalityScore(regressed, out.keypoints, diag);
+      hand.world.col(0) + errors.regression_alignment_m * Eigen::Vector3d(rng.Gaussian(), rng.Gaussian(), rng.Gaussian());
+  const double diag = out.box.Diagonal();
+  out.zeta = CrossModalityScore(ProjectRegressedHand(model, camera, hand.part == BodyPart::kLeftHand, regression.pose,
+                                                     regression.orientation, wrist_guess),
+                                out.keypoints, diag);
   out.xi = body_wrist && out.keypoints(2, 0) > 0 ? CrossScaleScore(*body_wrist, out.keypoints.col(0).head<2>(), diag) : 0.0;
   return out;
 }
 
-std::optional<PartObservation> DetectFace(const Camera& camera, int view, const LabelImage& image,
-                                          const PartTruth& truth, const PartDetectorErrorModel& errors,
+std::optional<PartObservation> DetectFace(int view, const PartInView& face, const PartDetectorErrorModel& errors,
                                           SyntheticRng& rng) {
-  const Eigen::Vector3d head = truth.posed->joints.col(smplx::kHead);
-  const Eigen::Vector3d forward = truth.posed->rotations[smplx::kHead] * Eigen::Vector3d::UnitZ();
-  if (forward.dot((camera.center() - head).normalized()) < std::cos(errors.face_max_angle_deg * kPi / 180)) {
-    return std::nullopt;
-  }
-  const Eigen::Matrix3Xd& landmarks = *truth.face;
+  if (!face.detectable) return std::nullopt;
   PartObservation out;
-  Eigen::Matrix2Xd pixels;
-  std::vector<bool> projected;
-  if (!PaddedBox(camera, landmarks, errors.box_padding, &out.box, &pixels, &projected)) return std::nullopt;
-  if (std::min(out.box.width, out.box.height) < errors.min_face_box_px) return std::nullopt;
-  std::vector<bool> visible(landmarks.cols());
-  int visible_count = 0;
-  for (int k = 0; k < landmarks.cols(); ++k) {
-    visible[k] = projected[k] && PointVisible(image, camera, landmarks.col(k), truth.label, errors.depth_tolerance_m);
-    visible_count += visible[k];
-  }
-  if (visible_count < errors.min_visible_face_landmarks) return std::nullopt;
   out.view = view;
   out.part = BodyPart::kFace;
-  const double sigma = errors.face_pixel_noise + errors.face_relative_noise * out.box.Diagonal();
-  out.keypoints = Eigen::Matrix3Xd::Zero(3, landmarks.cols());
-  for (int k = 0; k < landmarks.cols(); ++k) {
-    if (!projected[k]) continue;
-    const double s = visible[k] ? sigma : 4 * sigma;
-    out.keypoints.col(k) << pixels.col(k) + s * Eigen::Vector2d(rng.Gaussian(), rng.Gaussian()),
-        visible[k] ? rng.Uniform(0.6, 0.95) : rng.Uniform(0.05, 0.3);
-  }
+  out.box = face.box;
+  out.keypoints = SimulatePartKeypoints(face, face.box, errors, rng);
   out.zeta = out.xi = 1.0;
   return out;
 }

@@ -29,11 +29,13 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "common/body_model/body_model.h"
 #include "common/geometry/camera.h"
 #include "common/parts/part_observation.h"
 #include "common/parts/part_scores.h"
+#include "common/parts/regressed_hand.h"
 #include "common/render/label_renderer.h"
 #include "common/synthetic/hand_shapes.h"
 #include "common/synthetic/random.h"
@@ -71,31 +73,50 @@ struct PartTruth {
   const PosedBody* posed = nullptr;   ///< joints and rotations (mesh not needed)
   const Eigen::Matrix3Xd* hand[2] = {nullptr, nullptr};  ///< 3 x 21 true keypoints, left then right
   const Eigen::Matrix3Xd* face = nullptr;                 ///< 3 x 68
-  /// Per hand (left, right): the regressor's fixed bias for this person (45 values).
+  /// Per regressor (left, right): its fixed bias for this person (45 values).
   const Eigen::Matrix<double, 45, 1>* regression_bias[2] = {nullptr, nullptr};
 };
 
-/// Detects one hand (`side` kLeftHand or kRightHand) of one person in one view; nullopt
-/// when it is not detected. `regressor_side` is the hand the regressor is built for (the
-/// same side for correctly labelled crops). `body_wrist` is the body detector's 2D wrist of
-/// that person in this view, if any (for xi; without it xi = 0). The observation's
-/// person_id is left to the caller.
-std::optional<PartObservation> DetectHand(const BodyModel& model, const Camera& camera, int view, const LabelImage& image,
-                                          const PartTruth& truth, BodyPart side, BodyPart regressor_side,
+/// A hand or a face as one view sees it: where its keypoints project and which are visible.
+struct PartInView {
+  int person = -1;
+  BodyPart part = BodyPart::kLeftHand;
+  Eigen::Matrix3Xd world;        ///< 3 x N true keypoints (m)
+  Eigen::Matrix2Xd pixels;       ///< their projections (valid where `projected`)
+  std::vector<bool> projected, visible;
+  int visible_count = 0;
+  PixelBox box;                  ///< padded bounding box of the projections, clipped to the image
+  bool detectable = false;       ///< passes the detector's visibility, size (and, faces, facing) thresholds
+  Eigen::Matrix<double, 45, 1> pose = Eigen::Matrix<double, 45, 1>::Zero();  ///< hands: the true hand pose
+  Eigen::Matrix3d camera_from_part = Eigen::Matrix3d::Identity();  ///< hands: the wrist frame in the camera
+  const Eigen::Matrix<double, 45, 1>* regression_bias[2] = {nullptr, nullptr};  ///< copied from PartTruth
+};
+
+/// How `camera` sees `part` of `truth`, with occlusion from `image` (everybody rendered).
+PartInView ObservePart(const Camera& camera, const LabelImage& image, const PartTruth& truth, BodyPart part,
+                       const PartDetectorErrorModel& errors);
+
+/// The keypoint detector run on a crop `crop` showing `part`: 3 x N (pixel x, y, confidence),
+/// with the file comment's noise model (noise scaled by the part's box); keypoints outside
+/// the crop are not seen (confidence 0).
+Eigen::Matrix3Xd SimulatePartKeypoints(const PartInView& part, const PixelBox& crop, const PartDetectorErrorModel& errors,
+                                       SyntheticRng& rng);
+
+/// The regressor built for `regressor_side` run on a crop of `hand` (see the file comment).
+HandRegression SimulateHandRegression(const PartInView& hand, BodyPart regressor_side,
+                                      const PartDetectorErrorModel& errors, SyntheticRng& rng);
+
+/// The detector-level observation of a hand that is known to be `side` of its person (the
+/// world's oracle: the right person and side, the hand's own box as RoI); nullopt when not
+/// detectable. zeta from the regression placed at the true wrist (with
+/// regression_alignment_m of error), xi from `body_wrist` (0 without it). person_id is the
+/// caller's.
+std::optional<PartObservation> DetectHand(const BodyModel& model, const Camera& camera, int view, const PartInView& hand,
                                           const std::optional<Eigen::Vector2d>& body_wrist,
                                           const PartDetectorErrorModel& errors, SyntheticRng& rng);
 
-/// Detects the face of one person in one view; nullopt when it is not seen. zeta and xi are
-/// set to 1: faces have one modality.
-std::optional<PartObservation> DetectFace(const Camera& camera, int view, const LabelImage& image,
-                                          const PartTruth& truth, const PartDetectorErrorModel& errors,
+/// The face counterpart; zeta and xi are 1 (faces have one modality).
+std::optional<PartObservation> DetectFace(int view, const PartInView& face, const PartDetectorErrorModel& errors,
                                           SyntheticRng& rng);
-
-/// The regressed hand's 21 keypoints projected into `camera`: a mean-shape hand of `model`
-/// with `hand_pose` (45) and the camera-frame orientation `orientation`, its wrist at
-/// `wrist_world`. Shared by the synthetic regressor and the edge's score computation.
-Eigen::Matrix2Xd ProjectRegressedHand(const BodyModel& model, const Camera& camera, bool left,
-                                      const Eigen::Matrix<double, 45, 1>& hand_pose, const Eigen::Vector3d& orientation,
-                                      const Eigen::Vector3d& wrist_world);
 
 }  // namespace tcap

@@ -58,11 +58,17 @@ const char* GestureName(Gesture gesture) {
     case Gesture::kGrasp: return "grasp";
     case Gesture::kClap: return "clap";
     case Gesture::kHandshake: return "handshake";
+    case Gesture::kCrossArms: return "cross";
+    case Gesture::kTouchFace: return "touch-face";
   }
   return "unknown";
 }
 
-std::vector<std::string> TotalScenarioNames() { return {"gestures", "interaction", "crowd"}; }
+std::vector<std::string> TotalScenarioNames() {
+  return {"gestures", "interaction", "crowd", "handshake", "clap", "cross", "small"};
+}
+
+std::vector<std::string> HandScenarioNames() { return {"handshake", "clap", "cross", "small"}; }
 
 TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed) {
   SyntheticRng rng(MixSeed(seed, 0x70741));
@@ -120,6 +126,26 @@ TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed) {
       }
       for (int k = 0; k < 4; ++k) s.actors[p].gestures.push_back({0.3 + 2.6 * k, 2.5 + 2.6 * k, cycle[(p + k) % 5]});
     }
+  } else if (name == "handshake") {
+    s.camera_count = 6;
+    s.actors = {actor(-0.42, 0.2, 1), actor(0.42, 0.2, 0)};
+    s.actors[0].gestures = {{0.2, 4.6, G::kHandshake, 1}, {5.0, 6.4, G::kWave}, {6.8, 11.0, G::kHandshake, 1}};
+    s.actors[1].gestures = {{0.2, 4.6, G::kHandshake, 0}, {5.0, 6.4, G::kGrasp}, {6.8, 11.0, G::kHandshake, 0}};
+  } else if (name == "clap") {
+    s.camera_count = 6;
+    s.actors = {actor(-0.375, 0.0, -1), actor(0.375, 0.0, -1)};
+    s.actors[0].gestures = {{0.2, 4.0, G::kClap}, {4.3, 6.5, G::kGrasp}, {6.8, 11.0, G::kClap}};
+    s.actors[1].gestures = {{0.2, 2.6, G::kGrasp}, {2.9, 7.5, G::kClap}, {7.8, 11.0, G::kGrasp}};
+  } else if (name == "cross") {
+    s.camera_count = 6;
+    s.actors = {actor(-0.4, 0.1, 1), actor(0.4, 0.1, 0)};
+    s.actors[0].gestures = {{0.2, 3.0, G::kCrossArms}, {3.3, 6.0, G::kTouchFace, 1}, {6.3, 11.0, G::kCrossArms}};
+    s.actors[1].gestures = {{0.2, 2.4, G::kTouchFace, 0}, {2.7, 6.5, G::kCrossArms}, {6.8, 11.0, G::kTouchFace, 0}};
+  } else if (name == "small") {
+    s = MakeTotalScenario("gestures", seed);
+    s.name = name;
+    s.rig_radius = 8.0;
+    s.focal_px = 700.0;
   } else {
     std::string known;
     for (const std::string& n : TotalScenarioNames()) known += (known.empty() ? "" : ", ") + n;
@@ -244,6 +270,19 @@ TotalMotion::TotalMotion(const BodyModel& model, const TotalScenario& scenario, 
             const double gap = 0.035 + 0.13 * (0.5 - 0.5 * std::cos(2 * kPi * 1.4 * u));
             set(0, b.At(-gap, 0.78 * H, 0.36), OpenHand(), Eigen::Vector3d(-1.3, 0, 0));
             set(1, b.At(gap, 0.78 * H, 0.36), OpenHand(), Eigen::Vector3d(1.3, 0, 0));
+            break;
+          }
+          case Gesture::kCrossArms:
+            set(0, b.At(0.14, 0.74 * H, 0.24), RelaxedHand(), Eigen::Vector3d(0, 0, 0));
+            set(1, b.At(-0.14, 0.77 * H, 0.27), RelaxedHand(), Eigen::Vector3d(0, 0, 0));
+            break;
+          case Gesture::kTouchFace: {
+            Require(g.partner >= 0 && g.partner < n && g.partner != p, "a face touch needs a partner");
+            // Next to the partner's cheek, at head height, on this person's right.
+            const Eigen::Vector3d partner_head = frames[g.partner].origin + Eigen::Vector3d(0, 0, 1.12 * shoulder_height[g.partner]);
+            const Eigen::Vector3d target = partner_head - 0.16 * (partner_head - b.origin).normalized().cwiseProduct(Eigen::Vector3d(1, 1, 0)) -
+                                           0.08 * b.left;
+            set(0, target, OpenHand(), Eigen::Vector3d(-1.0, 0, 0));
             break;
           }
           case Gesture::kHandshake: {

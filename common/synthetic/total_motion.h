@@ -18,16 +18,20 @@
 namespace tcap {
 
 /// What the hands do.
-enum class Gesture { kWave, kPoint, kCountFingers, kGrasp, kClap, kHandshake };
+enum class Gesture {
+  kWave, kPoint, kCountFingers, kGrasp, kClap, kHandshake,
+  kCrossArms,  ///< both hands cross in front of the chest, each on the other side
+  kTouchFace,  ///< the right hand reaches next to the partner's face
+};
 
-/// "wave", "point", "count", "grasp", "clap", "handshake".
+/// "wave", "point", "count", "grasp", "clap", "handshake", "cross", "touch-face".
 const char* GestureName(Gesture gesture);
 
 /// One gesture performed from `start` to `end` (s), ramping in and out over 0.4 s.
 struct GestureSpan {
   double start = 0.0, end = 0.0;
   Gesture gesture = Gesture::kWave;
-  int partner = -1;  ///< the other person of a handshake
+  int partner = -1;  ///< the other person of a handshake or a face touch
 };
 
 /// One person's script.
@@ -46,6 +50,9 @@ struct TotalScenario {
   std::string name;
   int camera_count = 6;
   std::vector<ActorScript> actors;
+  /// Rig overrides (0 = the world options' own): a far, wide rig makes hands small.
+  double rig_radius = 0.0;
+  double focal_px = 0.0;
 };
 
 /// The built-in scenarios:
@@ -53,12 +60,21 @@ struct TotalScenario {
 ///  - "interaction": 4 people, 8 cameras; one pair shakes hands twice, the other claps and
 ///    grasps; everybody talks.
 ///  - "crowd": 7 people, 8 cameras; a ring of six around one, gestures in turn, a handshake
-///    and two people walking across.
+///    and two people walking out and back.
+/// and the hard cases of hand bootstrapping (tcap bench hands):
+///  - "handshake": 2 people, 6 cameras, shaking right hands almost all the time;
+///  - "clap": 2 people side by side 0.75 m apart, clapping and grasping: two people's hands
+///    close together, and in side views one person's two hands overlap;
+///  - "cross": 2 people face to face, crossing their arms in front of the chest and
+///    reaching next to each other's face;
+///  - "small": the "gestures" people on an 8 m rig with a short lens: hands about 20 px tall.
 /// Shapes are drawn from `seed` (betas in [-1.5, 1.5]).
 /// @throws std::invalid_argument for an unknown name (the message lists the known ones).
 TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed);
 /// The names MakeTotalScenario knows.
 std::vector<std::string> TotalScenarioNames();
+/// The hard scenarios of hand bootstrapping (a subset of TotalScenarioNames()).
+std::vector<std::string> HandScenarioNames();
 
 /// Precomputed parameters of every person and frame of a scenario.
 class TotalMotion {

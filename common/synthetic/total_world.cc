@@ -22,6 +22,8 @@ TotalScenario ScenarioFor(const TotalWorldOptions& o) {
 std::vector<Camera> RigFor(const TotalWorldOptions& o, const TotalScenario& s) {
   CircularRigOptions rig = o.rig;
   if (rig.camera_count == 0) rig.camera_count = s.camera_count;
+  if (s.rig_radius > 0) rig.radius = s.rig_radius;
+  if (s.focal_px > 0) rig.focal_px = s.focal_px;
   return MakeCircularRig(rig);
 }
 
@@ -106,6 +108,7 @@ TotalFrame TotalWorld::Frame(int t) const {
   RenderOptions render;
   render.scale = options_.render_scale;
   LabelImage image;
+  frame.view_parts.resize(cameras_.size());
   for (int v = 0; v < static_cast<int>(cameras_.size()); ++v) {
     const Camera& camera = cameras_[v];
     RenderLabels(camera, meshes, render, &image);
@@ -120,24 +123,26 @@ TotalFrame TotalWorld::Frame(int t) const {
       truth.regression_bias[0] = &regression_bias_[p][0];
       truth.regression_bias[1] = &regression_bias_[p][1];
       SyntheticRng rng(MixSeed(MixSeed(options_.seed, 0x20000 + static_cast<uint64_t>(t)), 97 * v + p));
-      for (const BodyPart side : {BodyPart::kLeftHand, BodyPart::kRightHand}) {
-        // The body detector's wrist of this person in this view, if it found one.
-        const int joint = side == BodyPart::kLeftHand ? kLWrist : kRWrist;
-        std::optional<Eigen::Vector2d> wrist;
-        const auto& owners = frame.candidate_person[v][joint];
-        for (size_t c = 0; c < owners.size(); ++c) {
-          if (owners[c] == p) wrist = frame.detections[v].candidates[joint][c].pixel;
+      for (const BodyPart part : {BodyPart::kLeftHand, BodyPart::kRightHand, BodyPart::kFace}) {
+        frame.view_parts[v].push_back(ObservePart(camera, image, truth, part, options_.part_errors));
+        const PartInView& seen = frame.view_parts[v].back();
+        std::optional<PartObservation> observation;
+        if (part == BodyPart::kFace) {
+          observation = DetectFace(v, seen, options_.part_errors, rng);
+        } else {
+          // The body detector's wrist of this person in this view, if it found one (for xi).
+          const int joint = part == BodyPart::kLeftHand ? kLWrist : kRWrist;
+          std::optional<Eigen::Vector2d> wrist;
+          const auto& owners = frame.candidate_person[v][joint];
+          for (size_t c = 0; c < owners.size(); ++c) {
+            if (owners[c] == p) wrist = frame.detections[v].candidates[joint][c].pixel;
+          }
+          observation = DetectHand(model_, camera, v, seen, wrist, options_.part_errors, rng);
         }
-        auto hand = DetectHand(model_, camera, v, image, truth, side, side, wrist, options_.part_errors, rng);
-        if (hand) {
-          hand->person_id = p;
-          frame.parts.push_back(std::move(*hand));
+        if (observation) {
+          observation->person_id = p;
+          frame.parts.push_back(std::move(*observation));
         }
-      }
-      auto face = DetectFace(camera, v, image, truth, options_.part_errors, rng);
-      if (face) {
-        face->person_id = p;
-        frame.parts.push_back(std::move(*face));
       }
     }
   }

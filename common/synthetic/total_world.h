@@ -59,6 +59,9 @@ struct TotalFrame {
   /// candidate_person[view][joint][candidate]: true owner or -1 (see LabelledDetections).
   std::vector<std::vector<std::vector<int>>> candidate_person;
   std::vector<PartObservation> parts;  ///< every detected hand and face; person_id = true id
+  /// view_parts[view]: every person's hands and face as that view sees them (for detector
+  /// backends that find parts themselves, e.g. the edge's bootstrapping).
+  std::vector<std::vector<PartInView>> view_parts;
   std::vector<TotalTruth> truth;       ///< ids 0..K-1 in order
 };
 

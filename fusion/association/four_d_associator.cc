@@ -30,7 +30,9 @@ FourDAssociator::FourDAssociator(std::vector<Camera> cameras, const SkeletonLayo
   kinematic_order_ = KinematicOrder(layout_);
 }
 
-std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, AssociationStats* stats) {
+std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, AssociationStats* stats,
+                                                 std::vector<AssociatedDetections>* associated) {
+  used_candidates_.clear();
   AssociationStats local;
   AssociationStats& st = stats ? *stats : local;
   st = AssociationStats{};
@@ -60,7 +62,36 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
   for (const PersonTrack& track : tracks_)
     if (track.missed_frames() == 0) output.push_back(track.Output());
   st.tracking_ms += MillisecondsSince(start);
+  if (associated) {
+    associated->clear();
+    for (const Skeleton3D& person : output) {
+      AssociatedDetections a;
+      a.id = person.id;
+      a.views.assign(frame.size(), Eigen::Matrix3Xd::Zero(3, layout_.joint_count()));
+      const auto it = used_candidates_.find(person.id);
+      if (it != used_candidates_.end()) {
+        for (size_t v = 0; v < frame.size(); ++v) {
+          for (int j = 0; j < layout_.joint_count(); ++j) {
+            const int c = it->second[v][j];
+            if (c >= 0) a.views[v].col(j) << frame[v].candidates[j][c].pixel, frame[v].candidates[j][c].score;
+          }
+        }
+      }
+      associated->push_back(std::move(a));
+    }
+  }
   return output;
+}
+
+void FourDAssociator::RecordUsedCandidates(int id, const std::vector<std::vector<int>>& choice,
+                                           const TriangulatedSkeleton& skeleton) {
+  std::vector<std::vector<int>>& used = used_candidates_[id];
+  used.assign(choice.size(), std::vector<int>(layout_.joint_count(), -1));
+  for (size_t v = 0; v < choice.size(); ++v) {
+    for (int j = 0; j < layout_.joint_count(); ++j) {
+      if (skeleton.inlier[v][j] && choice[v][j] >= 0) used[v][j] = choice[v][j];
+    }
+  }
 }
 
 void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
@@ -79,6 +110,7 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
     }
     track.Update(observed, options_);
     track.RecordBones(observed);
+    RecordUsedCandidates(track.id(), choice, observed);
     for (int v = 0; v < graph.view_count(); ++v)
       for (int j = 0; j < layout_.joint_count(); ++j)
         if (observed.inlier[v][j]) (*free)[v][j][choice[v][j]] = false;
@@ -162,6 +194,7 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
       ++next_id_;
       ++stats->born;
     }
+    RecordUsedCandidates(born.id(), proposal.candidate, skeleton);
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);
   }

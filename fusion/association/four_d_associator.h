@@ -2,6 +2,7 @@
 /// @file Frame-by-frame 4D association: 2D candidates of all views plus the tracked 3D
 /// people of the previous frame in, tracked 3D skeletons with stable ids out.
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -43,9 +44,11 @@ class FourDAssociator {
   FourDAssociator(std::vector<Camera> cameras, const SkeletonLayout& layout, AssociationOptions options = {});
 
   /// Processes the next frame (one ViewDetections per camera, in rig order) and returns
-  /// the people seen in it. Joint confidence 0 = not estimated.
+  /// the people seen in it. Joint confidence 0 = not estimated. `associated` (optional)
+  /// receives, in the same order, the 2D candidates each person was triangulated from.
   /// @throws std::invalid_argument when the detections do not match the rig or layout.
-  std::vector<Skeleton3D> Process(const FrameDetections& frame, AssociationStats* stats = nullptr);
+  std::vector<Skeleton3D> Process(const FrameDetections& frame, AssociationStats* stats = nullptr,
+                                  std::vector<AssociatedDetections>* associated = nullptr);
 
   const std::vector<Camera>& cameras() const { return cameras_; }
   const SkeletonLayout& layout() const { return layout_; }
@@ -75,6 +78,11 @@ class FourDAssociator {
     int frames_lost;
   };
   std::vector<LostPerson> lost_;  ///< people dropped from the output, kept for re-identification
+  /// This frame's candidate choice of each person whose joints it updated: id -> [view][joint]
+  /// candidate index, -1 where unused.
+  std::map<int, std::vector<std::vector<int>>> used_candidates_;
+  /// Records which candidates `skeleton` (of person `id`) used.
+  void RecordUsedCandidates(int id, const std::vector<std::vector<int>>& choice, const TriangulatedSkeleton& skeleton);
   int next_id_ = 0;
 };
 

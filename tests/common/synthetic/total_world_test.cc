@@ -83,34 +83,22 @@ TEST(TotalWorld, RegressorFedTheWrongHandDisagreesWithTheKeypoints) {
   const BodyModel& model = BuiltinBodyModel();
   const TotalWorld world(model, Options("gestures", 30));
   const TotalFrame frame = world.Frame(20);
-  const std::vector<TotalTruth>& truth = frame.truth;
-  std::vector<PosedBody> posed;
-  for (const TotalTruth& t : truth) posed.push_back(model.Pose(t.params, true));
-  std::vector<RenderMesh> meshes;
-  for (size_t p = 0; p < truth.size(); ++p) meshes.push_back({static_cast<int>(p), &posed[p].vertices, &model.data().faces});
-  const Eigen::Matrix<double, 45, 1> no_bias = Eigen::Matrix<double, 45, 1>::Zero();
   double right_sum = 0, wrong_sum = 0;
   int n = 0;
+  SyntheticRng rng(7);
   for (int v = 0; v < static_cast<int>(world.cameras().size()); ++v) {
-    const LabelImage image = RenderLabels(world.cameras()[v], meshes, RenderOptions{});
-    for (size_t p = 0; p < truth.size(); ++p) {
-      PartTruth pt;
-      pt.label = static_cast<int>(p);
-      pt.params = &truth[p].params;
-      pt.posed = &posed[p];
-      pt.hand[0] = &truth[p].left_hand;
-      pt.hand[1] = &truth[p].right_hand;
-      pt.face = &truth[p].face68;
-      pt.regression_bias[0] = pt.regression_bias[1] = &no_bias;
-      SyntheticRng rng_a(7), rng_b(7);
-      const auto right = DetectHand(model, world.cameras()[v], v, image, pt, BodyPart::kLeftHand, BodyPart::kLeftHand,
-                                    std::nullopt, PartDetectorErrorModel{}, rng_a);
-      const auto wrong = DetectHand(model, world.cameras()[v], v, image, pt, BodyPart::kLeftHand, BodyPart::kRightHand,
-                                    std::nullopt, PartDetectorErrorModel{}, rng_b);
-      ASSERT_EQ(right.has_value(), wrong.has_value());
-      if (!right) continue;
-      right_sum += right->zeta;
-      wrong_sum += wrong->zeta;
+    for (const PartInView& hand : frame.view_parts[v]) {
+      if (hand.part == BodyPart::kFace || !hand.detectable) continue;
+      const BodyPart other = hand.part == BodyPart::kLeftHand ? BodyPart::kRightHand : BodyPart::kLeftHand;
+      const Eigen::Matrix3Xd keypoints = SimulatePartKeypoints(hand, hand.box, PartDetectorErrorModel{}, rng);
+      const double diag = hand.box.Diagonal();
+      for (const BodyPart side : {hand.part, other}) {
+        const HandRegression r = SimulateHandRegression(hand, side, PartDetectorErrorModel{}, rng);
+        const double zeta = CrossModalityScore(
+            ProjectRegressedHand(model, world.cameras()[v], side == BodyPart::kLeftHand, r.pose, r.orientation, hand.world.col(0)),
+            keypoints, diag);
+        (side == hand.part ? right_sum : wrong_sum) += zeta;
+      }
       ++n;
     }
   }
