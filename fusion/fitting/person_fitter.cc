@@ -88,7 +88,8 @@ std::set<int> SegmentsUsed(const ModelState& state, const std::vector<int>& poin
 bool IsHandEntry(int entry);
 
 // The regularisers of every segment in `segments`: the pose prior (E_pri, towards zero for
-// the body, jaw and eyes), the hand prior (E_theta_h, towards `hand_target`), the shape
+// the body, jaw and eyes), the hand prior (E_theta_h, towards `hand_target` for the fingers
+// and wrists), the shape
 // and expression priors (E_beta, E_eps), temporal smoothness towards `previous`, and the
 // anatomical joint limits. Two quadratic pulls on one entry are merged into one residual:
 // w1 (x - a)^2 + w2 (x - b)^2 = (w1 + w2) (x - (w1 a + w2 b) / (w1 + w2))^2 + const.
@@ -140,7 +141,14 @@ void AddRegularisers(ceres::Problem* problem, ModelState* state, const std::set<
   }
 }
 
-bool IsHandEntry(int entry) { return entry >= smplx::kPoseOffset + 3 * smplx::kLeftHandFirstJoint && entry < smplx::kBetasOffset; }
+// Entries regularised towards the stage-1 hand pose: the fingers and the wrists (the
+// wrist's orientation comes with the hand, from the regression or the previous frame; no
+// body keypoint constrains it, so a prior towards zero would undo it).
+bool IsHandEntry(int entry) {
+  const int joint = (entry - smplx::kPoseOffset) / 3;
+  if (entry < smplx::kPoseOffset || entry >= smplx::kBetasOffset) return false;
+  return joint >= smplx::kLeftHandFirstJoint || joint == smplx::kLeftWrist || joint == smplx::kRightWrist;
+}
 
 ceres::Solver::Options SolverOptions(int iterations) {
   ceres::Solver::Options o;
