@@ -306,6 +306,18 @@ std::vector<RecordedSampleInfo> RecordingReader::Samples() const {
   return out;
 }
 
+const Camera& RecordingReader::SampleCamera(const std::string& where, uint32_t camera_index,
+                                            const std::string& camera_name) const {
+  if (camera_index >= cameras_.size()) {
+    throw IoError(where + ": camera index outside the rig of " + std::to_string(cameras_.size()) + " cameras");
+  }
+  const Camera& camera = cameras_[camera_index];
+  if (camera_name != camera.name()) {
+    throw IoError(where + ": camera name '" + camera_name + "' differs from the header's '" + camera.name() + "'");
+  }
+  return camera;
+}
+
 FrameDetections RecordingReader::EmptyFrame() const {
   return FrameDetections(cameras_.size(), ViewDetections::Empty(layout_.joint_count(), layout_.limb_count()));
 }
@@ -317,14 +329,7 @@ void RecordingReader::ReadDetections(RecordFile& file, const Entry& e, FrameDete
   const recording::BodyDetections& sample = record.body_detections();
   const std::string where = path_ + ": " + At(e.offset) + " (frame " + std::to_string(e.frame_id) + ", camera " +
                             std::to_string(sample.camera_index()) + ")";
-  if (sample.camera_index() >= cameras_.size()) {
-    throw IoError(where + ": camera index outside the rig of " + std::to_string(cameras_.size()) + " cameras");
-  }
-  const Camera& camera = cameras_[sample.camera_index()];
-  if (sample.camera_name() != camera.name()) {
-    throw IoError(where + ": camera name '" + sample.camera_name() + "' differs from the header's '" + camera.name() +
-                  "'");
-  }
+  SampleCamera(where, sample.camera_index(), sample.camera_name());
   if (sample.layout_name() != layout_.name) {
     throw IoError(where + ": layout '" + sample.layout_name() + "' differs from the header's '" + layout_.name + "'");
   }
@@ -381,14 +386,7 @@ RecordedPartObservations RecordingReader::ReadParts(RecordFile& file, const Entr
   const recording::PartObservations& sample = record.part_observations();
   const std::string where = path_ + ": " + At(e.offset) + " (frame " + std::to_string(e.frame_id) + ", camera " +
                             std::to_string(sample.camera_index()) + ")";
-  if (sample.camera_index() >= cameras_.size()) {
-    throw IoError(where + ": camera index outside the rig of " + std::to_string(cameras_.size()) + " cameras");
-  }
-  const Camera& camera = cameras_[sample.camera_index()];
-  if (sample.camera_name() != camera.name()) {
-    throw IoError(where + ": camera name '" + sample.camera_name() + "' differs from the header's '" + camera.name() +
-                  "'");
-  }
+  SampleCamera(where, sample.camera_index(), sample.camera_name());
   RecordedPartObservations out;
   out.camera_index = static_cast<int>(sample.camera_index());
   out.frame_id = sample.frame_id();

@@ -146,6 +146,9 @@ class RecordingReader {
   /// Reads and checks one part-observations record (camera against the header, parts'
   /// shapes). @throws IoError naming the record's byte offset.
   RecordedPartObservations ReadParts(RecordFile& file, const Entry& entry) const;
+  /// The rig camera a sample names, checked against the header (index in the rig, same
+  /// name). @throws IoError prefixed with `where` otherwise.
+  const Camera& SampleCamera(const std::string& where, uint32_t camera_index, const std::string& camera_name) const;
   /// Fills `frame` (one entry per camera) from one frame's part-observation entries, the
   /// first sample of a camera standing. @throws IoError as ReadParts.
   void ReadFrameParts(RecordFile& file, const std::vector<std::size_t>& entries, FrameParts* frame) const;
