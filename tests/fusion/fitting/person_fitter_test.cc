@@ -160,3 +160,33 @@ TEST(FittingOptions, ValidateNamesTheField) {
 
 }  // namespace
 }  // namespace tcap
+
+namespace tcap {
+namespace {
+
+TEST(TotalFitter, FitsPeopleInParallelWithTheSameResultAsOneThread) {
+  TotalWorldOptions o;
+  o.scenario = "interaction";
+  o.frame_count = 12;
+  const TotalWorld world(BuiltinBodyModel(), o);
+  FittingOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  TotalFitter serial(BuiltinBodyModel(), world.cameras(), one), parallel(BuiltinBodyModel(), world.cameras(), two);
+  SyntheticRng rng(5);
+  for (int t = 0; t < 12; ++t) {
+    const TotalFrame frame = world.Frame(t);
+    std::vector<Skeleton3D> skeletons;
+    for (const TotalTruth& truth : frame.truth) skeletons.push_back(SkeletonFromTruth(truth, 0.01, rng));
+    const auto a = serial.Fit(skeletons, frame.parts);
+    const auto b = parallel.Fit(skeletons, frame.parts);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t p = 0; p < a.size(); ++p) {
+      EXPECT_EQ(a[p].id, b[p].id);
+      EXPECT_LT((a[p].params.ToVector() - b[p].params.ToVector()).norm(), 1e-9) << "frame " << t << " person " << p;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tcap
