@@ -104,7 +104,13 @@ void ModelPointEvaluator::Evaluate(const double* params, Eigen::Matrix3Xd* posit
 
   const int n = point_count();
   positions->resize(3, n);
-  if (want_jacobian) jacobian->setZero(3 * n, smplx::kParamCount);
+  // Each point writes the same columns on every call (its chain is fixed), so the others
+  // need zeroing only when this matrix is new to the evaluator: a 3N x 188 memset per call
+  // was a tenth of a fit's time.
+  if (want_jacobian && (jacobian != zeroed_jacobian_ || jacobian->rows() != 3 * n)) {
+    jacobian->setZero(3 * n, smplx::kParamCount);
+    zeroed_jacobian_ = jacobian;
+  }
   std::array<Eigen::Vector3d, smplx::kJointCount> moment_sum;  // sum of w_k p_k over influences below joint j
   std::array<double, smplx::kJointCount> weight_sum;
   for (int i = 0; i < n; ++i) {

@@ -33,7 +33,9 @@ class ModelPointEvaluator {
   bool DependsOnExpression(int i) const { return depends_on_expression_[i]; }
 
   /// Positions (3 x N) and, when `jacobian` is not null, d position / d params
-  /// (3N x kParamCount, rows 3 i + a). `params` has smplx::kParamCount values.
+  /// (3N x kParamCount, rows 3 i + a). `params` has smplx::kParamCount values. The
+  /// Jacobian must not be modified between calls with the same matrix (the evaluator
+  /// zeroes it once and then rewrites only each point's own columns).
   void Evaluate(const double* params, Eigen::Matrix3Xd* positions, Jacobian* jacobian);
 
  private:
@@ -49,6 +51,7 @@ class ModelPointEvaluator {
   std::vector<Resolved> resolved_;
   std::vector<std::vector<int>> pose_joints_;
   std::vector<bool> depends_on_expression_;
+  const Jacobian* zeroed_jacobian_ = nullptr;  // the matrix last zeroed in full
   // Per-evaluation scratch.
   Eigen::Matrix3Xd rest_joints_;
   std::array<Eigen::Matrix3d, smplx::kJointCount> world_rotation_;
