@@ -3,7 +3,7 @@ file(GLOB_RECURSE TCAP_FUSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/node/.*")
 add_library(tcap_fusion ${TCAP_FUSION_SOURCES})
 target_include_directories(tcap_fusion PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
 
 # The fusion node: the same algorithms behind DDS.
 file(GLOB TCAP_FUSION_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/node/*.cc)

@@ -42,6 +42,8 @@ int RunCli(int argc, char** argv) {
       ->capture_default_str();
   replay_cmd->add_option("--fps", replay.options.frame_rate_hz, "Frame rate of the sequence (Hz)")->capture_default_str();
   replay_cmd->add_flag("!--no-smoothing", replay.options.smoothing, "Disable temporal smoothing of the joints");
+  replay_cmd->add_flag("--feedback", replay.feedback,
+                       "Fit bodies, render visibility masks and weigh the next frame's tracking edges with them (Eq. 6)");
   replay_cmd->add_option("--smoothing-cutoff", replay.options.smoothing_filter.min_cutoff_hz,
                          "1-euro filter cutoff at rest (Hz); lower is smoother")->capture_default_str();
   replay_cmd->add_option("--smoothing-beta", replay.options.smoothing_filter.beta,

@@ -6,7 +6,7 @@
 
 int main(int argc, char** argv) {
   tcap::EdgeArgs args;
-  CLI::App app{"tcap-edge: publishes one camera's body detections over DDS"};
+  CLI::App app{"tcap-edge: publishes one camera's body detections (and hand/face observations) over DDS"};
   app.add_option("--camera", args.camera, "Camera name (a key of the calibration)")->required();
   app.add_option("--calibration", args.calibration, "Calibration file (with --detections)")->check(CLI::ExistingFile);
   app.add_option("--detections", args.detections, "Recorded detections folder (as for tcap replay)")
@@ -18,10 +18,19 @@ int main(int argc, char** argv) {
                  "Wall-clock capture time of the first frame, ns since the epoch (same for every edge of a rig)");
   tcap::AddDdsFlags(app, &args.dds);
   tcap::AddSyntheticRigFlags(app, &args.synthetic);
+  tcap::AddSyntheticTotalFlag(app, &args.total);
+  app.add_option("--parts", args.parts,
+                 "Hand and face bootstrapping: off, sync (RoIs from the frame's own skeletons, waiting for them) "
+                 "or pipelined (RoIs from the previous frame's skeletons, no wait); needs --synthetic-total")
+      ->check(CLI::IsMember({"off", "sync", "pipelined"}))
+      ->capture_default_str();
+  app.add_option("--skeleton-deadline-ms", args.skeleton_deadline_ms,
+                 "Sync parts: how long to wait for a frame's skeletons before skipping its parts (ms)")
+      ->capture_default_str();
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
-  if (!args.synthetic.enabled() && (args.calibration.empty() || args.detections.empty())) {
-    std::cerr << "tcap-edge: give --calibration and --detections, or --synthetic-cameras N\n";
+  if (!args.synthetic.enabled() && !args.total.enabled() && (args.calibration.empty() || args.detections.empty())) {
+    std::cerr << "tcap-edge: give --calibration and --detections, --synthetic-cameras N or --synthetic-total SCENARIO\n";
     return 2;
   }
   return tcap::RunEdgeCommand(args, std::cout, std::cerr);

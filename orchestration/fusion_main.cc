@@ -26,10 +26,14 @@ int main(int argc, char** argv) {
       ->default_str(std::string(tcap::kDefaultMetricsAddress));
   tcap::AddDdsFlags(app, &args.dds);
   tcap::AddSyntheticRigFlags(app, &args.synthetic);
+  tcap::AddSyntheticTotalFlag(app, &args.total);
+  app.add_flag("--fit", args.fit,
+               "Fit SMPL-X bodies (built-in model) with the edges' hand and face observations; writes "
+               "<out>/smpl/NNNNNN.json one frame after the skeletons");
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
-  if (!args.synthetic.enabled() && args.calibration.empty()) {
-    std::cerr << "tcap-fusion: give --calibration, or --synthetic-cameras N\n";
+  if (!args.synthetic.enabled() && !args.total.enabled() && args.calibration.empty()) {
+    std::cerr << "tcap-fusion: give --calibration, --synthetic-cameras N or --synthetic-total SCENARIO\n";
     return 2;
   }
   return tcap::RunFusionCommand(args, std::cout, std::cerr);

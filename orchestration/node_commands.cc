@@ -1,6 +1,8 @@
 #include "orchestration/node_commands.h"
 
 #include <atomic>
+#include <memory>
+#include <optional>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -30,22 +32,51 @@ void AddSyntheticRigFlags(CLI::App& app, SyntheticRigArgs* args) {
   app.add_option("--synthetic-frames", args->frames, "Frames of the synthetic world")->capture_default_str();
 }
 
+void AddSyntheticTotalFlag(CLI::App& app, SyntheticTotalArgs* args) {
+  app.add_option("--synthetic-total", args->scenario,
+                 "Use the synthetic total-capture world of this scenario (handshake, gestures, ...) as the rig; "
+                 "--synthetic-seed, --synthetic-frames and --synthetic-cameras (a camera count override) apply");
+}
+
+SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRigArgs& rig, double fps) {
+  total.seed = rig.seed;
+  total.frames = rig.frames;
+  total.cameras = rig.cameras;
+  total.fps = fps;
+  return total;
+}
+
 int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
   try {
     SyntheticRigArgs synthetic = args.synthetic;
     synthetic.fps = args.fps;
-    const std::vector<Camera> cameras =
-        synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
+    const std::optional<PartMode> part_mode = ParsePartMode(args.parts);
+    if (!part_mode) {
+      err << "tcap-edge: --parts must be off, sync or pipelined, not '" << args.parts << "'\n";
+      return 2;
+    }
+    const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
+    std::unique_ptr<SyntheticTotalSource> total_source;
+    if (*part_mode != PartMode::kOff && !total.enabled()) {
+      err << "tcap-edge: --parts needs a part source; only --synthetic-total provides one\n";
+      return 2;
+    }
+    std::vector<Camera> cameras;
+    if (total.enabled()) cameras = SyntheticTotalCameras(total);
+    else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
     int index = -1;
     for (size_t c = 0; c < cameras.size(); ++c)
       if (cameras[c].name() == args.camera) index = static_cast<int>(c);
     if (index < 0) {
       err << "tcap-edge: camera '" << args.camera << "' is not in the rig ("
-          << (synthetic.enabled() ? "synthetic" : args.calibration) << ")\n";
+          << (synthetic.enabled() || total.enabled() ? "synthetic" : args.calibration) << ")\n";
       return 2;
     }
     std::vector<ViewDetections> frames;
-    if (synthetic.enabled()) {
+    if (total.enabled()) {
+      total_source = std::make_unique<SyntheticTotalSource>(total, index);
+      frames = total_source->detections();
+    } else if (synthetic.enabled()) {
       frames = SyntheticCameraFrames(synthetic, index);
     } else {
       std::vector<FrameDetections> all = LoadDetectionSequence(args.detections, cameras);
@@ -59,17 +90,36 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     options.last_frame = args.last_frame;
     options.start_wall_ns = args.start_wall_ns;
     options.dds = ParticipantFrom(args.dds);
-    EdgeNode node(options, cameras[index], std::move(frames));
+    options.parts = *part_mode;
+    options.skeleton_deadline_ms = args.skeleton_deadline_ms;
+    std::unique_ptr<PartSource> part_source;
+    if (*part_mode != PartMode::kOff) part_source = std::move(total_source);
+    EdgeNode node(options, cameras[index], std::move(frames), std::move(part_source));
     const EdgeRunSummary s = node.Run(StopOnSignals());
     out << fmt::format("tcap-edge {}: published {} samples, dropped {}, publish p50 {:.3f} ms max {:.3f} ms, "
                        "{} skeleton samples received\n",
                        args.camera, s.published, s.dropped, s.publish_p50_ms, s.publish_max_ms, s.skeletons_received);
+    if (*part_mode != PartMode::kOff)
+      out << fmt::format("tcap-edge {}: parts {}: {} parts in {} frames bootstrapped, {} late skeletons, "
+                         "bootstrap p50 {:.3f} ms max {:.3f} ms, skeleton wait p50 {:.3f} ms max {:.3f} ms\n",
+                         args.camera, args.parts, s.parts_published, s.frames_bootstrapped, s.late_skeletons,
+                         s.bootstrap_p50_ms, s.bootstrap_max_ms, s.skeleton_wait_p50_ms, s.skeleton_wait_max_ms);
     WriteSummary(args.summary, {{"camera", args.camera},
                                 {"published", s.published},
                                 {"dropped", s.dropped},
                                 {"publish_p50_ms", s.publish_p50_ms},
                                 {"publish_max_ms", s.publish_max_ms},
-                                {"skeletons_received", s.skeletons_received}});
+                                {"skeletons_received", s.skeletons_received},
+                                {"malformed_skeletons", s.malformed_skeletons},
+                                {"parts_mode", args.parts},
+                                {"parts_published", s.parts_published},
+                                {"part_samples", s.part_samples},
+                                {"frames_bootstrapped", s.frames_bootstrapped},
+                                {"late_skeletons", s.late_skeletons},
+                                {"bootstrap_p50_ms", s.bootstrap_p50_ms},
+                                {"bootstrap_max_ms", s.bootstrap_max_ms},
+                                {"skeleton_wait_p50_ms", s.skeleton_wait_p50_ms},
+                                {"skeleton_wait_max_ms", s.skeleton_wait_max_ms}});
     return 0;
   } catch (const std::exception& e) {
     err << "tcap-edge: " << e.what() << "\n";
@@ -81,8 +131,12 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
   try {
     SyntheticRigArgs synthetic = args.synthetic;
     synthetic.fps = args.fps;
-    std::vector<Camera> cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
+    const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
+    std::vector<Camera> cameras;
+    if (total.enabled()) cameras = SyntheticTotalCameras(total);
+    else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
     FusionNodeOptions options;
+    options.fit = args.fit;
     options.out = args.out;
     options.record = args.record;
     options.metrics_address = args.metrics;
@@ -97,6 +151,13 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                        "max {:.3f} ms, capture-to-skeletons p50 {:.3f} ms p99 {:.3f} ms\n",
                        s.frames, s.complete_frames, s.malformed, s.processing_p50_ms, s.processing_max_ms,
                        s.end_to_end_p50_ms, s.end_to_end_p99_ms);
+    out << fmt::format("tcap-fusion: parts: {} observations in {} samples, {} malformed, {} after their fit\n",
+                       s.parts_received, s.part_samples, s.parts_malformed, s.parts_after_fit);
+    if (args.fit)
+      out << fmt::format("tcap-fusion: fit: {} smpl frames, {} bodies, {} hand views, {} face views, {} failures, "
+                         "fit p50 {:.1f} ms max {:.1f} ms\n",
+                         s.smpl_frames, s.fitted_bodies, s.fit_hand_views, s.fit_face_views, s.fit_failures,
+                         s.fit_p50_ms, s.fit_max_ms);
     out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", "camera", "received", "late", "missing", "rejected");
     for (size_t c = 0; c < s.cameras.size(); ++c)
       out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", cameras[c].name(), s.cameras[c].received,
@@ -108,6 +169,17 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                               {"processing_max_ms", s.processing_max_ms},
                               {"end_to_end_p50_ms", s.end_to_end_p50_ms},
                               {"end_to_end_p99_ms", s.end_to_end_p99_ms},
+                              {"part_samples", s.part_samples},
+                              {"parts_received", s.parts_received},
+                              {"parts_malformed", s.parts_malformed},
+                              {"parts_after_fit", s.parts_after_fit},
+                              {"smpl_frames", s.smpl_frames},
+                              {"fitted_bodies", s.fitted_bodies},
+                              {"fit_hand_views", s.fit_hand_views},
+                              {"fit_face_views", s.fit_face_views},
+                              {"fit_failures", s.fit_failures},
+                              {"fit_p50_ms", s.fit_p50_ms},
+                              {"fit_max_ms", s.fit_max_ms},
                               {"cameras", nlohmann::json::array()}};
     for (size_t c = 0; c < s.cameras.size(); ++c)
       summary["cameras"].push_back({{"name", cameras[c].name()},

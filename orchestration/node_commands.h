@@ -7,6 +7,7 @@
 
 #include "orchestration/dds_args.h"
 #include "orchestration/synthetic_rig.h"
+#include "orchestration/synthetic_total.h"
 
 namespace tcap {
 
@@ -19,6 +20,11 @@ struct EdgeArgs {
   int first_frame = 0, last_frame = -1;
   long long start_wall_ns = 0;  ///< common capture time of the first frame (0: now)
   SyntheticRigArgs synthetic;   ///< instead of calibration + detections
+  /// Instead of calibration + detections: a synthetic total-capture world (only its
+  /// scenario is read from here; seed, frames and a camera override come from `synthetic`).
+  SyntheticTotalArgs total;
+  std::string parts = "off";    ///< hand and face bootstrapping: "off", "sync" or "pipelined" (PartMode)
+  double skeleton_deadline_ms = 40;  ///< sync mode: wait for the frame's skeletons at most this long
   std::string summary;          ///< write the run's summary as JSON here
   DdsArgs dds;
 };
@@ -34,12 +40,19 @@ struct FusionArgs {
   std::string record;        ///< write a tcap recording of the run here
   std::string metrics;       ///< serve Prometheus /metrics here, e.g. 127.0.0.1:9464 (empty: off)
   SyntheticRigArgs synthetic;  ///< instead of a calibration file
+  SyntheticTotalArgs total;    ///< or a synthetic total world's cameras (scenario only; see EdgeArgs::total)
+  bool fit = false;            ///< fit SMPL-X bodies with the part observations, write <out>/smpl
   std::string summary;       ///< write the run's summary as JSON here
   DdsArgs dds;
 };
 
 /// Adds the `--synthetic-*` flags of a synthetic rig to a node's command line parser.
 void AddSyntheticRigFlags(CLI::App& app, SyntheticRigArgs* args);
+/// Adds `--synthetic-total SCENARIO` (the seed and frame count are the rig flags').
+void AddSyntheticTotalFlag(CLI::App& app, SyntheticTotalArgs* args);
+/// The total world `total` names, completed from the rig flags: seed, frames, and
+/// `--synthetic-cameras` as a camera count override (0: the scenario's), at `fps`.
+SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRigArgs& rig, double fps);
 
 /// Runs an edge node until its source ends or SIGINT/SIGTERM. Returns the exit code (2 on bad input).
 int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err);

@@ -2,12 +2,15 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "common/io/keypoints3d_io.h"
+#include "common/body_model/builtin_model.h"
 #include "fusion/association/four_d_associator.h"
+#include "fusion/feedback/feedback_loop.h"
 #include "orchestration/recorded_sequence.h"
 #include "orchestration/progress.h"
 
@@ -32,14 +35,33 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
   std::filesystem::create_directories(folder);
 
   FourDAssociator associator(cameras, Body25Layout(), args.options);
+  std::optional<FeedbackLoop> feedback;
+  if (args.feedback) {
+    FittingOptions body_only;
+    body_only.run_stage2 = false;  // no hands or faces in a body-only sequence
+    body_only.threads = 1;
+    feedback.emplace(BuiltinBodyModel(), cameras, body_only);
+  }
+  double feedback_ms = 0;
   ProgressBar progress("replay", last - first + 1);
   std::set<int> ids;
   double association_ms = 0;
   const auto start = std::chrono::steady_clock::now();
   for (int f = first; f <= last; ++f) {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<Skeleton3D> people = associator.Process(frames[f]);
+    std::vector<Skeleton3D> people;
+    if (feedback) {
+      FrameDetections frame = frames[f];
+      feedback->Attach(&frame);
+      people = associator.Process(frame);
+    } else {
+      people = associator.Process(frames[f]);
+    }
     association_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (feedback) {
+      feedback->Update(people);
+      feedback_ms += feedback->fit_ms() + feedback->render_ms();
+    }
     for (const auto& p : people) ids.insert(p.id);
     WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(sequence->frame_ids[f]))).string(), people);
     progress.Update(f - first + 1);
@@ -48,9 +70,10 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
   const int processed = last - first + 1;
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out << fmt::format("replay: {} frames, {} cameras, {} people (ids), {:.2f} ms/frame association+tracking, "
-                     "{:.2f} ms/frame total, output {}\n",
-                     processed, cameras.size(), ids.size(), association_ms / processed, wall_ms / processed,
-                     folder.string());
+                     "{}{:.2f} ms/frame total, output {}\n",
+                     processed, cameras.size(), ids.size(), association_ms / processed,
+                     feedback ? fmt::format("{:.2f} ms/frame feedback (fit + masks), ", feedback_ms / processed) : "",
+                     wall_ms / processed, folder.string());
   return 0;
 }
 

@@ -17,6 +17,10 @@ struct ReplayArgs {
   int first_frame = 0;
   int last_frame = -1;      ///< inclusive; -1 = the last frame
   AssociationOptions options;
+  /// Feedback (Zhang et al., ICCV 2021, Section 6): fit the built-in body model to each
+  /// frame's people, render their visibility masks and weigh the next frame's tracking
+  /// edges with them (Eq. 6).
+  bool feedback = false;
 };
 
 /// Loads the sequence, runs 4D association and tracking frame by frame and writes one

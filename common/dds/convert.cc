@@ -56,25 +56,15 @@ void ValidateDetections(const DetectionsMessage& m) {
   const SkeletonLayout& layout = RequireLayout(m.layout, type);
   const auto& cands = m.view.candidates;
   if (const auto error = DetectionsShapeError(m.view, layout)) Malformed(type, *error);
-  if (m.tau_person_ids.size() > kMaxPersons) Malformed(type, "tau_person_ids: too many persons");
-  if (!m.tau.empty() && m.tau.size() != cands.size())
-    Malformed(type, "tau: " + std::to_string(m.tau.size()) + " joints, expected " + std::to_string(cands.size()));
+  if (m.view.tau_person_ids.size() > kMaxPersons) Malformed(type, "tau_person_ids: too many persons");
   for (size_t j = 0; j < cands.size(); ++j) {
     if (cands[j].size() > kMaxCandidates) Malformed(type, Where("joint", j) + ": too many candidates");
-    if (!m.tau.empty() && m.tau[j].size() != cands[j].size())
-      Malformed(type, Where("tau of joint", j) + ": " + std::to_string(m.tau[j].size()) + " candidates, expected " +
-                          std::to_string(cands[j].size()));
     for (size_t c = 0; c < cands[j].size(); ++c) {
       const std::string field = Where("joint", j) + Where(" candidate", c);
       CheckFinite(cands[j][c].pixel.x(), type, field + " x");
       CheckFinite(cands[j][c].pixel.y(), type, field + " y");
       CheckFinite(cands[j][c].score, type, field + " score");
-      if (m.tau.empty()) continue;
-      const auto& tau = m.tau[j][c];
-      if (!tau.empty() && tau.size() != m.tau_person_ids.size())
-        Malformed(type, field + ": " + std::to_string(tau.size()) + " tau values for " +
-                            std::to_string(m.tau_person_ids.size()) + " tau persons");
-      for (const float t : tau) CheckFinite(t, type, field + " tau");
+      for (const float t : cands[j][c].tau) CheckFinite(t, type, field + " tau");
     }
   }
   for (size_t k = 0; k < m.view.pafs.size(); ++k)
@@ -86,8 +76,9 @@ Owned<tcap_BodyDetections> ToWire(const DetectionsMessage& m) {
   Owned<tcap_BodyDetections> out;
   ToWire(m.header, &out->header);
   CopyBounded(out->layout, m.layout, "BodyDetections.layout");
-  int32_t* ids = AllocSequence(&out->tau_person_ids, m.tau_person_ids.size());
-  for (size_t i = 0; i < m.tau_person_ids.size(); ++i) ids[i] = m.tau_person_ids[i];
+  const std::vector<int>& tau_ids = m.view.tau_person_ids;
+  int32_t* ids = AllocSequence(&out->tau_person_ids, tau_ids.size());
+  for (size_t i = 0; i < tau_ids.size(); ++i) ids[i] = tau_ids[i];
   const auto& cands = m.view.candidates;
   tcap_JointCandidates* joints = AllocSequence(&out->joints, cands.size());
   for (size_t j = 0; j < cands.size(); ++j) {
@@ -96,8 +87,8 @@ Owned<tcap_BodyDetections> ToWire(const DetectionsMessage& m) {
       wire[c].x = static_cast<float>(cands[j][c].pixel.x());
       wire[c].y = static_cast<float>(cands[j][c].pixel.y());
       wire[c].score = static_cast<float>(cands[j][c].score);
-      if (m.tau.empty()) continue;
-      const auto& tau = m.tau[j][c];
+      const auto& tau = cands[j][c].tau;
+      if (tau.empty()) continue;
       float* t = AllocSequence(&wire[c].tau, tau.size());
       for (size_t k = 0; k < tau.size(); ++k) t[k] = tau[k];
     }
@@ -128,10 +119,8 @@ DetectionsMessage FromWire(const tcap_BodyDetections& s) {
                         std::to_string(layout.limb_count()) + " pafs for " + layout.name + ", found " +
                         std::to_string(s.joints._length) + " and " + std::to_string(s.pafs._length));
   if (s.tau_person_ids._length > kMaxPersons) Malformed(type, "tau_person_ids: too many persons");
-  for (const int32_t id : View(s.tau_person_ids)) m.tau_person_ids.push_back(id);
-  bool any_tau = false;
+  for (const int32_t id : View(s.tau_person_ids)) m.view.tau_person_ids.push_back(id);
   m.view.candidates.resize(s.joints._length);
-  m.tau.resize(s.joints._length);
   size_t j = 0;
   for (const tcap_JointCandidates& joint : View(s.joints)) {
     if (joint.candidates._length > kMaxCandidates) Malformed(type, Where("joint", j) + ": too many candidates");
@@ -139,14 +128,13 @@ DetectionsMessage FromWire(const tcap_BodyDetections& s) {
       JointCandidate jc;
       jc.pixel = Eigen::Vector2d(c.x, c.y);
       jc.score = c.score;
-      m.view.candidates[j].push_back(jc);
+      if (c.tau._length > kMaxPersons) Malformed(type, Where("joint", j) + ": too many tau values");
       const auto tau = View(c.tau);
-      any_tau = any_tau || !tau.empty();
-      m.tau[j].emplace_back(tau.begin(), tau.end());
+      jc.tau.assign(tau.begin(), tau.end());
+      m.view.candidates[j].push_back(std::move(jc));
     }
     ++j;
   }
-  if (!any_tau) m.tau.clear();
   size_t k = 0;
   for (const tcap_PafMatrix& paf : View(s.pafs)) {
     if (static_cast<uint64_t>(paf.rows) * paf.cols != paf.values._length || paf.rows > kMaxCandidates ||

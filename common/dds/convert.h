@@ -39,17 +39,13 @@ void ToWire(const Header& header, tcap_SampleHeader* out);
 /// Copies a wire header.
 Header FromWire(const tcap_SampleHeader& header);
 
-/// Occupancy priors per candidate: tau[j][c] holds one value per person of
-/// DetectionsMessage::tau_person_ids for candidate c of joint j, or is empty (no prior).
-using CandidateTau = std::vector<std::vector<std::vector<float>>>;
-
 /// One view's detections of one frame, as published by an edge.
 struct DetectionsMessage {
   Header header;                 ///< header.camera_id is the view
   std::string layout = "BODY25"; ///< a layout FindLayout knows (common/skeleton/layout.h)
-  ViewDetections view;           ///< candidates and PAF matrices, shaped for `layout`
-  std::vector<int> tau_person_ids; ///< persons the tau values refer to
-  CandidateTau tau;              ///< empty, or shaped like view.candidates
+  /// Candidates (with their occupancy priors tau, ViewDetections::tau_person_ids) and PAF
+  /// matrices, shaped for `layout`.
+  ViewDetections view;
 };
 
 /// Checks that a DetectionsMessage is consistent: known layout, one candidate list per

@@ -19,6 +19,14 @@ std::optional<std::string> DetectionsShapeError(const ViewDetections& d, const S
              std::to_string(d.candidates[a].size()) + " and " + std::to_string(d.candidates[b].size()) +
              " candidates";
   }
+  for (int j = 0; j < layout.joint_count(); ++j) {
+    for (size_t c = 0; c < d.candidates[j].size(); ++c) {
+      const size_t n = d.candidates[j][c].tau.size();
+      if (n != 0 && n != d.tau_person_ids.size())
+        return "candidate " + std::to_string(c) + " of " + layout.joint_names[j] + " has " + std::to_string(n) +
+               " occupancy priors (tau) but the view names " + std::to_string(d.tau_person_ids.size()) + " persons";
+    }
+  }
   return std::nullopt;
 }
 

@@ -14,6 +14,10 @@ namespace tcap {
 struct JointCandidate {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
   double score = 0.0;
+  /// Occupancy priors tau in [0, 1] from the visibility masks of the previous frame, one
+  /// per person of ViewDetections::tau_person_ids (Zhang et al., ICCV 2021, Section 6);
+  /// empty when the view has no masks.
+  std::vector<float> tau;
 };
 
 /// The detector output of one camera for one frame, in a given SkeletonLayout.
@@ -23,6 +27,8 @@ struct JointCandidate {
 struct ViewDetections {
   std::vector<std::vector<JointCandidate>> candidates;
   std::vector<Eigen::MatrixXd> pafs;
+  /// The person ids the candidates' tau entries refer to (empty: no occupancy priors).
+  std::vector<int> tau_person_ids;
 
   /// Empty detections shaped for a layout with the given joint and limb counts.
   static ViewDetections Empty(int joint_count, int limb_count) {

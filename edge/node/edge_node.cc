@@ -1,11 +1,15 @@
 #include "edge/node/edge_node.h"
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
+#include "common/body_model/builtin_model.h"
 #include "common/dds/convert.h"
+#include "common/dds/error.h"
 #include "common/dds/topics.h"
+#include "common/dds/waitset.h"
 #include "common/metrics/latency.h"
 
 namespace tcap {
@@ -18,11 +22,18 @@ void EdgeNodeOptions::Validate() const {
   require(fps > 0, "fps must be > 0");
   require(first_frame >= 0, "first_frame must be >= 0");
   require(wait_for_fusion_s >= 0 && linger_s >= 0, "wait_for_fusion_s and linger_s must be >= 0");
+  require(skeleton_deadline_ms >= 0, "skeleton_deadline_ms must be >= 0");
+  require(association_max_pixels > 0, "association_max_pixels must be > 0");
+  bootstrap.Validate();
 }
 
-EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames)
-    : options_(std::move(options)), camera_(std::move(camera)), frames_(std::move(frames)) {
+EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames,
+                   std::unique_ptr<PartSource> parts)
+    : options_(std::move(options)), camera_(std::move(camera)), frames_(std::move(frames)), parts_(std::move(parts)) {
   options_.Validate();
+  if (options_.parts != PartMode::kOff && !parts_)
+    throw std::invalid_argument("EdgeNode: part mode " + std::string(PartModeName(options_.parts)) +
+                                " needs a part source");
   if (options_.node_id.empty()) options_.node_id = "edge-" + camera_.name();
 }
 
@@ -40,11 +51,29 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   dds::Reader<tcap_Skeletons> skeletons_reader(participant, skeletons_topic);
   dds::Topic<tcap_VisibilityMask> masks_topic(participant);
   dds::Reader<tcap_VisibilityMask> masks_reader(participant, masks_topic);
-  // Skeletons and this camera's masks come back from fusion; the RoI and occupancy stages
-  // (issues 5 and 6) will use them, for now they are received and counted.
+  dds::Topic<tcap_PartObservations> parts_topic(participant);
+  dds::Writer<tcap_PartObservations> parts_writer(participant, parts_topic);
+  dds::ReadCondition skeletons_ready(skeletons_reader);
+  dds::WaitSet skeletons_waitset(participant);
+  skeletons_waitset.Attach(skeletons_ready, 1);
+  const bool bootstrapping = options_.parts != PartMode::kOff;
+  std::optional<PartBootstrapper> bootstrapper;
+  if (bootstrapping)
+    bootstrapper.emplace(options_.hand_model ? *options_.hand_model : BuiltinBodyModel(), options_.bootstrap);
+  // Skeletons come back from fusion: kept by frame for the part stage (the last few frames
+  // only). This camera's masks are for the occupancy stage; for now they are counted.
+  SkeletonHistory skeletons;
   auto take_feedback = [&] {
-    summary.skeletons_received +=
-        static_cast<int64_t>(skeletons_reader.Take([](const tcap_Skeletons&, const dds_sample_info_t&) {}));
+    const size_t taken = skeletons_reader.Take([&](const tcap_Skeletons& sample, const dds_sample_info_t&) {
+      if (!bootstrapping) return;
+      try {
+        dds::SkeletonsMessage message = dds::FromWire(sample);
+        skeletons[static_cast<int64_t>(message.header.frame_id)] = std::move(message.persons);
+      } catch (const dds::MalformedSample&) {
+        ++summary.malformed_skeletons;
+      }
+    });
+    summary.skeletons_received += static_cast<int64_t>(taken);
     masks_reader.Take([&](const tcap_VisibilityMask& mask, const dds_sample_info_t&) {
       if (mask.header.camera_id == options_.camera_index) ++summary.masks_received;
     });
@@ -79,7 +108,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   // up, so publishing never lags the capture stamps by the sleep's own delay.
   const auto start = Clock::now() + std::chrono::nanoseconds(start_ns - now_ns);
   std::this_thread::sleep_until(start);
-  LatencyWindow publish(1000);
+  LatencyWindow publish(1000), bootstrap_latency(1000), skeleton_wait(1000);
   auto next_health = start + std::chrono::seconds(1);
   auto report_health = [&](uint64_t frame_id) {
     dds::HealthReport report;
@@ -91,11 +120,57 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     report.fps = elapsed > 0 ? summary.published / elapsed : 0;
     const LatencySummary s = publish.Summary();
     report.stages.push_back({"publish", s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
+    if (bootstrapping) {
+      for (const auto& [name, window] :
+           {std::pair{"bootstrap", &bootstrap_latency}, std::pair{"skeleton_wait", &skeleton_wait}}) {
+        const LatencySummary w = window->Summary();
+        if (w.count > 0) report.stages.push_back({name, w.p50, w.p90, w.p99, w.max, static_cast<uint32_t>(w.count)});
+      }
+      report.counters.push_back({"parts_published", static_cast<uint64_t>(summary.parts_published)});
+      report.counters.push_back({"frames_bootstrapped", static_cast<uint64_t>(summary.frames_bootstrapped)});
+      report.counters.push_back({"late_skeletons", static_cast<uint64_t>(summary.late_skeletons)});
+    }
     report.dropped = static_cast<uint64_t>(summary.dropped);
     report.counters.push_back({"skeletons_received", static_cast<uint64_t>(summary.skeletons_received)});
     report.counters.push_back({"masks_received", static_cast<uint64_t>(summary.masks_received)});
     auto wire = dds::ToWire(report);
     health_writer.WriteStamped(*wire);
+  };
+
+  // The part stage of frame f, right after its detections went out (see PartMode).
+  auto bootstrap_frame = [&](int f, const dds::Header& frame_header, Clock::time_point published) {
+    if (options_.parts == PartMode::kSynchronous) {
+      const auto deadline = published + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double, std::milli>(options_.skeleton_deadline_ms));
+      while (!skeletons.count(f) && !stop) {
+        const auto now = Clock::now();
+        if (now >= deadline) break;
+        skeletons_waitset.Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now));
+        take_feedback();
+      }
+      skeleton_wait.Add(std::chrono::duration<double, std::milli>(Clock::now() - published).count());
+    }
+    // Only frames f - 2 (pipelined) and later are needed from here on.
+    skeletons.erase(skeletons.begin(), skeletons.lower_bound(static_cast<int64_t>(f) - 2));
+    const auto t0 = Clock::now();
+    const auto people =
+        EdgePeopleForFrame(options_.parts, camera_, f, skeletons, frames_, options_.association_max_pixels);
+    if (!people) {
+      ++summary.late_skeletons;
+      return;
+    }
+    dds::PartObservationsMessage message;
+    message.header = frame_header;
+    message.parts = BootstrapEdgeFrame(*bootstrapper, camera_, options_.camera_index, f, *people, *parts_);
+    auto wire = dds::ToWire(message);
+    if (parts_writer.WriteStamped(*wire)) {
+      ++summary.part_samples;
+      summary.parts_published += static_cast<int64_t>(message.parts.size());
+    } else {
+      ++summary.dropped;
+    }
+    ++summary.frames_bootstrapped;
+    bootstrap_latency.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   };
 
   for (int f = first; f <= last && !stop; ++f) {
@@ -110,8 +185,10 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     auto wire = dds::ToWire(message);
     if (detections_writer.WriteStamped(*wire)) ++summary.published;
     else ++summary.dropped;
-    publish.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    const auto published = Clock::now();
+    publish.Add(std::chrono::duration<double, std::milli>(published - t0).count());
     take_feedback();
+    if (bootstrapping) bootstrap_frame(f, message.header, published);
     if (Clock::now() >= next_health) {
       report_health(static_cast<uint64_t>(f));
       next_health += std::chrono::seconds(1);
@@ -119,10 +196,17 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   }
   report_health(static_cast<uint64_t>(std::max(last, 0)));
   detections_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
+  if (bootstrapping) parts_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
   take_feedback();
   const LatencySummary s = publish.Summary();
   summary.publish_p50_ms = s.p50;
   summary.publish_max_ms = s.max;
+  const LatencySummary b = bootstrap_latency.Summary();
+  summary.bootstrap_p50_ms = b.p50;
+  summary.bootstrap_max_ms = b.max;
+  const LatencySummary w = skeleton_wait.Summary();
+  summary.skeleton_wait_p50_ms = w.p50;
+  summary.skeleton_wait_max_ms = w.max;
   return summary;
 }
 

@@ -1,15 +1,22 @@
 #pragma once
 /// @file The edge node: one camera's body detections published over DDS at the camera's
-/// frame rate, with calibration and health. The frame source is recorded detections for now.
+/// frame rate, with calibration and health, and optionally the hand and face observations
+/// bootstrapped from the skeletons fusion sends back (edge_parts.h). The frame source is
+/// recorded or synthetic detections; the part source an interface (part_source.h).
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "common/body_model/body_model.h"
 #include "common/dds/participant.h"
 #include "common/geometry/camera.h"
 #include "common/skeleton/detections.h"
+#include "edge/bootstrap/bootstrap_options.h"
+#include "edge/node/edge_parts.h"
+#include "edge/node/part_source.h"
 
 namespace tcap {
 
@@ -30,6 +37,18 @@ struct EdgeNodeOptions {
   /// How long to wait at the end for the fusion node to acknowledge everything (s).
   double linger_s = 5.0;
   dds::ParticipantOptions dds;
+  /// Hand and face bootstrapping (see PartMode); anything but kOff needs a PartSource.
+  PartMode parts = PartMode::kOff;
+  /// kSynchronous: how long after publishing frame t's detections the edge waits for
+  /// fusion's skeletons of frame t (ms). Past it the frame's parts are skipped and counted
+  /// as late; the next frame's detections are never held back longer than this.
+  double skeleton_deadline_ms = 40.0;
+  /// Reach of the edge's local association of skeleton joints to its detections (px).
+  double association_max_pixels = 25.0;
+  BootstrapOptions bootstrap;
+  /// The model whose hands place the regressions (PartBootstrapper); null: BuiltinBodyModel().
+  /// Must outlive the node.
+  const BodyModel* hand_model = nullptr;
   /// @throws std::invalid_argument naming the offending field.
   void Validate() const;
 };
@@ -41,22 +60,41 @@ struct EdgeRunSummary {
   int64_t skeletons_received = 0;
   int64_t masks_received = 0;  ///< visibility masks for this camera
   double publish_p50_ms = 0, publish_max_ms = 0;  ///< ToWire + write per sample
+  int64_t malformed_skeletons = 0;  ///< skeleton samples that failed FromWire
+  int64_t parts_published = 0;      ///< part observations written (sum over samples)
+  int64_t part_samples = 0;         ///< part observation samples written (one per bootstrapped frame)
+  int64_t frames_bootstrapped = 0;  ///< frames whose people were known and bootstrapped
+  /// Frames without the skeletons they needed: kSynchronous, frame t's skeletons missed
+  /// the deadline; kPipelined, frame t - 1's were not there when frame t went out (the
+  /// first frame included). Nothing is published for them.
+  int64_t late_skeletons = 0;
+  /// Per bootstrapped frame: local association + bootstrapping + ToWire + write.
+  double bootstrap_p50_ms = 0, bootstrap_max_ms = 0;
+  /// kSynchronous, per frame: from the detections' publication to the skeletons (or the deadline).
+  double skeleton_wait_p50_ms = 0, skeleton_wait_max_ms = 0;
 };
 
 /// Publishes one camera's detections frame by frame at `fps` (capture time = start +
 /// frame / fps), its calibration once (transient-local, for late joiners), and a health
 /// report every second; takes the skeletons and this camera's visibility masks that the
-/// fusion node sends back. Stops at the end of the source or when `stop` becomes true.
+/// fusion node sends back. With options.parts set it also bootstraps every frame's hands
+/// and faces (PartMode) and publishes them on the part observations topic, with the
+/// detections' header (same frame id and capture time). Stops at the end of the source or
+/// when `stop` becomes true.
 class EdgeNode {
  public:
-  /// @throws std::invalid_argument on invalid options or a camera index outside the rig.
-  EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames);
+  /// `parts` is the part source (required unless options.parts is kOff).
+  /// @throws std::invalid_argument on invalid options, a camera index outside the rig, or
+  /// a part mode without a part source.
+  EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames,
+           std::unique_ptr<PartSource> parts = nullptr);
   EdgeRunSummary Run(const std::atomic<bool>& stop);
 
  private:
   EdgeNodeOptions options_;
   Camera camera_;
   std::vector<ViewDetections> frames_;
+  std::unique_ptr<PartSource> parts_;
 };
 
 }  // namespace tcap

@@ -34,16 +34,20 @@ CandidateGraph::CandidateGraph(const std::vector<Camera>& cameras, const Skeleto
                                 std::to_string(cameras.size()) + " cameras");
   views_.resize(frame.size());
   pafs_.resize(frame.size());
+  tau_ids_.resize(frame.size());
   for (size_t v = 0; v < frame.size(); ++v) {
     const ViewDetections& det = frame[v];
     const std::string where = "view " + std::to_string(v) + " (camera '" + cameras[v].name() + "'): ";
     if (const auto error = DetectionsShapeError(det, layout)) throw std::invalid_argument(where + *error);
     pafs_[v] = &det.pafs;
+    tau_ids_[v] = &det.tau_person_ids;
     views_[v].resize(layout.joint_count());
     for (int j = 0; j < layout.joint_count(); ++j) {
       auto& nodes = views_[v][j];
       nodes.reserve(det.candidates[j].size());
-      for (const JointCandidate& c : det.candidates[j]) nodes.push_back({c.pixel, c.score, cameras[v].BackProject(c.pixel)});
+      for (const JointCandidate& c : det.candidates[j]) {
+        nodes.push_back({c.pixel, c.score, cameras[v].BackProject(c.pixel), &c.tau});
+      }
     }
   }
 }

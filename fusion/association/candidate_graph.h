@@ -32,6 +32,7 @@ struct CandidateNode {
   Eigen::Vector2d pixel;
   double score;
   Ray ray;
+  const std::vector<float>* tau = nullptr;  ///< the detection's occupancy priors (see JointCandidate)
 };
 
 /// All candidates of one frame. `views[v][j][c]` is candidate c of joint j in view v;
@@ -47,6 +48,8 @@ class CandidateGraph {
   int view_count() const { return static_cast<int>(views_.size()); }
   const std::vector<CandidateNode>& Candidates(int view, int joint) const { return views_[view][joint]; }
   double Paf(int view, int limb, int a, int b) const { return (*pafs_[view])[limb](a, b); }
+  /// The person ids the view's occupancy priors refer to (empty: none).
+  const std::vector<int>& TauPersonIds(int view) const { return *tau_ids_[view]; }
   /// PAF between candidate `c` of `joint` and candidate `other` of the limb's other end.
   double PafFrom(int view, const LimbEnd& end, int c, int other) const {
     return end.is_a_side ? Paf(view, end.limb, c, other) : Paf(view, end.limb, other, c);
@@ -55,6 +58,7 @@ class CandidateGraph {
  private:
   std::vector<std::vector<std::vector<CandidateNode>>> views_;
   std::vector<const std::vector<Eigen::MatrixXd>*> pafs_;
+  std::vector<const std::vector<int>*> tau_ids_;
 };
 
 }  // namespace tcap

@@ -11,6 +11,21 @@ struct Scored {
   int candidate;
 };
 
+// Eq. 6's factor tau_k(c) / sum_i tau_i(c): the share of the candidate's pixel that the
+// masks give person `id`. 1 (no change) without priors, for a person the masks do not
+// know, or where no mask reaches.
+double OccupancyShare(const CandidateGraph& graph, int view, const CandidateNode& node, int id) {
+  const std::vector<int>& ids = graph.TauPersonIds(view);
+  if (!node.tau || node.tau->empty() || ids.empty()) return 1.0;
+  double total = 0.0, own = -1.0;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    total += (*node.tau)[i];
+    if (ids[i] == id) own = (*node.tau)[i];
+  }
+  if (own < 0 || total <= 0) return 1.0;
+  return own / total;
+}
+
 }  // namespace
 
 std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, const LimbGraph& limbs,
@@ -33,7 +48,8 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
           double sum = 0, weight = 0;
           if (person.known[j]) {
             const double d = PointRayDistance(person.joints.col(j), candidates[c].ray);
-            sum += options.track_weight * std::max(0.0, 1.0 - d / options.track_distance);
+            const double occupancy = options.use_occupancy ? OccupancyShare(graph, v, candidates[c], person.id) : 1.0;
+            sum += options.track_weight * occupancy * std::max(0.0, 1.0 - d / options.track_distance);
             weight += options.track_weight;
           }
           double paf_sum = 0;

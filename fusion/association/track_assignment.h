@@ -14,6 +14,7 @@ namespace tcap {
 struct PersonPrediction {
   Eigen::Matrix3Xd joints;
   std::vector<bool> known;
+  int id = -1;  ///< the person's id (for the occupancy priors of Eq. 6)
 };
 
 /// Candidate choice of every person in one view: `[person][joint]` = candidate index or -1.
@@ -22,7 +23,10 @@ using ViewAssignment = std::vector<std::vector<int>>;
 /// Assigns each view's candidates to the tracked people. Joints are visited in the limb
 /// graph's order (torso first); a candidate c of joint j is scored for person k by the
 /// weighted mean of the terms that exist:
-///   tracking  z_t = max(0, 1 - d(X_kj, ray_c) / track_distance)       (point-to-ray edge)
+///   tracking  z_t = max(0, 1 - d(X_kj, ray_c) / track_distance)       (point-to-ray edge),
+///             with occupancy priors (options.use_occupancy, Zhang et al., ICCV 2021,
+///             Eq. 6) z_t * tau_k(c) / sum_i tau_i(c) where the candidate carries them
+///             and some tau is positive;
 ///   parsing   z_p = mean PAF between c and k's already assigned neighbours in this view.
 /// Pairs scoring above min_assignment_score are taken greedily, best first, each candidate
 /// and each person's joint at most once. This is the tracking-edge part of 4D association

@@ -6,15 +6,18 @@
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "common/dds/convert.h"
 #include "common/dds/error.h"
 #include "common/dds/topics.h"
+#include "common/body_model/builtin_model.h"
 #include "common/dds/waitset.h"
 #include "common/io/keypoints3d_io.h"
 #include "common/metrics/latency.h"
 #include "common/recording/recording_writer.h"
 #include "fusion/association/four_d_associator.h"
+#include "fusion/node/fit_worker.h"
 #include "fusion/node/health_exporter.h"
 
 namespace tcap {
@@ -22,6 +25,8 @@ namespace tcap {
 void FusionNodeOptions::Validate() const {
   if (!(idle_timeout_s > 0)) throw std::invalid_argument("FusionNodeOptions: idle_timeout_s must be > 0");
   if (!metrics_address.empty()) MetricsPort(metrics_address);  // throws naming a malformed address
+  if (fit && out.empty()) throw std::invalid_argument("FusionNodeOptions: fit needs an output folder (out)");
+  if (!(final_parts_wait_ms >= 0)) throw std::invalid_argument("FusionNodeOptions: final_parts_wait_ms must be >= 0");
   association.Validate();
 }
 
@@ -43,6 +48,8 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   dds::Reader<tcap_BodyDetections> detections_reader(participant, detections_topic);
   dds::Writer<tcap_Skeletons> skeletons_writer(participant, skeletons_topic);
   dds::Writer<tcap_NodeHealth> health_writer(participant, health_topic);
+  dds::Topic<tcap_PartObservations> parts_topic(participant);
+  dds::Reader<tcap_PartObservations> parts_reader(participant, parts_topic);
   dds::ReadCondition data(detections_reader);
   dds::WaitSet waitset(participant);
   waitset.Attach(data, 1);
@@ -68,6 +75,55 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   RecordingWriter recorder;
   if (!options_.record.empty()) recorder.Open(options_.record, cameras_, layout, RecordingWriterOptions{false});
   LatencyWindow end_to_end(100000), processing(100000);
+  // Part observations by frame, until the frame is handed to the fitter; the frame waiting
+  // for its parts (see FusionNodeOptions::fit) and the last frame handed over.
+  std::map<int64_t, std::vector<PartObservation>> parts_of_frame;
+  std::optional<std::pair<int64_t, std::vector<Skeleton3D>>> fit_pending;
+  int64_t last_fitted = -1;
+  std::optional<FitWorker> fitter;
+  if (options_.fit) {
+    FittingOptions fitting = options_.fitting;
+    fitting.threads = 1;
+    fitter.emplace(BuiltinBodyModel(), cameras_, fitting, options_.out);
+  }
+  auto submit_pending_fit = [&] {
+    if (!fit_pending) return;
+    const int64_t frame = fit_pending->first;
+    std::vector<PartObservation> parts;
+    if (const auto it = parts_of_frame.find(frame); it != parts_of_frame.end()) parts = std::move(it->second);
+    parts_of_frame.erase(parts_of_frame.begin(), parts_of_frame.upper_bound(frame));
+    fitter->Submit(frame, std::move(fit_pending->second), std::move(parts));
+    last_fitted = frame;
+    fit_pending.reset();
+  };
+  auto take_parts = [&] {
+    parts_reader.Take([&](const tcap_PartObservations& sample, const dds_sample_info_t&) {
+      try {
+        dds::PartObservationsMessage message = dds::FromWire(sample);
+        const int camera = message.header.camera_id;
+        const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
+        if (camera < 0 || camera >= static_cast<int>(cameras_.size())) {
+          ++summary.parts_malformed;
+          return;
+        }
+        ++summary.part_samples;
+        summary.parts_received += static_cast<int64_t>(message.parts.size());
+        if (recorder.is_open())
+          recorder.AppendPartObservations(camera, frame_id, message.header.capture_time_ns, message.header.send_time_ns,
+                                          message.parts);
+        if (!fitter) return;
+        if (frame_id <= last_fitted) {
+          summary.parts_after_fit += static_cast<int64_t>(message.parts.size());
+          return;
+        }
+        auto& parts = parts_of_frame[frame_id];
+        parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()),
+                     std::make_move_iterator(message.parts.end()));
+      } catch (const dds::MalformedSample&) {
+        ++summary.parts_malformed;
+      }
+    });
+  };
   std::map<int64_t, int64_t> capture_ns_of_frame;  ///< earliest capture time per waiting frame
   const auto start = Clock::now();
   auto last_sample = start;
@@ -93,6 +149,9 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
       report.counters.push_back({"missing_" + cameras_[c].name(), static_cast<uint64_t>(d.missing)});
     }
     report.dropped = static_cast<uint64_t>(summary.malformed);
+    report.counters.push_back({"parts_received", static_cast<uint64_t>(summary.parts_received)});
+    report.counters.push_back({"parts_malformed", static_cast<uint64_t>(summary.parts_malformed)});
+    if (fitter) report.queue_depths.push_back({"fit_backlog", static_cast<uint64_t>(fitter->backlog())});
     auto wire = dds::ToWire(report);
     health_writer.WriteStamped(*wire);
   };
@@ -128,6 +187,11 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
         end_to_end.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
       ++summary.frames;
       summary.complete_frames += frame.complete;
+      if (fitter) {
+        // Frame t - 1's parts have had a frame period to arrive: fit it, keep frame t waiting.
+        submit_pending_fit();
+        fit_pending.emplace(frame.frame_id, message.persons);
+      }
     }
   };
 
@@ -161,6 +225,7 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
       any_sample = true;
       last_sample = Clock::now();
     });
+    take_parts();
     summary.max_pending_frames = std::max(summary.max_pending_frames, assembler.pending_frames());
     process(assembler.Poll(Clock::now()));
     if (exporter) export_health();
@@ -170,8 +235,30 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     }
   }
   process(assembler.Flush());
+  take_parts();
+  if (fit_pending) {
+    // The last frame's parts come one round trip after its skeletons (synchronous mode).
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double, std::milli>(options_.final_parts_wait_ms));
+    while (Clock::now() < until && !stop) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      take_parts();
+    }
+    submit_pending_fit();
+  }
   report_health();
   skeletons_writer.WaitForAcks(std::chrono::milliseconds(2000));
+  take_parts();  // parts still arriving are recorded (and counted as after the fit)
+  if (fitter) {
+    const FitStats f = fitter->Finish();
+    summary.smpl_frames = f.frames;
+    summary.fitted_bodies = f.bodies;
+    summary.fit_hand_views = f.hand_views;
+    summary.fit_face_views = f.face_views;
+    summary.fit_failures = f.failures;
+    summary.fit_p50_ms = f.fit_p50_ms;
+    summary.fit_max_ms = f.fit_max_ms;
+  }
   recorder.Close();
   summary.cameras = assembler.delivery();
   const LatencySummary p = processing.Summary();

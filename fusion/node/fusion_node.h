@@ -1,6 +1,7 @@
 #pragma once
 /// @file The fusion node: detections of every camera in over DDS, frames assembled up to a
-/// deadline, 4D association and tracking, skeletons out over DDS and to EasyMocap files.
+/// deadline, 4D association and tracking, skeletons out over DDS and to EasyMocap files;
+/// optionally the edges' hand and face observations in and SMPL-X bodies fitted with them.
 
 #include <atomic>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include "common/geometry/camera.h"
 #include "fusion/assembly/frame_assembler.h"
 #include "fusion/association/association_options.h"
+#include "fusion/fitting/fitting_options.h"
 
 namespace tcap {
 
@@ -19,9 +21,22 @@ struct FusionNodeOptions {
   std::string node_id = "fusion";
   /// Output folder; keypoints3d/NNNNNN.json are written there (empty: no files).
   std::string out;
-  /// If set, every accepted detection sample and every skeletons output is written to this
-  /// tcap recording (common/recording), so the run can be replayed offline with its inputs.
+  /// If set, every accepted detection sample, every part observations sample and every
+  /// skeletons output is written to this tcap recording (common/recording), so the run can
+  /// be replayed offline with its inputs.
   std::string record;
+  /// Fit SMPL-X bodies (the built-in model, TotalFitter) to every processed frame with the
+  /// part observations received for it, and write `<out>/smpl/NNNNNN.json` (needs `out`).
+  /// One-frame fitting delay: frame t is fitted when frame t + 1 has been processed (or at
+  /// the end of the run, after a short wait for late parts), because in synchronous part
+  /// mode the edges bootstrap frame t only after receiving its skeletons, so its part
+  /// observations arrive one round trip after fusion published them. Parts arriving after
+  /// their frame was handed to the fitter are counted (parts_after_fit) and not used.
+  /// Fits run on a worker thread (FitWorker) and never hold back the skeletons.
+  bool fit = false;
+  FittingOptions fitting;  ///< of the fit; threads is forced to 1 (the network loop keeps a core)
+  /// At the end of a fitting run: how long to wait for the last frame's parts (ms).
+  double final_parts_wait_ms = 300;
   /// If set, serve the cluster's health (every node's reports from the health topic) as
   /// Prometheus metrics on this address, e.g. "127.0.0.1:9464" (see health_exporter.h).
   /// Empty, or port 0: no endpoint.
@@ -51,6 +66,16 @@ struct FusionRunSummary {
   /// Most frames waiting in the assembler at once (seen before each poll): a value that
   /// keeps climbing towards FrameAssemblerOptions::max_pending_frames means fusion falls behind.
   int max_pending_frames = 0;
+  int64_t part_samples = 0;      ///< part observation samples received and accepted
+  int64_t parts_received = 0;    ///< part observations in them
+  int64_t parts_malformed = 0;   ///< part samples rejected (bad wire data, unknown camera)
+  int64_t parts_after_fit = 0;   ///< observations of frames already fitted (not used)
+  int64_t smpl_frames = 0;       ///< SMPL-X frames written (fit)
+  int64_t fitted_bodies = 0;     ///< people fitted, summed over frames
+  int64_t fit_hand_views = 0;    ///< hand observations the fits used (FittedBody::hand_views summed)
+  int64_t fit_face_views = 0;    ///< face observations the fits used
+  int64_t fit_failures = 0;      ///< frames whose fit or write failed
+  double fit_p50_ms = 0, fit_max_ms = 0;  ///< per frame fit + write
 };
 
 /// Runs the fusion loop until `expected_frames` frames are done, the edges fall silent for

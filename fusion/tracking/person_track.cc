@@ -36,6 +36,7 @@ void PersonTrack::RecordBones(const TriangulatedSkeleton& observed) {
 
 PersonPrediction PersonTrack::Predict(const AssociationOptions& options) const {
   PersonPrediction p;
+  p.id = id_;
   const int n = static_cast<int>(joint_age_.size());
   p.joints = position_;
   p.known.assign(n, false);

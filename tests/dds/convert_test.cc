@@ -27,7 +27,9 @@ TEST(DdsConvertTest, ValidMessageRoundTripsThroughTheWireStruct) {
   const DetectionsMessage back = FromWire(*wire);
   EXPECT_EQ(back.header, m.header);
   EXPECT_EQ(back.view.candidates.size(), m.view.candidates.size());
-  EXPECT_TRUE(back.tau.empty());
+  EXPECT_TRUE(back.view.tau_person_ids.empty());
+  for (const auto& joint : back.view.candidates)
+    for (const JointCandidate& c : joint) EXPECT_TRUE(c.tau.empty());
 }
 
 TEST(DdsConvertTest, InconsistentDetectionsAreMalformed) {
@@ -40,8 +42,8 @@ TEST(DdsConvertTest, InconsistentDetectionsAreMalformed) {
   EXPECT_THROW(ToWire(bad_layout), MalformedSample);
 
   DetectionsMessage bad_tau = TwoCandidateMessage();
-  bad_tau.tau_person_ids = {1, 2};
-  bad_tau.tau.assign(bad_tau.view.candidates.size(), {{0.5f}});  // one value for two persons
+  bad_tau.view.tau_person_ids = {1, 2};
+  bad_tau.view.candidates[4][0].tau = {0.5f};  // one value for two persons
   EXPECT_THROW(ToWire(bad_tau), MalformedSample);
 
   DetectionsMessage nan = TwoCandidateMessage();

@@ -46,15 +46,14 @@ const ShelfFrame& Shelf() {
 }
 
 // Distinct, non-trivial priors: tau[j][c][k] depends on all three indices.
-CandidateTau MakeTau(const ViewDetections& v, size_t persons, int view) {
-  CandidateTau tau(v.candidates.size());
-  for (size_t j = 0; j < v.candidates.size(); ++j)
-    for (size_t c = 0; c < v.candidates[j].size(); ++c) {
-      std::vector<float> t;
+// Distinct occupancy priors for every candidate of `v` and each of `persons`.
+void SetTau(ViewDetections* v, size_t persons, int view) {
+  for (size_t j = 0; j < v->candidates.size(); ++j)
+    for (size_t c = 0; c < v->candidates[j].size(); ++c) {
+      std::vector<float>& t = v->candidates[j][c].tau;
+      t.clear();
       for (size_t k = 0; k < persons; ++k) t.push_back(0.001f * static_cast<float>(view * 10000 + j * 100 + c * 10 + k));
-      tau[j].push_back(t);
     }
-  return tau;
 }
 
 TEST(DdsRoundTripTest, ShelfBodyDetectionsArriveWithEveryValue) {
@@ -72,8 +71,8 @@ TEST(DdsRoundTripTest, ShelfBodyDetectionsArriveWithEveryValue) {
     m.header = Header{static_cast<int>(v), shelf.frame, 1'000'000'000LL + static_cast<int64_t>(v), 0, "edge-" + std::to_string(v)};
     m.layout = "BODY25";
     m.view = shelf.views[v];
-    m.tau_person_ids = {3, 7, 11};
-    m.tau = MakeTau(m.view, m.tau_person_ids.size(), static_cast<int>(v));
+    m.view.tau_person_ids = {3, 7, 11};
+    SetTau(&m.view, m.view.tau_person_ids.size(), static_cast<int>(v));
     Owned<tcap_BodyDetections> wire = ToWire(m);
     const int64_t before = WallClockNs();
     ASSERT_TRUE(writer.WriteStamped(*wire));
@@ -100,7 +99,7 @@ TEST(DdsRoundTripTest, ShelfBodyDetectionsArriveWithEveryValue) {
     const DetectionsMessage& b = received[v];
     EXPECT_EQ(b.header, a.header);
     EXPECT_EQ(b.layout, a.layout);
-    EXPECT_EQ(b.tau_person_ids, a.tau_person_ids);
+    EXPECT_EQ(b.view.tau_person_ids, a.view.tau_person_ids);
     ASSERT_EQ(b.view.candidates.size(), a.view.candidates.size());
     for (size_t j = 0; j < a.view.candidates.size(); ++j) {
       ASSERT_EQ(b.view.candidates[j].size(), a.view.candidates[j].size()) << "joint " << j;
@@ -111,7 +110,7 @@ TEST(DdsRoundTripTest, ShelfBodyDetectionsArriveWithEveryValue) {
         EXPECT_EQ(y.pixel.x(), static_cast<double>(static_cast<float>(x.pixel.x())));
         EXPECT_EQ(y.pixel.y(), static_cast<double>(static_cast<float>(x.pixel.y())));
         EXPECT_EQ(y.score, static_cast<double>(static_cast<float>(x.score)));
-        EXPECT_EQ(b.tau.at(j).at(c), a.tau[j][c]);
+        EXPECT_EQ(y.tau, x.tau);
       }
     }
     ASSERT_EQ(b.view.pafs.size(), a.view.pafs.size());

@@ -6,7 +6,9 @@
 #include "common/io/detection_io.h"
 #include "common/io/shelf_gt_io.h"
 #include "common/metrics/shelf_pcp.h"
+#include "common/body_model/builtin_model.h"
 #include "fusion/association/four_d_associator.h"
+#include "fusion/feedback/feedback_loop.h"
 
 namespace tcap {
 namespace {
@@ -62,6 +64,44 @@ TEST_F(ShelfRegression, NobodyAnnotatedIsMissed) {
 TEST_F(ShelfRegression, NoIdentitySwitch) {
   EXPECT_EQ(report_->total_id_switches, 0);
   for (const ActorDiagnostics& actor : report_->actors) EXPECT_EQ(actor.id_switches, 0) << "actor " << actor.actor_id;
+}
+
+// The paper's feedback ablation on Shelf (Section 6: 97.6 -> 98.1): with the fitted bodies'
+// visibility masks weighing the tracking edges (Eq. 6), no actor may lose PCP.
+TEST(ShelfFeedback, FeedbackLosesOnNoActor) {
+  const std::vector<Camera> cameras = LoadCalibration(kShelf + "/calibration.json");
+  std::vector<FrameDetections> frames = LoadDetectionSequence(kShelf + "/detection", cameras);
+  frames.resize(150);
+  const ShelfGroundTruth gt = LoadShelfGroundTruth(kShelf + "/gt_dev.txt");
+  FourDAssociator plain(cameras, Body25Layout()), with_feedback(cameras, Body25Layout());
+  FittingOptions body_only;
+  body_only.run_stage2 = false;
+  body_only.threads = 1;
+  FeedbackLoop feedback(BuiltinBodyModel(), cameras, body_only);
+  std::vector<std::vector<Skeleton3D>> without, with;
+  int frames_with_priors = 0;
+  for (const FrameDetections& frame : frames) {
+    without.push_back(plain.Process(frame));
+    FrameDetections primed = frame;
+    feedback.Attach(&primed);
+    frames_with_priors += !primed[0].tau_person_ids.empty();
+    with.push_back(with_feedback.Process(primed));
+    feedback.Update(with.back());
+  }
+  EXPECT_EQ(frames_with_priors, 149);  // every frame after the first carries masks
+  const ShelfReport a = EvaluateShelf(gt, without, ShelfEvalOptions{});
+  const ShelfReport b = EvaluateShelf(gt, with, ShelfEvalOptions{});
+  for (int rule : {static_cast<int>(PcpRule::kLenient), static_cast<int>(PcpRule::kStrict)}) {
+    const PcpTable& ta = a.tables[rule];
+    const PcpTable& tb = b.tables[rule];
+    ASSERT_EQ(ta.actors.size(), tb.actors.size());
+    for (size_t k = 0; k < ta.actors.size(); ++k) {
+      if (ta.actors[k].count == 0) continue;  // not in the scored frames (A2)
+      EXPECT_GE(tb.actors[k].average, ta.actors[k].average - 1e-12) << "rule " << rule << " actor " << k;
+    }
+    EXPECT_GT(tb.a123_mean, rule == static_cast<int>(PcpRule::kLenient) ? 0.9814 : 0.95);
+  }
+  EXPECT_EQ(b.total_id_switches, 0);
 }
 
 }  // namespace

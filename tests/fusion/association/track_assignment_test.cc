@@ -204,3 +204,45 @@ TEST(UnitTrackAssignment, NoCandidateGoesToTwoPeople) {
 
 }  // namespace
 }  // namespace tcap
+
+namespace tcap {
+namespace {
+
+// Eq. 6 (Zhang et al., ICCV 2021): the tracking edge of person k to candidate c is scaled by
+// tau_k(c) / sum_i tau_i(c), so the visibility masks decide between two people predicted
+// equally close to one candidate.
+TEST(TrackAssignment, OccupancyPriorsDecideBetweenPeoplePredictedAtTheSameJoint) {
+  const std::vector<Camera> cameras = unit::Rig(1);
+  const SkeletonLayout& layout = Body25Layout();
+  const Eigen::Matrix3Xd person = unit::Person(0.0, 0.0, 0.0);
+  unit::ViewBuilder b(layout);
+  b.Add(unit::kNose, unit::ProjectOrDie(cameras[0], person.col(unit::kNose)), 0);
+  FrameDetections frame = {b.Build([](int, int, int) { return 0.0; })};
+  std::vector<PersonPrediction> predictions(2);
+  for (int k = 0; k < 2; ++k) {
+    predictions[k].joints = person;
+    predictions[k].joints.col(unit::kNose) += Eigen::Vector3d(0.01 * (k + 1), 0, 0);  // person 10 is nearer
+    predictions[k].known.assign(layout.joint_count(), false);
+    predictions[k].known[unit::kNose] = true;
+    predictions[k].id = 10 + k;
+  }
+  const LimbGraph limbs(layout);
+  const auto owner = [&](const FrameDetections& f, const AssociationOptions& options) {
+    const CandidateGraph graph(cameras, layout, f);
+    const std::vector<ViewAssignment> a = AssignToTrackedPeople(graph, limbs, predictions, options);
+    return a[0][0][unit::kNose] == 0 ? 10 : a[0][1][unit::kNose] == 0 ? 11 : -1;
+  };
+  AssociationOptions options;
+  EXPECT_EQ(owner(frame, options), 10);  // no masks: the nearer prediction
+  frame[0].tau_person_ids = {10, 11};
+  frame[0].candidates[unit::kNose][0].tau = {0.1f, 0.9f};  // the masks say the pixel is person 11's
+  EXPECT_EQ(owner(frame, options), 11);
+  options.use_occupancy = false;
+  EXPECT_EQ(owner(frame, options), 10);  // switched off
+  options.use_occupancy = true;
+  frame[0].candidates[unit::kNose][0].tau = {0.0f, 0.0f};  // outside every mask: no information
+  EXPECT_EQ(owner(frame, options), 10);
+}
+
+}  // namespace
+}  // namespace tcap

@@ -1,0 +1,67 @@
+#pragma once
+/// @file The fusion node's body fitting off the network loop: frames (skeletons and the
+/// part observations received for them) are queued and fitted in order on one worker
+/// thread with TotalFitter, each result written as `<out>/smpl/NNNNNN.json`. The network
+/// loop never waits for a fit, so a slow fit delays the SMPL-X files, not the skeletons.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/body_model/body_model.h"
+#include "common/geometry/camera.h"
+#include "common/parts/part_observation.h"
+#include "common/skeleton/detections.h"
+#include "fusion/fitting/fitting_options.h"
+
+namespace tcap {
+
+/// What the fits did.
+struct FitStats {
+  int64_t frames = 0;      ///< frames fitted and written
+  int64_t bodies = 0;      ///< people fitted (sum over frames)
+  int64_t hand_views = 0;  ///< FittedBody::hand_views, summed: hand observations the fits used
+  int64_t face_views = 0;  ///< FittedBody::face_views, summed
+  int64_t failures = 0;    ///< frames whose fit or write threw (nothing written for them)
+  std::string last_error;  ///< the last failure's message
+  double fit_p50_ms = 0, fit_max_ms = 0;  ///< per frame, fit + write
+};
+
+/// One worker thread fitting submitted frames in submission order.
+class FitWorker {
+ public:
+  /// `model` must outlive the worker. Starts the thread.
+  /// @throws std::invalid_argument as TotalFitter does.
+  FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir);
+  /// Finish()es.
+  ~FitWorker();
+  FitWorker(const FitWorker&) = delete;
+  FitWorker& operator=(const FitWorker&) = delete;
+
+  /// Queues frame `frame` with its skeletons and the part observations for it.
+  void Submit(int64_t frame, std::vector<Skeleton3D> skeletons, std::vector<PartObservation> parts);
+  /// Frames queued and not yet fitted.
+  size_t backlog() const;
+  /// Fits everything still queued, stops the thread and returns the totals. Idempotent.
+  FitStats Finish();
+
+ private:
+  struct Job {
+    int64_t frame = 0;
+    std::vector<Skeleton3D> skeletons;
+    std::vector<PartObservation> parts;
+  };
+  std::string out_dir_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Job> queue_;
+  bool closing_ = false;
+  FitStats stats_;
+  std::thread thread_;
+};
+
+}  // namespace tcap
