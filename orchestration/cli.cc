@@ -4,7 +4,9 @@
 #include <iostream>
 
 #include "orchestration/bench_association.h"
+#include "orchestration/bench_feedback.h"
 #include "orchestration/bench_hands.h"
+#include "orchestration/bench_interaction.h"
 #include "orchestration/bench_total.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/dds_args.h"
@@ -44,6 +46,8 @@ int RunCli(int argc, char** argv) {
   replay_cmd->add_flag("!--no-smoothing", replay.options.smoothing, "Disable temporal smoothing of the joints");
   replay_cmd->add_flag("--feedback", replay.feedback,
                        "Fit bodies, render visibility masks and weigh the next frame's tracking edges with them (Eq. 6)");
+  replay_cmd->add_option("--dump-masks", replay.dump_masks,
+                         "With --feedback: write each frame's masks as OpenEXR (tau per person) to DIR/<frame>_<camera>.exr");
   replay_cmd->add_option("--smoothing-cutoff", replay.options.smoothing_filter.min_cutoff_hz,
                          "1-euro filter cutoff at rest (Hz); lower is smoother")->capture_default_str();
   replay_cmd->add_option("--smoothing-beta", replay.options.smoothing_filter.beta,
@@ -71,6 +75,12 @@ int RunCli(int argc, char** argv) {
   bench_hands->add_option("--scenario", hands.scenario, "all, handshake, clap, cross or small")->capture_default_str();
   bench_hands->add_option("--seed", hands.seed, "Seed of shapes and detector noise")->capture_default_str();
   bench_hands->add_option("--frames", hands.frames, "Frames per scenario at 25 fps")->capture_default_str()->check(CLI::PositiveNumber);
+  BenchInteractionArgs interaction;
+  CLI::App* bench_interaction = bench_cmd->add_subcommand(
+      "interaction", "Feedback ablation: association with and without visibility masks on close interaction");
+  bench_interaction->add_option("--scenario", interaction.scenario, "all or a total-capture scenario")->capture_default_str();
+  bench_interaction->add_option("--seed", interaction.seed, "Seed")->capture_default_str();
+  bench_interaction->add_option("--frames", interaction.frames, "Frames")->capture_default_str()->check(CLI::PositiveNumber);
   BenchTotalArgs total;
   CLI::App* bench_total = bench_cmd->add_subcommand(
       "total", "Synthetic total capture end to end: MPJPE of body, head, hands, face; fitting ms per person");
@@ -85,6 +95,15 @@ int RunCli(int argc, char** argv) {
   bench_total->add_option("--smplx-model", total.smplx_model, "An official SMPL-X .npz instead of the built-in model")
       ->check(CLI::ExistingFile);
   bench_total->add_option("--out", total.out, "Write the two-stage fit as <out>/smpl/000000.json ...");
+  BenchFeedbackArgs feedback_bench;
+  CLI::App* bench_feedback = bench_cmd->add_subcommand(
+      "feedback", "Per-frame cost of the feedback masks: posing, rendering, distance transforms, encoding");
+  bench_feedback->add_option("--views", feedback_bench.views, "Cameras")->capture_default_str()->check(CLI::Range(1, 64));
+  bench_feedback->add_option("--people", feedback_bench.people, "People (at most 7)")
+      ->capture_default_str()->check(CLI::Range(1, 7));
+  bench_feedback->add_option("--repeats", feedback_bench.repeats, "Frames timed")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  bench_feedback->add_option("--seed", feedback_bench.seed, "Seed of the synthetic world")->capture_default_str();
   BenchAssociationArgs bench;
   CLI::App* bench_assoc = bench_cmd->add_subcommand("association", "Per-frame cost of association + triangulation + tracking");
   bench_assoc->add_option("--calibration", bench.calibration, "Calibration file")->required()->check(CLI::ExistingFile);
@@ -155,7 +174,9 @@ int RunCli(int argc, char** argv) {
   }
   if (bench_assoc->parsed()) return RunBenchAssociation(bench, std::cout, std::cerr);
   if (bench_total->parsed()) return RunBenchTotal(total, std::cout, std::cerr);
+  if (bench_feedback->parsed()) return RunBenchFeedback(feedback_bench, std::cout, std::cerr);
   if (bench_hands->parsed()) return RunBenchHands(hands, std::cout, std::cerr);
+  if (bench_interaction->parsed()) return RunBenchInteraction(interaction, std::cout, std::cerr);
   if (bench_transport->parsed()) return RunBenchTransport(transport, std::cout, std::cerr);
   if (replay_cmd->parsed()) {
     if (replay.recording.empty() && replay.detections.empty()) {

@@ -60,12 +60,13 @@ const char* GestureName(Gesture gesture) {
     case Gesture::kHandshake: return "handshake";
     case Gesture::kCrossArms: return "cross";
     case Gesture::kTouchFace: return "touch-face";
+    case Gesture::kHug: return "hug";
   }
   return "unknown";
 }
 
 std::vector<std::string> TotalScenarioNames() {
-  return {"gestures", "interaction", "crowd", "handshake", "clap", "cross", "small"};
+  return {"gestures", "interaction", "crowd", "handshake", "clap", "cross", "small", "hug"};
 }
 
 std::vector<std::string> HandScenarioNames() { return {"handshake", "clap", "cross", "small"}; }
@@ -141,6 +142,11 @@ TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed) {
     s.actors = {actor(-0.4, 0.1, 1), actor(0.4, 0.1, 0)};
     s.actors[0].gestures = {{0.2, 3.0, G::kCrossArms}, {3.3, 6.0, G::kTouchFace, 1}, {6.3, 11.0, G::kCrossArms}};
     s.actors[1].gestures = {{0.2, 2.4, G::kTouchFace, 0}, {2.7, 6.5, G::kCrossArms}, {6.8, 11.0, G::kTouchFace, 0}};
+  } else if (name == "hug") {
+    s.camera_count = 6;
+    s.actors = {actor(-0.2, 0.1, 1), actor(0.2, 0.1, 0)};
+    s.actors[0].gestures = {{0.2, 3.8, G::kHug, 1}, {4.2, 5.4, G::kHandshake, 1}, {5.8, 11.0, G::kHug, 1}};
+    s.actors[1].gestures = {{0.2, 3.8, G::kHug, 0}, {4.2, 5.4, G::kHandshake, 0}, {5.8, 11.0, G::kHug, 0}};
   } else if (name == "small") {
     s = MakeTotalScenario("gestures", seed);
     s.name = name;
@@ -283,6 +289,15 @@ TotalMotion::TotalMotion(const BodyModel& model, const TotalScenario& scenario, 
             const Eigen::Vector3d target = partner_head - 0.16 * (partner_head - b.origin).normalized().cwiseProduct(Eigen::Vector3d(1, 1, 0)) -
                                            0.08 * b.left;
             set(0, target, OpenHand(), Eigen::Vector3d(-1.0, 0, 0));
+            break;
+          }
+          case Gesture::kHug: {
+            Require(g.partner >= 0 && g.partner < n && g.partner != p, "a hug needs a partner");
+            // Hands on the partner's back, one high, one low; the partner faces this person.
+            const BodyFrame& other = frames[g.partner];
+            const double h = shoulder_height[g.partner];
+            set(0, other.At(0.12, 0.85 * h, -0.14), RelaxedHand(), Eigen::Vector3d(0, 0, 0));
+            set(1, other.At(-0.1, 0.7 * h, -0.13), RelaxedHand(), Eigen::Vector3d(0, 0, 0));
             break;
           }
           case Gesture::kHandshake: {

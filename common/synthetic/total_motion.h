@@ -22,6 +22,7 @@ enum class Gesture {
   kWave, kPoint, kCountFingers, kGrasp, kClap, kHandshake,
   kCrossArms,  ///< both hands cross in front of the chest, each on the other side
   kTouchFace,  ///< the right hand reaches next to the partner's face
+  kHug,        ///< both arms reach around the partner's back
 };
 
 /// "wave", "point", "count", "grasp", "clap", "handshake", "cross", "touch-face".
@@ -67,7 +68,10 @@ struct TotalScenario {
 ///    close together, and in side views one person's two hands overlap;
 ///  - "cross": 2 people face to face, crossing their arms in front of the chest and
 ///    reaching next to each other's face;
-///  - "small": the "gestures" people on an 8 m rig with a short lens: hands about 20 px tall.
+///  - "small": the "gestures" people on an 8 m rig with a short lens: hands about 20 px tall;
+/// and close interaction for the feedback ablation (tcap bench interaction):
+///  - "hug": 2 people 0.4 m apart, face to face, hugging (arms around each other's back)
+///    between handshakes, 6 cameras.
 /// Shapes are drawn from `seed` (betas in [-1.5, 1.5]).
 /// @throws std::invalid_argument for an unknown name (the message lists the known ones).
 TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed);

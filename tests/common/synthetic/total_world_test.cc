@@ -31,7 +31,8 @@ TEST(TotalWorld, EveryScenarioStandsOnTheFloorWithDistinctPeople) {
       }
       for (size_t a = 0; a < truth.size(); ++a) {
         for (size_t b = a + 1; b < truth.size(); ++b) {
-          EXPECT_GT((truth[a].body25.col(8) - truth[b].body25.col(8)).norm(), 0.5) << name << " pelvises of " << a << ", " << b;
+          // Apart enough not to be one body (the "hug" pair stands 0.4 m apart on purpose).
+          EXPECT_GT((truth[a].body25.col(8) - truth[b].body25.col(8)).norm(), 0.35) << name << " pelvises of " << a << ", " << b;
         }
       }
     }
