@@ -2,10 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "common/io/io_error.h"
+#include "common/synthetic/total_motion.h"
 
 namespace tcap {
 namespace {
@@ -47,6 +49,49 @@ class ConfigReader {
   std::string path_;
 };
 
+/// `rig.synthetic_total: {scenario, seed, cameras}`.
+void ReadSyntheticTotalRig(const ConfigReader& r, const YAML::Node& s, ClusterConfig* c) {
+  const std::string where = "rig.synthetic_total.";
+  if (!s.IsMap()) r.Fail("rig.synthetic_total", "expected {scenario: NAME, seed: N, cameras: K}");
+  for (const auto& kv : s)
+    if (const std::string key = kv.first.as<std::string>(); key != "scenario" && key != "seed" && key != "cameras")
+      r.Fail(where + key, "unknown key (expected scenario, seed or cameras)");
+  const std::vector<std::string> names = TotalScenarioNames();
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  SyntheticTotalRigConfig& t = c->synthetic_total_rig;
+  c->synthetic_total = true;
+  t.scenario = r.Get<std::string>(s, "scenario", where, "");
+  if (t.scenario.empty()) r.Fail(where + "scenario", "missing: one of " + known);
+  if (std::find(names.begin(), names.end(), t.scenario) == names.end())
+    r.Fail(where + "scenario", "unknown scenario '" + t.scenario + "' (expected one of " + known + ")");
+  t.seed = r.Get<uint64_t>(s, "seed", where, t.seed);
+  t.cameras_given = static_cast<bool>(s["cameras"]);
+  t.cameras = r.Get<int>(s, "cameras", where, MakeTotalScenario(t.scenario, t.seed).camera_count);
+  if (t.cameras < 2 || t.cameras > 64) r.Fail(where + "cameras", "must be 2..64");
+}
+
+/// `fit` (top level or fusion.fit), `parts` and `skeleton_deadline_ms`.
+void ReadPartsAndFit(const ConfigReader& r, const YAML::Node& root, ClusterConfig* c) {
+  const YAML::Node fusion = root["fusion"];
+  const bool top_fit = static_cast<bool>(root["fit"]), fusion_fit = fusion && fusion["fit"];
+  if (top_fit) c->fit = r.Get<bool>(root, "fit", "", c->fit);
+  if (fusion_fit) {
+    const bool f = r.Get<bool>(fusion, "fit", "fusion.", c->fit);
+    if (top_fit && f != c->fit) r.Fail("fusion.fit", "disagrees with the top-level fit: give fit once");
+    c->fit = f;
+  }
+  c->parts = r.Get<std::string>(root, "parts", "", c->parts);
+  if (c->parts == "false") c->parts = "off";  // an unquoted `off` may come back as YAML 1.1's false
+  if (c->parts != "off" && c->parts != "sync" && c->parts != "pipelined")
+    r.Fail("parts", "expected off, sync or pipelined, found '" + c->parts + "'");
+  if (c->parts != "off" && !c->synthetic_total)
+    r.Fail("parts", "'" + c->parts + "' needs a rig.synthetic_total rig (the only part source for now); use off");
+  c->skeleton_deadline_ms = r.Get<double>(root, "skeleton_deadline_ms", "", c->skeleton_deadline_ms);
+  if (!(c->skeleton_deadline_ms >= 0 && c->skeleton_deadline_ms <= 10000))
+    r.Fail("skeleton_deadline_ms", "must be in [0, 10000] (ms)");
+}
+
 }  // namespace
 
 ClusterConfig LoadClusterConfig(const std::string& path) {
@@ -60,10 +105,12 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   }
   const ConfigReader r(path);
   if (!root.IsMap()) r.Fail("(top level)", "expected a mapping with name, rig, cameras, fusion, dds");
-  static const std::set<std::string> kKeys = {"name", "fps", "frames", "rig", "cameras", "fusion", "dds", "image"};
+  static const std::set<std::string> kKeys = {"name",  "fps",  "frames", "rig",   "cameras",
+                                              "fusion", "dds", "image",  "fit",   "parts", "skeleton_deadline_ms"};
   for (const auto& kv : root)
     if (!kKeys.count(kv.first.as<std::string>()))
-      r.Fail(kv.first.as<std::string>(), "unknown key (expected one of name, fps, frames, rig, cameras, fusion, dds, image)");
+      r.Fail(kv.first.as<std::string>(), "unknown key (expected one of name, fps, frames, rig, cameras, fusion, dds, "
+                                         "image, fit, parts, skeleton_deadline_ms)");
 
   ClusterConfig c;
   c.name = r.Get<std::string>(root, "name", "", "");
@@ -74,8 +121,12 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   c.image = r.Get<std::string>(root, "image", "", c.image);
 
   const YAML::Node rig = root["rig"];
-  if (!rig || !rig.IsMap()) r.Fail("rig", "missing: give rig.calibration (a file) or rig.synthetic");
-  if (rig["synthetic"]) {
+  if (!rig || !rig.IsMap())
+    r.Fail("rig", "missing: give rig.calibration (a file), rig.synthetic or rig.synthetic_total");
+  if (rig["synthetic"] && rig["synthetic_total"]) r.Fail("rig", "give rig.synthetic or rig.synthetic_total, not both");
+  if (rig["synthetic_total"]) {
+    ReadSyntheticTotalRig(r, rig["synthetic_total"], &c);
+  } else if (rig["synthetic"]) {
     const YAML::Node s = rig["synthetic"];
     c.synthetic = true;
     c.synthetic_rig.cameras = r.Get<int>(s, "cameras", "rig.synthetic.", c.synthetic_rig.cameras);
@@ -85,7 +136,7 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     if (c.synthetic_rig.people < 1 || c.synthetic_rig.people > 10) r.Fail("rig.synthetic.people", "must be 1..10");
   } else {
     c.calibration = r.Resolve(r.Get<std::string>(rig, "calibration", "rig.", ""));
-    if (c.calibration.empty()) r.Fail("rig", "give rig.calibration (a file) or rig.synthetic");
+    if (c.calibration.empty()) r.Fail("rig", "give rig.calibration (a file), rig.synthetic or rig.synthetic_total");
   }
 
   const YAML::Node cameras = root["cameras"];
@@ -107,22 +158,23 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
       node.source.kind = CameraSourceConfig::Kind::kSynthetic;
     } else if (source) {
       r.Fail(where + "source", "expected {replay: FOLDER} or {synthetic: true}");
-    } else if (!c.synthetic) {
+    } else if (!c.SyntheticWorld()) {
       r.Fail(where + "source", "missing: a camera of a calibrated rig needs {replay: FOLDER}");
     }
-    if (c.synthetic && node.source.kind == CameraSourceConfig::Kind::kReplay)
+    if (c.SyntheticWorld() && node.source.kind == CameraSourceConfig::Kind::kReplay)
       r.Fail(where + "source", "a synthetic rig's cameras take synthetic sources");
     c.cameras.push_back(node);
   }
-  if (c.synthetic && c.cameras.empty()) {  // every camera of the synthetic rig, on this host
-    for (int i = 0; i < c.synthetic_rig.cameras; ++i) c.cameras.push_back({std::to_string(i), "localhost", {}});
+  const int world_cameras = c.synthetic_total ? c.synthetic_total_rig.cameras : c.synthetic_rig.cameras;
+  if (c.SyntheticWorld() && c.cameras.empty()) {  // every camera of the synthetic rig, on this host
+    for (int i = 0; i < world_cameras; ++i) c.cameras.push_back({std::to_string(i), "localhost", {}});
   }
   if (c.cameras.empty()) r.Fail("cameras", "no camera: list the rig's cameras with their sources");
-  if (c.synthetic) {
+  if (c.SyntheticWorld()) {
     for (const auto& cam : c.cameras) {
-      const bool number = !cam.id.empty() && cam.id.find_first_not_of("0123456789") == std::string::npos;
-      if (!number || std::stoi(cam.id) >= c.synthetic_rig.cameras)
-        r.Fail("cameras", "synthetic camera ids are 0.." + std::to_string(c.synthetic_rig.cameras - 1) + ", got '" +
+      const bool number = !cam.id.empty() && cam.id.size() < 6 && cam.id.find_first_not_of("0123456789") == std::string::npos;
+      if (!number || std::stoi(cam.id) >= world_cameras)
+        r.Fail("cameras", "synthetic camera ids are 0.." + std::to_string(world_cameras - 1) + ", got '" +
                               cam.id + "'");
     }
   }
@@ -133,6 +185,7 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
     if (!(c.deadline_ms >= 0)) r.Fail("fusion.deadline_ms", "must be >= 0");
   }
+  ReadPartsAndFit(r, root, &c);
   if (const YAML::Node dds = root["dds"]) {
     c.dds_domain = r.Get<int>(dds, "domain", "dds.", c.dds_domain);
     c.dds_config = r.Get<std::string>(dds, "config", "dds.", c.dds_config);

@@ -49,7 +49,7 @@ std::string RenderCompose(const ClusterConfig& c) {
     out += fmt::format("  {}:\n    image: {}\n    command: {}\n    volumes:\n      - tcap-out:{}\n", services[i],
                        Image(c, fusion ? "fusion" : "edge"), Quoted({nodes[i].argv.begin() + 1, nodes[i].argv.end()}),
                        kOut);
-    if (!c.synthetic) out += fmt::format("      - ./data:{}:ro\n", kData);
+    if (!c.SyntheticWorld()) out += fmt::format("      - ./data:{}:ro\n", kData);
     if (!fusion) out += "    depends_on: [fusion]\n";
     out += "    restart: on-failure\n";
   }

@@ -35,7 +35,15 @@ std::vector<std::string> CommonFlags(const ClusterConfig& c, long long frames) {
     for (const auto& p : c.dds_peers) peers += (peers.empty() ? "" : ",") + p;
     flags.insert(flags.end(), {"--peers", peers});
   }
-  if (c.synthetic) {
+  if (c.synthetic_total) {
+    // The scenario's own camera count unless the config overrides it (--synthetic-cameras
+    // is then the total world's camera override).
+    flags.insert(flags.end(), {"--synthetic-total", c.synthetic_total_rig.scenario, "--synthetic-seed",
+                               std::to_string(c.synthetic_total_rig.seed), "--synthetic-frames",
+                               std::to_string(frames > 0 ? frames : 250)});
+    if (c.synthetic_total_rig.cameras_given)
+      flags.insert(flags.end(), {"--synthetic-cameras", std::to_string(c.synthetic_total_rig.cameras)});
+  } else if (c.synthetic) {
     flags.insert(flags.end(), {"--synthetic-cameras", std::to_string(c.synthetic_rig.cameras), "--synthetic-people",
                                std::to_string(c.synthetic_rig.people), "--synthetic-seed",
                                std::to_string(c.synthetic_rig.seed), "--synthetic-frames",
@@ -60,6 +68,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
                      (logs / "fusion.log").string(), true};
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
+  if (c.fit) fusion.argv.push_back("--fit");
   for (auto& f : CommonFlags(c, frames)) fusion.argv.push_back(f);
   specs.push_back(std::move(fusion));
 
@@ -71,6 +80,9 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
     if (frames > 0) edge.argv.insert(edge.argv.end(), {"--last-frame", std::to_string(frames - 1)});
     if (cam.source.kind == CameraSourceConfig::Kind::kReplay)
       edge.argv.insert(edge.argv.end(), {"--detections", cam.source.detections});
+    if (c.parts != "off")
+      edge.argv.insert(edge.argv.end(),
+                       {"--parts", c.parts, "--skeleton-deadline-ms", fmt::format("{}", c.skeleton_deadline_ms)});
     for (auto& f : CommonFlags(c, frames)) edge.argv.push_back(f);
     specs.push_back(std::move(edge));
   }
@@ -163,6 +175,15 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
     for (const auto& cam : f.value("cameras", nlohmann::json::array()))
       out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", cam.value("name", std::string("?")), cam.value("received", 0),
                          cam.value("late", 0), cam.value("missing", 0));
+  }
+  if (config.fit || config.parts != "off") {  // what the part bootstrapping and the fit produced
+    long long parts = 0;
+    for (const auto& n : summary["nodes"])
+      if (n.contains("summary") && n["summary"].is_object()) parts += n["summary"].value("parts_published", 0LL);
+    const nlohmann::json f = summary.value("fusion", nlohmann::json::object());
+    out << fmt::format("parts {}: {} published by the edges, {} received by fusion; fit: {} smpl frames\n",
+                       config.parts, parts, f.is_object() ? f.value("parts_received", 0LL) : 0LL,
+                       f.is_object() ? f.value("smpl_frames", 0LL) : 0LL);
   }
   out << "summary: " << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
   return stop ? 130 : (supervisor.processes()[0].last_exit_code == 0 ? 0 : 1);

@@ -27,6 +27,13 @@ int main(int argc, char** argv) {
   app.add_option("--skeleton-deadline-ms", args.skeleton_deadline_ms,
                  "Sync parts: how long to wait for a frame's skeletons before skipping its parts (ms)")
       ->capture_default_str();
+  app.add_flag("--use-masks", args.use_masks,
+               "Attach the occupancy priors of the masks fusion sends (tcap-fusion --feedback) to the detections");
+  app.add_option("--mask-max-age", args.mask_max_age, "Frames a received mask stays usable")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--dump-masks", args.dump_masks,
+                 "With --use-masks: write each received mask as OpenEXR to DIR/<frame>_<camera index>.exr");
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   if (!args.synthetic.enabled() && !args.total.enabled() && (args.calibration.empty() || args.detections.empty())) {

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_flag("--fit", args.fit,
                "Fit SMPL-X bodies (built-in model) with the edges' hand and face observations; writes "
                "<out>/smpl/NNNNNN.json one frame after the skeletons");
+  app.add_flag("--feedback", args.feedback,
+               "With --fit: publish every view's visibility mask of the fitted bodies for the edges (--use-masks)");
+  app.add_option("--dump-masks", args.dump_masks,
+                 "With --feedback: write each mask as OpenEXR (tau per person) to DIR/<frame>_<camera>.exr");
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   if (!args.synthetic.enabled() && !args.total.enabled() && args.calibration.empty()) {

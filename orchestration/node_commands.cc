@@ -1,6 +1,7 @@
 #include "orchestration/node_commands.h"
 
 #include <atomic>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <fmt/format.h>
@@ -10,6 +11,8 @@
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
 #include "edge/node/edge_node.h"
+#include "fusion/feedback/mask_exr.h"
+#include "fusion/feedback/mask_message.h"
 #include "fusion/node/fusion_node.h"
 
 namespace tcap {
@@ -21,6 +24,31 @@ void WriteSummary(const std::string& path, const nlohmann::json& summary) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write the summary to " + path);
   out << summary.dump(2) << "\n";
+}
+
+}  // namespace
+
+namespace {
+
+/// The edge's MaskApplier: the map of each received mask rebuilt once (OccupancyFromMask)
+/// and attached to every frame it serves; with `dump_dir`, each new mask written as EXR.
+MaskApplier OccupancyApplier(std::string dump_dir) {
+  struct Cache {
+    std::optional<uint64_t> frame;
+    OccupancyMap map;
+  };
+  auto cache = std::make_shared<Cache>();
+  if (!dump_dir.empty()) std::filesystem::create_directories(dump_dir);
+  return [cache, dump_dir](const dds::MaskMessage& mask, ViewDetections* view) {
+    if (cache->frame != mask.header.frame_id) {
+      cache->map = OccupancyFromMask(mask);
+      cache->frame = mask.header.frame_id;
+      if (!dump_dir.empty())
+        WriteMaskExr(MaskExrPath(dump_dir, static_cast<int64_t>(mask.header.frame_id), mask.header.camera_id),
+                     cache->map);
+    }
+    AttachOccupancy(cache->map, view);
+  };
 }
 
 }  // namespace
@@ -92,6 +120,12 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     options.dds = ParticipantFrom(args.dds);
     options.parts = *part_mode;
     options.skeleton_deadline_ms = args.skeleton_deadline_ms;
+    if (!args.dump_masks.empty() && !args.use_masks) {
+      err << "tcap-edge: --dump-masks needs --use-masks\n";
+      return 2;
+    }
+    if (args.use_masks) options.apply_mask = OccupancyApplier(args.dump_masks);
+    options.mask_max_age = args.mask_max_age;
     std::unique_ptr<PartSource> part_source;
     if (*part_mode != PartMode::kOff) part_source = std::move(total_source);
     EdgeNode node(options, cameras[index], std::move(frames), std::move(part_source));
@@ -104,12 +138,19 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
                          "bootstrap p50 {:.3f} ms max {:.3f} ms, skeleton wait p50 {:.3f} ms max {:.3f} ms\n",
                          args.camera, args.parts, s.parts_published, s.frames_bootstrapped, s.late_skeletons,
                          s.bootstrap_p50_ms, s.bootstrap_max_ms, s.skeleton_wait_p50_ms, s.skeleton_wait_max_ms);
+    if (args.use_masks)
+      out << fmt::format("tcap-edge {}: masks: {} received, {} malformed, {} frames with priors, {} without\n",
+                         args.camera, s.masks_received, s.malformed_masks, s.frames_with_mask, s.frames_without_mask);
     WriteSummary(args.summary, {{"camera", args.camera},
                                 {"published", s.published},
                                 {"dropped", s.dropped},
                                 {"publish_p50_ms", s.publish_p50_ms},
                                 {"publish_max_ms", s.publish_max_ms},
                                 {"skeletons_received", s.skeletons_received},
+                                {"masks_received", s.masks_received},
+                                {"malformed_masks", s.malformed_masks},
+                                {"frames_with_mask", s.frames_with_mask},
+                                {"frames_without_mask", s.frames_without_mask},
                                 {"malformed_skeletons", s.malformed_skeletons},
                                 {"parts_mode", args.parts},
                                 {"parts_published", s.parts_published},
@@ -137,6 +178,8 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
     FusionNodeOptions options;
     options.fit = args.fit;
+    options.feedback = args.feedback;
+    options.dump_masks = args.dump_masks;
     options.out = args.out;
     options.record = args.record;
     options.metrics_address = args.metrics;
@@ -158,6 +201,10 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                          "fit p50 {:.1f} ms max {:.1f} ms\n",
                          s.smpl_frames, s.fitted_bodies, s.fit_hand_views, s.fit_face_views, s.fit_failures,
                          s.fit_p50_ms, s.fit_max_ms);
+    if (args.feedback)
+      out << fmt::format("tcap-fusion: feedback: {} masks published, {} dumped, p50 {:.1f} ms max {:.1f} ms per frame; "
+                         "{} views received with tau\n",
+                         s.masks_published, s.masks_dumped, s.mask_p50_ms, s.mask_max_ms, s.views_with_tau);
     out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", "camera", "received", "late", "missing", "rejected");
     for (size_t c = 0; c < s.cameras.size(); ++c)
       out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", cameras[c].name(), s.cameras[c].received,
@@ -180,6 +227,11 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                               {"fit_failures", s.fit_failures},
                               {"fit_p50_ms", s.fit_p50_ms},
                               {"fit_max_ms", s.fit_max_ms},
+                              {"views_with_tau", s.views_with_tau},
+                              {"masks_published", s.masks_published},
+                              {"masks_dumped", s.masks_dumped},
+                              {"mask_p50_ms", s.mask_p50_ms},
+                              {"mask_max_ms", s.mask_max_ms},
                               {"cameras", nlohmann::json::array()}};
     for (size_t c = 0; c < s.cameras.size(); ++c)
       summary["cameras"].push_back({{"name", cameras[c].name()},

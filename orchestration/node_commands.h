@@ -25,6 +25,13 @@ struct EdgeArgs {
   SyntheticTotalArgs total;
   std::string parts = "off";    ///< hand and face bootstrapping: "off", "sync" or "pipelined" (PartMode)
   double skeleton_deadline_ms = 40;  ///< sync mode: wait for the frame's skeletons at most this long
+  /// Apply the visibility masks fusion sends (--feedback on fusion) to the detections as
+  /// occupancy priors tau (EdgeNodeOptions::apply_mask).
+  bool use_masks = false;
+  int mask_max_age = 5;         ///< frames a mask stays usable (EdgeNodeOptions::mask_max_age)
+  /// With use_masks: write every received mask once, rebuilt as an OccupancyMap, as
+  /// <dir>/<frame 6 digits>_<camera index>.exr (WriteMaskExr). Empty: no dumps.
+  std::string dump_masks;
   std::string summary;          ///< write the run's summary as JSON here
   DdsArgs dds;
 };
@@ -42,6 +49,8 @@ struct FusionArgs {
   SyntheticRigArgs synthetic;  ///< instead of a calibration file
   SyntheticTotalArgs total;    ///< or a synthetic total world's cameras (scenario only; see EdgeArgs::total)
   bool fit = false;            ///< fit SMPL-X bodies with the part observations, write <out>/smpl
+  bool feedback = false;       ///< with fit: publish every view's visibility mask of the fitted bodies
+  std::string dump_masks;      ///< with feedback: write each mask as <dir>/<frame>_<camera>.exr
   std::string summary;       ///< write the run's summary as JSON here
   DdsArgs dds;
 };

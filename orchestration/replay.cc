@@ -11,6 +11,7 @@
 #include "common/body_model/builtin_model.h"
 #include "fusion/association/four_d_associator.h"
 #include "fusion/feedback/feedback_loop.h"
+#include "fusion/feedback/mask_exr.h"
 #include "orchestration/recorded_sequence.h"
 #include "orchestration/progress.h"
 
@@ -42,6 +43,13 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
     body_only.threads = 1;
     feedback.emplace(BuiltinBodyModel(), cameras, body_only);
   }
+  if (!args.dump_masks.empty()) {
+    if (!args.feedback) {
+      err << "tcap replay: --dump-masks needs --feedback\n";
+      return 2;
+    }
+    std::filesystem::create_directories(args.dump_masks);
+  }
   double feedback_ms = 0;
   ProgressBar progress("replay", last - first + 1);
   std::set<int> ids;
@@ -61,6 +69,9 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
     if (feedback) {
       feedback->Update(people);
       feedback_ms += feedback->fit_ms() + feedback->render_ms();
+      if (!args.dump_masks.empty())
+        for (size_t c = 0; c < feedback->maps().size(); ++c)
+          WriteMaskExr(MaskExrPath(args.dump_masks, sequence->frame_ids[f], static_cast<int>(c)), feedback->maps()[c]);
     }
     for (const auto& p : people) ids.insert(p.id);
     WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(sequence->frame_ids[f]))).string(), people);

@@ -21,6 +21,9 @@ struct ReplayArgs {
   /// frame's people, render their visibility masks and weigh the next frame's tracking
   /// edges with them (Eq. 6).
   bool feedback = false;
+  /// With feedback: write every frame's masks as OpenEXR (WriteMaskExr, tau per person) to
+  /// <dump_masks>/<frame 6 digits>_<camera index>.exr. Empty: no dumps.
+  std::string dump_masks;
 };
 
 /// Loads the sequence, runs 4D association and tracking frame by frame and writes one

@@ -23,6 +23,7 @@ add_library(tcap_dds
   config.cc
   convert.cc
   convert_parts.cc
+  convert_masks.cc
   error.cc
   participant.cc
   qos.cc

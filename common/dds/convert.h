@@ -102,6 +102,50 @@ Owned<tcap_PartObservations> ToWire(const PartObservationsMessage& message);
 /// @throws MalformedSample naming the part and field.
 PartObservationsMessage FromWire(const tcap_PartObservations& sample);
 
+/// One view's visibility mask (implemented in convert_masks.cc): the label map of the
+/// people fusion fitted at frame header.frame_id, rendered into view header.camera_id at a
+/// reduced resolution, with what an OccupancyMap (fusion/feedback) needs to rebuild its
+/// distance fields. Plain data: the OccupancyMap conversion lives in fusion/feedback/mask_message.h.
+///
+/// Wire form (VisibilityMask): scale = width / full_width as a 32-bit float, so the full
+/// image size is recovered as round(width / scale) and round(height / scale) (ToWire refuses
+/// a mask whose full_height does not survive that); falloff_radius = falloff_px * scale
+/// (mask pixels, 32-bit float, so falloff_px reads back to float precision) and
+/// falloff_power 1 (the linear fall-off OccupancyMap implements); labels run-length encoded
+/// (MASK_RLE, see EncodeMaskRle). FromWire also reads MASK_RAW.
+struct MaskMessage {
+  Header header;                 ///< header.camera_id is the view
+  int width = 0, height = 0;     ///< mask size (pixels), each in [1, 65535]
+  int full_width = 0, full_height = 0;  ///< the camera's image size (pixels)
+  double falloff_px = 24.0;      ///< full-resolution pixels outside a mask at which tau reaches 0
+  std::vector<int> person_ids;   ///< label l > 0 is person_ids[l - 1]; at most 255 people
+  std::vector<uint8_t> labels;   ///< width * height labels, row-major, 0 = background
+
+  bool operator==(const MaskMessage&) const = default;
+};
+
+/// Run-length encoding of a label map (MASK_RLE): a sequence of (value, run) byte pairs,
+/// run in [1, 255], covering the labels in row-major order; longer runs are split. A
+/// 480 x 270 mask of a few people takes a few kilobytes instead of 130.
+std::vector<uint8_t> EncodeMaskRle(const std::vector<uint8_t>& labels);
+/// Decodes EncodeMaskRle's bytes, expecting exactly `expected` labels.
+/// @throws MalformedSample naming "labels" for an odd byte count, a zero run, or a decoded
+/// length other than `expected` (checked before anything beyond it is allocated).
+std::vector<uint8_t> DecodeMaskRle(const uint8_t* bytes, size_t count, size_t expected, const std::string& type);
+
+/// Checks a MaskMessage: sizes (mask in [1, 65535], full size >= mask size), at most 255
+/// people, labels.size() == width * height, every label <= person count, a finite positive
+/// falloff_px.
+/// @throws MalformedSample naming the first inconsistent field.
+void ValidateMask(const MaskMessage& message);
+/// @throws MalformedSample when the message fails ValidateMask or its full size cannot be
+/// recovered from the wire's scale; std::invalid_argument for a node id too long.
+Owned<tcap_VisibilityMask> ToWire(const MaskMessage& message);
+/// Copies and checks a received mask (decoding its labels; MASK_DEFLATE is refused).
+/// @throws MalformedSample naming the field (encoding, scale, labels, falloff_radius,
+/// falloff_power, ...).
+MaskMessage FromWire(const tcap_VisibilityMask& sample);
+
 /// Calibration of one camera; `header.camera_id` is the key (its index in the rig).
 /// @throws std::invalid_argument for names too long for the wire.
 Owned<tcap_CameraCalibration> ToWire(const Camera& camera, const Header& header);

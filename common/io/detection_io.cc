@@ -183,7 +183,7 @@ ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& l
       }
       if (c <= 0) continue;  // OpenPose writes (0, 0, 0) for joints it did not find
       idx[j] = static_cast<int>(view.candidates[j].size());
-      view.candidates[j].push_back(JointCandidate{Eigen::Vector2d(v[3 * j], v[3 * j + 1]), c});
+      view.candidates[j].push_back(JointCandidate{Eigen::Vector2d(v[3 * j], v[3 * j + 1]), c, {}});
     }
   }
   for (int k = 0; k < layout.limb_count(); ++k) {

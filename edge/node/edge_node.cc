@@ -24,6 +24,7 @@ void EdgeNodeOptions::Validate() const {
   require(wait_for_fusion_s >= 0 && linger_s >= 0, "wait_for_fusion_s and linger_s must be >= 0");
   require(skeleton_deadline_ms >= 0, "skeleton_deadline_ms must be >= 0");
   require(association_max_pixels > 0, "association_max_pixels must be > 0");
+  require(mask_max_age >= 1, "mask_max_age must be >= 1");
   bootstrap.Validate();
 }
 
@@ -61,8 +62,9 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   if (bootstrapping)
     bootstrapper.emplace(options_.hand_model ? *options_.hand_model : BuiltinBodyModel(), options_.bootstrap);
   // Skeletons come back from fusion: kept by frame for the part stage (the last few frames
-  // only). This camera's masks are for the occupancy stage; for now they are counted.
+  // only). This camera's latest mask is kept for the occupancy priors (apply_mask).
   SkeletonHistory skeletons;
+  std::optional<dds::MaskMessage> latest_mask;
   auto take_feedback = [&] {
     const size_t taken = skeletons_reader.Take([&](const tcap_Skeletons& sample, const dds_sample_info_t&) {
       if (!bootstrapping) return;
@@ -75,7 +77,15 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     });
     summary.skeletons_received += static_cast<int64_t>(taken);
     masks_reader.Take([&](const tcap_VisibilityMask& mask, const dds_sample_info_t&) {
-      if (mask.header.camera_id == options_.camera_index) ++summary.masks_received;
+      if (mask.header.camera_id != options_.camera_index) return;
+      ++summary.masks_received;
+      if (!options_.apply_mask) return;
+      try {
+        dds::MaskMessage message = dds::FromWire(mask);
+        if (!latest_mask || message.header.frame_id >= latest_mask->header.frame_id) latest_mask = std::move(message);
+      } catch (const dds::MalformedSample&) {
+        ++summary.malformed_masks;
+      }
     });
   };
 
@@ -133,6 +143,8 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     report.dropped = static_cast<uint64_t>(summary.dropped);
     report.counters.push_back({"skeletons_received", static_cast<uint64_t>(summary.skeletons_received)});
     report.counters.push_back({"masks_received", static_cast<uint64_t>(summary.masks_received)});
+    if (options_.apply_mask)
+      report.counters.push_back({"frames_without_mask", static_cast<uint64_t>(summary.frames_without_mask)});
     auto wire = dds::ToWire(report);
     health_writer.WriteStamped(*wire);
   };
@@ -182,6 +194,26 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     message.header.frame_id = static_cast<uint64_t>(f);
     message.header.capture_time_ns = start_ns + k * period_ns;
     message.view = frames_[f];
+    if (options_.apply_mask) {
+      // Whatever arrived so far; a missing or stale mask never holds the frame back.
+      take_feedback();
+      const bool fresh = latest_mask && static_cast<int64_t>(latest_mask->header.frame_id) < f &&
+                         static_cast<int64_t>(latest_mask->header.frame_id) >= f - options_.mask_max_age;
+      bool applied = false;
+      if (fresh) {
+        try {
+          options_.apply_mask(*latest_mask, &message.view);
+          applied = true;
+        } catch (const std::exception&) {
+          // A mask the applier cannot use (or a failed dump): this frame goes out without
+          // priors, as frames_[f] (the applier may have touched the copy).
+          message.view = frames_[f];
+          ++summary.malformed_masks;
+          latest_mask.reset();
+        }
+      }
+      ++(applied ? summary.frames_with_mask : summary.frames_without_mask);
+    }
     auto wire = dds::ToWire(message);
     if (detections_writer.WriteStamped(*wire)) ++summary.published;
     else ++summary.dropped;

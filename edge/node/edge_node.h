@@ -6,11 +6,13 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "common/body_model/body_model.h"
+#include "common/dds/convert.h"
 #include "common/dds/participant.h"
 #include "common/geometry/camera.h"
 #include "common/skeleton/detections.h"
@@ -19,6 +21,13 @@
 #include "edge/node/part_source.h"
 
 namespace tcap {
+
+/// Applies a received visibility mask to outgoing detections (sets every candidate's tau
+/// and the view's tau_person_ids). The edge libraries know no occupancy maps (they are
+/// fusion/feedback's): the caller supplies this, e.g. OccupancyFromMask + AttachOccupancy
+/// (orchestration/node_commands.cc). Called on the edge's thread, once per published frame
+/// that has a fresh enough mask; it may cache the rebuilt map by the mask's frame id.
+using MaskApplier = std::function<void(const dds::MaskMessage& mask, ViewDetections* view)>;
 
 /// Options of EdgeNode.
 struct EdgeNodeOptions {
@@ -46,6 +55,12 @@ struct EdgeNodeOptions {
   /// Reach of the edge's local association of skeleton joints to its detections (px).
   double association_max_pixels = 25.0;
   BootstrapOptions bootstrap;
+  /// Feedback: set, the latest mask fusion sent for this camera is applied to every frame
+  /// published while it is fresh (see mask_max_age). Empty: masks are only counted.
+  MaskApplier apply_mask;
+  /// A mask of frame m is applied to frame f when f - mask_max_age <= m < f; otherwise
+  /// (none yet, or fusion late or gone) frame f goes out without priors, never waiting.
+  int mask_max_age = 5;
   /// The model whose hands place the regressions (PartBootstrapper); null: BuiltinBodyModel().
   /// Must outlive the node.
   const BodyModel* hand_model = nullptr;
@@ -59,6 +74,9 @@ struct EdgeRunSummary {
   int64_t dropped = 0;         ///< samples the transport refused (reliable writer full)
   int64_t skeletons_received = 0;
   int64_t masks_received = 0;  ///< visibility masks for this camera
+  int64_t malformed_masks = 0; ///< of those, refused by FromWire or by apply_mask (not applied)
+  int64_t frames_with_mask = 0;     ///< apply_mask set: frames published with a mask's priors
+  int64_t frames_without_mask = 0;  ///< apply_mask set: frames published without (no fresh mask)
   double publish_p50_ms = 0, publish_max_ms = 0;  ///< ToWire + write per sample
   int64_t malformed_skeletons = 0;  ///< skeleton samples that failed FromWire
   int64_t parts_published = 0;      ///< part observations written (sum over samples)

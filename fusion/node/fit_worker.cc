@@ -10,11 +10,12 @@
 
 namespace tcap {
 
-FitWorker::FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir)
+FitWorker::FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir,
+                     FitListener listener)
     : out_dir_(std::move(out_dir)) {
   // Build the fitter here so invalid options throw in the caller's thread.
   auto fitter = std::make_shared<TotalFitter>(model, cameras, options);
-  thread_ = std::thread([this, fitter] {
+  thread_ = std::thread([this, fitter, listener = std::move(listener)] {
     LatencyWindow latency(100000);
     for (;;) {
       Job job;
@@ -36,6 +37,7 @@ FitWorker::FitWorker(const BodyModel& model, std::vector<Camera> cameras, Fittin
           delta.face_views += f.face_views;
         }
         WriteSmplFrame(out_dir_, static_cast<int>(job.frame), people);
+        if (listener) listener(job.frame, fitter->model(), fitted);
         delta.frames = 1;
         delta.bodies = static_cast<int64_t>(fitted.size());
       } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -17,6 +18,7 @@
 #include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
 #include "fusion/fitting/fitting_options.h"
+#include "fusion/fitting/total_fitter.h"
 
 namespace tcap {
 
@@ -31,12 +33,20 @@ struct FitStats {
   double fit_p50_ms = 0, fit_max_ms = 0;  ///< per frame, fit + write
 };
 
+/// Called on the worker thread after each frame's fit (once its SMPL-X file is written),
+/// with the frame id, the fitter's model and the fitted bodies; the fusion node renders
+/// and publishes the frame's visibility masks from it (feedback). What it throws counts as
+/// the frame's failure.
+using FitListener = std::function<void(int64_t frame, const BodyModel& model, const std::vector<FittedBody>& fitted)>;
+
 /// One worker thread fitting submitted frames in submission order.
 class FitWorker {
  public:
   /// `model` must outlive the worker. Starts the thread.
   /// @throws std::invalid_argument as TotalFitter does.
-  FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir);
+  /// `listener` (may be empty) is called after every successful fit.
+  FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir,
+            FitListener listener = {});
   /// Finish()es.
   ~FitWorker();
   FitWorker(const FitWorker&) = delete;

@@ -1,6 +1,8 @@
 #include "fusion/node/fusion_node.h"
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -17,6 +19,9 @@
 #include "common/metrics/latency.h"
 #include "common/recording/recording_writer.h"
 #include "fusion/association/four_d_associator.h"
+#include "fusion/feedback/mask_exr.h"
+#include "fusion/feedback/mask_message.h"
+#include "fusion/feedback/render_occupancy.h"
 #include "fusion/node/fit_worker.h"
 #include "fusion/node/health_exporter.h"
 
@@ -26,6 +31,9 @@ void FusionNodeOptions::Validate() const {
   if (!(idle_timeout_s > 0)) throw std::invalid_argument("FusionNodeOptions: idle_timeout_s must be > 0");
   if (!metrics_address.empty()) MetricsPort(metrics_address);  // throws naming a malformed address
   if (fit && out.empty()) throw std::invalid_argument("FusionNodeOptions: fit needs an output folder (out)");
+  if (feedback && !fit) throw std::invalid_argument("FusionNodeOptions: feedback needs fit");
+  if (!dump_masks.empty() && !feedback) throw std::invalid_argument("FusionNodeOptions: dump_masks needs feedback");
+  if (feedback) occupancy.Validate();
   if (!(final_parts_wait_ms >= 0)) throw std::invalid_argument("FusionNodeOptions: final_parts_wait_ms must be >= 0");
   association.Validate();
 }
@@ -80,11 +88,43 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   std::map<int64_t, std::vector<PartObservation>> parts_of_frame;
   std::optional<std::pair<int64_t, std::vector<Skeleton3D>>> fit_pending;
   int64_t last_fitted = -1;
-  std::optional<FitWorker> fitter;
+  // Feedback: the fit worker renders, encodes and writes the masks of each fitted frame
+  // (Cyclone's writers are thread-safe); the counters are read once the worker finished.
+  std::optional<dds::Topic<tcap_VisibilityMask>> masks_topic;
+  std::optional<dds::Writer<tcap_VisibilityMask>> masks_writer;
+  std::atomic<int64_t> masks_published{0}, masks_dumped{0};
+  std::mutex mask_latency_mutex;
+  LatencyWindow mask_latency(100000);
+  FitListener publish_masks;
+  if (options_.feedback) {
+    masks_topic.emplace(participant);
+    masks_writer.emplace(participant, *masks_topic);
+    if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
+    publish_masks = [&](int64_t frame, const BodyModel& model, const std::vector<FittedBody>& fitted) {
+      const auto t0 = Clock::now();
+      const std::vector<OccupancyMap> maps = RenderOccupancy(model, cameras_, fitted, options_.occupancy);
+      for (size_t c = 0; c < maps.size(); ++c) {
+        dds::Header header;
+        header.camera_id = static_cast<int>(c);
+        header.frame_id = static_cast<uint64_t>(frame);
+        header.node_id = options_.node_id;
+        header.capture_time_ns = dds::WallClockNs();
+        auto wire = dds::ToWire(MaskFromOccupancy(maps[c], cameras_[c], header));
+        if (masks_writer->WriteStamped(*wire)) ++masks_published;
+        if (!options_.dump_masks.empty()) {
+          WriteMaskExr(MaskExrPath(options_.dump_masks, frame, static_cast<int>(c)), maps[c]);
+          ++masks_dumped;
+        }
+      }
+      std::lock_guard lock(mask_latency_mutex);
+      mask_latency.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    };
+  }
+  std::optional<FitWorker> fitter;  // after what its listener uses: joined before those go
   if (options_.fit) {
     FittingOptions fitting = options_.fitting;
     fitting.threads = 1;
-    fitter.emplace(BuiltinBodyModel(), cameras_, fitting, options_.out);
+    fitter.emplace(BuiltinBodyModel(), cameras_, fitting, options_.out, publish_masks);
   }
   auto submit_pending_fit = [&] {
     if (!fit_pending) return;
@@ -210,6 +250,7 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
         const int64_t capture_ns = message.header.capture_time_ns;
         const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
         const int camera = message.header.camera_id;
+        if (!message.view.tau_person_ids.empty()) ++summary.views_with_tau;
         if (recorder.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
             frame_id > assembler.last_assembled())
           recorder.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
@@ -258,6 +299,13 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     summary.fit_failures = f.failures;
     summary.fit_p50_ms = f.fit_p50_ms;
     summary.fit_max_ms = f.fit_max_ms;
+    summary.masks_published = masks_published;
+    summary.masks_dumped = masks_dumped;
+    const LatencySummary m = mask_latency.Summary();
+    summary.mask_p50_ms = m.p50;
+    summary.mask_max_ms = m.max;
+    // The last frame's masks go to edges that may still be running (or gone: best effort).
+    if (masks_writer) masks_writer->WaitForAcks(std::chrono::milliseconds(200));
   }
   recorder.Close();
   summary.cameras = assembler.delivery();

@@ -12,6 +12,7 @@
 #include "common/geometry/camera.h"
 #include "fusion/assembly/frame_assembler.h"
 #include "fusion/association/association_options.h"
+#include "fusion/feedback/occupancy_map.h"
 #include "fusion/fitting/fitting_options.h"
 
 namespace tcap {
@@ -34,6 +35,14 @@ struct FusionNodeOptions {
   /// their frame was handed to the fitter are counted (parts_after_fit) and not used.
   /// Fits run on a worker thread (FitWorker) and never hold back the skeletons.
   bool fit = false;
+  /// With fit: after fitting frame t, render every view's occupancy map of the fitted
+  /// bodies' meshes (RenderOccupancy, the built-in model) and publish one VisibilityMask per
+  /// camera (key: camera id, frame id t) for the edges to attach to frame t + 1.
+  bool feedback = false;
+  OccupancyOptions occupancy;  ///< of the feedback masks
+  /// With feedback: also write every mask as OpenEXR to <dump_masks>/<frame 6 digits>_<camera>.exr
+  /// (WriteMaskExr: one tau channel per person). Empty: no dumps.
+  std::string dump_masks;
   FittingOptions fitting;  ///< of the fit; threads is forced to 1 (the network loop keeps a core)
   /// At the end of a fitting run: how long to wait for the last frame's parts (ms).
   double final_parts_wait_ms = 300;
@@ -76,6 +85,12 @@ struct FusionRunSummary {
   int64_t fit_face_views = 0;    ///< face observations the fits used
   int64_t fit_failures = 0;      ///< frames whose fit or write failed
   double fit_p50_ms = 0, fit_max_ms = 0;  ///< per frame fit + write
+  /// Detection samples accepted with occupancy priors (tau_person_ids set: an edge applied
+  /// a mask); the recording does not keep tau, so this is where the wire's tau shows.
+  int64_t views_with_tau = 0;
+  int64_t masks_published = 0;   ///< visibility masks written (feedback), one per camera and fitted frame
+  int64_t masks_dumped = 0;      ///< of those, written as EXR (dump_masks)
+  double mask_p50_ms = 0, mask_max_ms = 0;  ///< per frame: posing, rendering, encoding, writing all views
 };
 
 /// Runs the fusion loop until `expected_frames` frames are done, the edges fall silent for

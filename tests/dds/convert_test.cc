@@ -16,7 +16,7 @@ DetectionsMessage TwoCandidateMessage() {
   DetectionsMessage m;
   m.header = Header{0, 1, 0, 0, "edge-0"};
   m.view = ViewDetections::Empty(layout.joint_count(), layout.limb_count());
-  for (auto& joint : m.view.candidates) joint.push_back(JointCandidate{Eigen::Vector2d(10, 20), 0.5});
+  for (auto& joint : m.view.candidates) joint.push_back(JointCandidate{Eigen::Vector2d(10, 20), 0.5, {}});
   for (auto& paf : m.view.pafs) paf = Eigen::MatrixXd::Constant(1, 1, 0.25);
   return m;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -59,6 +60,39 @@ TEST(ClusterRender, KubernetesPinsEachNodeToItsHost) {
     EXPECT_TRUE(d["spec"]["template"]["spec"]["hostNetwork"].as<bool>());
   }
   EXPECT_EQ(on_b, 4);
+}
+
+
+TEST(ClusterRender, PartsAndFitAreInTheContainerCommands) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-total-6.yaml");
+  auto has = [](const std::vector<std::string>& args, const std::string& flag, const std::string& value) {
+    const auto it = std::find(args.begin(), args.end(), flag);
+    return it != args.end() && (value.empty() || (it + 1 != args.end() && *(it + 1) == value));
+  };
+  const YAML::Node services = YAML::Load(RenderCompose(c))["services"];
+  const auto fusion = services["fusion"]["command"].as<std::vector<std::string>>();
+  EXPECT_TRUE(has(fusion, "--fit", ""));
+  EXPECT_TRUE(has(fusion, "--synthetic-total", "gestures"));
+  for (int i = 0; i < 6; ++i) {
+    const YAML::Node edge = services["edge-" + std::to_string(i)];
+    ASSERT_TRUE(edge) << i;
+    EXPECT_FALSE(edge["volumes"].size() > 1) << "a synthetic rig mounts no data";
+    const auto args = edge["command"].as<std::vector<std::string>>();
+    EXPECT_TRUE(has(args, "--parts", "sync")) << i;
+    EXPECT_TRUE(has(args, "--skeleton-deadline-ms", "40")) << i;
+    EXPECT_TRUE(has(args, "--synthetic-total", "gestures")) << i;
+  }
+  const std::vector<YAML::Node> docs = YAML::LoadAll(RenderKubernetes(c));
+  int edges = 0;
+  for (const YAML::Node& d : docs) {
+    if (d["kind"].as<std::string>() != "Deployment") continue;
+    const auto command = d["spec"]["template"]["spec"]["containers"][0]["command"].as<std::vector<std::string>>();
+    const bool is_fusion = command[0].find("tcap-fusion") != std::string::npos;
+    EXPECT_EQ(has(command, "--fit", ""), is_fusion);
+    EXPECT_EQ(has(command, "--parts", "sync"), !is_fusion);
+    edges += !is_fusion;
+  }
+  EXPECT_EQ(edges, 6);
 }
 
 }  // namespace

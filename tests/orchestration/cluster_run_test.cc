@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -88,6 +89,50 @@ TEST(ClusterRun, AKilledFusionIsRestartedAndTheEdgesCarryOn) {
   EXPECT_TRUE(std::filesystem::exists(r.dir / "out" / "keypoints3d" / "000149.json"));
   EXPECT_GT(summary["fusion"]["frames"].get<int>(), 40);
   std::filesystem::remove_all(r.dir);
+}
+
+
+// The shipped total-capture config (parts: sync, fit: true), 20 frames on a domain of its
+// own: the edges publish hand/face parts and fusion writes fitted SMPL-X bodies.
+TEST(ClusterRun, SyntheticTotalConfigBootstrapsPartsAndFits) {
+  const int domain = 130 + getpid() % 10;  // between the parts tests (100..129) and the monitor tests (150..)
+  const auto dir = std::filesystem::temp_directory_path() / ("tcap_cluster_run_total_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ifstream shipped(std::string(TCAP_SOURCE_DIR) + "/orchestration/configs/synthetic-total-6.yaml");
+  std::string text((std::istreambuf_iterator<char>(shipped)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("domain: 0", "domain: " + std::to_string(domain));
+  replace("metrics: 127.0.0.1:9464", "metrics: ''");  // parallel tests would race for the port
+  std::ofstream(dir / "rig.yaml") << text;
+  const pid_t pid = testing_process::SpawnLogged({kBin + "/tcap", "cluster", "--config", (dir / "rig.yaml").string(),
+                                                  "--out", (dir / "out").string(), "--frames", "20"},
+                                                 (dir / "cluster.log").string());
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(testing_process::WaitExit(pid, std::chrono::seconds(90)), 0) << (dir / "cluster.log");
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  const nlohmann::json& fusion = summary["fusion"];
+  EXPECT_EQ(fusion["frames"], 20);
+  EXPECT_GT(fusion["parts_received"].get<long long>(), 0);
+  EXPECT_GT(fusion["smpl_frames"].get<long long>(), 0);
+  EXPECT_GT(fusion["fitted_bodies"].get<long long>(), 0);
+  int smpl_files = 0;
+  if (std::filesystem::exists(dir / "out" / "smpl"))
+    for (const auto& f : std::filesystem::directory_iterator(dir / "out" / "smpl")) smpl_files += f.path().extension() == ".json";
+  EXPECT_GT(smpl_files, 0);
+  ASSERT_EQ(summary["nodes"].size(), 7u);  // fusion and the scenario's 6 edges
+  for (int c = 0; c < 6; ++c) {
+    const nlohmann::json edge = Node(summary, "edge-" + std::to_string(c));
+    EXPECT_EQ(edge["exit_code"], 0) << c;
+    EXPECT_EQ(edge["summary"]["parts_mode"], "sync") << c;
+    EXPECT_GT(edge["summary"]["parts_published"].get<long long>(), 0) << c;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
