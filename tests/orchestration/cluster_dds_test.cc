@@ -31,12 +31,7 @@ const std::string kBin = TCAP_BIN_DIR;
 using testing_process::SpawnLogged;
 using testing_process::WaitExit;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_process::Slurp;
 
 struct Cluster {
   std::filesystem::path dir;

@@ -3,6 +3,8 @@
 #include "orchestration/cluster_render.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/orchestration/process_test_util.h"
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -14,12 +16,7 @@ namespace {
 
 const std::string kRoot = TCAP_SOURCE_DIR;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_process::Slurp;
 
 TEST(ClusterRender, CheckedInComposeAndKubernetesFilesAreCurrent) {
   const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/front_camera.h"
+
 #include <stdexcept>
 
 #include "edge/node/edge_node.h"
@@ -12,14 +14,6 @@
 namespace tcap {
 namespace {
 
-// A camera at the origin looking along +z, f = 1000, 1000 x 800.
-Camera FrontCamera() {
-  Eigen::Matrix3d K;
-  K << 1000, 0, 500, 0, 1000, 400, 0, 0, 1;
-  Eigen::Matrix<double, 3, 4> pose = Eigen::Matrix<double, 3, 4>::Zero();
-  pose.leftCols<3>().setIdentity();
-  return Camera("front", K, pose, 1000, 800);
-}
 
 // One person whose right wrist (joint 4) is at (x, 0, 2); the detections of that frame
 // have a right-wrist candidate exactly where it projects.
@@ -49,44 +43,44 @@ TEST(EdgeParts, ModeNamesRoundTrip) {
 TEST(EdgeParts, SynchronousUsesTheFramesOwnSkeletons) {
   const std::vector<ViewDetections> detections = {WristDetections(0.0), WristDetections(0.1), WristDetections(0.2)};
   SkeletonHistory history = {{0, {Wrist(0.0)}}, {1, {Wrist(0.1)}}};
-  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kSynchronous, FrontCamera(), 2, history, detections, 25).has_value());
-  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kOff, FrontCamera(), 1, history, detections, 25).has_value());
-  const auto people = EdgePeopleForFrame(PartMode::kSynchronous, FrontCamera(), 1, history, detections, 25);
+  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kSynchronous, testing::FrontCamera(), 2, history, detections, 25).has_value());
+  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kOff, testing::FrontCamera(), 1, history, detections, 25).has_value());
+  const auto people = EdgePeopleForFrame(PartMode::kSynchronous, testing::FrontCamera(), 1, history, detections, 25);
   ASSERT_TRUE(people.has_value());
   ASSERT_EQ(people->size(), 1u);
   EXPECT_DOUBLE_EQ((*people)[0].joints(0, 4), 0.1);
   EXPECT_DOUBLE_EQ((*people)[0].associated(0, 4), 550);
   // A frame without detections counts as missing.
   history[7] = {Wrist(0.0)};
-  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kSynchronous, FrontCamera(), 7, history, detections, 25).has_value());
+  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kSynchronous, testing::FrontCamera(), 7, history, detections, 25).has_value());
 }
 
 TEST(EdgeParts, PipelinedMovesTheLastFrameForward) {
   const std::vector<ViewDetections> detections = {WristDetections(0.0), WristDetections(0.1), WristDetections(0.2)};
   // Only frame 1's skeletons: frame 2 gets them unmoved, with frame 1's association.
   SkeletonHistory history = {{1, {Wrist(0.1)}}};
-  auto people = EdgePeopleForFrame(PartMode::kPipelined, FrontCamera(), 2, history, detections, 25);
+  auto people = EdgePeopleForFrame(PartMode::kPipelined, testing::FrontCamera(), 2, history, detections, 25);
   ASSERT_TRUE(people.has_value());
   EXPECT_DOUBLE_EQ((*people)[0].joints(0, 4), 0.1);
   EXPECT_DOUBLE_EQ((*people)[0].associated(0, 4), 550);
   // With frame 0 too: constant velocity, 0.1 m per frame.
   history[0] = {Wrist(0.0)};
-  people = EdgePeopleForFrame(PartMode::kPipelined, FrontCamera(), 2, history, detections, 25);
+  people = EdgePeopleForFrame(PartMode::kPipelined, testing::FrontCamera(), 2, history, detections, 25);
   ASSERT_TRUE(people.has_value());
   EXPECT_NEAR((*people)[0].joints(0, 4), 0.2, 1e-12);
   // Frame 1 missing: nothing to bootstrap frame 2 with.
   history.erase(1);
-  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kPipelined, FrontCamera(), 2, history, detections, 25).has_value());
+  EXPECT_FALSE(EdgePeopleForFrame(PartMode::kPipelined, testing::FrontCamera(), 2, history, detections, 25).has_value());
 }
 
 TEST(EdgeParts, ANodeWithAPartModeNeedsAPartSource) {
   EdgeNodeOptions options;
   options.parts = PartMode::kSynchronous;
-  EXPECT_THROW(EdgeNode(options, FrontCamera(), {}), std::invalid_argument);
+  EXPECT_THROW(EdgeNode(options, testing::FrontCamera(), {}), std::invalid_argument);
   options.parts = PartMode::kOff;
-  EXPECT_NO_THROW(EdgeNode(options, FrontCamera(), {}));
+  EXPECT_NO_THROW(EdgeNode(options, testing::FrontCamera(), {}));
   options.skeleton_deadline_ms = -1;
-  EXPECT_THROW(EdgeNode(options, FrontCamera(), {}), std::invalid_argument);
+  EXPECT_THROW(EdgeNode(options, testing::FrontCamera(), {}), std::invalid_argument);
 }
 
 }  // namespace

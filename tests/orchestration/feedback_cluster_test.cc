@@ -31,12 +31,7 @@ constexpr int kCameras = 2;
 using testing_process::SpawnLogged;
 using testing_process::WaitExit;
 
-std::string Slurp(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_process::Slurp;
 
 nlohmann::json ReadJson(const std::filesystem::path& path) { return nlohmann::json::parse(Slurp(path)); }
 

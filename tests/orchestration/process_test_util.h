@@ -6,6 +6,9 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -13,6 +16,14 @@
 extern char** environ;
 
 namespace tcap::testing_process {
+
+/// The whole text of a file (empty when it cannot be read): logs and outputs of the nodes.
+inline std::string Slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 /// Starts `args` (args[0] a path) with stdout and stderr sent to `log`; -1 if it cannot start.
 inline pid_t SpawnLogged(std::vector<std::string> args, const std::string& log) {

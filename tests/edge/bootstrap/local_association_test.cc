@@ -4,20 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/front_camera.h"
+
 #include <stdexcept>
 
 namespace tcap {
 namespace {
 
-// A camera at the origin looking along +z (world = camera frame), f = 1000, 1000 x 800:
-// the point (x, y, z) projects to (500 + 1000 x / z, 400 + 1000 y / z).
-Camera FrontCamera() {
-  Eigen::Matrix3d K;
-  K << 1000, 0, 500, 0, 1000, 400, 0, 0, 1;
-  Eigen::Matrix<double, 3, 4> pose = Eigen::Matrix<double, 3, 4>::Zero();
-  pose.leftCols<3>().setIdentity();
-  return Camera("front", K, pose, 1000, 800);
-}
 
 // A skeleton of 25 joints with no confidence, but joint `joint` at `at` (confidence 1).
 Skeleton3D OneJoint(int id, int joint, const Eigen::Vector3d& at) {
@@ -44,7 +37,7 @@ ViewDetections Candidates(int joint, const std::vector<JointCandidate>& candidat
 
 TEST(AssociateInView, TakesTheNearestCandidateWithinReach) {
   // Wrist (joint 4) at (0.1, 0, 2) projects to (550, 400).
-  auto people = AssociateInView(FrontCamera(), {OneJoint(7, 4, {0.1, 0, 2})},
+  auto people = AssociateInView(testing::FrontCamera(), {OneJoint(7, 4, {0.1, 0, 2})},
                                       Candidates(4, {At(560, 400, 0.6), At(552, 401, 0.9), At(700, 400, 0.8)}));
   ASSERT_EQ(people.size(), 1u);
   EXPECT_EQ(people[0].id, 7);
@@ -62,7 +55,7 @@ TEST(AssociateInView, TwoPeopleCompetingForOneCandidateTheNearerWins) {
   // Person 1's wrist projects to (550, 400), person 2's to (560, 400); one candidate at
   // (558, 400): person 2 is nearer (2 px against 8 px) and takes it.
   const std::vector<Skeleton3D> skeletons = {OneJoint(1, 4, {0.1, 0, 2}), OneJoint(2, 4, {0.12, 0, 2})};
-  auto people = AssociateInView(FrontCamera(), skeletons, Candidates(4, {At(558, 400, 0.7)}));
+  auto people = AssociateInView(testing::FrontCamera(), skeletons, Candidates(4, {At(558, 400, 0.7)}));
   ASSERT_EQ(people.size(), 2u);
   EXPECT_EQ(people[0].id, 1);
   EXPECT_EQ(people[0].associated(2, 4), 0.0);
@@ -70,22 +63,22 @@ TEST(AssociateInView, TwoPeopleCompetingForOneCandidateTheNearerWins) {
   EXPECT_DOUBLE_EQ(people[1].associated(2, 4), 0.7);
 
   // With a second candidate near person 1, each gets one (one to one).
-  people = AssociateInView(FrontCamera(), skeletons, Candidates(4, {At(558, 400, 0.7), At(549, 400, 0.5)}));
+  people = AssociateInView(testing::FrontCamera(), skeletons, Candidates(4, {At(558, 400, 0.7), At(549, 400, 0.5)}));
   EXPECT_DOUBLE_EQ(people[0].associated(0, 4), 549);
   EXPECT_DOUBLE_EQ(people[1].associated(0, 4), 558);
 
   // Person 1's only candidate within reach (558, 8 px off; 590 is 40 px off) goes to the
   // nearer person 2, so person 1 stays unassociated rather than sharing it.
-  people = AssociateInView(FrontCamera(), skeletons, Candidates(4, {At(558, 400, 0.7), At(590, 400, 0.5)}));
+  people = AssociateInView(testing::FrontCamera(), skeletons, Candidates(4, {At(558, 400, 0.7), At(590, 400, 0.5)}));
   EXPECT_EQ(people[0].associated(2, 4), 0.0);
   EXPECT_DOUBLE_EQ(people[1].associated(0, 4), 558);
 }
 
 TEST(AssociateInView, ACandidateTooFarIsNotAssociated) {
   const std::vector<Skeleton3D> skeletons = {OneJoint(3, 0, {0, 0, 2})};  // nose at (500, 400)
-  EXPECT_EQ(AssociateInView(FrontCamera(), skeletons, Candidates(0, {At(530, 400, 0.9)}))[0].associated(2, 0), 0.0);
+  EXPECT_EQ(AssociateInView(testing::FrontCamera(), skeletons, Candidates(0, {At(530, 400, 0.9)}))[0].associated(2, 0), 0.0);
   // The same candidate with a larger reach.
-  const auto wider = AssociateInView(FrontCamera(), skeletons, Candidates(0, {At(530, 400, 0.9)}), 40.0);
+  const auto wider = AssociateInView(testing::FrontCamera(), skeletons, Candidates(0, {At(530, 400, 0.9)}), 40.0);
   EXPECT_DOUBLE_EQ(wider[0].associated(0, 0), 530);
 }
 
@@ -95,22 +88,22 @@ TEST(AssociateInView, SkipsUnknownJointsAndJointsBehindTheCamera) {
   unknown.joints(3, 3) = 0;  // no confidence
   ViewDetections d = Candidates(4, {At(500, 400, 0.9)});
   d.candidates[3] = {At(500, 400, 0.9)};
-  const auto people = AssociateInView(FrontCamera(), {behind, unknown}, d);
+  const auto people = AssociateInView(testing::FrontCamera(), {behind, unknown}, d);
   EXPECT_EQ(people[0].associated.cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(people[1].associated.cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(AssociateInView, EmptyInputsAndInvalidArguments) {
-  EXPECT_TRUE(AssociateInView(FrontCamera(), {}, ViewDetections::Empty(25, 0)).empty());
+  EXPECT_TRUE(AssociateInView(testing::FrontCamera(), {}, ViewDetections::Empty(25, 0)).empty());
   // Detections without candidate lists: the person comes back unassociated.
-  const auto people = AssociateInView(FrontCamera(), {OneJoint(1, 4, {0.1, 0, 2})}, ViewDetections{});
+  const auto people = AssociateInView(testing::FrontCamera(), {OneJoint(1, 4, {0.1, 0, 2})}, ViewDetections{});
   ASSERT_EQ(people.size(), 1u);
   EXPECT_EQ(people[0].associated.cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_THROW(AssociateInView(FrontCamera(), {OneJoint(1, 4, {0.1, 0, 2})}, ViewDetections{}, 0.0),
+  EXPECT_THROW(AssociateInView(testing::FrontCamera(), {OneJoint(1, 4, {0.1, 0, 2})}, ViewDetections{}, 0.0),
                std::invalid_argument);
   Skeleton3D short_one;
   short_one.joints = Eigen::Matrix4Xd::Zero(4, 15);
-  EXPECT_THROW(AssociateInView(FrontCamera(), {OneJoint(1, 4, {0.1, 0, 2}), short_one}, ViewDetections{}),
+  EXPECT_THROW(AssociateInView(testing::FrontCamera(), {OneJoint(1, 4, {0.1, 0, 2}), short_one}, ViewDetections{}),
                std::invalid_argument);
 }
 

@@ -2,17 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/front_camera.h"
+
 namespace tcap {
 namespace {
 
-// A camera at the origin looking along +z (world = camera frame), f = 1000, 1000 x 800.
-Camera FrontCamera() {
-  Eigen::Matrix3d K;
-  K << 1000, 0, 500, 0, 1000, 400, 0, 0, 1;
-  Eigen::Matrix<double, 3, 4> pose = Eigen::Matrix<double, 3, 4>::Zero();
-  pose.leftCols<3>().setIdentity();
-  return Camera("front", K, pose, 1000, 800);
-}
 
 PersonInView Person(const Eigen::Vector3d& elbow, const Eigen::Vector3d& wrist) {
   PersonInView p;
@@ -30,7 +24,7 @@ TEST(RoiAlpha, Equation1CentreAndRadius) {
   options.hand_extrapolation = 0.5;
   // Elbow 0.2 m left of the wrist at 2 m depth: the hand centre is 0.1 m beyond the wrist.
   const PersonInView person = Person(Eigen::Vector3d(-0.15, 0, 2), Eigen::Vector3d(0.05, 0, 2));
-  const std::vector<RoiAlpha> rois = ComputeRoiAlpha(FrontCamera(), {person}, options);
+  const std::vector<RoiAlpha> rois = ComputeRoiAlpha(testing::FrontCamera(), {person}, options);
   ASSERT_EQ(rois.size(), 1u);  // right wrist unknown, head unknown
   const RoiAlpha& r = rois[0];
   EXPECT_EQ(r.person_id, 4);
@@ -47,16 +41,16 @@ TEST(RoiAlpha, Equation1CentreAndRadius) {
 TEST(RoiAlpha, OnlyWhereTheWristWasAssociatedAndClippedToTheImage) {
   PersonInView person = Person(Eigen::Vector3d(-0.15, 0, 2), Eigen::Vector3d(0.05, 0, 2));
   person.associated(2, 7) = 0;  // the wrist was not associated in this view
-  EXPECT_TRUE(ComputeRoiAlpha(FrontCamera(), {person}, BootstrapOptions{}).empty());
+  EXPECT_TRUE(ComputeRoiAlpha(testing::FrontCamera(), {person}, BootstrapOptions{}).empty());
   // Near the left image border: the box is clipped.
   person = Person(Eigen::Vector3d(-0.9, 0, 2), Eigen::Vector3d(-0.95, 0, 2));
-  const std::vector<RoiAlpha> rois = ComputeRoiAlpha(FrontCamera(), {person}, BootstrapOptions{});
+  const std::vector<RoiAlpha> rois = ComputeRoiAlpha(testing::FrontCamera(), {person}, BootstrapOptions{});
   ASSERT_EQ(rois.size(), 1u);
   EXPECT_EQ(rois[0].box.x, 0.0);
   EXPECT_LT(rois[0].box.width, 2 * rois[0].radius);
   // Behind the camera: nothing.
   person = Person(Eigen::Vector3d(0, 0, -2), Eigen::Vector3d(0.1, 0, -2));
-  EXPECT_TRUE(ComputeRoiAlpha(FrontCamera(), {person}, BootstrapOptions{}).empty());
+  EXPECT_TRUE(ComputeRoiAlpha(testing::FrontCamera(), {person}, BootstrapOptions{}).empty());
 }
 
 TEST(RoiAlpha, HeadRoiFromTheHeadJoints) {
@@ -65,7 +59,7 @@ TEST(RoiAlpha, HeadRoiFromTheHeadJoints) {
   p.joints.col(0) << 0.0, -0.1, 3.0, 1.0;   // nose
   p.joints.col(17) << 0.08, -0.1, 3.1, 1.0;  // REar
   p.associated.col(0) << 500, 366.7, 0.8;
-  const std::vector<RoiAlpha> rois = ComputeRoiAlpha(FrontCamera(), {p}, BootstrapOptions{});
+  const std::vector<RoiAlpha> rois = ComputeRoiAlpha(testing::FrontCamera(), {p}, BootstrapOptions{});
   ASSERT_EQ(rois.size(), 1u);
   EXPECT_EQ(rois[0].part, BodyPart::kFace);
   EXPECT_NEAR(rois[0].centre_world.x(), 0.04, 1e-12);
@@ -76,7 +70,7 @@ TEST(RoiAlpha, RejectsNonBody25People) {
   PersonInView p;
   p.joints = Eigen::Matrix4Xd::Zero(4, 17);
   p.associated = Eigen::Matrix3Xd::Zero(3, 17);
-  EXPECT_THROW(ComputeRoiAlpha(FrontCamera(), {p}, BootstrapOptions{}), std::invalid_argument);
+  EXPECT_THROW(ComputeRoiAlpha(testing::FrontCamera(), {p}, BootstrapOptions{}), std::invalid_argument);
   BootstrapOptions bad;
   bad.nms_iou = 0;
   EXPECT_THROW(bad.Validate(), std::invalid_argument);

@@ -2,17 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/front_camera.h"
+
 namespace tcap {
 namespace {
 
-// A camera at the origin looking along +z, f = 100, 200 x 100 pixels.
-Camera FrontCamera() {
-  Eigen::Matrix3d K;
-  K << 100, 0, 100, 0, 100, 50, 0, 0, 1;
-  Eigen::Matrix<double, 3, 4> pose = Eigen::Matrix<double, 3, 4>::Zero();
-  pose.leftCols<3>().setIdentity();
-  return Camera("front", K, pose, 200, 100);
-}
 
 // A square facing the camera at depth z covering image x in [x0, x1] and y in [y0, y1].
 void Square(double x0, double x1, double y0, double y1, double z, Eigen::Matrix3Xd* v, Eigen::Matrix3Xi* f) {
@@ -34,7 +28,7 @@ TEST(OccupancyMap, TauIsOneInsideAndFallsOffLinearlyOutside) {
   OccupancyOptions options;
   options.scale = 0.5;
   options.falloff_px = 20;
-  const OccupancyMap map = OccupancyMap::Render(FrontCamera(), {{7, &v, &f}}, options);
+  const OccupancyMap map = OccupancyMap::Render(testing::FrontCamera(100.0, 200, 100), {{7, &v, &f}}, options);
   ASSERT_EQ(map.person_ids(), std::vector<int>({7}));
   EXPECT_EQ(map.width(), 100);
   EXPECT_DOUBLE_EQ(map.Tau(0, {60, 50}), 1.0);
@@ -51,7 +45,7 @@ TEST(OccupancyMap, TheNearerPersonOwnsTheOverlap) {
   Eigen::Matrix3Xi near_f, far_f;
   Square(40, 100, 20, 80, 2.0, &near_v, &near_f);
   Square(80, 160, 20, 80, 4.0, &far_v, &far_f);
-  const OccupancyMap map = OccupancyMap::Render(FrontCamera(), {{1, &far_v, &far_f}, {2, &near_v, &near_f}}, {});
+  const OccupancyMap map = OccupancyMap::Render(testing::FrontCamera(100.0, 200, 100), {{1, &far_v, &far_f}, {2, &near_v, &near_f}}, {});
   // At x = 90 both squares cover the pixel; the nearer (person 2) is drawn there.
   EXPECT_DOUBLE_EQ(map.Tau(1, {90, 50}), 1.0);
   EXPECT_LT(map.Tau(0, {90, 50}), 1.0);
