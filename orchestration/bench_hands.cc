@@ -32,7 +32,6 @@ HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrap
   HandBootstrapResult result;
   double hand_sum = 0, face_sum = 0;
   long hand_count = 0, face_count = 0;
-  std::vector<PersonInView> last, before;  // per view would be the edge's; the rig shares one list here
   std::vector<std::vector<PersonInView>> last_by_view(views), before_by_view(views);
   std::optional<ProgressBar> bar;
   if (!run.progress.empty()) bar.emplace(run.progress, world.frame_count());
@@ -42,7 +41,6 @@ HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrap
     std::vector<AssociatedDetections> associated;
     const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections, nullptr, &associated);
     const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);
-    std::vector<int> truth_of_track_id;  // indexed by position in skeletons
     std::vector<PartObservation> parts;
     const bool scored = t >= run.warmup_frames;
     for (int v = 0; v < views; ++v) {

@@ -26,6 +26,8 @@ struct PixelBox {
   double Area() const { return width * height; }
 };
 
+/// Area (px^2) of the intersection of two boxes (0 when they do not overlap).
+double IntersectionArea(const PixelBox& a, const PixelBox& b);
 /// Intersection over union of two boxes (0 when either is empty).
 double IntersectionOverUnion(const PixelBox& a, const PixelBox& b);
 

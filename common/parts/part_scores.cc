@@ -20,11 +20,15 @@ int BodyPartKeypointCount(BodyPart part) { return part == BodyPart::kFace ? 68 :
 
 double PixelBox::Diagonal() const { return std::sqrt(width * width + height * height); }
 
-double IntersectionOverUnion(const PixelBox& a, const PixelBox& b) {
+double IntersectionArea(const PixelBox& a, const PixelBox& b) {
   const double w = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
   const double h = std::min(a.y + a.height, b.y + b.height) - std::max(a.y, b.y);
-  if (w <= 0 || h <= 0) return 0.0;
-  const double intersection = w * h;
+  return w > 0 && h > 0 ? w * h : 0.0;
+}
+
+double IntersectionOverUnion(const PixelBox& a, const PixelBox& b) {
+  const double intersection = IntersectionArea(a, b);
+  if (intersection <= 0) return 0.0;
   const double union_area = a.Area() + b.Area() - intersection;
   return union_area > 0 ? intersection / union_area : 0.0;
 }

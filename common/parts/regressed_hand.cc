@@ -1,5 +1,7 @@
 #include "common/parts/regressed_hand.h"
 
+#include "common/parts/part_scores.h"
+
 namespace tcap {
 
 Eigen::Matrix2Xd ProjectRegressedHand(const BodyModel& model, const Camera& camera, bool left,
@@ -17,6 +19,15 @@ Eigen::Matrix2Xd ProjectRegressedHand(const BodyModel& model, const Camera& came
     pixels.col(k) = p;
   }
   return pixels;
+}
+
+void ScoreHandObservation(const BodyModel& model, const Camera& camera, const Eigen::Vector3d& wrist_world,
+                          const std::optional<Eigen::Vector2d>& body_wrist, PartObservation* o) {
+  const double diag = o->box.Diagonal();
+  const Eigen::Matrix2Xd regressed = ProjectRegressedHand(model, camera, o->part == BodyPart::kLeftHand,
+                                                          o->regressed_pose, o->regressed_orientation, wrist_world);
+  o->zeta = CrossModalityScore(regressed, o->keypoints, diag);
+  o->xi = body_wrist && o->keypoints(2, 0) > 0 ? CrossScaleScore(*body_wrist, o->keypoints.col(0).head<2>(), diag) : 0.0;
 }
 
 }  // namespace tcap

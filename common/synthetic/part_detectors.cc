@@ -148,11 +148,7 @@ std::optional<PartObservation> DetectHand(const BodyModel& model, const Camera& 
   out.regressed_orientation = regression.orientation;
   const Eigen::Vector3d wrist_guess =
       hand.world.col(0) + errors.regression_alignment_m * Eigen::Vector3d(rng.Gaussian(), rng.Gaussian(), rng.Gaussian());
-  const double diag = out.box.Diagonal();
-  out.zeta = CrossModalityScore(ProjectRegressedHand(model, camera, hand.part == BodyPart::kLeftHand, regression.pose,
-                                                     regression.orientation, wrist_guess),
-                                out.keypoints, diag);
-  out.xi = body_wrist && out.keypoints(2, 0) > 0 ? CrossScaleScore(*body_wrist, out.keypoints.col(0).head<2>(), diag) : 0.0;
+  ScoreHandObservation(model, camera, wrist_guess, body_wrist, &out);
   return out;
 }
 

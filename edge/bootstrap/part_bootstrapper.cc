@@ -115,11 +115,7 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
       o.keypoints = keypoints;
       o.regressed_pose = regression.pose;
       o.regressed_orientation = regression.orientation;
-      const double diag = o.box.Diagonal();
-      const Eigen::Matrix2Xd regressed = ProjectRegressedHand(model_, camera, roi.part == BodyPart::kLeftHand, regression.pose,
-                                                              regression.orientation, roi.wrist_world);
-      o.zeta = CrossModalityScore(regressed, keypoints, diag);
-      o.xi = keypoints(2, 0) > 0 ? CrossScaleScore(roi.body_anchor, keypoints.col(0).head<2>(), diag) : 0.0;
+      ScoreHandObservation(model_, camera, roi.wrist_world, roi.body_anchor, &o);
       if (box.score < 0 && o.zeta + o.xi < options_.fallback_min_score) continue;
       proposals.push_back(std::move(o));
     }

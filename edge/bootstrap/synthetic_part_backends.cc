@@ -7,12 +7,6 @@
 namespace tcap {
 namespace {
 
-double Overlap(const PixelBox& a, const PixelBox& b) {
-  const double w = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
-  const double h = std::min(a.y + a.height, b.y + b.height) - std::max(a.y, b.y);
-  return w > 0 && h > 0 ? w * h : 0.0;
-}
-
 PixelBox Jitter(const PixelBox& b, double amount, SyntheticRng& rng) {
   const double s = 1.0 + amount * rng.Gaussian();
   const double w = b.width * s, h = b.height * s;
@@ -62,8 +56,7 @@ int SyntheticPartScene::Dominant(const PixelBox& crop, bool faces) const {
   for (size_t i = 0; i < all.size(); ++i) {
     const PartInView& p = all[i];
     if ((p.part == BodyPart::kFace) != faces || p.visible_count == 0) continue;
-    const double union_area = crop.Area() + p.box.Area() - Overlap(crop, p.box);
-    const double iou = union_area > 0 ? Overlap(crop, p.box) / union_area : 0.0;
+    const double iou = IntersectionOverUnion(crop, p.box);
     const double score = iou * p.visible_count / static_cast<double>(p.world.cols());
     if (score > best_score) best = static_cast<int>(i), best_score = score;
   }
@@ -77,7 +70,7 @@ std::vector<DetectedBox> SyntheticHandDetector::Detect(const ViewFrame&, const P
   std::vector<PixelBox> found;
   for (const PartInView& p : scene_.parts()) {
     if (p.part == BodyPart::kFace || !p.detectable) continue;
-    if (Overlap(p.box, roi) < 0.5 * p.box.Area()) continue;
+    if (IntersectionArea(p.box, roi) < 0.5 * p.box.Area()) continue;
     if (rng.Bernoulli(e.miss_rate)) continue;
     found.push_back(p.box);
     out.push_back({Jitter(p.box, e.box_jitter, rng), rng.Uniform(0.5, 0.95)});

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "fusion/feedback/render_occupancy.h"
+
 namespace tcap {
 namespace {
 
@@ -23,15 +25,7 @@ std::vector<FittedBody> FeedbackLoop::Update(const std::vector<Skeleton3D>& skel
   std::vector<FittedBody> fitted = fitter_.Fit(skeletons, parts);
   fit_ms_ = Ms(start);
   start = std::chrono::steady_clock::now();
-  std::vector<PosedBody> posed;
-  posed.reserve(fitted.size());
-  std::vector<OccupantMesh> meshes;
-  for (const FittedBody& body : fitted) {
-    posed.push_back(model_.Pose(body.params, true));
-    meshes.push_back({body.id, &posed.back().vertices, &model_.data().faces});
-  }
-  maps_.clear();
-  for (const Camera& camera : cameras_) maps_.push_back(OccupancyMap::Render(camera, meshes, occupancy_));
+  maps_ = RenderOccupancy(model_, cameras_, fitted, occupancy_);
   render_ms_ = Ms(start);
   return fitted;
 }
