@@ -83,11 +83,13 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
       continue;
     }
     std::vector<DetectedBox> boxes;
+    bool fallback = false;  // the RoI_alpha itself stands in for a detector that found nothing
     if (options_.mode == BootstrapMode::kPerWristBaseline) {
       boxes = {{roi.box, 1.0}};
     } else {
       boxes = timed([&] { return backends.hands->Detect(frame, roi.box); });
-      if (boxes.empty() && options_.fallback_to_roi_alpha) boxes = {{roi.box, -1.0}};  // score -1 marks the fallback
+      fallback = boxes.empty() && options_.fallback_to_roi_alpha;
+      if (fallback) boxes = {{roi.box, 0.0}};
     }
     for (const DetectedBox& box : boxes) {
       if (!(box.box.width > 0 && box.box.height > 0)) continue;
@@ -116,7 +118,7 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
       o.regressed_pose = regression.pose;
       o.regressed_orientation = regression.orientation;
       ScoreHandObservation(model_, camera, roi.wrist_world, roi.body_anchor, &o);
-      if (box.score < 0 && o.zeta + o.xi < options_.fallback_min_score) continue;
+      if (fallback && o.zeta + o.xi < options_.fallback_min_score) continue;
       proposals.push_back(std::move(o));
     }
   }
