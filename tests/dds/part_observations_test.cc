@@ -4,6 +4,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "tests/common/error_message.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -125,18 +127,9 @@ void ExpectReceived(const PartObservationsMessage& got, const PartObservationsMe
     ExpectSamePart(got.parts[i], AsReceived(sent.parts[i]), "part " + std::to_string(i));
 }
 
-// The MalformedSample message `f` throws, or a test failure.
-std::string MalformedOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const MalformedSample& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected MalformedSample, got: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "expected MalformedSample, nothing was thrown";
-  return "";
+template <typename F>
+std::string MalformedOf(F&& f) {
+  return tcap::testing::ErrorMessage<MalformedSample>(f);
 }
 
 TEST(DdsPartObservationsTest, ConversionRoundTripKeepsEveryValue) {

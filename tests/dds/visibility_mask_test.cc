@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/common/error_message.h"
+
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -43,17 +45,9 @@ MaskMessage RealisticMask() {
   return m;
 }
 
-std::string MalformedOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const MalformedSample& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected MalformedSample, got: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "expected MalformedSample, nothing was thrown";
-  return "";
+template <typename F>
+std::string MalformedOf(F&& f) {
+  return tcap::testing::ErrorMessage<MalformedSample>(f);
 }
 
 TEST(DdsVisibilityMaskTest, ConversionRoundTripIsExact) {

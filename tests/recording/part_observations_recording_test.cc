@@ -13,6 +13,7 @@
 
 #include "common/io/io_error.h"
 #include "common/recording/recording_format.h"
+#include "tests/common/error_message.h"
 #include "tests/recording/recording_test_util.h"
 
 namespace tcap {
@@ -116,18 +117,9 @@ void WriteMixed(const std::string& path, int frames) {
   writer.Close();
 }
 
-/// The IoError message `f` throws, or a test failure.
-std::string IoErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const IoError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected an IoError, got: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "expected an IoError, nothing was thrown";
-  return "";
+template <typename F>
+std::string IoErrorOf(F&& f) {
+  return tcap::testing::ErrorMessage<IoError>(f);
 }
 
 /// Checks everything a reader of the 4-frame WriteMixed file returns.

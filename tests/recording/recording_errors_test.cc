@@ -7,6 +7,7 @@
 
 #include "common/io/io_error.h"
 #include "common/recording/recording_format.h"
+#include "tests/common/error_message.h"
 #include "tests/recording/recording_test_util.h"
 
 namespace tcap {
@@ -17,19 +18,9 @@ using ::testing::HasSubstr;
 using testing_rec::ScratchDir;
 using testing_rec::Shelf;
 
-/// The message of the IoError that `f` throws, or a test failure when it throws none.
 template <typename F>
 std::string IoErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const IoError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected an IoError, got: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "expected an IoError, nothing was thrown";
-  return "";
+  return tcap::testing::ErrorMessage<IoError>(f);
 }
 
 class RecordingErrors : public ::testing::Test {
