@@ -50,6 +50,10 @@ struct BodyModelData {
   Eigen::MatrixXd pose_dirs;
   std::vector<std::vector<SkinInfluence>> skin;  ///< per vertex, nonzero weights only
   Eigen::Matrix3Xi faces;            ///< 3 x F vertex indices
+  /// The faces form closed surfaces wound counter-clockwise seen from outside, so a
+  /// renderer may skip back faces (RenderMesh::closed). False unless known (the official
+  /// SMPL-X files are not checked for it).
+  bool closed_mesh = false;
   Eigen::Matrix3Xd joint_template;   ///< 3 x 55 rest joints (m)
   Eigen::MatrixXd joint_shape_dirs;       ///< 165 x 10: rest joints' dependence on betas
   Eigen::MatrixXd joint_expression_dirs;  ///< 165 x 10: rest joints' dependence on expression

@@ -150,6 +150,7 @@ BodyModelData MakeBuiltinBodyModelData() {
 
   d.faces.resize(3, static_cast<int>(nominal.mesh.faces.size()));
   for (size_t f = 0; f < nominal.mesh.faces.size(); ++f) d.faces.col(f) = nominal.mesh.faces[f];
+  d.closed_mesh = true;  // builtin_mesh.cc builds closed tubes and caps and orients them outward
 
   d.left_hand_mean = HandMean(kLeft, nominal.skeleton);
   d.right_hand_mean = HandMean(kRight, nominal.skeleton);

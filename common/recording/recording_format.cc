@@ -93,6 +93,8 @@ SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& w
 void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out) {
   out->clear_joints();
   out->clear_pafs();
+  out->clear_tau_person_ids();
+  for (int id : detections.tau_person_ids) out->add_tau_person_ids(id);
   for (const auto& joint : detections.candidates) {
     recording::JointCandidates* j = out->add_joints();
     j->mutable_candidates()->Reserve(static_cast<int>(joint.size()));
@@ -101,6 +103,7 @@ void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDete
       pc->set_x(c.pixel.x());
       pc->set_y(c.pixel.y());
       pc->set_score(c.score);
+      for (float tau : c.tau) pc->add_tau(tau);
     }
   }
   for (const Eigen::MatrixXd& m : detections.pafs) {
@@ -125,6 +128,7 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
                   std::to_string(layout.limb_count()) + " limbs");
   }
   ViewDetections out = ViewDetections::Empty(layout.joint_count(), layout.limb_count());
+  out.tau_person_ids.assign(in.tau_person_ids().begin(), in.tau_person_ids().end());
   for (int j = 0; j < layout.joint_count(); ++j) {
     const auto& src = in.joints(j).candidates();
     auto& dst = out.candidates[j];
@@ -132,6 +136,19 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
     for (int i = 0; i < src.size(); ++i) {
       dst[i].pixel = Eigen::Vector2d(src[i].x(), src[i].y());
       dst[i].score = src[i].score();
+      // Occupancy priors: all or none, one per person of tau_person_ids, each in [0, 1].
+      const auto& tau = src[i].tau();
+      if (!tau.empty() && tau.size() != in.tau_person_ids_size()) {
+        throw IoError(where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i) + " has " +
+                      Count(tau.size()) + " tau values, tau_person_ids has " + Count(in.tau_person_ids_size()));
+      }
+      for (double t : tau) {
+        if (!(t >= 0.0 && t <= 1.0)) {
+          throw IoError(where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i) +
+                        " has tau " + std::to_string(t) + ", outside [0, 1]");
+        }
+        dst[i].tau.push_back(static_cast<float>(t));
+      }
     }
   }
   for (int k = 0; k < layout.limb_count(); ++k) {

@@ -42,13 +42,13 @@ void LayoutToProto(const SkeletonLayout& layout, recording::Layout* out);
 /// when the stored layout is inconsistent (SkeletonLayout::Validate()).
 SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& where);
 
-/// Fills `out`'s joints and pafs from `detections` (other fields untouched). Doubles are
-/// copied bit for bit; ViewDetections carries no occupancy prior, so tau stays empty.
+/// Fills `out`'s joints, pafs and occupancy priors (tau per candidate, tau_person_ids) from
+/// `detections` (other fields untouched). Doubles are copied bit for bit.
 void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out);
-/// Builds ViewDetections from a message, checking its shape against `layout` (tau values
-/// are not part of ViewDetections and are dropped).
+/// Builds ViewDetections from a message, checking its shape against `layout`.
 /// @throws IoError "<where>: <what is inconsistent>" for wrong joint, limb, row, column or
-/// value counts.
+/// value counts, or a candidate whose tau count differs from tau_person_ids' or whose tau
+/// values leave [0, 1].
 ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, const SkeletonLayout& layout,
                                        const std::string& where);
 

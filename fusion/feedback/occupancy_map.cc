@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -21,16 +22,27 @@ OccupancyMap OccupancyMap::Render(const Camera& camera, const std::vector<Occupa
   std::vector<RenderMesh> meshes;
   std::vector<int> ids;
   for (size_t i = 0; i < people.size(); ++i) {
-    meshes.push_back({static_cast<int>(i), people[i].vertices, people[i].faces});
+    meshes.push_back({static_cast<int>(i), people[i].vertices, people[i].faces, people[i].closed});
     ids.push_back(people[i].person_id);
   }
   RenderOptions render;
   render.scale = options.scale;
-  const LabelImage image = RenderLabels(camera, meshes, render);
-  std::vector<uint8_t> labels(image.labels.size());
-  for (size_t p = 0; p < labels.size(); ++p) labels[p] = static_cast<uint8_t>(image.labels[p] + 1);
-  return FromLabels(image.width, image.height, camera.width(), camera.height(), std::move(ids), std::move(labels),
-                    options.falloff_px);
+  // One image per thread, reused: a fresh one per view costs page faults.
+  thread_local LabelImage image;
+  RenderLabels(camera, meshes, render, &image);
+  OccupancyMap map;
+  map.width_ = image.width;
+  map.height_ = image.height;
+  map.full_width_ = camera.width();
+  map.full_height_ = camera.height();
+  map.falloff_px_ = options.falloff_px;
+  map.person_ids_ = std::move(ids);
+  map.labels_.resize(image.labels.size());
+  // Renderer labels are mesh indices < 254 or -1, so +1 fits a byte (0 = background).
+  std::transform(image.labels.begin(), image.labels.end(), map.labels_.begin(),
+                 [](int16_t label) { return static_cast<uint8_t>(label + 1); });
+  map.ComputeDistances();
+  return map;
 }
 
 OccupancyMap OccupancyMap::FromLabels(int width, int height, int full_width, int full_height,
@@ -56,19 +68,49 @@ OccupancyMap OccupancyMap::FromLabels(int width, int height, int full_width, int
 }
 
 void OccupancyMap::ComputeDistances() {
-  distance_.assign(person_ids_.size(), {});
+  const int people = static_cast<int>(person_ids_.size());
+  // Each person's mask bounds in one pass over the labels.
+  std::vector<int> min_x(people, width_), max_x(people, -1), min_y(people, height_), max_y(people, -1);
+  for (int y = 0; y < height_; ++y) {
+    const uint8_t* row = labels_.data() + static_cast<size_t>(y) * width_;
+    for (int x = 0; x < width_; ++x) {
+      if (row[x] == 0) continue;
+      const int i = row[x] - 1;
+      min_x[i] = std::min(min_x[i], x);
+      max_x[i] = std::max(max_x[i], x);
+      min_y[i] = std::min(min_y[i], y);
+      max_y[i] = std::max(max_y[i], y);
+    }
+  }
+  // Beyond the fall-off tau is 0, so the field needs the mask's box grown by it (+1 for
+  // the mask pixel's own extent).
+  const int margin = static_cast<int>(std::ceil(falloff_px_ * width_ / full_width_)) + 1;
+  distance_.assign(people, {});
   const cv::Mat labels(height_, width_, CV_8U, labels_.data());
   cv::Mat outside, distance;
-  for (size_t i = 0; i < person_ids_.size(); ++i) {
+  for (int i = 0; i < people; ++i) {
+    if (max_x[i] < 0) continue;  // not visible in this view
+    DistanceField& field = distance_[i];
+    field.x0 = std::max(0, min_x[i] - margin);
+    field.y0 = std::max(0, min_y[i] - margin);
+    field.width = std::min(width_ - 1, max_x[i] + margin) - field.x0 + 1;
+    field.height = std::min(height_ - 1, max_y[i] + margin) - field.y0 + 1;
     // Non-zero away from person i's mask: the transform gives each pixel its distance to it.
-    cv::compare(labels, static_cast<double>(i + 1), outside, cv::CMP_NE);
-    if (cv::countNonZero(outside) == width_ * height_) {
-      distance_[i].assign(labels_.size(), 1e9f);  // not visible in this view
-      continue;
-    }
+    cv::compare(labels(cv::Rect(field.x0, field.y0, field.width, field.height)), static_cast<double>(i + 1), outside,
+                cv::CMP_NE);
     cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_5);
-    distance_[i].assign(distance.ptr<float>(0), distance.ptr<float>(0) + labels_.size());
+    field.values.resize(static_cast<size_t>(field.width) * field.height);
+    for (int y = 0; y < field.height; ++y) {
+      std::copy_n(distance.ptr<float>(y), field.width, field.values.data() + static_cast<size_t>(y) * field.width);
+    }
   }
+}
+
+float OccupancyMap::Distance(int index, int x, int y) const {
+  const DistanceField& field = distance_[index];
+  const int fx = x - field.x0, fy = y - field.y0;
+  if (fx < 0 || fy < 0 || fx >= field.width || fy >= field.height) return std::numeric_limits<float>::infinity();
+  return field.values[static_cast<size_t>(fy) * field.width + fx];
 }
 
 double OccupancyMap::Tau(int index, const Eigen::Vector2d& pixel) const {
@@ -77,7 +119,7 @@ double OccupancyMap::Tau(int index, const Eigen::Vector2d& pixel) const {
   const int y = static_cast<int>(std::floor(pixel.y() * height_ / full_height_));
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0;
   const double mask_px_per_image_px = static_cast<double>(width_) / full_width_;
-  const double d = distance_[index][static_cast<size_t>(y) * width_ + x] / mask_px_per_image_px;
+  const double d = Distance(index, x, y) / mask_px_per_image_px;
   return std::max(0.0, 1.0 - d / falloff_px_);
 }
 
@@ -85,8 +127,12 @@ std::vector<float> OccupancyMap::TauImage(int index) const {
   std::vector<float> out(labels_.size(), 0.0f);
   if (index < 0 || index >= static_cast<int>(person_ids_.size())) return out;
   const double mask_px_per_image_px = static_cast<double>(width_) / full_width_;
-  for (size_t p = 0; p < out.size(); ++p) {
-    out[p] = static_cast<float>(std::max(0.0, 1.0 - distance_[index][p] / mask_px_per_image_px / falloff_px_));
+  const DistanceField& field = distance_[index];
+  for (int y = field.y0; y < field.y0 + field.height; ++y) {
+    for (int x = field.x0; x < field.x0 + field.width; ++x) {
+      out[static_cast<size_t>(y) * width_ + x] =
+          static_cast<float>(std::max(0.0, 1.0 - Distance(index, x, y) / mask_px_per_image_px / falloff_px_));
+    }
   }
   return out;
 }

@@ -18,7 +18,9 @@ namespace tcap {
 
 /// How masks are rendered and softened.
 struct OccupancyOptions {
-  double scale = 0.25;       ///< mask resolution as a fraction of the image's
+  /// Mask resolution as a fraction of the image's. 1/8 keeps a limb several mask pixels wide
+  /// on a 1 MP camera, and rendering 8 views x 4 people in under 5 ms (tcap bench feedback).
+  double scale = 0.125;
   double falloff_px = 24.0;  ///< full-resolution pixels outside a mask at which tau reaches 0
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
@@ -29,10 +31,13 @@ struct OccupantMesh {
   int person_id = -1;
   const Eigen::Matrix3Xd* vertices = nullptr;
   const Eigen::Matrix3Xi* faces = nullptr;
+  bool closed = false;  ///< RenderMesh::closed: back faces may be skipped (BodyModelData::closed_mesh)
 };
 
 /// The occupancy of one view: the label map and, per person, the distance (mask pixels)
-/// from every pixel to that person's visible mask.
+/// to that person's visible mask. Distances are kept only in a box around the mask grown by
+/// the fall-off (tau is 0 beyond it), which makes the transforms a few per cent of the
+/// view's pixels instead of all of them.
 class OccupancyMap {
  public:
   OccupancyMap() = default;
@@ -57,13 +62,21 @@ class OccupancyMap {
   std::vector<float> TauImage(int index) const;
 
  private:
+  /// Distances (mask pixels) to one person's mask inside `box` (mask pixel coordinates,
+  /// row-major values); empty box: the person is not visible in this view.
+  struct DistanceField {
+    int x0 = 0, y0 = 0, width = 0, height = 0;
+    std::vector<float> values;
+  };
   void ComputeDistances();
+  /// Distance (mask pixels) of mask pixel (x, y) to person `index`'s mask, +inf beyond its box.
+  float Distance(int index, int x, int y) const;
 
   int width_ = 0, height_ = 0, full_width_ = 0, full_height_ = 0;
   double falloff_px_ = 24.0;
   std::vector<int> person_ids_;
   std::vector<uint8_t> labels_;
-  std::vector<std::vector<float>> distance_;  // per person, mask pixels
+  std::vector<DistanceField> distance_;  // per person
 };
 
 /// Sets every candidate's tau (and the view's tau_person_ids) from `map`.

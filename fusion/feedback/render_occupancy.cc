@@ -9,7 +9,7 @@ std::vector<OccupancyMap> RenderOccupancy(const BodyModel& model, const std::vec
   std::vector<OccupantMesh> meshes;
   for (const FittedBody& body : bodies) {
     posed.push_back(model.Pose(body.params, true));
-    meshes.push_back({body.id, &posed.back().vertices, &model.data().faces});
+    meshes.push_back({body.id, &posed.back().vertices, &model.data().faces, model.data().closed_mesh});
   }
   std::vector<OccupancyMap> maps;
   maps.reserve(cameras.size());

@@ -276,5 +276,47 @@ TEST(RecordingRoundTrip, ConversionHelpersAreExact) {
   }
 }
 
+TEST(RecordingRoundTrip, OccupancyPriorsSurviveAndBadOnesAreRefused) {
+  ViewDetections view = Shelf().frames[40][0];
+  view.tau_person_ids = {7, 3};
+  int candidates = 0;
+  for (auto& joint : view.candidates) {
+    for (JointCandidate& c : joint) {
+      c.tau = {1.0f / (3 + candidates), candidates % 2 ? 1.0f : 0.0f};
+      ++candidates;
+    }
+  }
+  ASSERT_GT(candidates, 10);
+  recording::BodyDetections det;
+  ViewDetectionsToProto(view, &det);
+  const ViewDetections back = ViewDetectionsFromProto(det, Body25Layout(), "test");
+  EXPECT_EQ(back.tau_person_ids, view.tau_person_ids);
+  for (size_t j = 0; j < view.candidates.size(); ++j) {
+    for (size_t i = 0; i < view.candidates[j].size(); ++i) {
+      EXPECT_EQ(back.candidates[j][i].tau, view.candidates[j][i].tau) << "joint " << j << " candidate " << i;
+    }
+  }
+
+  // A candidate with one tau for two people, and a tau outside [0, 1], name the candidate.
+  int joint = 0;
+  while (det.joints(joint).candidates_size() == 0) ++joint;
+  recording::BodyDetections short_tau = det;
+  short_tau.mutable_joints(joint)->mutable_candidates(0)->mutable_tau()->RemoveLast();
+  try {
+    ViewDetectionsFromProto(short_tau, Body25Layout(), "rec");
+    ADD_FAILURE() << "a candidate with one tau for two people was accepted";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("candidate 0 has 1 tau values, tau_person_ids has 2"));
+  }
+  recording::BodyDetections bad_tau = det;
+  bad_tau.mutable_joints(joint)->mutable_candidates(0)->set_tau(0, 1.5);
+  try {
+    ViewDetectionsFromProto(bad_tau, Body25Layout(), "rec");
+    ADD_FAILURE() << "tau 1.5 was accepted";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("outside [0, 1]"));
+  }
+}
+
 }  // namespace
 }  // namespace tcap

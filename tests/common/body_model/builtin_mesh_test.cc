@@ -30,6 +30,8 @@ BodyModelParams WithBeta(int i, double value) {
 }
 
 TEST(BuiltinMesh, MeshIsAClosedOutwardSurface) {
+  // What the data claims (renderers then skip back faces), checked below.
+  EXPECT_TRUE(Model().data().closed_mesh);
   const BodyModelData& d = Model().data();
   const int n = MeshCount();
   ASSERT_GT(d.faces.cols(), 0);

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "tests/common/front_camera.h"
 
 namespace tcap {
 namespace {
-
 
 // A square facing the camera at depth z covering image x in [x0, x1] and y in [y0, y1].
 void Square(double x0, double x1, double y0, double y1, double z, Eigen::Matrix3Xd* v, Eigen::Matrix3Xi* f) {
@@ -68,6 +71,38 @@ TEST(OccupancyMap, FromLabelsRejectsInconsistentMasks) {
   const OccupancyMap map = OccupancyMap::FromLabels(2, 2, 4, 4, {5}, {1, 0, 0, 0}, 10);
   EXPECT_DOUBLE_EQ(map.Tau(0, {0.5, 0.5}), 1.0);
   EXPECT_EQ(map.TauImage(0)[0], 1.0f);
+}
+
+// The distance fields are kept in a box around each mask; tau everywhere must still be what
+// the exact Euclidean distance to the mask gives (up to the 5x5 transform's approximation).
+TEST(OccupancyMap, TauEverywhereMatchesTheExactDistanceToTheMask) {
+  const int w = 60, h = 40, full_w = 240, full_h = 160;  // scale 1/4
+  const double falloff = 20.0;                        // 5 mask pixels
+  std::vector<uint8_t> labels(w * h, 0);
+  for (int y = 5; y < 15; ++y)
+    for (int x = 10; x < 18; ++x) labels[y * w + x] = 1;  // person 4: a block
+  for (int y = 20; y < 38; ++y) labels[y * w + 40 + (y % 3)] = 2;  // person 9: a thin, ragged line
+  const OccupancyMap map = OccupancyMap::FromLabels(w, h, full_w, full_h, {4, 9}, labels, falloff);
+  for (int index = 0; index < 2; ++index) {
+    const std::vector<float> tau = map.TauImage(index);
+    double worst = 0.0;
+    int positive = 0;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (int p = 0; p < w * h; ++p) {
+          if (labels[p] == index + 1) nearest = std::min(nearest, std::hypot(p % w - x, p / w - y));
+        }
+        const double expected = std::max(0.0, 1.0 - nearest * 4.0 / falloff);
+        const double at_pixel = map.Tau(index, Eigen::Vector2d(4.0 * x + 1.5, 4.0 * y + 1.5));
+        EXPECT_FLOAT_EQ(static_cast<float>(at_pixel), tau[y * w + x]) << "Tau and TauImage disagree at " << x << ", " << y;
+        worst = std::max(worst, std::abs(at_pixel - expected));
+        positive += expected > 0;
+      }
+    }
+    EXPECT_LT(worst, 0.05) << "person " << index;  // DIST_MASK_5 is within 2 % of Euclidean
+    EXPECT_GT(positive, 100) << "the test must cover the fall-off";
+  }
 }
 
 }  // namespace
