@@ -73,25 +73,75 @@ InteractionScore RunInteraction(const BodyModel& model, const TotalWorldOptions&
   return score;
 }
 
+DetectorErrorModel CloseInteractionDetector() {
+  DetectorErrorModel d;
+  d.paf_confusion_distance_px = 120.0;
+  d.pixel_noise_sigma = 5.0;
+  d.miss_rate = 0.1;
+  d.false_positive_rate = 0.1;
+  return d;
+}
+
+std::vector<std::string> InteractionAblationScenarios() { return {"hug", "interaction", "handshake", "crowd", "cross"}; }
+
+std::vector<InteractionAblationRow> RunInteractionAblation(const BodyModel& model,
+                                                           const std::vector<std::string>& scenarios,
+                                                           const std::vector<int>& views, int frames, uint64_t seed,
+                                                           const DetectorErrorModel& detector) {
+  std::vector<InteractionAblationRow> rows;
+  for (const std::string& scenario : scenarios) {
+    for (int camera_count : views) {
+      TotalWorldOptions world;
+      world.scenario = scenario;
+      world.seed = seed;
+      world.frame_count = frames;
+      world.body_errors = detector;
+      world.rig.camera_count = camera_count;
+      InteractionAblationRow row;
+      row.scenario = scenario;
+      row.views = camera_count;
+      row.off = RunInteraction(model, world, false);
+      row.on = RunInteraction(model, world, true);
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
 int RunBenchInteraction(const BenchInteractionArgs& args, std::ostream& out, std::ostream& err) {
-  std::vector<std::string> scenarios = {"handshake", "interaction", "crowd", "cross"};
-  if (args.scenario != "all") scenarios = {args.scenario};
-  out << fmt::format("bench interaction: seed {}, {} frames per scenario; association with and without feedback\n",
-                     args.seed, args.frames);
-  out << fmt::format("{:<12} {:<9} {:>9} {:>7} {:>9} {:>11} {:>12}\n", "scenario", "feedback", "switches", "missed",
-                     "joint mm", "wrong limbs", "feedback ms");
+  const std::vector<std::string> scenarios =
+      args.scenario == "all" ? InteractionAblationScenarios() : std::vector<std::string>{args.scenario};
+  for (int v : args.views) {
+    if (v < 2) {
+      err << "tcap bench interaction: --views needs camera counts of at least 2\n";
+      return 2;
+    }
+  }
+  out << fmt::format(
+      "bench interaction: seed {}, {} frames per scene; association with and without feedback; detector: PAF "
+      "confusion {} px, noise {} px, misses {:.0f} %, false positives {} per joint and view\n",
+      args.seed, args.frames, args.detector.paf_confusion_distance_px, args.detector.pixel_noise_sigma,
+      100 * args.detector.miss_rate, args.detector.false_positive_rate);
+  out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9} {:>11} {:>12}\n", "scenario", "views", "feedback",
+                     "switches", "missed", "joint mm", "wrong limbs", "feedback ms");
   try {
-    for (const std::string& scenario : scenarios) {
+    int switches[2] = {0, 0};
+    double wrong[2] = {0, 0};
+    const std::vector<InteractionAblationRow> rows =
+        RunInteractionAblation(BuiltinBodyModel(), scenarios, args.views, args.frames, args.seed, args.detector);
+    for (const InteractionAblationRow& row : rows) {
       for (bool feedback : {false, true}) {
-        TotalWorldOptions world;
-        world.scenario = scenario;
-        world.seed = args.seed;
-        world.frame_count = args.frames;
-        const InteractionScore s = RunInteraction(BuiltinBodyModel(), world, feedback);
-        out << fmt::format("{:<12} {:<9} {:>9} {:>7} {:>9.1f} {:>10.2f}% {:>12.2f}\n", scenario, feedback ? "on" : "off",
-                           s.identity_switches, s.missed, s.joint_mm, 100 * s.wrong_limb_rate, s.feedback_ms);
+        const InteractionScore& s = feedback ? row.on : row.off;
+        out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9.1f} {:>10.2f}% {:>12.2f}\n", row.scenario, row.views,
+                           feedback ? "on" : "off", s.identity_switches, s.missed, s.joint_mm,
+                           100 * s.wrong_limb_rate, s.feedback_ms);
+        switches[feedback] += s.identity_switches;
+        wrong[feedback] += s.wrong_limb_rate;
       }
     }
+    out << fmt::format("total: identity switches {} without feedback, {} with; mean wrong limbs {:.2f} % without, "
+                       "{:.2f} % with\n",
+                       switches[0], switches[1], 100 * wrong[0] / rows.size(), 100 * wrong[1] / rows.size());
   } catch (const std::exception& e) {
     err << "tcap bench interaction: " << e.what() << "\n";
     return 2;

@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "common/body_model/body_model.h"
 #include "common/synthetic/total_world.h"
@@ -28,11 +29,36 @@ struct InteractionScore {
 InteractionScore RunInteraction(const BodyModel& model, const TotalWorldOptions& world, bool feedback,
                                 int warmup_frames = 5);
 
+/// The body detector of the ablation: what a real detector does in close interaction
+/// (limb fields leaking across people up to 120 px apart, 5 px noise, 10 % misses, 0.1
+/// false positives per joint and view). With the default synthetic detector association
+/// alone is already right on these scenes and there is nothing for feedback to fix.
+DetectorErrorModel CloseInteractionDetector();
+
+/// The ablation's scenes (Section 6): hugging, passing behind each other (interaction,
+/// crowd), handshakes, crossed arms.
+std::vector<std::string> InteractionAblationScenarios();
+
+/// One ablation row: a scenario at a camera count, with and without feedback.
+struct InteractionAblationRow {
+  std::string scenario;
+  int views = 0;
+  InteractionScore off, on;
+};
+
+/// Runs every scenario at every camera count with and without feedback.
+std::vector<InteractionAblationRow> RunInteractionAblation(const BodyModel& model,
+                                                           const std::vector<std::string>& scenarios,
+                                                           const std::vector<int>& views, int frames, uint64_t seed,
+                                                           const DetectorErrorModel& detector);
+
 /// Arguments of `tcap bench interaction`.
 struct BenchInteractionArgs {
-  std::string scenario = "all";
+  std::string scenario = "all";  ///< all = InteractionAblationScenarios()
   uint64_t seed = 1;
-  int frames = 150;
+  int frames = 100;
+  std::vector<int> views = {6, 8};
+  DetectorErrorModel detector = CloseInteractionDetector();
 };
 
 /// Prints the ablation table. Returns the exit code.

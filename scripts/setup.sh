@@ -5,10 +5,10 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git procps iproute2
-  libeigen3-dev libceres-dev libopencv-dev
+  libeigen3-dev libceres-dev libopencv-dev libdlib-dev libdlib-data
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libprotobuf-dev protobuf-compiler
+  libprotobuf-dev protobuf-compiler libonnx-dev
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
   zlib1g-dev

@@ -21,6 +21,7 @@ void AssociationOptions::Validate() const {
   require(min_birth_views >= 2, "min_birth_views must be >= 2");
   require(min_birth_joints >= 1, "min_birth_joints must be >= 1");
   require(duplicate_distance >= 0, "duplicate_distance must be >= 0");
+  require(duplicate_track_distance >= 0, "duplicate_track_distance must be >= 0");
   require(max_limb_length > 0, "max_limb_length must be > 0 (metres)");
   require(min_tracked_joints >= 1, "min_tracked_joints must be >= 1");
   require(max_missed_frames >= 0, "max_missed_frames must be >= 0");

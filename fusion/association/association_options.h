@@ -50,6 +50,11 @@ struct AssociationOptions {
   /// A new proposal whose mean joint distance to an existing person is below this is the
   /// same person (its evidence was simply not claimed) and is not born.
   double duplicate_distance = 0.30;
+  /// Two tracked people whose joints triangulated this frame coincide (at least
+  /// min_common_joints shared, mean distance below this, metres) follow one person from
+  /// split views (each took some views' candidates): the younger merges into the older.
+  /// Tighter than duplicate_distance: two people hugging keep their legs 0.2-0.4 m apart.
+  double duplicate_track_distance = 0.08;
   /// A proposal sharing fewer than min_common_joints joints with a person, but joined to
   /// them by limbs all shorter than this, is a fragment of that person (metres; the
   /// longest body limb, neck to mid-hip, is about 0.55 m).

@@ -97,9 +97,12 @@ void FourDAssociator::RecordUsedCandidates(int id, const std::vector<std::vector
 void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
                                           const std::vector<PersonPrediction>& predictions, FreeMask* free) {
   std::vector<std::vector<int>> choice(graph.view_count());
+  std::vector<TriangulatedSkeleton> observations(predictions.size());
+  std::vector<bool> updated(predictions.size(), false);
   for (size_t a = 0; a < predictions.size(); ++a) {
     for (int v = 0; v < graph.view_count(); ++v) choice[v] = assignment[v][a];
-    TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
+    TriangulatedSkeleton& observed = observations[a];
+    observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
     PersonTrack& track = tracks_[a];
     if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], track, &observed);
     if (options_.enforce_bone_lengths)
@@ -111,10 +114,46 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
     track.Update(observed, options_);
     track.RecordBones(observed);
     RecordUsedCandidates(track.id(), choice, observed);
+    updated[a] = true;
     for (int v = 0; v < graph.view_count(); ++v)
       for (int j = 0; j < layout_.joint_count(); ++j)
         if (observed.inlier[v][j]) (*free)[v][j][choice[v][j]] = false;
   }
+  MergeDuplicateTracks(observations, updated);
+}
+
+void FourDAssociator::MergeDuplicateTracks(const std::vector<TriangulatedSkeleton>& observed,
+                                           const std::vector<bool>& updated) {
+  std::vector<bool> merged(tracks_.size(), false);
+  for (size_t a = 0; a < tracks_.size(); ++a) {
+    for (size_t b = a + 1; b < tracks_.size(); ++b) {
+      if (!updated[a] || !updated[b] || merged[a] || merged[b]) continue;
+      int shared = 0;
+      double sum = 0;
+      for (int j = 0; j < layout_.joint_count(); ++j) {
+        if (!observed[a].valid[j] || !observed[b].valid[j]) continue;
+        sum += (observed[a].position.col(j) - observed[b].position.col(j)).norm();
+        ++shared;
+      }
+      if (shared < options_.min_common_joints || sum / shared >= options_.duplicate_track_distance) continue;
+      // The track that saw more of the person stays (the older on a tie): it takes the
+      // joints only the duplicate saw, and the duplicate's candidates.
+      const bool a_stays = observed[a].valid_count != observed[b].valid_count
+                               ? observed[a].valid_count > observed[b].valid_count
+                               : tracks_[a].id() < tracks_[b].id();
+      const size_t keep = a_stays ? a : b, drop = a_stays ? b : a;
+      tracks_[keep].MergeFragment(observed[drop]);
+      std::vector<std::vector<int>>& kept = used_candidates_[tracks_[keep].id()];
+      const std::vector<std::vector<int>>& dropped = used_candidates_[tracks_[drop].id()];
+      for (size_t v = 0; v < kept.size() && v < dropped.size(); ++v)
+        for (size_t j = 0; j < kept[v].size(); ++j)
+          if (kept[v][j] < 0) kept[v][j] = dropped[v][j];
+      used_candidates_.erase(tracks_[drop].id());
+      merged[drop] = true;
+    }
+  }
+  for (size_t k = tracks_.size(); k-- > 0;)
+    if (merged[k]) tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(k));
 }
 
 void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,

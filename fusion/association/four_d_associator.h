@@ -58,6 +58,10 @@ class FourDAssociator {
   /// Triangulates and updates the tracked people; marks their inlier candidates as used.
   void UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
                            const std::vector<PersonPrediction>& predictions, FreeMask* free);
+  /// Merges tracks that follow the same person (AssociationOptions::duplicate_track_distance)
+  /// given this frame's observations (indexed like tracks_; `updated`: the track took its
+  /// observation): the one that saw more joints stays, the older on a tie.
+  void MergeDuplicateTracks(const std::vector<TriangulatedSkeleton>& observed, const std::vector<bool>& updated);
   /// Places joints seen in a single view on that view's ray, nearest the prediction.
   void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                            const PersonPrediction& prediction, const PersonTrack& track,

@@ -105,6 +105,25 @@ TEST(UnitTrackAssignment, EachCandidateGoesToThePersonWhosePredictionItsRayPasse
       for (int j = 0; j < 25; ++j) EXPECT_EQ(swapped[v][k][j], scene.index[v][1 - k][j]) << v << " " << k << " " << j;
 }
 
+TEST(UnitTrackAssignment, AJointThePredictionLostComesBackThroughItsLimbs) {
+  // Same-person PAFs only: the limbs say who is who.
+  Scene scene;
+  scene.Build([](int, int a, int b) { return a >= 0 && a == b ? 0.8 : 0.0; });
+  const CandidateGraph graph(scene.cameras, scene.layout, scene.frame);
+  const LimbGraph limbs(scene.layout);
+  // The joint visited first (the limb graph's root) has no tracking edge for person 0 and,
+  // when visited, no assigned neighbour either: only a later sweep can place it.
+  const int first = limbs.order.front();
+  std::vector<PersonPrediction> predictions = Predictions(scene.people);
+  predictions[0].known[first] = false;
+  const std::vector<ViewAssignment> result = AssignToTrackedPeople(graph, limbs, predictions, AssociationOptions{});
+  for (int v = 0; v < kViews; ++v) {
+    EXPECT_EQ(result[v][0][first], scene.index[v][0][first]) << "view " << v;
+    EXPECT_EQ(result[v][1][first], scene.index[v][1][first]) << "view " << v;
+  }
+  ExpectNoCandidateTwice(result);
+}
+
 TEST(UnitTrackAssignment, NoPredictionsNoPeopleNoAssignment) {
   Scene scene;
   scene.Build(UniformPaf(0.5));
