@@ -81,7 +81,7 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
   FourDAssociator associator(world.cameras(), Body25Layout());
   TotalFitter fitter(model, world.cameras(), OptionsFor(run.mode, run.fitting));
   const ModelKeypoints& k = model.keypoints();
-  ErrorSum body, head, left, right, face, skeleton_body;
+  ErrorSum body, head, left, right, face, skeleton_body, skeleton_wrist, skeleton_head;
   const size_t samples = static_cast<size_t>(world.frame_count()) * world.person_count();
   LatencyWindow stage1(samples), stage2(samples), total(samples), association(world.frame_count());
   TotalCaptureErrors out;
@@ -109,6 +109,12 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
       parts.back().person_id = track;
     }
     const std::vector<FittedBody> fitted = fitter.Fit(skeletons, parts);
+    if (run.refine_extremities) {
+      for (const FittedBody& f : fitted) {
+        const auto [joints, refine] = RefinedExtremities(model, f);
+        associator.RefineJoints(f.id, joints, refine);
+      }
+    }
     if (!run.smpl_out.empty()) {
       std::vector<FittedPerson> people;
       for (const FittedBody& f : fitted) people.push_back({f.id, f.params, model.Pose(f.params, false).joints, {}});
@@ -125,8 +131,11 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
       for (int j = 0; j < 25; ++j) {
         Eigen::Matrix3Xd e = body25.col(j), g = truth.body25.col(j);
         (IsHeadKeypoint(j) ? head : body).Add(e, g);
-        if (!IsHeadKeypoint(j) && skeletons[s].joints(3, j) > 0) {
-          skeleton_body.Add(skeletons[s].joints.col(j).head<3>(), g);
+        if (skeletons[s].joints(3, j) > 0) {
+          const Eigen::Matrix3Xd x = skeletons[s].joints.col(j).head<3>();
+          if (!IsHeadKeypoint(j)) skeleton_body.Add(x, g);
+          if (IsHeadKeypoint(j)) skeleton_head.Add(x, g);
+          if (j == 4 || j == 7) skeleton_wrist.Add(x, g);
         }
       }
       left.Add(model.Points(params, k.left_hand), truth.left_hand);
@@ -150,6 +159,8 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
   out.right_hand_mm = right.MeanMm();
   out.face_mm = face.MeanMm();
   out.skeleton_body_mm = skeleton_body.MeanMm();
+  out.skeleton_wrist_mm = skeleton_wrist.MeanMm();
+  out.skeleton_head_mm = skeleton_head.MeanMm();
   out.stage1_ms_median = Median(stage1);
   out.stage2_ms_median = Median(stage2);
   out.total_ms_median = Median(total);
@@ -191,6 +202,7 @@ int RunBenchTotal(const BenchTotalArgs& args, std::ostream& out, std::ostream& e
                        "{} fitting thread(s)\n",
                        args.scenario, args.seed, probe.person_count(), probe.cameras().size(), args.frames,
                        run.world.fps, model.name(), args.threads);
+    run.refine_extremities = args.refine_extremities;
     for (HandFitMode mode : modes) {
       run.mode = mode;
       run.smpl_out = mode == HandFitMode::kTwoStage ? args.out : std::string();
@@ -209,9 +221,11 @@ int RunBenchTotal(const BenchTotalArgs& args, std::ostream& out, std::ostream& e
                        e.stage1_ms_median, e.stage2_ms_median, e.total_ms_median);
   }
   const TotalCaptureErrors& last = results.back().second;
-  out << fmt::format("input skeleton body joints: {:.1f} mm; {} person-frames fitted, {} missed; {} hand and {} face "
+  out << fmt::format("input skeleton body joints: {:.1f} mm, wrists {:.1f} mm, head {:.1f} mm (fitted wrists and head fed "
+                     "back: {}); {} person-frames fitted, {} missed; {} hand and {} face "
                      "observations used; association {:.2f} ms/frame (median); fitting mean {:.2f} ms/person/frame\n",
-                     last.skeleton_body_mm, last.person_frames, last.missed_person_frames, last.hand_observations,
+                     last.skeleton_body_mm, last.skeleton_wrist_mm, last.skeleton_head_mm,
+                     args.refine_extremities ? "yes" : "no", last.person_frames, last.missed_person_frames, last.hand_observations,
                      last.face_observations, last.association_ms_median, last.total_ms_mean);
   out << "timings: median ms per person per frame, one thread; the paper: 150 + 350 ms per frame for 2 people\n";
   return 0;

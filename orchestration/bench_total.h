@@ -32,6 +32,8 @@ struct TotalCaptureErrors {
   double right_hand_mm = 0.0;  ///< 21 right-hand keypoints
   double face_mm = 0.0;        ///< 68 face landmarks
   double skeleton_body_mm = 0.0;  ///< the association's skeleton on the same body joints (fitting's input)
+  double skeleton_wrist_mm = 0.0; ///< the association's skeleton's wrists
+  double skeleton_head_mm = 0.0;  ///< the association's skeleton's nose, eyes and ears
   long person_frames = 0;      ///< fitted people matched to a true person
   long missed_person_frames = 0;  ///< true people with no fitted match
   double stage1_ms_median = 0.0, stage2_ms_median = 0.0;  ///< per person per frame
@@ -48,6 +50,8 @@ struct TotalCaptureRun {
   FittingOptions fitting;
   HandFitMode mode = HandFitMode::kTwoStage;
   int warmup_frames = 5;  ///< first frames left out of the errors (tracks forming)
+  /// Feed the fitted wrists and head back into the tracks (FourDAssociator::RefineJoints).
+  bool refine_extremities = true;
   std::string smpl_out;   ///< when set, writes smpl/000000.json per frame there
   std::string progress;   ///< when set, a progress bar with this label (on a terminal only)
 };
@@ -66,6 +70,7 @@ struct BenchTotalArgs {
   int frames = 100;
   std::string mode = "all";  ///< "all" (the three-way ablation) or one HandFitModeName
   int threads = 1;           ///< 1: per-person timings on one core, as the issue asks
+  bool refine_extremities = true;  ///< TotalCaptureRun::refine_extremities
   std::string smplx_model;   ///< an official SMPL-X .npz (default: the built-in model)
   std::string out;           ///< write SMPL-X JSON per frame (two-stage run)
 };

@@ -122,6 +122,21 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
   MergeDuplicateTracks(observations, updated);
 }
 
+int FourDAssociator::RefineJoints(int id, const Eigen::Matrix3Xd& joints, const std::vector<bool>& refine) {
+  if (joints.cols() != layout_.joint_count() || static_cast<int>(refine.size()) != layout_.joint_count()) {
+    throw std::invalid_argument("FourDAssociator::RefineJoints: " + std::to_string(joints.cols()) + " joints and " +
+                                std::to_string(refine.size()) + " flags for layout " + layout_.name + " of " +
+                                std::to_string(layout_.joint_count()));
+  }
+  for (PersonTrack& track : tracks_) {
+    if (track.id() != id) continue;
+    int refined = 0;
+    for (int j = 0; j < layout_.joint_count(); ++j) refined += refine[j] && track.Refine(j, joints.col(j));
+    return refined;
+  }
+  return 0;
+}
+
 void FourDAssociator::MergeDuplicateTracks(const std::vector<TriangulatedSkeleton>& observed,
                                            const std::vector<bool>& updated) {
   std::vector<bool> merged(tracks_.size(), false);

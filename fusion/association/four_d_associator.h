@@ -54,6 +54,13 @@ class FourDAssociator {
   const SkeletonLayout& layout() const { return layout_; }
   const AssociationOptions& options() const { return options_; }
 
+  /// Feeds the fitted bodies back into the tracks (Zhang et al., ICCV 2021, Section 6):
+  /// `joints` (3 x layout joints, world metres) replace the latest estimates of person `id`
+  /// for the joints flagged in `refine` (e.g. the wrists where hands were fitted, the head
+  /// where the face was), which were seen in the latest Process call. Returns how many
+  /// joints were replaced (0 for an unknown id).
+  int RefineJoints(int id, const Eigen::Matrix3Xd& joints, const std::vector<bool>& refine);
+
  private:
   /// Triangulates and updates the tracked people; marks their inlier candidates as used.
   void UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,

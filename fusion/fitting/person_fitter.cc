@@ -295,6 +295,7 @@ void PersonFitter::RunStage2(const PersonFitInput& input, const BodyModelParams&
     AddPointResiduals(&problem, &total_state_, points, &cameras_[part->view], targets, weights, options_.huber_pixels);
     used.insert(used.end(), points.begin(), points.end());
     ++(face ? result->face_views : result->hand_views);
+    if (part->part == BodyPart::kLeftHand) ++result->left_hand_views;
   }
   if (result->hand_views + result->face_views == 0) return;  // nothing beyond stage 1 to fit
 

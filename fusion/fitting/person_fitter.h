@@ -36,7 +36,8 @@ struct PersonFitResult {
   double stage1_ms = 0.0;
   double stage2_ms = 0.0;
   double final_cost = 0.0;   ///< Ceres cost at the end of the last stage run
-  int hand_views = 0;        ///< hand observations used in stage 2
+  int hand_views = 0;        ///< hand observations used in stage 2 (both sides)
+  int left_hand_views = 0;   ///< of those, left hands
   int face_views = 0;        ///< face observations used in stage 2
 };
 

@@ -40,7 +40,7 @@ std::vector<FittedBody> TotalFitter::Fit(const std::vector<Skeleton3D>& skeleton
     for (int i = next++; i < n; i = next++) {
       try {
         const PersonFitResult r = fitter->Fit(inputs[i]);
-        out[i] = {skeletons[i].id, r.params, r.stage1_ms, r.stage2_ms, r.hand_views, r.face_views};
+        out[i] = {skeletons[i].id, r.params, r.stage1_ms, r.stage2_ms, r.hand_views, r.left_hand_views, r.face_views};
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -59,6 +59,19 @@ std::vector<FittedBody> TotalFitter::Fit(const std::vector<Skeleton3D>& skeleton
     it = frame_ - it->second.last_frame > forget_after_frames ? previous_.erase(it) : std::next(it);
   }
   return out;
+}
+
+std::pair<Eigen::Matrix3Xd, std::vector<bool>> RefinedExtremities(const BodyModel& model, const FittedBody& body) {
+  const std::vector<ModelPoint>& body25 = model.keypoints().body25;
+  if (body25.size() != 25) throw std::invalid_argument("RefinedExtremities: model " + model.name() + " has no BODY_25 keypoints");
+  std::vector<bool> refine(25, false);
+  // BODY_25: 4 right wrist, 7 left wrist; 0 nose, 15-18 eyes and ears.
+  refine[7] = body.left_hand_views > 0;
+  refine[4] = body.hand_views > body.left_hand_views;
+  if (body.face_views > 0) {
+    for (int j : {0, 15, 16, 17, 18}) refine[j] = true;
+  }
+  return {model.Points(body.params, body25), refine};
 }
 
 }  // namespace tcap

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "common/body_model/body_model.h"
@@ -21,9 +22,18 @@ struct FittedBody {
   BodyModelParams params;
   double stage1_ms = 0.0;
   double stage2_ms = 0.0;
-  int hand_views = 0;
-  int face_views = 0;
+  int hand_views = 0;       ///< hand observations stage 2 used (both sides)
+  int left_hand_views = 0;  ///< of those, left hands
+  int face_views = 0;       ///< face observations stage 2 used
 };
+
+/// The fitted body's BODY_25 keypoints (3 x 25, world metres) and which of them the hands
+/// and face made better than the skeleton they were fitted to: a wrist where that hand's
+/// keypoints were fitted, nose, eyes and ears where the face was. What
+/// FourDAssociator::RefineJoints takes (Zhang et al., ICCV 2021, Section 6: the fitted
+/// hands and head refine the body skeleton's extremities).
+/// @throws std::invalid_argument for a model without BODY_25 keypoints.
+std::pair<Eigen::Matrix3Xd, std::vector<bool>> RefinedExtremities(const BodyModel& model, const FittedBody& body);
 
 /// Fits the people of successive frames. Not thread-safe itself; it runs its own worker
 /// threads, one PersonFitter each.

@@ -27,6 +27,11 @@ class OneEuroFilter {
   void Reset() { initialized_ = false; }
   /// Filters one sample taken `dt` seconds after the previous one and returns the estimate.
   Eigen::Vector3d Filter(const Eigen::Vector3d& x, double dt, const OneEuroOptions& options);
+  /// Replaces the latest estimate by a better one of the same instant (its derivative is
+  /// kept), so the next sample is smoothed against it. No effect before the first sample.
+  void Correct(const Eigen::Vector3d& x) {
+    if (initialized_) x_ = x;
+  }
 
  private:
   bool initialized_ = false;

@@ -95,6 +95,16 @@ void PersonTrack::MergeFragment(const TriangulatedSkeleton& fragment) {
   }
 }
 
+bool PersonTrack::Refine(int joint, const Eigen::Vector3d& position) {
+  if (joint < 0 || joint >= static_cast<int>(joint_age_.size()) || joint_age_[joint] != 0 || missed_frames_ != 0 ||
+      !position.allFinite()) {
+    return false;
+  }
+  position_.col(joint) = position;
+  filters_[joint].Correct(position);
+  return true;
+}
+
 int PersonTrack::SharedJoints(const TriangulatedSkeleton& other) const {
   int shared = 0;
   for (size_t j = 0; j < joint_age_.size(); ++j) shared += Knows(static_cast<int>(j)) && other.valid[j];

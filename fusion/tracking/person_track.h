@@ -38,6 +38,11 @@ class PersonTrack {
   const BoneLengths& bones() const { return bones_; }
   /// Learns bone lengths from this frame's joints seen in two or more views.
   void RecordBones(const TriangulatedSkeleton& observed);
+  /// Replaces this frame's estimate of `joint` by a better one of the same instant (the
+  /// fitted body's wrist or head, from the hands and face; Zhang et al., ICCV 2021,
+  /// Section 6): the next prediction and smoothing start from it. Only for a joint seen
+  /// this frame; returns whether it was applied.
+  bool Refine(int joint, const Eigen::Vector3d& position);
   /// Records a frame without enough evidence for the person.
   void MarkMissed();
   /// The person's skeleton: confidence = triangulation quality for joints seen this frame,

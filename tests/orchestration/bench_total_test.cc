@@ -42,6 +42,23 @@ TEST(BenchTotal, TwoStageHandFitBeatsRegressionOnlyAndKeypointsOnly) {
   }
 }
 
+// Feedback (Section 6): the fitted hands and face place the wrists and head better than
+// body detections alone; fed back into the tracks they refine the skeleton's extremities.
+TEST(BenchTotal, FittedHandsAndHeadRefineTheSkeletonsExtremities) {
+  TotalCaptureRun run;
+  run.world.scenario = "interaction";
+  run.world.frame_count = 40;
+  run.fitting.threads = 1;
+  run.refine_extremities = false;
+  const TotalCaptureErrors plain = RunTotalCapture(BuiltinBodyModel(), run);
+  run.refine_extremities = true;
+  const TotalCaptureErrors refined = RunTotalCapture(BuiltinBodyModel(), run);
+  EXPECT_LT(refined.skeleton_wrist_mm, plain.skeleton_wrist_mm);
+  EXPECT_LT(refined.skeleton_head_mm, plain.skeleton_head_mm);
+  EXPECT_LT(refined.skeleton_body_mm, plain.skeleton_body_mm + 0.2);  // the rest no worse
+  EXPECT_EQ(refined.missed_person_frames, 0);
+}
+
 TEST(BenchTotal, PrintsTheTableAndRejectsBadArguments) {
   BenchTotalArgs args;
   args.frames = 8;

@@ -105,6 +105,26 @@ TEST(UnitPersonTrack, SmoothedFirstUpdatePassesThrough) {
   EXPECT_LT(moved, 0.2);
 }
 
+TEST(UnitPersonTrack, RefineReplacesAJointSeenThisFrameAndSmoothsFromIt) {
+  AssociationOptions o = Options();
+  o.smoothing = true;
+  PersonTrack track(0, Body25Layout(), o);
+  const Eigen::Matrix3Xd X = unit::Person(1.0, 1.0);
+  track.Update(Observed(X, AllBut({kNose})), o);
+  const Eigen::Vector3d better = X.col(kRWrist) + Eigen::Vector3d(0.0, 0.03, 0.0);
+  EXPECT_TRUE(track.Refine(kRWrist, better));
+  EXPECT_LT((track.Position(kRWrist) - better).norm(), 1e-12);
+  EXPECT_FALSE(track.Refine(kNose, X.col(kNose)));  // not seen this frame
+  EXPECT_FALSE(track.Refine(kRWrist, Eigen::Vector3d(NAN, 0, 0)));
+  // The next observation is smoothed against the refined estimate, not the replaced one.
+  track.Update(Observed(X, AllBut({kNose})), o);
+  const double y = track.Position(kRWrist).y() - X(1, kRWrist);
+  EXPECT_GT(y, 0.0);
+  EXPECT_LT(y, 0.03);
+  track.MarkMissed();
+  EXPECT_FALSE(track.Refine(kRWrist, better));  // a missed frame has nothing to refine
+}
+
 TEST(UnitPersonTrack, AHeldJointHasHalfConfidenceWhileHeld) {
   const AssociationOptions o = Options();  // joint_hold_frames = 2
   PersonTrack track(0, Body25Layout(), o);
