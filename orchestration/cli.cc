@@ -4,12 +4,14 @@
 #include <iostream>
 
 #include "orchestration/bench_association.h"
+#include "orchestration/bench_detectors.h"
 #include "orchestration/bench_feedback.h"
 #include "orchestration/bench_hands.h"
 #include "orchestration/bench_interaction.h"
 #include "orchestration/bench_total.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/dds_args.h"
+#include "orchestration/detect_command.h"
 #include "orchestration/eval_shelf.h"
 #include "orchestration/cluster_render.h"
 #include "orchestration/cluster_run.h"
@@ -106,6 +108,8 @@ int RunCli(int argc, char** argv) {
   bench_total->add_option("--smplx-model", total.smplx_model, "An official SMPL-X .npz instead of the built-in model")
       ->check(CLI::ExistingFile);
   bench_total->add_option("--out", total.out, "Write the two-stage fit as <out>/smpl/000000.json ...");
+  bench_total->add_flag("!--no-refine", total.refine_extremities,
+                        "Do not feed the fitted wrists and head back into the tracked skeletons");
   BenchFeedbackArgs feedback_bench;
   CLI::App* bench_feedback = bench_cmd->add_subcommand(
       "feedback", "Per-frame cost of the feedback masks: posing, rendering, distance transforms, encoding");
@@ -138,6 +142,28 @@ int RunCli(int argc, char** argv) {
   bench_transport->add_option("--ddsperf-seconds", transport.ddsperf_seconds,
                               "Length of each ddsperf ping-pong (s, 0: skip; statistics start after 2 s)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+
+  BenchDetectorsArgs detectors_bench;
+  CLI::App* bench_detectors = bench_cmd->add_subcommand(
+      "detectors", "Per-view edge latency of the real networks (2 people: body, 4 hands, 2 faces) per network");
+  bench_detectors->add_option("--repeats", detectors_bench.repeats, "Timed runs per configuration (median)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  bench_detectors->add_option("--image", detectors_bench.image, "A photo instead of the built-in two-person crop")
+      ->check(CLI::ExistingFile);
+  bench_detectors->add_option("--models", detectors_bench.models, "Model folder")->capture_default_str();
+
+  DetectArgs detect;
+  CLI::App* detect_cmd = app.add_subcommand("detect", "Run the edge networks on one image and draw what they find");
+  detect_cmd->add_option("IMAGE", detect.image, "The photo")->required();
+  detect_cmd->add_option("--out", detect.out, "Overlay PNG to write")->required();
+  detect_cmd->add_option("--models", detect.models, "Model folder (tcap models import)")->capture_default_str();
+  detect_cmd->add_option("--body", detect.body, "MoveNet input")->check(CLI::IsMember({"256", "384x640"}))
+      ->capture_default_str();
+  detect_cmd->add_option("--hands", detect.hands, "Hand landmark network")->check(CLI::IsMember({"full", "lite"}))
+      ->capture_default_str();
+  detect_cmd->add_flag("!--no-rotation", detect.rotation_pass, "Skip the hand network's turned second pass");
+  detect_cmd->add_flag("!--no-faces", detect.faces, "Skip the dlib face backend");
+  detect_cmd->add_option("--json", detect.json, "Also write the detections as JSON");
 
   ClusterRunArgs cluster;
   CLI::App* cluster_cmd = app.add_subcommand("cluster", "Run a whole rig on this machine from its cluster config");
@@ -172,6 +198,8 @@ int RunCli(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (monitor_cmd->parsed()) return RunMonitor(monitor, std::cout, std::cerr);
+  if (detect_cmd->parsed()) return RunDetect(detect, std::cout, std::cerr);
+  if (bench_detectors->parsed()) return RunBenchDetectors(detectors_bench, std::cout, std::cerr);
   if (import_cmd->parsed()) return RunModelsImport(models_import, std::cout, std::cerr);
   if (render_cmd->parsed()) {
     if (!compose && !kubernetes) {

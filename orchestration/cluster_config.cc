@@ -92,6 +92,21 @@ void ReadPartsAndFit(const ConfigReader& r, const YAML::Node& root, ClusterConfi
     r.Fail("skeleton_deadline_ms", "must be in [0, 10000] (ms)");
 }
 
+/// `detectors: {body, hand, models}`.
+void ReadDetectors(const ConfigReader& r, const YAML::Node& d, ClusterConfig* c) {
+  if (!d.IsMap()) r.Fail("detectors", "expected {body: 256|384x640, hand: full|lite, models: DIR}");
+  for (const auto& kv : d)
+    if (const std::string key = kv.first.as<std::string>(); key != "body" && key != "hand" && key != "models")
+      r.Fail("detectors." + key, "unknown key (expected body, hand or models)");
+  DetectorsConfig& k = c->detectors;
+  k.body = r.Get<std::string>(d, "body", "detectors.", k.body);
+  if (k.body != "256" && k.body != "384x640")
+    r.Fail("detectors.body", "expected 256 or 384x640 (MoveNet MultiPose input), found '" + k.body + "'");
+  k.hand = r.Get<std::string>(d, "hand", "detectors.", k.hand);
+  if (k.hand != "full" && k.hand != "lite") r.Fail("detectors.hand", "expected full or lite, found '" + k.hand + "'");
+  k.models = r.Resolve(r.Get<std::string>(d, "models", "detectors.", k.models));
+}
+
 }  // namespace
 
 ClusterConfig LoadClusterConfig(const std::string& path) {
@@ -105,12 +120,13 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   }
   const ConfigReader r(path);
   if (!root.IsMap()) r.Fail("(top level)", "expected a mapping with name, rig, cameras, fusion, dds");
-  static const std::set<std::string> kKeys = {"name",  "fps",  "frames", "rig",   "cameras",
-                                              "fusion", "dds", "image",  "fit",   "parts", "skeleton_deadline_ms"};
+  static const std::set<std::string> kKeys = {"name", "fps",   "frames", "rig",   "cameras",
+                                              "fusion", "dds", "image",  "fit",   "parts",
+                                              "skeleton_deadline_ms", "detectors"};
   for (const auto& kv : root)
     if (!kKeys.count(kv.first.as<std::string>()))
       r.Fail(kv.first.as<std::string>(), "unknown key (expected one of name, fps, frames, rig, cameras, fusion, dds, "
-                                         "image, fit, parts, skeleton_deadline_ms)");
+                                         "image, fit, parts, skeleton_deadline_ms, detectors)");
 
   ClusterConfig c;
   c.name = r.Get<std::string>(root, "name", "", "");
@@ -154,15 +170,26 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     if (source && source["replay"]) {
       node.source.kind = CameraSourceConfig::Kind::kReplay;
       node.source.detections = r.Resolve(r.Get<std::string>(source, "replay", where + "source.", ""));
+    } else if (source && (source["video"] || source["images"])) {
+      const bool video = static_cast<bool>(source["video"]);
+      node.source.kind = video ? CameraSourceConfig::Kind::kVideo : CameraSourceConfig::Kind::kImages;
+      node.source.frames = r.Resolve(r.Get<std::string>(source, video ? "video" : "images", where + "source.", ""));
+      if (node.source.frames.empty())
+        r.Fail(where + "source." + (video ? "video" : "images"), video ? "expected a video file" : "expected a folder");
     } else if (source && source["synthetic"]) {
       node.source.kind = CameraSourceConfig::Kind::kSynthetic;
     } else if (source) {
-      r.Fail(where + "source", "expected {replay: FOLDER} or {synthetic: true}");
+      r.Fail(where + "source", "expected {replay: FOLDER}, {video: FILE}, {images: FOLDER} or {synthetic: true}");
     } else if (!c.SyntheticWorld()) {
-      r.Fail(where + "source", "missing: a camera of a calibrated rig needs {replay: FOLDER}");
+      r.Fail(where + "source", "missing: a camera of a calibrated rig needs {replay: FOLDER}, {video: FILE} or "
+                               "{images: FOLDER}");
     }
-    if (c.SyntheticWorld() && node.source.kind == CameraSourceConfig::Kind::kReplay)
+    if (c.SyntheticWorld() && node.source.kind != CameraSourceConfig::Kind::kSynthetic)
       r.Fail(where + "source", "a synthetic rig's cameras take synthetic sources");
+    // The body detector's COCO17 and the recordings' BODY25 cannot meet in one fusion.
+    if (!c.cameras.empty() && node.source.FromFrames() != c.cameras.front().source.FromFrames())
+      r.Fail(where + "source", "mixes recorded detections (BODY25) with camera frames (COCO17): give every camera "
+                               "the same kind of source");
     c.cameras.push_back(node);
   }
   const int world_cameras = c.synthetic_total ? c.synthetic_total_rig.cameras : c.synthetic_rig.cameras;
@@ -185,7 +212,10 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
     if (!(c.deadline_ms >= 0)) r.Fail("fusion.deadline_ms", "must be >= 0");
   }
+  if (const YAML::Node detectors = root["detectors"]) ReadDetectors(r, detectors, &c);
   ReadPartsAndFit(r, root, &c);
+  if (c.fit && c.FromFrames())
+    r.Fail("fit", "the SMPL-X fit reads BODY25 skeletons; edges on camera frames send COCO17: use fit: false");
   if (const YAML::Node dds = root["dds"]) {
     c.dds_domain = r.Get<int>(dds, "domain", "dds.", c.dds_domain);
     c.dds_config = r.Get<std::string>(dds, "config", "dds.", c.dds_config);

@@ -12,9 +12,24 @@ namespace tcap {
 
 /// Where an edge's frames come from.
 struct CameraSourceConfig {
-  enum class Kind { kReplay, kSynthetic };
+  /// kVideo and kImages run the body detector on the camera's frames (tcap-edge --video /
+  /// --images; COCO17 detections, so fusion runs with --layout COCO17).
+  enum class Kind { kReplay, kSynthetic, kVideo, kImages };
   Kind kind = Kind::kSynthetic;
   std::string detections;  ///< kReplay: a detection folder (as for `tcap replay`)
+  std::string frames;      ///< kVideo: a video file; kImages: an image folder or printf pattern
+
+  bool FromFrames() const { return kind == Kind::kVideo || kind == Kind::kImages; }
+};
+
+/// `detectors: {body: 256|384x640, hand: full|lite, models: DIR}`: the backends of edges
+/// whose source is a camera's frames (video or images).
+struct DetectorsConfig {
+  std::string body = "256";  ///< MoveNet MultiPose input (tcap-edge --body-model)
+  /// The hand landmark model (handlandmark-full or -lite) for the part stage on camera
+  /// frames; validated now, passed on once that stage runs on real frames.
+  std::string hand = "full";
+  std::string models;        ///< tcap models import's folder (tcap-edge --models); empty: the edge's default
 };
 
 /// One camera and its edge node.
@@ -52,6 +67,9 @@ struct ClusterConfig {
   bool synthetic_total = false;  ///< the rig is the synthetic total world below
   SyntheticTotalRigConfig synthetic_total_rig;
   std::vector<CameraNodeConfig> cameras;
+  DetectorsConfig detectors;
+  /// Whether the edges detect on camera frames (every camera's source is video or images).
+  bool FromFrames() const { return !cameras.empty() && cameras.front().source.FromFrames(); }
   std::string fusion_host = "localhost";
   double deadline_ms = 40.0;     ///< fusion frame-assembly deadline
   /// `fit:` (top level) or `fusion.fit:`: fusion fits SMPL-X bodies with the edges' hand and

@@ -69,6 +69,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
+  if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", "COCO17"});
   for (auto& f : CommonFlags(c, frames)) fusion.argv.push_back(f);
   specs.push_back(std::move(fusion));
 
@@ -80,6 +81,12 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
     if (frames > 0) edge.argv.insert(edge.argv.end(), {"--last-frame", std::to_string(frames - 1)});
     if (cam.source.kind == CameraSourceConfig::Kind::kReplay)
       edge.argv.insert(edge.argv.end(), {"--detections", cam.source.detections});
+    if (cam.source.FromFrames()) {
+      const bool video = cam.source.kind == CameraSourceConfig::Kind::kVideo;
+      edge.argv.insert(edge.argv.end(),
+                       {video ? "--video" : "--images", cam.source.frames, "--body-model", c.detectors.body});
+      if (!c.detectors.models.empty()) edge.argv.insert(edge.argv.end(), {"--models", c.detectors.models});
+    }
     if (c.parts != "off")
       edge.argv.insert(edge.argv.end(),
                        {"--parts", c.parts, "--skeleton-deadline-ms", fmt::format("{}", c.skeleton_deadline_ms)});
@@ -109,9 +116,10 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
     config.dds_peers.clear();
   }
 
-  // Edges start their frame clocks together, a few seconds out, once everyone is up.
+  // Edges start their frame clocks together, a few seconds out, once everyone is up (an
+  // edge loads OpenCV's video stack, ~0.7 s of dynamic linking, and its networks first).
   const long long start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 (std::chrono::system_clock::now() + std::chrono::seconds(3)).time_since_epoch())
+                                 (std::chrono::system_clock::now() + std::chrono::seconds(6)).time_since_epoch())
                                  .count();
   Supervisor supervisor;
   const std::atomic<bool>& stop = StopOnSignals();

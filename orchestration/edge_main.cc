@@ -11,6 +11,16 @@ int main(int argc, char** argv) {
   app.add_option("--calibration", args.calibration, "Calibration file (with --detections)")->check(CLI::ExistingFile);
   app.add_option("--detections", args.detections, "Recorded detections folder (as for tcap replay)")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--video", args.video, "The camera's video file, run through the body detector (with --calibration)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--images", args.images, "The camera's image folder or printf pattern, run through the body detector");
+  app.add_option("--device", args.device, "The camera's capture device number, run through the body detector")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--models", args.models, "With --video, --images or --device: the folder tcap models import wrote")
+      ->capture_default_str();
+  app.add_option("--body-model", args.body_model, "MoveNet MultiPose input size: 256, or 384x640 for 16:9 frames")
+      ->check(CLI::IsMember({"256", "384x640"}))
+      ->capture_default_str();
   app.add_option("--fps", args.fps, "Publishing rate (Hz)")->capture_default_str();
   app.add_option("--first-frame", args.first_frame, "First frame")->capture_default_str();
   app.add_option("--last-frame", args.last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();
@@ -36,8 +46,11 @@ int main(int argc, char** argv) {
                  "With --use-masks: write each received mask as OpenEXR to DIR/<frame>_<camera index>.exr");
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
-  if (!args.synthetic.enabled() && !args.total.enabled() && (args.calibration.empty() || args.detections.empty())) {
-    std::cerr << "tcap-edge: give --calibration and --detections, --synthetic-cameras N or --synthetic-total SCENARIO\n";
+  const bool camera_input = !args.video.empty() || !args.images.empty() || args.device >= 0;
+  if (!args.synthetic.enabled() && !args.total.enabled() &&
+      (args.calibration.empty() || (args.detections.empty() && !camera_input))) {
+    std::cerr << "tcap-edge: give --calibration with --detections, --video, --images or --device; "
+                 "--synthetic-cameras N or --synthetic-total SCENARIO\n";
     return 2;
   }
   return tcap::RunEdgeCommand(args, std::cout, std::cerr);

@@ -10,6 +10,10 @@ int main(int argc, char** argv) {
   CLI::App app{"tcap-fusion: assembles frames from every camera over DDS and tracks people in 3D"};
   app.add_option("--calibration", args.calibration, "Calibration file")->check(CLI::ExistingFile);
   app.add_option("--out", args.out, "Output folder (keypoints3d/NNNNNN.json)");
+  app.add_option("--layout", args.layout,
+                 "Joint layout the edges send: BODY25 (recorded, synthetic) or COCO17 (edges on camera frames)")
+      ->check(CLI::IsMember({"BODY25", "COCO17"}))
+      ->capture_default_str();
   app.add_option("--frames", args.frames, "Stop after this many frames (-1: until the edges fall silent)")
       ->capture_default_str();
   app.add_option("--deadline-ms", args.deadline_ms, "Frame assembly deadline (ms)")->capture_default_str();

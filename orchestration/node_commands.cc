@@ -10,48 +10,16 @@
 
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
-#include "edge/node/edge_node.h"
-#include "fusion/feedback/mask_exr.h"
-#include "fusion/feedback/mask_message.h"
 #include "fusion/node/fusion_node.h"
 
 namespace tcap {
-namespace {
-
 /// Writes `summary` to `path` when one was asked for.
-void WriteSummary(const std::string& path, const nlohmann::json& summary) {
+void WriteNodeSummary(const std::string& path, const nlohmann::json& summary) {
   if (path.empty()) return;
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write the summary to " + path);
   out << summary.dump(2) << "\n";
 }
-
-}  // namespace
-
-namespace {
-
-/// The edge's MaskApplier: the map of each received mask rebuilt once (OccupancyFromMask)
-/// and attached to every frame it serves; with `dump_dir`, each new mask written as EXR.
-MaskApplier OccupancyApplier(std::string dump_dir) {
-  struct Cache {
-    std::optional<uint64_t> frame;
-    OccupancyMap map;
-  };
-  auto cache = std::make_shared<Cache>();
-  if (!dump_dir.empty()) std::filesystem::create_directories(dump_dir);
-  return [cache, dump_dir](const dds::MaskMessage& mask, ViewDetections* view) {
-    if (cache->frame != mask.header.frame_id) {
-      cache->map = OccupancyFromMask(mask);
-      cache->frame = mask.header.frame_id;
-      if (!dump_dir.empty())
-        WriteMaskExr(MaskExrPath(dump_dir, static_cast<int64_t>(mask.header.frame_id), mask.header.camera_id),
-                     cache->map);
-    }
-    AttachOccupancy(cache->map, view);
-  };
-}
-
-}  // namespace
 
 void AddSyntheticRigFlags(CLI::App& app, SyntheticRigArgs* args) {
   app.add_option("--synthetic-cameras", args->cameras, "Use the synthetic world with this many cameras as the rig");
@@ -74,100 +42,6 @@ SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRi
   return total;
 }
 
-int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
-  try {
-    SyntheticRigArgs synthetic = args.synthetic;
-    synthetic.fps = args.fps;
-    const std::optional<PartMode> part_mode = ParsePartMode(args.parts);
-    if (!part_mode) {
-      err << "tcap-edge: --parts must be off, sync or pipelined, not '" << args.parts << "'\n";
-      return 2;
-    }
-    const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
-    std::unique_ptr<SyntheticTotalSource> total_source;
-    if (*part_mode != PartMode::kOff && !total.enabled()) {
-      err << "tcap-edge: --parts needs a part source; only --synthetic-total provides one\n";
-      return 2;
-    }
-    std::vector<Camera> cameras;
-    if (total.enabled()) cameras = SyntheticTotalCameras(total);
-    else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
-    int index = -1;
-    for (size_t c = 0; c < cameras.size(); ++c)
-      if (cameras[c].name() == args.camera) index = static_cast<int>(c);
-    if (index < 0) {
-      err << "tcap-edge: camera '" << args.camera << "' is not in the rig ("
-          << (synthetic.enabled() || total.enabled() ? "synthetic" : args.calibration) << ")\n";
-      return 2;
-    }
-    std::vector<ViewDetections> frames;
-    if (total.enabled()) {
-      total_source = std::make_unique<SyntheticTotalSource>(total, index);
-      frames = total_source->detections();
-    } else if (synthetic.enabled()) {
-      frames = SyntheticCameraFrames(synthetic, index);
-    } else {
-      std::vector<FrameDetections> all = LoadDetectionSequence(args.detections, cameras);
-      frames.reserve(all.size());
-      for (FrameDetections& f : all) frames.push_back(std::move(f[index]));
-    }
-    EdgeNodeOptions options;
-    options.camera_index = index;
-    options.fps = args.fps;
-    options.first_frame = args.first_frame;
-    options.last_frame = args.last_frame;
-    options.start_wall_ns = args.start_wall_ns;
-    options.dds = ParticipantFrom(args.dds);
-    options.parts = *part_mode;
-    options.skeleton_deadline_ms = args.skeleton_deadline_ms;
-    if (!args.dump_masks.empty() && !args.use_masks) {
-      err << "tcap-edge: --dump-masks needs --use-masks\n";
-      return 2;
-    }
-    if (args.use_masks) options.apply_mask = OccupancyApplier(args.dump_masks);
-    options.mask_max_age = args.mask_max_age;
-    std::unique_ptr<PartSource> part_source;
-    if (*part_mode != PartMode::kOff) part_source = std::move(total_source);
-    EdgeNode node(options, cameras[index], std::move(frames), std::move(part_source));
-    const EdgeRunSummary s = node.Run(StopOnSignals());
-    out << fmt::format("tcap-edge {}: published {} samples, dropped {}, publish p50 {:.3f} ms max {:.3f} ms, "
-                       "{} skeleton samples received\n",
-                       args.camera, s.published, s.dropped, s.publish_p50_ms, s.publish_max_ms, s.skeletons_received);
-    if (*part_mode != PartMode::kOff)
-      out << fmt::format("tcap-edge {}: parts {}: {} parts in {} frames bootstrapped, {} late skeletons, "
-                         "bootstrap p50 {:.3f} ms max {:.3f} ms, skeleton wait p50 {:.3f} ms max {:.3f} ms\n",
-                         args.camera, args.parts, s.parts_published, s.frames_bootstrapped, s.late_skeletons,
-                         s.bootstrap_p50_ms, s.bootstrap_max_ms, s.skeleton_wait_p50_ms, s.skeleton_wait_max_ms);
-    if (args.use_masks)
-      out << fmt::format("tcap-edge {}: masks: {} received, {} malformed, {} frames with priors, {} without\n",
-                         args.camera, s.masks_received, s.malformed_masks, s.frames_with_mask, s.frames_without_mask);
-    WriteSummary(args.summary, {{"camera", args.camera},
-                                {"published", s.published},
-                                {"dropped", s.dropped},
-                                {"publish_p50_ms", s.publish_p50_ms},
-                                {"publish_max_ms", s.publish_max_ms},
-                                {"skeletons_received", s.skeletons_received},
-                                {"masks_received", s.masks_received},
-                                {"malformed_masks", s.malformed_masks},
-                                {"frames_with_mask", s.frames_with_mask},
-                                {"frames_without_mask", s.frames_without_mask},
-                                {"malformed_skeletons", s.malformed_skeletons},
-                                {"parts_mode", args.parts},
-                                {"parts_published", s.parts_published},
-                                {"part_samples", s.part_samples},
-                                {"frames_bootstrapped", s.frames_bootstrapped},
-                                {"late_skeletons", s.late_skeletons},
-                                {"bootstrap_p50_ms", s.bootstrap_p50_ms},
-                                {"bootstrap_max_ms", s.bootstrap_max_ms},
-                                {"skeleton_wait_p50_ms", s.skeleton_wait_p50_ms},
-                                {"skeleton_wait_max_ms", s.skeleton_wait_max_ms}});
-    return 0;
-  } catch (const std::exception& e) {
-    err << "tcap-edge: " << e.what() << "\n";
-    return 2;
-  }
-}
-
 int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& err) {
   try {
     SyntheticRigArgs synthetic = args.synthetic;
@@ -177,6 +51,7 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     if (total.enabled()) cameras = SyntheticTotalCameras(total);
     else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
     FusionNodeOptions options;
+    options.layout = args.layout;
     options.fit = args.fit;
     options.feedback = args.feedback;
     options.dump_masks = args.dump_masks;
@@ -239,7 +114,7 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                                     {"late", s.cameras[c].late},
                                     {"missing", s.cameras[c].missing},
                                     {"rejected", s.cameras[c].rejected}});
-    WriteSummary(args.summary, summary);
+    WriteNodeSummary(args.summary, summary);
     return 0;
   } catch (const std::exception& e) {
     err << "tcap-fusion: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <ostream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "orchestration/dds_args.h"
@@ -16,6 +17,13 @@ struct EdgeArgs {
   std::string camera;       ///< camera name in the calibration
   std::string calibration;
   std::string detections;   ///< the replay source: a detection folder as for `tcap replay`
+  /// Instead of recorded detections: the camera's frames (with --calibration) through the
+  /// MoveNet body backend (COCO17 detections; fusion needs --layout COCO17). One of these.
+  std::string video;        ///< a video file
+  std::string images;       ///< a folder of images (or a printf pattern)
+  int device = -1;          ///< a capture device number (-1: none)
+  std::string models = "build/models";  ///< the folder tcap models import wrote
+  std::string body_model = "256";  ///< MoveNet input: "256" or "384x640" (16:9 frames)
   double fps = 25.0;
   int first_frame = 0, last_frame = -1;
   long long start_wall_ns = 0;  ///< common capture time of the first frame (0: now)
@@ -40,6 +48,7 @@ struct EdgeArgs {
 struct FusionArgs {
   std::string calibration;
   std::string out;
+  std::string layout = "BODY25";  ///< the edges' joint layout (FusionNodeOptions::layout)
   long long frames = -1;     ///< stop after this many frames (-1: until the edges fall silent)
   double deadline_ms = 40;   ///< frame assembly deadline
   double idle_timeout_s = 5;
@@ -64,6 +73,10 @@ void AddSyntheticTotalFlag(CLI::App& app, SyntheticTotalArgs* args);
 SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRigArgs& rig, double fps);
 
 /// Runs an edge node until its source ends or SIGINT/SIGTERM. Returns the exit code (2 on bad input).
+/// Writes a node's run summary as JSON to `path` when one was asked for (empty: nothing).
+/// @throws std::runtime_error when the file cannot be written.
+void WriteNodeSummary(const std::string& path, const nlohmann::json& summary);
+
 int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err);
 /// Runs the fusion node until `frames` frames are done, the edges fall silent, or
 /// SIGINT/SIGTERM; prints a per-camera delivery table. Returns the exit code.

@@ -1,6 +1,7 @@
 #include "edge/node/edge_node.h"
 
 #include <chrono>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -30,8 +31,15 @@ void EdgeNodeOptions::Validate() const {
 
 EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames,
                    std::unique_ptr<PartSource> parts)
-    : options_(std::move(options)), camera_(std::move(camera)), frames_(std::move(frames)), parts_(std::move(parts)) {
+    : EdgeNode(std::move(options), std::move(camera), std::make_unique<RecordedDetections>(std::move(frames)),
+               std::move(parts)) {}
+
+EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::unique_ptr<DetectionSource> detections,
+                   std::unique_ptr<PartSource> parts)
+    : options_(std::move(options)), camera_(std::move(camera)), detections_(std::move(detections)),
+      parts_(std::move(parts)) {
   options_.Validate();
+  if (!detections_) throw std::invalid_argument("EdgeNode: no detection source");
   if (options_.parts != PartMode::kOff && !parts_)
     throw std::invalid_argument("EdgeNode: part mode " + std::string(PartModeName(options_.parts)) +
                                 " needs a part source");
@@ -97,8 +105,12 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   calibration_writer.WriteStamped(*calibration);
   detections_writer.WaitForReaders(1, std::chrono::milliseconds(static_cast<int64_t>(options_.wait_for_fusion_s * 1000)));
 
-  const int last = options_.last_frame < 0 ? static_cast<int>(frames_.size()) - 1
-                                           : std::min(options_.last_frame, static_cast<int>(frames_.size()) - 1);
+  // A live source (no frame count) runs until stopped or last_frame.
+  const std::optional<int> count = detections_->FrameCount();
+  const int source_last = count ? *count - 1 : std::numeric_limits<int>::max();
+  const int last = options_.last_frame < 0 ? source_last : std::min(options_.last_frame, source_last);
+  // The part stage associates skeletons with the detections of earlier frames.
+  std::vector<ViewDetections> detected;
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.fps));
   const int64_t period_ns = static_cast<int64_t>(1e9 / options_.fps);
   const int64_t now_ns = dds::WallClockNs();
@@ -118,7 +130,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   // up, so publishing never lags the capture stamps by the sleep's own delay.
   const auto start = Clock::now() + std::chrono::nanoseconds(start_ns - now_ns);
   std::this_thread::sleep_until(start);
-  LatencyWindow publish(1000), bootstrap_latency(1000), skeleton_wait(1000);
+  LatencyWindow publish(1000), detect_latency(1000), bootstrap_latency(1000), skeleton_wait(1000);
   auto next_health = start + std::chrono::seconds(1);
   auto report_health = [&](uint64_t frame_id) {
     dds::HealthReport report;
@@ -130,6 +142,13 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     report.fps = elapsed > 0 ? summary.published / elapsed : 0;
     const LatencySummary s = publish.Summary();
     report.stages.push_back({"publish", s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
+    const LatencySummary d = detect_latency.Summary();
+    report.stages.push_back({"detect", d.p50, d.p90, d.p99, d.max, static_cast<uint32_t>(d.count)});
+    const DetectionSkips skips = detections_->skips();
+    if (skips.failed + skips.wrong_size > 0) {
+      report.counters.push_back({"frames_failed", static_cast<uint64_t>(skips.failed)});
+      report.counters.push_back({"frames_wrong_size", static_cast<uint64_t>(skips.wrong_size)});
+    }
     if (bootstrapping) {
       for (const auto& [name, window] :
            {std::pair{"bootstrap", &bootstrap_latency}, std::pair{"skeleton_wait", &skeleton_wait}}) {
@@ -166,7 +185,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     skeletons.erase(skeletons.begin(), skeletons.lower_bound(static_cast<int64_t>(f) - 2));
     const auto t0 = Clock::now();
     const auto people =
-        EdgePeopleForFrame(options_.parts, camera_, f, skeletons, frames_, options_.association_max_pixels);
+        EdgePeopleForFrame(options_.parts, camera_, f, skeletons, detected, options_.association_max_pixels);
     if (!people) {
       ++summary.late_skeletons;
       return;
@@ -185,15 +204,26 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     bootstrap_latency.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   };
 
+  int last_read = first;
   for (int f = first; f <= last && !stop; ++f) {
     const int k = f - first;
+    last_read = f;
     std::this_thread::sleep_until(start + k * period);
+    const auto detect_start = Clock::now();
+    std::optional<ViewDetections> view = detections_->Detect(f);
+    if (!view) continue;  // counted by the source (skips), said on its log
     const auto t0 = Clock::now();
+    detect_latency.Add(std::chrono::duration<double, std::milli>(t0 - detect_start).count());
+    if (bootstrapping) {
+      if (static_cast<int>(detected.size()) <= f) detected.resize(static_cast<size_t>(f) + 1);
+      detected[static_cast<size_t>(f)] = *view;
+    }
     dds::DetectionsMessage message;
     message.header = header;
     message.header.frame_id = static_cast<uint64_t>(f);
     message.header.capture_time_ns = start_ns + k * period_ns;
-    message.view = frames_[f];
+    message.layout = detections_->layout().name;
+    message.view = *view;
     if (options_.apply_mask) {
       // Whatever arrived so far; a missing or stale mask never holds the frame back.
       take_feedback();
@@ -206,8 +236,8 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
           applied = true;
         } catch (const std::exception&) {
           // A mask the applier cannot use (or a failed dump): this frame goes out without
-          // priors, as frames_[f] (the applier may have touched the copy).
-          message.view = frames_[f];
+          // priors, as detected (the applier may have touched the copy).
+          message.view = *view;
           ++summary.malformed_masks;
           latest_mask.reset();
         }
@@ -226,13 +256,18 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
       next_health += std::chrono::seconds(1);
     }
   }
-  report_health(static_cast<uint64_t>(std::max(last, 0)));
+  report_health(static_cast<uint64_t>(last_read));
   detections_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
   if (bootstrapping) parts_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
   take_feedback();
   const LatencySummary s = publish.Summary();
   summary.publish_p50_ms = s.p50;
   summary.publish_max_ms = s.max;
+  const LatencySummary d = detect_latency.Summary();
+  summary.detect_p50_ms = d.p50;
+  summary.detect_max_ms = d.max;
+  summary.frames_failed = detections_->skips().failed;
+  summary.frames_wrong_size = detections_->skips().wrong_size;
   const LatencySummary b = bootstrap_latency.Summary();
   summary.bootstrap_p50_ms = b.p50;
   summary.bootstrap_max_ms = b.max;

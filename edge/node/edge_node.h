@@ -1,8 +1,9 @@
 #pragma once
 /// @file The edge node: one camera's body detections published over DDS at the camera's
 /// frame rate, with calibration and health, and optionally the hand and face observations
-/// bootstrapped from the skeletons fusion sends back (edge_parts.h). The frame source is
-/// recorded or synthetic detections; the part source an interface (part_source.h).
+/// bootstrapped from the skeletons fusion sends back (edge_parts.h). The detections come
+/// frame by frame from a DetectionSource (edge/camera: a camera's frames through a body
+/// backend, or recorded / synthetic detections); the part source is an interface (part_source.h).
 
 #include <atomic>
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include "common/dds/participant.h"
 #include "common/geometry/camera.h"
 #include "common/skeleton/detections.h"
+#include "edge/camera/detection_source.h"
 #include "edge/bootstrap/bootstrap_options.h"
 #include "edge/node/edge_parts.h"
 #include "edge/node/part_source.h"
@@ -35,7 +37,7 @@ struct EdgeNodeOptions {
   std::string node_id;        ///< defaults to "edge-<camera name>"
   double fps = 25.0;          ///< publishing rate (Hz) of the source
   int first_frame = 0;        ///< first source frame to publish
-  int last_frame = -1;        ///< inclusive; -1 = the source's last frame
+  int last_frame = -1;        ///< inclusive; -1 = the source's last frame (a live source: until stopped)
   /// Wall-clock time (ns since the epoch, dds::WallClockNs) of frame first_frame's capture;
   /// edges replaying one rig get the same value so their frames line up as a synchronised
   /// rig's would. 0: as soon as the fusion node is found. A start already past (an edge
@@ -71,6 +73,11 @@ struct EdgeNodeOptions {
 /// What an edge run did.
 struct EdgeRunSummary {
   int64_t published = 0;       ///< detection samples written
+  /// Frames the detection source had nothing for (DetectionSource::skips: undecodable or
+  /// wrong-size images); nothing is published for them and the run goes on.
+  int64_t frames_failed = 0, frames_wrong_size = 0;
+  /// Per frame with detections: DetectionSource::Detect (read, decode, network), ms.
+  double detect_p50_ms = 0, detect_max_ms = 0;
   int64_t dropped = 0;         ///< samples the transport refused (reliable writer full)
   int64_t skeletons_received = 0;
   int64_t masks_received = 0;  ///< visibility masks for this camera
@@ -101,9 +108,14 @@ struct EdgeRunSummary {
 /// when `stop` becomes true.
 class EdgeNode {
  public:
-  /// `parts` is the part source (required unless options.parts is kOff).
-  /// @throws std::invalid_argument on invalid options, a camera index outside the rig, or
-  /// a part mode without a part source.
+  /// `detections` gives each frame's detections; `parts` is the part source (null unless
+  /// options.parts is set; no default, so that `EdgeNode(options, camera, {})` stays the
+  /// recorded overload's).
+  /// @throws std::invalid_argument on invalid options, a null detection source, or a part
+  /// mode without a part source.
+  EdgeNode(EdgeNodeOptions options, Camera camera, std::unique_ptr<DetectionSource> detections,
+           std::unique_ptr<PartSource> parts);
+  /// Detections computed beforehand, in BODY25 (RecordedDetections).
   EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames,
            std::unique_ptr<PartSource> parts = nullptr);
   EdgeRunSummary Run(const std::atomic<bool>& stop);
@@ -111,7 +123,7 @@ class EdgeNode {
  private:
   EdgeNodeOptions options_;
   Camera camera_;
-  std::vector<ViewDetections> frames_;
+  std::unique_ptr<DetectionSource> detections_;
   std::unique_ptr<PartSource> parts_;
 };
 

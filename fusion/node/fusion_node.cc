@@ -18,6 +18,7 @@
 #include "common/io/keypoints3d_io.h"
 #include "common/metrics/latency.h"
 #include "common/recording/recording_writer.h"
+#include "common/skeleton/layout.h"
 #include "fusion/association/four_d_associator.h"
 #include "fusion/feedback/mask_exr.h"
 #include "fusion/feedback/mask_message.h"
@@ -28,6 +29,10 @@
 namespace tcap {
 
 void FusionNodeOptions::Validate() const {
+  const SkeletonLayout* known = FindLayout(layout);
+  if (!known) throw std::invalid_argument("FusionNodeOptions: layout '" + layout + "' is not BODY25, COCO17 or SHELF15");
+  if (fit && known != &Body25Layout())
+    throw std::invalid_argument("FusionNodeOptions: fit needs layout BODY25, not " + layout);
   if (!(idle_timeout_s > 0)) throw std::invalid_argument("FusionNodeOptions: idle_timeout_s must be > 0");
   if (!metrics_address.empty()) MetricsPort(metrics_address);  // throws naming a malformed address
   if (fit && out.empty()) throw std::invalid_argument("FusionNodeOptions: fit needs an output folder (out)");
@@ -70,7 +75,7 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     health_reader.emplace(participant, health_topic);
   }
 
-  const SkeletonLayout& layout = Body25Layout();
+  const SkeletonLayout& layout = *FindLayout(options_.layout);
   FrameAssembler assembler(options_.assembly, layout);
   FourDAssociator associator(cameras_, layout, options_.association);
   std::filesystem::path folder;
@@ -208,6 +213,7 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     for (AssembledFrame& frame : frames) {
       const auto t0 = Clock::now();
       dds::SkeletonsMessage message;
+      message.layout = layout.name;
       message.persons = associator.Process(frame.views);
       processing.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       if (!folder.empty())
@@ -247,6 +253,8 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     detections_reader.Take([&](const tcap_BodyDetections& sample, const dds_sample_info_t&) {
       try {
         dds::DetectionsMessage message = dds::FromWire(sample);
+        // An edge of another backend (or a mis-set rig): its joints are not this layout's.
+        if (FindLayout(message.layout) != &layout) throw dds::MalformedSample("detections in layout " + message.layout);
         const int64_t capture_ns = message.header.capture_time_ns;
         const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
         const int camera = message.header.camera_id;

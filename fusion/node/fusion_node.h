@@ -20,6 +20,11 @@ namespace tcap {
 /// Options of FusionNode.
 struct FusionNodeOptions {
   std::string node_id = "fusion";
+  /// The joint layout the edges send (FindLayout name): BODY25 for the recorded and
+  /// synthetic rigs, COCO17 for edges running the MoveNet backend on camera frames
+  /// (association and tracking are layout generic). Detections in another layout are
+  /// rejected as malformed. The SMPL-X fit reads BODY25 skeletons only.
+  std::string layout = "BODY25";
   /// Output folder; keypoints3d/NNNNNN.json are written there (empty: no files).
   std::string out;
   /// If set, every accepted detection sample, every part observations sample and every

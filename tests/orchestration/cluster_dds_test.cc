@@ -52,7 +52,8 @@ Cluster StartCluster(const std::string& name, int domain_base, double fps, doubl
                     "301", "--deadline-ms", std::to_string(deadline_ms), "--idle-timeout", "10", "--record",
                     (c.dir / "run.tcaprec").string(), "--domain", domain},
                    (c.dir / "fusion.log").string());
-  const auto start = std::chrono::system_clock::now() + std::chrono::seconds(3);
+  // Edges load OpenCV's video stack (~0.7 s each) before their clocks start.
+  const auto start = std::chrono::system_clock::now() + std::chrono::seconds(6);
   const std::string start_ns =
       std::to_string(std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count());
   for (int cam = 0; cam < 5; ++cam)
@@ -111,7 +112,7 @@ TEST(ClusterDds, ShelfOverDdsEqualsTheOfflinePipelineAndItsRecordingReplaysExact
 TEST(ClusterDds, AKilledEdgeCostsOnlyItsViewsAndEveryFrameStillComesOut) {
   Cluster c = StartCluster("kill", 216, 50, 100);
   ASSERT_GT(c.fusion, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(5));  // 3 s to the common start, then ~100 frames
+  std::this_thread::sleep_for(std::chrono::seconds(8));  // 6 s to the common start, then ~100 frames
   kill(c.edges[2], SIGKILL);
   for (size_t e = 0; e < c.edges.size(); ++e) {
     const int rc = WaitExit(c.edges[e], std::chrono::seconds(60));

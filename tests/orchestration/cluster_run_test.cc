@@ -59,7 +59,7 @@ nlohmann::json Node(const nlohmann::json& summary, const std::string& name) {
 TEST(ClusterRun, AKilledEdgeIsRestartedAndRejoins) {
   ClusterProcess r = StartCluster("edge", 232 - 30);
   ASSERT_GT(r.pid, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(5));  // 3 s to the start, then ~50 frames
+  std::this_thread::sleep_for(std::chrono::seconds(8));  // 6 s to the start, then ~50 frames
   KillNode(r, "tcap-edge --camera 2 ");
   ASSERT_EQ(testing_process::WaitExit(r.pid, std::chrono::seconds(90)), 0);
   std::ifstream in(r.dir / "out" / "summary.json");

@@ -1,0 +1,47 @@
+#pragma once
+/// @file A camera's body detections from its frames: frame t of the camera's FrameSource
+/// (video file, image sequence or device; frame index = rig time, frame_source.h) through the
+/// MoveNet body backend, giving COCO-17 candidates in full-image pixels (DESIGN.md 1.1: the
+/// edge runs the 2D body detector on every frame and sends only the detections).
+
+#include <iosfwd>
+#include <memory>
+
+#include "common/geometry/camera.h"
+#include "common/metrics/latency.h"
+#include "edge/camera/detection_source.h"
+#include "edge/capture/frame_source.h"
+#include "edge/detectors/movenet_body_detector.h"
+
+namespace tcap {
+
+/// Runs a body detector over a camera's frames. A frame that fails to decode, or that is
+/// not the size the camera was calibrated at (its intrinsics would not hold), is skipped
+/// with one line on `log` naming the frame and the reason, and counted; later frames go on.
+class CameraDetectionSource : public DetectionSource {
+ public:
+  /// `camera` is the calibration of the frames (its width and height are checked).
+  /// @throws std::invalid_argument for a null source or detector; std::runtime_error when
+  /// the source's image size differs from the calibration's, naming both and the fix.
+  CameraDetectionSource(std::unique_ptr<FrameSource> frames, std::unique_ptr<MoveNetBodyDetector> detector,
+                        const Camera& camera, std::ostream& log);
+
+  std::optional<ViewDetections> Detect(int frame) override;
+  std::optional<int> FrameCount() const override { return frames_->FrameCount(); }
+  const SkeletonLayout& layout() const override { return Coco17Layout(); }
+  DetectionSkips skips() const override { return skips_; }
+
+  /// Per detected frame: the network's time (letterbox, forward pass, decoding), ms.
+  LatencySummary detect_latency() const { return detect_ms_.Summary(); }
+  const FrameSource& frames() const { return *frames_; }
+
+ private:
+  std::unique_ptr<FrameSource> frames_;
+  std::unique_ptr<MoveNetBodyDetector> detector_;
+  cv::Size expected_;
+  std::ostream* log_;
+  DetectionSkips skips_;
+  LatencyWindow detect_ms_{100000};
+};
+
+}  // namespace tcap

@@ -1,0 +1,201 @@
+#include "edge/detectors/image_detector.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+
+#include "common/body_model/builtin_model.h"
+#include "edge/detectors/hand_landmark_keypoints.h"
+#include "edge/detectors/hand_landmark_regressor.h"
+#include "edge/detectors/movenet_body_detector.h"
+#include "edge/detectors/palm_hand_detector.h"
+
+namespace tcap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Adds the milliseconds since construction to `*sink` when destroyed.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* sink) : sink_(sink), start_(Clock::now()) {}
+  ~ScopedTimer() { *sink_ += std::chrono::duration<double, std::milli>(Clock::now() - start_).count(); }
+
+ private:
+  double* sink_;
+  Clock::time_point start_;
+};
+
+bool CentreInside(const PixelBox& box, const PixelBox& roi) {
+  const double cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  return cx >= roi.x && cx <= roi.x + roi.width && cy >= roi.y && cy <= roi.y + roi.height;
+}
+
+// A hand proposal before duplicates are removed.
+struct Proposal {
+  int person = 0;
+  Eigen::Vector2d anchor;  // the wrist whose RoI found it
+  ImageHand hand;
+};
+
+}  // namespace
+
+void ImageDetectorOptions::Validate() const {
+  if (model_dir.empty())
+    throw std::invalid_argument("ImageDetectorOptions.model_dir is empty: set it to the folder tcap models import wrote");
+  if (body != "256" && body != "384x640")
+    throw std::invalid_argument("ImageDetectorOptions.body must be \"256\" or \"384x640\", got \"" + body + "\"");
+  if (hands != "full" && hands != "lite")
+    throw std::invalid_argument("ImageDetectorOptions.hands must be \"full\" or \"lite\", got \"" + hands + "\"");
+  rois.Validate();
+  if (!(min_hand_score >= 0 && min_hand_score <= 1))
+    throw std::invalid_argument("ImageDetectorOptions.min_hand_score must be in [0, 1]");
+  if (!(min_side_probability >= 0 && min_side_probability <= 0.5))
+    throw std::invalid_argument("ImageDetectorOptions.min_side_probability must be in [0, 0.5]");
+  if (!(hand_nms_iou > 0 && hand_nms_iou <= 1))
+    throw std::invalid_argument("ImageDetectorOptions.hand_nms_iou must be in (0, 1]");
+  if (faces) face.Validate();
+}
+
+struct ImageDetector::Impl {
+  MoveNetBodyDetector body;
+  PalmHandDetector palms;
+  HandLandmarkNetwork hand_network;
+  HandLandmarkKeypointDetector hand_keypoints;
+  HandLandmarkPoseRegressor hand_regressor;
+  std::unique_ptr<DlibFaceLandmarkDetector> faces;
+  int calls = 0;  // the frame number of each call: the hand network caches per frame
+
+  static MoveNetBodyOptions Body(const ImageDetectorOptions& o) {
+    MoveNetBodyOptions b;
+    b.model_dir = o.model_dir;
+    b.model = o.BodyModel();
+    return b;
+  }
+  static PalmDetectorOptions Palm(const ImageDetectorOptions& o) {
+    PalmDetectorOptions p;
+    p.model_dir = o.model_dir;
+    return p;
+  }
+  static HandLandmarkOptions Hand(const ImageDetectorOptions& o) {
+    HandLandmarkOptions h;
+    h.model_dir = o.model_dir;
+    h.model = o.HandModel();
+    h.rotation_pass = o.rotation_pass;
+    return h;
+  }
+  static HandRegressorOptions Regressor(const ImageDetectorOptions& o) {
+    HandRegressorOptions r;
+    r.min_hand_score = o.min_hand_score;
+    r.min_side_probability = o.min_side_probability;
+    return r;
+  }
+  explicit Impl(const ImageDetectorOptions& o)
+      : body(Body(o)),
+        palms(Palm(o)),
+        hand_network(Hand(o)),
+        hand_keypoints(hand_network, HandKeypointOptions{o.min_hand_score}),
+        hand_regressor(hand_network, BuiltinBodyModel(), Regressor(o)),
+        faces(o.faces ? std::make_unique<DlibFaceLandmarkDetector>(o.face) : nullptr) {}
+};
+
+namespace {
+const ImageDetectorOptions& CheckModelDir(const ImageDetectorOptions& o) {
+  o.Validate();
+  if (!std::filesystem::is_directory(o.model_dir))
+    throw std::runtime_error("model folder " + o.model_dir + " not found: " + kModelFix);
+  return o;
+}
+}  // namespace
+
+ImageDetector::ImageDetector(ImageDetectorOptions options)
+    : options_(std::move(options)), impl_(std::make_unique<Impl>(CheckModelDir(options_))) {}
+
+ImageDetector::~ImageDetector() = default;
+
+ImageDetections ImageDetector::Detect(const cv::Mat& input) {
+  ImageDetections out;
+  DetectorTimings& t = out.timings;
+  const Clock::time_point start = Clock::now();
+  const ViewFrame frame{impl_->calls++, 0, &input};
+  const cv::Mat image = ColorImage(frame, "ImageDetector");
+
+  BodyDetections bodies;
+  {
+    ScopedTimer timer(&t.body_ms);
+    bodies = impl_->body.Detect(image);
+  }
+
+  std::vector<Proposal> proposals;
+  for (size_t i = 0; i < bodies.people.size(); ++i) {
+    ImagePerson person;
+    person.body = bodies.people[i];
+    for (const bool left : {true, false}) {
+      Eigen::Vector2d wrist;
+      const std::optional<PixelBox> roi = HandRoiOf(person.body.keypoints, left, options_.rois, &wrist);
+      person.hand_rois[left ? 0 : 1] = roi;
+      if (!roi) continue;
+      std::vector<PixelBox> boxes;
+      std::vector<double> palm_scores;
+      {
+        ScopedTimer timer(&t.palm_ms);
+        for (const DetectedBox& palm : impl_->palms.Detect(frame, *roi)) {
+          if (!CentreInside(palm.box, *roi)) continue;
+          boxes.push_back(palm.box);
+          palm_scores.push_back(palm.score);
+        }
+      }
+      if (boxes.empty() && options_.fallback_to_roi) {
+        boxes.push_back(*roi);
+        palm_scores.push_back(0.0);
+      }
+      for (size_t b = 0; b < boxes.size(); ++b) {
+        Proposal p{static_cast<int>(i), wrist, {}};
+        ImageHand& hand = p.hand;
+        hand.box = boxes[b];
+        hand.palm_score = palm_scores[b];
+        {
+          ScopedTimer timer(&t.hand_landmark_ms);
+          hand.keypoints = impl_->hand_keypoints.Detect(frame, hand.box);
+          const HandLandmarks landmarks = impl_->hand_network.Run(frame, hand.box);  // cached passes
+          hand.hand_score = landmarks.score;
+          hand.right_hand_probability = landmarks.right_hand;
+        }
+        if (hand.hand_score < options_.min_hand_score) continue;
+        const double side_probability = left ? 1 - hand.right_hand_probability : hand.right_hand_probability;
+        const bool is_left = side_probability < options_.min_side_probability ? !left : left;
+        hand.side = is_left ? BodyPart::kLeftHand : BodyPart::kRightHand;
+        {
+          ScopedTimer timer(&t.hand_fit_ms);
+          hand.regression = impl_->hand_regressor.Regress(frame, hand.box, hand.side);
+        }
+        proposals.push_back(std::move(p));
+      }
+    }
+    person.head_roi = HeadRoiOf(person.body.keypoints, options_.rois);
+    if (impl_->faces && person.head_roi) {
+      ScopedTimer timer(&t.face_ms);
+      person.face = impl_->faces->Detect(frame, *person.head_roi);
+    }
+    out.people.push_back(std::move(person));
+  }
+
+  // Step 4: of overlapping boxes, the one whose RoI wrist is nearest the hand's wrist.
+  auto wrist_distance = [](const Proposal& p) { return (p.hand.keypoints.col(0).head<2>() - p.anchor).norm(); };
+  std::sort(proposals.begin(), proposals.end(),
+            [&](const Proposal& a, const Proposal& b) { return wrist_distance(a) < wrist_distance(b); });
+  std::vector<const Proposal*> kept;
+  for (const Proposal& p : proposals) {
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Proposal* k) {
+      return IntersectionOverUnion(k->hand.box, p.hand.box) > options_.hand_nms_iou;
+    });
+    if (!duplicate) kept.push_back(&p);
+  }
+  for (const Proposal* p : kept) out.people[p->person].hands.push_back(p->hand);
+  t.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return out;
+}
+
+}  // namespace tcap

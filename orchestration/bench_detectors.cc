@@ -1,0 +1,111 @@
+#include "orchestration/bench_detectors.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "edge/detectors/network_model.h"
+
+namespace tcap {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Two women of samples.jpg's group photo, head to feet. Their hands are partly hidden (a
+// glass, a bag), so fewer than 4 hands may be reported, but every wrist and head is
+// confident: all 4 hand RoIs run the palm detector and the hand network, 2 head RoIs dlib.
+const cv::Rect kTwoPeople(230, 420, 330, 738);
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+cv::Mat TwoPersonCrop(const std::string& assets) {
+  const fs::path path = fs::path(assets) / "samples.jpg";
+  const cv::Mat image = cv::imread(path.string());
+  if (image.empty()) throw std::runtime_error(path.string() + " not found: run scripts/fetch_models.sh");
+  return image(kTwoPeople).clone();
+}
+
+DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOptions& options, int threads,
+                                     int repeats) {
+  const int previous_threads = cv::getNumThreads();
+  cv::setNumThreads(threads);
+  DetectorBenchRow row;
+  row.body = options.body;
+  row.hands = options.hands;
+  row.threads = threads;
+  ImageDetector detector(options);
+  detector.Detect(image);  // warm-up: first-run allocations of OpenCV DNN
+  std::vector<double> body, palm, landmarks, fit, face, total;
+  for (int r = 0; r < repeats; ++r) {
+    const ImageDetections found = detector.Detect(image);
+    const DetectorTimings& t = found.timings;
+    body.push_back(t.body_ms);
+    palm.push_back(t.palm_ms);
+    landmarks.push_back(t.hand_landmark_ms);
+    fit.push_back(t.hand_fit_ms);
+    face.push_back(t.face_ms);
+    total.push_back(t.total_ms);
+    row.people = static_cast<int>(found.people.size());
+    row.hands_found = row.faces_found = 0;
+    for (const ImagePerson& p : found.people) {
+      row.hands_found += static_cast<int>(p.hands.size());
+      row.faces_found += p.face.has_value();
+    }
+  }
+  cv::setNumThreads(previous_threads);
+  row.median = {Median(body), Median(palm), Median(landmarks), Median(fit), Median(face), Median(total)};
+  return row;
+}
+
+int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::ostream& err) {
+  try {
+    if (args.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
+    cv::Mat image;
+    if (args.image.empty()) {
+      image = TwoPersonCrop(args.assets);
+    } else {
+      image = cv::imread(args.image);
+      if (image.empty()) throw std::runtime_error("image " + args.image + " not found or not readable");
+    }
+    if (!fs::is_directory(args.models))
+      throw std::runtime_error("model folder " + args.models + " not found: " + kModelFix);
+    out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
+        << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
+    char line[256];
+    std::snprintf(line, sizeof line, "%-8s %-5s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "body", "hands", "thr",
+                  "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
+    out << line;
+    for (const char* body : {"256", "384x640"}) {
+      for (const char* hands : {"lite", "full"}) {
+        for (const int threads : {2, 1}) {
+          ImageDetectorOptions options;
+          options.model_dir = args.models;
+          options.body = body;
+          options.hands = hands;
+          const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
+          const DetectorTimings& m = r.median;
+          std::snprintf(line, sizeof line, "%-8s %-5s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
+                        body, hands, threads, r.people, r.hands_found, r.faces_found, m.body_ms, m.palm_ms,
+                        m.hand_landmark_ms, m.hand_fit_ms, m.face_ms, m.total_ms);
+          out << line << std::flush;
+        }
+      }
+    }
+    out << "hand_nn: hand landmark network, both passes, every hand box; fit: hand pose fit; face: dlib HOG + 68 "
+           "landmarks; total includes RoIs and NMS\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "tcap bench detectors: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace tcap

@@ -1,0 +1,173 @@
+// tcap-edge's command (RunEdgeCommand), apart from the fusion command so that tcap-fusion
+// does not link the edge's capture and network stack (OpenCV videoio pulls FFmpeg and
+// ~200 libraries, one of which breaks civetweb's /metrics threads).
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <optional>
+
+#include "common/io/calibration_io.h"
+#include "common/io/detection_io.h"
+#include "edge/camera/camera_detection_source.h"
+#include "edge/node/edge_node.h"
+#include "fusion/feedback/mask_exr.h"
+#include "fusion/feedback/mask_message.h"
+#include "orchestration/node_commands.h"
+
+namespace tcap {
+namespace {
+
+/// The edge's MaskApplier: the map of each received mask rebuilt once (OccupancyFromMask)
+/// and attached to every frame it serves; with `dump_dir`, each new mask written as EXR.
+MaskApplier OccupancyApplier(std::string dump_dir) {
+  struct Cache {
+    std::optional<uint64_t> frame;
+    OccupancyMap map;
+  };
+  auto cache = std::make_shared<Cache>();
+  if (!dump_dir.empty()) std::filesystem::create_directories(dump_dir);
+  return [cache, dump_dir](const dds::MaskMessage& mask, ViewDetections* view) {
+    if (cache->frame != mask.header.frame_id) {
+      cache->map = OccupancyFromMask(mask);
+      cache->frame = mask.header.frame_id;
+      if (!dump_dir.empty())
+        WriteMaskExr(MaskExrPath(dump_dir, static_cast<int64_t>(mask.header.frame_id), mask.header.camera_id),
+                     cache->map);
+    }
+    AttachOccupancy(cache->map, view);
+  };
+}
+
+}  // namespace
+
+int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
+  try {
+    SyntheticRigArgs synthetic = args.synthetic;
+    synthetic.fps = args.fps;
+    const std::optional<PartMode> part_mode = ParsePartMode(args.parts);
+    if (!part_mode) {
+      err << "tcap-edge: --parts must be off, sync or pipelined, not '" << args.parts << "'\n";
+      return 2;
+    }
+    const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
+    std::unique_ptr<SyntheticTotalSource> total_source;
+    if (*part_mode != PartMode::kOff && !total.enabled()) {
+      err << "tcap-edge: --parts needs a part source; only --synthetic-total provides one\n";
+      return 2;
+    }
+    std::vector<Camera> cameras;
+    if (total.enabled()) cameras = SyntheticTotalCameras(total);
+    else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
+    int index = -1;
+    for (size_t c = 0; c < cameras.size(); ++c)
+      if (cameras[c].name() == args.camera) index = static_cast<int>(c);
+    if (index < 0) {
+      err << "tcap-edge: camera '" << args.camera << "' is not in the rig ("
+          << (synthetic.enabled() || total.enabled() ? "synthetic" : args.calibration) << ")\n";
+      return 2;
+    }
+    const int camera_inputs = !args.video.empty() + !args.images.empty() + (args.device >= 0);
+    if (camera_inputs > 1) {
+      err << "tcap-edge: give one of --video, --images and --device\n";
+      return 2;
+    }
+    std::unique_ptr<DetectionSource> detection_source;
+    if (camera_inputs == 1) {
+      if (args.models.empty() || !std::filesystem::is_directory(args.models)) {
+        err << "tcap-edge: --models '" << args.models
+            << "' is not a folder: give the folder tcap models import wrote (build/models)\n";
+        return 2;
+      }
+      if (args.body_model != "256" && args.body_model != "384x640") {
+        err << "tcap-edge: --body-model must be 256 or 384x640, not '" << args.body_model << "'\n";
+        return 2;
+      }
+      MoveNetBodyOptions body;
+      body.model_dir = args.models;
+      body.model = "movenet-multipose-" + args.body_model;
+      std::unique_ptr<FrameSource> input =
+          OpenFrameSource(!args.video.empty() ? args.video : !args.images.empty() ? args.images
+                                                                                 : std::to_string(args.device));
+      detection_source = std::make_unique<CameraDetectionSource>(
+          std::move(input), std::make_unique<MoveNetBodyDetector>(body), cameras[index], err);
+    }
+    std::vector<ViewDetections> frames;
+    if (detection_source) {
+      // Detected frame by frame as the node publishes.
+    } else if (total.enabled()) {
+      total_source = std::make_unique<SyntheticTotalSource>(total, index);
+      frames = total_source->detections();
+    } else if (synthetic.enabled()) {
+      frames = SyntheticCameraFrames(synthetic, index);
+    } else {
+      std::vector<FrameDetections> all = LoadDetectionSequence(args.detections, cameras);
+      frames.reserve(all.size());
+      for (FrameDetections& f : all) frames.push_back(std::move(f[index]));
+    }
+    EdgeNodeOptions options;
+    options.camera_index = index;
+    options.fps = args.fps;
+    options.first_frame = args.first_frame;
+    options.last_frame = args.last_frame;
+    options.start_wall_ns = args.start_wall_ns;
+    options.dds = ParticipantFrom(args.dds);
+    options.parts = *part_mode;
+    options.skeleton_deadline_ms = args.skeleton_deadline_ms;
+    if (!args.dump_masks.empty() && !args.use_masks) {
+      err << "tcap-edge: --dump-masks needs --use-masks\n";
+      return 2;
+    }
+    if (args.use_masks) options.apply_mask = OccupancyApplier(args.dump_masks);
+    options.mask_max_age = args.mask_max_age;
+    std::unique_ptr<PartSource> part_source;
+    if (*part_mode != PartMode::kOff) part_source = std::move(total_source);
+    const bool from_camera = detection_source != nullptr;
+    if (!detection_source) detection_source = std::make_unique<RecordedDetections>(std::move(frames));
+    EdgeNode node(options, cameras[index], std::move(detection_source), std::move(part_source));
+    const EdgeRunSummary s = node.Run(StopOnSignals());
+    out << fmt::format("tcap-edge {}: published {} samples, dropped {}, publish p50 {:.3f} ms max {:.3f} ms, "
+                       "{} skeleton samples received\n",
+                       args.camera, s.published, s.dropped, s.publish_p50_ms, s.publish_max_ms, s.skeletons_received);
+    if (from_camera)
+      out << fmt::format("tcap-edge {}: detect p50 {:.1f} ms max {:.1f} ms, {} frames failed, {} of the wrong size\n",
+                         args.camera, s.detect_p50_ms, s.detect_max_ms, s.frames_failed, s.frames_wrong_size);
+    if (*part_mode != PartMode::kOff)
+      out << fmt::format("tcap-edge {}: parts {}: {} parts in {} frames bootstrapped, {} late skeletons, "
+                         "bootstrap p50 {:.3f} ms max {:.3f} ms, skeleton wait p50 {:.3f} ms max {:.3f} ms\n",
+                         args.camera, args.parts, s.parts_published, s.frames_bootstrapped, s.late_skeletons,
+                         s.bootstrap_p50_ms, s.bootstrap_max_ms, s.skeleton_wait_p50_ms, s.skeleton_wait_max_ms);
+    if (args.use_masks)
+      out << fmt::format("tcap-edge {}: masks: {} received, {} malformed, {} frames with priors, {} without\n",
+                         args.camera, s.masks_received, s.malformed_masks, s.frames_with_mask, s.frames_without_mask);
+    WriteNodeSummary(args.summary, {{"camera", args.camera},
+                                {"published", s.published},
+                                {"dropped", s.dropped},
+                                {"frames_failed", s.frames_failed},
+                                {"frames_wrong_size", s.frames_wrong_size},
+                                {"detect_p50_ms", s.detect_p50_ms},
+                                {"detect_max_ms", s.detect_max_ms},
+                                {"publish_p50_ms", s.publish_p50_ms},
+                                {"publish_max_ms", s.publish_max_ms},
+                                {"skeletons_received", s.skeletons_received},
+                                {"masks_received", s.masks_received},
+                                {"malformed_masks", s.malformed_masks},
+                                {"frames_with_mask", s.frames_with_mask},
+                                {"frames_without_mask", s.frames_without_mask},
+                                {"malformed_skeletons", s.malformed_skeletons},
+                                {"parts_mode", args.parts},
+                                {"parts_published", s.parts_published},
+                                {"part_samples", s.part_samples},
+                                {"frames_bootstrapped", s.frames_bootstrapped},
+                                {"late_skeletons", s.late_skeletons},
+                                {"bootstrap_p50_ms", s.bootstrap_p50_ms},
+                                {"bootstrap_max_ms", s.bootstrap_max_ms},
+                                {"skeleton_wait_p50_ms", s.skeleton_wait_p50_ms},
+                                {"skeleton_wait_max_ms", s.skeleton_wait_max_ms}});
+    return 0;
+  } catch (const std::exception& e) {
+    err << "tcap-edge: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace tcap

@@ -1,0 +1,75 @@
+// Cluster configs whose cameras are video files or image folders: the `detectors:` block
+// is validated naming the key, and both reach the edge and fusion command lines.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "common/io/io_error.h"
+#include "orchestration/cluster_config.h"
+#include "orchestration/cluster_run.h"
+
+namespace tcap {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("tcap_camcfg_" + name + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+bool Has(const std::vector<std::string>& argv, const std::vector<std::string>& run) {
+  return std::search(argv.begin(), argv.end(), run.begin(), run.end()) != argv.end();
+}
+
+TEST(ClusterCameraSources, VideoAndImageSourcesWithDetectorsReachTheCommandLines) {
+  const std::string path = Write("ok",
+                                 "name: cams\nrig: {calibration: calib.json}\n"
+                                 "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {images: frames/b}}]\n"
+                                 "detectors: {body: 384x640, hand: lite, models: models}\n");
+  const ClusterConfig c = LoadClusterConfig(path);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  ASSERT_EQ(c.cameras.size(), 2u);
+  EXPECT_EQ(c.cameras[0].source.kind, CameraSourceConfig::Kind::kVideo);
+  EXPECT_EQ(c.cameras[0].source.frames, dir + "/a.avi");  // resolved against the config's folder
+  EXPECT_EQ(c.cameras[1].source.kind, CameraSourceConfig::Kind::kImages);
+  EXPECT_EQ(c.detectors.body, "384x640");
+  EXPECT_EQ(c.detectors.hand, "lite");
+  EXPECT_TRUE(c.FromFrames());
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  args.bin_dir = "/opt/tcap/bin";
+  const auto specs = ClusterProcesses(c, args, 1);
+  ASSERT_EQ(specs.size(), 3u);
+  EXPECT_TRUE(Has(specs[0].argv, {"--layout", "COCO17"}));
+  EXPECT_TRUE(Has(specs[1].argv, {"--video", dir + "/a.avi", "--body-model", "384x640", "--models", dir + "/models"}));
+  EXPECT_TRUE(Has(specs[2].argv, {"--images", dir + "/frames/b"}));
+  // Recorded detections stay BODY25: no layout flag for their fusion.
+  const ClusterConfig replay = LoadClusterConfig(
+      Write("replay", "name: r\nrig: {calibration: c.json}\ncameras: [{id: a, source: {replay: d}}]\n"));
+  EXPECT_FALSE(Has(ClusterProcesses(replay, args, 1)[0].argv, {"--layout"}));
+}
+
+TEST(ClusterCameraSources, ErrorsNameTheKey) {
+  auto expect_error = [](const std::string& text, const std::string& needle) {
+    try {
+      LoadClusterConfig(Write("bad", text));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  const std::string rig = "name: x\nrig: {calibration: c.json}\n";
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {body: 512}\n", "detectors.body");
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {hand: huge}\n", "detectors.hand");
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {face: dlib}\n", "detectors.face");
+  expect_error(rig + "cameras: [{id: a, source: {video: ''}}]\n", "cameras[0].source.video");
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {replay: d}}]\n",
+               "cameras[1].source");
+  expect_error(rig + "cameras: [{id: a, source: {images: f}}]\nfit: true\n", "fit");
+  expect_error("name: x\nrig: {synthetic: {}}\ncameras: [{id: '0', source: {video: a.avi}}]\n", "cameras[0].source");
+}
+
+}  // namespace
+}  // namespace tcap
