@@ -80,27 +80,36 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
     out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
         << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
     char line[256];
-    std::snprintf(line, sizeof line, "%-8s %-5s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "body", "hands", "thr",
-                  "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
+    std::snprintf(line, sizeof line, "%-8s %-5s %-6s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "body", "hands",
+                  "boxes", "thr", "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
     out << line;
+    const auto row = [&](const char* body, const char* hands, bool palm, bool rotation, int threads) {
+      ImageDetectorOptions options;
+      options.model_dir = args.models;
+      options.body = body;
+      options.hands = hands;
+      options.palm_detector = palm;
+      options.rotation_pass = rotation;
+      const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
+      const DetectorTimings& m = r.median;
+      std::snprintf(line, sizeof line, "%-8s %-5s %-6s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n", body,
+                    hands, palm ? "palm" : rotation ? "roi" : "roi/1", threads, r.people, r.hands_found,
+                    r.faces_found, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms, m.face_ms, m.total_ms);
+      out << line << std::flush;
+    };
     for (const char* body : {"256", "384x640"}) {
       for (const char* hands : {"lite", "full"}) {
-        for (const int threads : {2, 1}) {
-          ImageDetectorOptions options;
-          options.model_dir = args.models;
-          options.body = body;
-          options.hands = hands;
-          const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
-          const DetectorTimings& m = r.median;
-          std::snprintf(line, sizeof line, "%-8s %-5s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
-                        body, hands, threads, r.people, r.hands_found, r.faces_found, m.body_ms, m.palm_ms,
-                        m.hand_landmark_ms, m.hand_fit_ms, m.face_ms, m.total_ms);
-          out << line << std::flush;
-        }
+        for (const int threads : {2, 1}) row(body, hands, true, true, threads);
       }
     }
-    out << "hand_nn: hand landmark network, both passes, every hand box; fit: hand pose fit; face: dlib HOG + 68 "
-           "landmarks; total includes RoIs and NMS\n";
+    // The fast profile: no palm pass (the wrist RoI is the hand box), one hand-network pass.
+    for (const char* hands : {"lite", "full"}) {
+      row("256", hands, false, true, 2);
+      row("256", hands, false, false, 2);
+    }
+    out << "boxes: palm = palm detector in each wrist RoI, roi = the RoI itself, roi/1 = the RoI and one hand-network "
+           "pass; hand_nn: hand landmark network, every hand box; fit: hand pose fit; face: dlib HOG + 68 landmarks; "
+           "total includes RoIs and NMS\n";
     return 0;
   } catch (const std::exception& e) {
     err << "tcap bench detectors: " << e.what() << "\n";

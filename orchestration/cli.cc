@@ -162,6 +162,7 @@ int RunCli(int argc, char** argv) {
   detect_cmd->add_option("--hands", detect.hands, "Hand landmark network")->check(CLI::IsMember({"full", "lite"}))
       ->capture_default_str();
   detect_cmd->add_flag("!--no-rotation", detect.rotation_pass, "Skip the hand network's turned second pass");
+  detect_cmd->add_flag("!--no-palm", detect.palm_detector, "Use the wrist RoIs as hand boxes (no palm detector)");
   detect_cmd->add_flag("!--no-faces", detect.faces, "Skip the dlib face backend");
   detect_cmd->add_option("--json", detect.json, "Also write the detections as JSON");
 

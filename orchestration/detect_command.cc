@@ -164,6 +164,7 @@ int RunDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
     options.body = args.body;
     options.hands = args.hands;
     options.rotation_pass = args.rotation_pass;
+    options.palm_detector = args.palm_detector;
     options.faces = args.faces;
     ImageDetector detector(options);
     const ImageDetections found = detector.Detect(image);

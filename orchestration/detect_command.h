@@ -21,6 +21,7 @@ struct DetectArgs {
   std::string body = "256";          ///< MoveNet input: 256 or 384x640
   std::string hands = "full";        ///< hand landmark network: full or lite
   bool rotation_pass = true;
+  bool palm_detector = true;         ///< ImageDetectorOptions::palm_detector
   bool faces = true;
   std::string json;                  ///< also write the detections as JSON here (empty: no)
 };

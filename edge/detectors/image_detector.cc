@@ -139,7 +139,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       if (!roi) continue;
       std::vector<PixelBox> boxes;
       std::vector<double> palm_scores;
-      {
+      if (options_.palm_detector) {
         ScopedTimer timer(&t.palm_ms);
         for (const DetectedBox& palm : impl_->palms.Detect(frame, *roi)) {
           if (!CentreInside(palm.box, *roi)) continue;
@@ -147,7 +147,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
           palm_scores.push_back(palm.score);
         }
       }
-      if (boxes.empty() && options_.fallback_to_roi) {
+      if (boxes.empty() && (options_.fallback_to_roi || !options_.palm_detector)) {
         boxes.push_back(*roi);
         palm_scores.push_back(0.0);
       }

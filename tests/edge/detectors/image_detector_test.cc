@@ -99,7 +99,31 @@ TEST(ImageDetector, FindsBothPeopleTheirHeadsAndFaces) {
   for (const ImagePerson& p : found.people)
     for (const ImageHand& h : p.hands) left_hands += h.side == BodyPart::kLeftHand;
   EXPECT_GE(left_hands, 1);
+}
 
+TEST(ImageDetector, WithoutThePalmDetectorTheWristRoiIsTheHandBox) {
+  TCAP_SKIP_WITHOUT_REAL_MODELS();
+  const cv::Mat image = Sample(kTwoPeople);
+  ASSERT_FALSE(image.empty());
+  ImageDetectorOptions o = Options();
+  o.palm_detector = false;
+  o.faces = false;
+  const ImageDetections found = ImageDetector(o).Detect(image);
+  ASSERT_EQ(found.people.size(), 2u);
+  EXPECT_EQ(found.timings.palm_ms, 0);
+  EXPECT_GT(found.timings.hand_landmark_ms, 0) << "every wrist RoI still runs the hand network";
+  for (const ImagePerson& p : found.people) {
+    for (const ImageHand& h : p.hands) {
+      EXPECT_EQ(h.palm_score, 0);
+      const bool is_a_roi = [&] {
+        for (const auto& roi : p.hand_rois)
+          if (roi && roi->x == h.box.x && roi->y == h.box.y && roi->width == h.box.width) return true;
+        return false;
+      }();
+      EXPECT_TRUE(is_a_roi);
+    }
+  }
+  ExpectConsistent(found, o);
 }
 
 TEST(ImageDetector, FindsHandsInTheGroupPhoto) {
