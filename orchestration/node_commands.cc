@@ -78,8 +78,9 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                          s.fit_p50_ms, s.fit_max_ms);
     if (args.feedback)
       out << fmt::format("tcap-fusion: feedback: {} masks published, {} dumped, p50 {:.1f} ms max {:.1f} ms per frame; "
-                         "{} views received with tau\n",
-                         s.masks_published, s.masks_dumped, s.mask_p50_ms, s.mask_max_ms, s.views_with_tau);
+                         "{} views received with tau; {} tracked joints refined by the fitted hands and head\n",
+                         s.masks_published, s.masks_dumped, s.mask_p50_ms, s.mask_max_ms, s.views_with_tau,
+                         s.joints_refined);
     out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", "camera", "received", "late", "missing", "rejected");
     for (size_t c = 0; c < s.cameras.size(); ++c)
       out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", cameras[c].name(), s.cameras[c].received,
@@ -105,6 +106,7 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                               {"views_with_tau", s.views_with_tau},
                               {"masks_published", s.masks_published},
                               {"masks_dumped", s.masks_dumped},
+                              {"joints_refined", s.joints_refined},
                               {"mask_p50_ms", s.mask_p50_ms},
                               {"mask_max_ms", s.mask_max_ms},
                               {"cameras", nlohmann::json::array()}};

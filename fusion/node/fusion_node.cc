@@ -20,6 +20,7 @@
 #include "common/recording/recording_writer.h"
 #include "common/skeleton/layout.h"
 #include "fusion/association/four_d_associator.h"
+#include "fusion/feedback/extremity_refinement.h"
 #include "fusion/feedback/mask_exr.h"
 #include "fusion/feedback/mask_message.h"
 #include "fusion/feedback/render_occupancy.h"
@@ -101,11 +102,35 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   std::mutex mask_latency_mutex;
   LatencyWindow mask_latency(100000);
   FitListener publish_masks;
+  // Feedback into the tracks: the skeletons each fit started from (by frame), and per fitted
+  // person the fitted extremities waiting for the network thread (CarryRefinement).
+  struct PendingRefinement {
+    Skeleton3D at_fit;
+    Eigen::Matrix3Xd fitted;
+    std::vector<bool> refine;
+  };
+  std::mutex refine_mutex;
+  std::map<int64_t, std::vector<Skeleton3D>> fit_skeletons;
+  std::vector<PendingRefinement> pending_refinements;
   if (options_.feedback) {
     masks_topic.emplace(participant);
     masks_writer.emplace(participant, *masks_topic);
     if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
     publish_masks = [&](int64_t frame, const BodyModel& model, const std::vector<FittedBody>& fitted) {
+      {
+        std::lock_guard lock(refine_mutex);
+        const auto it = fit_skeletons.find(frame);
+        if (it != fit_skeletons.end()) {
+          for (const FittedBody& body : fitted) {
+            for (const Skeleton3D& skeleton : it->second) {
+              if (skeleton.id != body.id) continue;
+              auto [joints, refine] = RefinedExtremities(model, body);
+              pending_refinements.push_back({skeleton, std::move(joints), std::move(refine)});
+            }
+          }
+          fit_skeletons.erase(fit_skeletons.begin(), std::next(it));
+        }
+      }
       const auto t0 = Clock::now();
       const std::vector<OccupancyMap> maps = RenderOccupancy(model, cameras_, fitted, options_.occupancy);
       for (size_t c = 0; c < maps.size(); ++c) {
@@ -137,6 +162,10 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     std::vector<PartObservation> parts;
     if (const auto it = parts_of_frame.find(frame); it != parts_of_frame.end()) parts = std::move(it->second);
     parts_of_frame.erase(parts_of_frame.begin(), parts_of_frame.upper_bound(frame));
+    if (options_.feedback) {
+      std::lock_guard lock(refine_mutex);
+      fit_skeletons[frame] = fit_pending->second;
+    }
     fitter->Submit(frame, std::move(fit_pending->second), std::move(parts));
     last_fitted = frame;
     fit_pending.reset();
@@ -215,6 +244,21 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
       dds::SkeletonsMessage message;
       message.layout = layout.name;
       message.persons = associator.Process(frame.views);
+      if (options_.feedback) {
+        // The latest fits' wrists and heads, carried to this frame, refine the tracks.
+        std::vector<PendingRefinement> refinements;
+        {
+          std::lock_guard lock(refine_mutex);
+          refinements.swap(pending_refinements);
+        }
+        for (const PendingRefinement& r : refinements) {
+          for (const Skeleton3D& latest : message.persons) {
+            if (latest.id != r.at_fit.id) continue;
+            const auto [targets, refine] = CarryRefinement(r.fitted, r.refine, r.at_fit, latest);
+            summary.joints_refined += associator.RefineJoints(latest.id, targets, refine);
+          }
+        }
+      }
       processing.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       if (!folder.empty())
         WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(frame.frame_id))).string(), message.persons);

@@ -94,6 +94,9 @@ struct FusionRunSummary {
   /// a mask); the recording does not keep tau, so this is where the wire's tau shows.
   int64_t views_with_tau = 0;
   int64_t masks_published = 0;   ///< visibility masks written (feedback), one per camera and fitted frame
+  /// Feedback: tracked joints (wrists, head) the fitted hands and face refined
+  /// (FourDAssociator::RefineJoints, carried from the fitted frame by CarryRefinement).
+  int64_t joints_refined = 0;
   int64_t masks_dumped = 0;      ///< of those, written as EXR (dump_masks)
   double mask_p50_ms = 0, mask_max_ms = 0;  ///< per frame: posing, rendering, encoding, writing all views
 };

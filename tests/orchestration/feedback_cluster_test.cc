@@ -70,7 +70,9 @@ FeedbackCluster StartCluster(const std::string& name, int frames) {
   for (int cam = 0; cam < kCameras; ++cam) {
     const std::string id = std::to_string(cam);
     // A generous mask age: the fits of a loaded test machine may lag a few frames.
-    std::vector<std::string> edge = {kBin + "/tcap-edge", "--camera", id, "--use-masks", "--mask-max-age", "25",
+    // Parts on: the hands and faces fitted into the bodies refine the tracked wrists and head.
+    std::vector<std::string> edge = {kBin + "/tcap-edge", "--camera", id, "--parts", "pipelined", "--use-masks",
+                                     "--mask-max-age", "25",
                                      "--dump-masks", (c.dir / "edge_masks").string(), "--start-at-ns", start_ns,
                                      "--summary", (c.dir / ("edge" + id + ".json")).string()};
     edge.insert(edge.end(), world.begin(), world.end());
@@ -113,9 +115,10 @@ TEST(FeedbackCluster, EdgesReceiveTheMasksFusionRenderedAndSendTau) {
   }
   EXPECT_GT(compared, kCameras * 5);
 
-  // The detections fusion received carry tau once the first masks came back (counted by
-  // fusion: the recording does not keep tau).
+  // The detections fusion received carry tau once the first masks came back.
   EXPECT_GT(fusion["views_with_tau"].get<int>(), kCameras * kFrames / 2) << c.Logs();
+  // The fits' hands and faces refined the tracked wrists and heads (both people, most frames).
+  EXPECT_GT(fusion["joints_refined"].get<int>(), kFrames) << c.Logs();
   std::filesystem::remove_all(c.dir);
 }
 
