@@ -9,6 +9,7 @@
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
 #include "edge/camera/camera_detection_source.h"
+#include "edge/camera/camera_part_source.h"
 #include "edge/node/edge_node.h"
 #include "fusion/feedback/mask_exr.h"
 #include "fusion/feedback/mask_message.h"
@@ -51,8 +52,10 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     }
     const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
     std::unique_ptr<SyntheticTotalSource> total_source;
-    if (*part_mode != PartMode::kOff && !total.enabled()) {
-      err << "tcap-edge: --parts needs a part source; only --synthetic-total provides one\n";
+    const bool camera_input = !args.video.empty() || !args.images.empty() || args.device >= 0;
+    if (*part_mode != PartMode::kOff && !total.enabled() && !camera_input) {
+      err << "tcap-edge: --parts needs a part source: --synthetic-total, or camera input (--video, --images, "
+             "--device)\n";
       return 2;
     }
     std::vector<Camera> cameras;
@@ -72,6 +75,7 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
       return 2;
     }
     std::unique_ptr<DetectionSource> detection_source;
+    std::unique_ptr<CameraPartSource> camera_parts;  // looks at detection_source's frames
     if (camera_inputs == 1) {
       if (args.models.empty() || !std::filesystem::is_directory(args.models)) {
         err << "tcap-edge: --models '" << args.models
@@ -82,14 +86,30 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
         err << "tcap-edge: --body-model must be 256 or 384x640, not '" << args.body_model << "'\n";
         return 2;
       }
+      if (args.body_layout != "COCO17" && args.body_layout != "BODY25") {
+        err << "tcap-edge: --body-layout must be COCO17 or BODY25, not '" << args.body_layout << "'\n";
+        return 2;
+      }
+      if (*part_mode != PartMode::kOff && args.body_layout != "BODY25") {
+        err << "tcap-edge: --parts on camera input needs --body-layout BODY25 (the hand and head RoIs use its joints)\n";
+        return 2;
+      }
       MoveNetBodyOptions body;
       body.model_dir = args.models;
       body.model = "movenet-multipose-" + args.body_model;
+      body.layout = args.body_layout;
       std::unique_ptr<FrameSource> input =
           OpenFrameSource(!args.video.empty() ? args.video : !args.images.empty() ? args.images
                                                                                  : std::to_string(args.device));
-      detection_source = std::make_unique<CameraDetectionSource>(
+      auto camera_source = std::make_unique<CameraDetectionSource>(
           std::move(input), std::make_unique<MoveNetBodyDetector>(body), cameras[index], err);
+      if (*part_mode != PartMode::kOff) {
+        CameraPartOptions parts;
+        parts.model_dir = args.models;
+        parts.hands = args.hand_model;
+        camera_parts = std::make_unique<CameraPartSource>(*camera_source, index, parts);
+      }
+      detection_source = std::move(camera_source);
     }
     std::vector<ViewDetections> frames;
     if (detection_source) {
@@ -120,7 +140,8 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     if (args.use_masks) options.apply_mask = OccupancyApplier(args.dump_masks);
     options.mask_max_age = args.mask_max_age;
     std::unique_ptr<PartSource> part_source;
-    if (*part_mode != PartMode::kOff) part_source = std::move(total_source);
+    if (*part_mode != PartMode::kOff)
+      part_source = camera_parts ? std::unique_ptr<PartSource>(std::move(camera_parts)) : std::move(total_source);
     const bool from_camera = detection_source != nullptr;
     if (!detection_source) detection_source = std::make_unique<RecordedDetections>(std::move(frames));
     EdgeNode node(options, cameras[index], std::move(detection_source), std::move(part_source));

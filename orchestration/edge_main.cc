@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
   app.add_option("--body-model", args.body_model, "MoveNet MultiPose input size: 256, or 384x640 for 16:9 frames")
       ->check(CLI::IsMember({"256", "384x640"}))
       ->capture_default_str();
+  app.add_option("--body-layout", args.body_layout,
+                 "With camera input: COCO17 (MoveNet's own) or BODY25 (for --parts and fusion's --fit)")
+      ->capture_default_str();
+  app.add_option("--hand-model", args.hand_model, "With camera input and --parts: hand landmark network, full or lite")
+      ->capture_default_str();
   app.add_option("--fps", args.fps, "Publishing rate (Hz)")->capture_default_str();
   app.add_option("--first-frame", args.first_frame, "First frame")->capture_default_str();
   app.add_option("--last-frame", args.last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();

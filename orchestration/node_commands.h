@@ -24,6 +24,8 @@ struct EdgeArgs {
   int device = -1;          ///< a capture device number (-1: none)
   std::string models = "build/models";  ///< the folder tcap models import wrote
   std::string body_model = "256";  ///< MoveNet input: "256" or "384x640" (16:9 frames)
+  std::string body_layout = "COCO17";  ///< the detections' layout: COCO17 or BODY25 (needed by --parts and fusion's --fit)
+  std::string hand_model = "full";     ///< with --parts on camera input: hand landmark network, full or lite
   double fps = 25.0;
   int first_frame = 0, last_frame = -1;
   long long start_wall_ns = 0;  ///< common capture time of the first frame (0: now)

@@ -47,7 +47,15 @@ std::optional<ViewDetections> CameraDetectionSource::Detect(int frame) {
   const auto t0 = std::chrono::steady_clock::now();
   BodyDetections found = detector_->Detect(read.image);
   detect_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  recent_.emplace_back(frame, std::move(read.image));
+  if (recent_.size() > kKeptImages) recent_.pop_front();
   return std::move(found.detections);
+}
+
+const cv::Mat* CameraDetectionSource::Image(int frame) const {
+  for (const auto& [index, image] : recent_)
+    if (index == frame) return &image;
+  return nullptr;
 }
 
 }  // namespace tcap

@@ -1,11 +1,13 @@
 #pragma once
 /// @file A camera's body detections from its frames: frame t of the camera's FrameSource
 /// (video file, image sequence or device; frame index = rig time, frame_source.h) through the
-/// MoveNet body backend, giving COCO-17 candidates in full-image pixels (DESIGN.md 1.1: the
+/// MoveNet body backend, giving COCO-17 (or BODY_25) candidates in full-image pixels (DESIGN.md 1.1: the
 /// edge runs the 2D body detector on every frame and sends only the detections).
 
 #include <iosfwd>
+#include <deque>
 #include <memory>
+#include <utility>
 
 #include "common/geometry/camera.h"
 #include "common/metrics/latency.h"
@@ -28,8 +30,15 @@ class CameraDetectionSource : public DetectionSource {
 
   std::optional<ViewDetections> Detect(int frame) override;
   std::optional<int> FrameCount() const override { return frames_->FrameCount(); }
-  const SkeletonLayout& layout() const override { return Coco17Layout(); }
+  /// The detector's MoveNetBodyOptions::layout.
+  const SkeletonLayout& layout() const override { return *FindLayout(detector_->options().layout); }
   DetectionSkips skips() const override { return skips_; }
+
+  /// The image of frame `frame` when it is among the last kKeptImages frames detected (the
+  /// hand and face backends look at it after fusion's skeletons come back), else null.
+  /// Valid until the next Detect call.
+  const cv::Mat* Image(int frame) const;
+  static constexpr int kKeptImages = 4;
 
   /// Per detected frame: the network's time (letterbox, forward pass, decoding), ms.
   LatencySummary detect_latency() const { return detect_ms_.Summary(); }
@@ -42,6 +51,7 @@ class CameraDetectionSource : public DetectionSource {
   std::ostream* log_;
   DetectionSkips skips_;
   LatencyWindow detect_ms_{100000};
+  std::deque<std::pair<int, cv::Mat>> recent_;  ///< the last kKeptImages detected frames
 };
 
 }  // namespace tcap

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+
+#include "common/skeleton/layout_conversion.h"
 
 #include "edge/detectors/crop_transform.h"
 #include "edge/detectors/hand_landmark_network.h"
@@ -16,11 +19,17 @@ void MoveNetBodyOptions::Validate() const {
   require(!model.empty(), "model is empty");
   require(min_keypoint_score >= 0 && min_keypoint_score <= 1, "min_keypoint_score must be in [0, 1]");
   require(same_person_limb_score > 0, "same_person_limb_score must be > 0");
+  require(layout == "COCO17" || layout == "BODY25", "layout must be COCO17 or BODY25");
   decoder.Validate();
 }
 
-ViewDetections GroupedDetections(const std::vector<Eigen::Matrix3Xd>& people, double min_score, double same_person) {
-  const SkeletonLayout& layout = Coco17Layout();
+ViewDetections GroupedDetections(const std::vector<Eigen::Matrix3Xd>& people, double min_score, double same_person,
+                                 const SkeletonLayout& layout) {
+  for (const Eigen::Matrix3Xd& person : people) {
+    if (person.cols() != layout.joint_count())
+      throw std::invalid_argument("GroupedDetections: a person of " + std::to_string(person.cols()) +
+                                  " keypoints for layout " + layout.name);
+  }
   ViewDetections d = ViewDetections::Empty(layout.joint_count(), layout.limb_count());
   // index[p][j]: person p's candidate of joint j, or -1.
   std::vector<std::vector<int>> index(people.size(), std::vector<int>(layout.joint_count(), -1));
@@ -84,7 +93,11 @@ BodyDetections MoveNetBodyDetector::Detect(const cv::Mat& image) {
     person.box.tail<2>() = t.ToImagePixel(person.box.tail<2>());
     keypoints.push_back(person.keypoints);
   }
-  result.detections = GroupedDetections(keypoints, options_.min_keypoint_score, options_.same_person_limb_score);
+  if (options_.layout == "BODY25") {
+    for (Eigen::Matrix3Xd& person : keypoints) person = Body25FromCoco17(person);
+  }
+  result.detections = GroupedDetections(keypoints, options_.min_keypoint_score, options_.same_person_limb_score,
+                                        *FindLayout(options_.layout));
   return result;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/skeleton/detections.h"
+#include "common/skeleton/layout.h"
 #include "edge/detectors/movenet_decoder.h"
 #include "edge/detectors/network_model.h"
 
@@ -42,20 +43,25 @@ struct MoveNetBodyOptions {
   double min_keypoint_score = 0.1;
   /// The limb score between candidates of one decoded person (see the file comment).
   double same_person_limb_score = 1.0;
+  /// The layout of the detections: "COCO17" (MoveNet's own) or "BODY25" (Body25FromCoco17:
+  /// what the body model fit and the hand and head RoIs need).
+  std::string layout = "COCO17";
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
 };
 
 /// What the body backend finds in one frame.
 struct BodyDetections {
-  ViewDetections detections;          ///< COCO-17 candidates and limb scores, image pixels
+  ViewDetections detections;          ///< candidates and limb scores in options.layout, image pixels
   std::vector<MoveNetPerson> people;  ///< the decoded people, image pixels
 };
 
-/// COCO-17 detections of people given as 3 x 17 (x, y, score): each keypoint scoring at
-/// least `min_score` becomes a candidate; limb (A, B) scores `same_person` between the
-/// candidates of one person and 0 otherwise.
-ViewDetections GroupedDetections(const std::vector<Eigen::Matrix3Xd>& people, double min_score, double same_person);
+/// Detections of people given as 3 x J keypoints (x, y, score) of `layout`: each keypoint
+/// scoring at least `min_score` becomes a candidate; limb (A, B) scores `same_person`
+/// between the candidates of one person and 0 otherwise.
+/// @throws std::invalid_argument for a person whose keypoint count is not the layout's.
+ViewDetections GroupedDetections(const std::vector<Eigen::Matrix3Xd>& people, double min_score, double same_person,
+                                 const SkeletonLayout& layout = Coco17Layout());
 
 /// The MoveNet body detector. Not thread safe (one network per instance).
 class MoveNetBodyDetector {
