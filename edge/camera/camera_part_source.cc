@@ -2,11 +2,7 @@
 
 #include <stdexcept>
 
-#include "common/body_model/builtin_model.h"
-#include "edge/detectors/hand_landmark_keypoints.h"
-#include "edge/detectors/hand_landmark_network.h"
-#include "edge/detectors/hand_landmark_regressor.h"
-#include "edge/detectors/palm_hand_detector.h"
+#include "edge/detectors/hand_backends.h"
 
 namespace tcap {
 
@@ -19,30 +15,17 @@ void CameraPartOptions::Validate() const {
 }
 
 struct CameraPartSource::Networks {
-  PalmHandDetector palms;
-  HandLandmarkNetwork hand_network;
-  HandLandmarkKeypointDetector hand_keypoints;
-  HandLandmarkPoseRegressor hand_regressor;
+  HandBackends hands;
   DlibFaceLandmarkDetector faces;
 
-  static PalmDetectorOptions Palm(const CameraPartOptions& o) {
-    PalmDetectorOptions p;
-    p.model_dir = o.model_dir;
-    return p;
-  }
-  static HandLandmarkOptions Hand(const CameraPartOptions& o) {
-    HandLandmarkOptions h;
+  static HandBackendOptions Hands(const CameraPartOptions& o) {
+    HandBackendOptions h;
     h.model_dir = o.model_dir;
-    h.model = "handlandmark-" + o.hands;
+    h.hands = o.hands;
     h.rotation_pass = o.rotation_pass;
     return h;
   }
-  explicit Networks(const CameraPartOptions& o)
-      : palms(Palm(o)),
-        hand_network(Hand(o)),
-        hand_keypoints(hand_network),
-        hand_regressor(hand_network, BuiltinBodyModel()),
-        faces(o.face) {}
+  explicit Networks(const CameraPartOptions& o) : hands(Hands(o)), faces(o.face) {}
 };
 
 namespace {
@@ -63,7 +46,7 @@ std::optional<PartBackends> CameraPartSource::Prepare(int frame, ViewFrame* view
   view->frame = frame;
   view->view = camera_index_;
   view->image = image;
-  return PartBackends{&networks_->palms, &networks_->hand_keypoints, &networks_->hand_regressor, &networks_->faces};
+  return PartBackends{&networks_->hands.palms, &networks_->hands.keypoints, &networks_->hands.regressor, &networks_->faces};
 }
 
 }  // namespace tcap

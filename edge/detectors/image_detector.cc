@@ -6,11 +6,8 @@
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
-#include "common/body_model/builtin_model.h"
-#include "edge/detectors/hand_landmark_keypoints.h"
-#include "edge/detectors/hand_landmark_regressor.h"
+#include "edge/detectors/hand_backends.h"
 #include "edge/detectors/movenet_body_detector.h"
-#include "edge/detectors/palm_hand_detector.h"
 
 namespace tcap {
 namespace {
@@ -61,10 +58,7 @@ void ImageDetectorOptions::Validate() const {
 
 struct ImageDetector::Impl {
   MoveNetBodyDetector body;
-  PalmHandDetector palms;
-  HandLandmarkNetwork hand_network;
-  HandLandmarkKeypointDetector hand_keypoints;
-  HandLandmarkPoseRegressor hand_regressor;
+  HandBackends hands;
   std::unique_ptr<DlibFaceLandmarkDetector> faces;
   int calls = 0;  // the frame number of each call: the hand network caches per frame
 
@@ -74,30 +68,18 @@ struct ImageDetector::Impl {
     b.model = o.BodyModel();
     return b;
   }
-  static PalmDetectorOptions Palm(const ImageDetectorOptions& o) {
-    PalmDetectorOptions p;
-    p.model_dir = o.model_dir;
-    return p;
-  }
-  static HandLandmarkOptions Hand(const ImageDetectorOptions& o) {
-    HandLandmarkOptions h;
+  static HandBackendOptions Hands(const ImageDetectorOptions& o) {
+    HandBackendOptions h;
     h.model_dir = o.model_dir;
-    h.model = o.HandModel();
+    h.hands = o.hands;
     h.rotation_pass = o.rotation_pass;
+    h.min_hand_score = o.min_hand_score;
+    h.min_side_probability = o.min_side_probability;
     return h;
-  }
-  static HandRegressorOptions Regressor(const ImageDetectorOptions& o) {
-    HandRegressorOptions r;
-    r.min_hand_score = o.min_hand_score;
-    r.min_side_probability = o.min_side_probability;
-    return r;
   }
   explicit Impl(const ImageDetectorOptions& o)
       : body(Body(o)),
-        palms(Palm(o)),
-        hand_network(Hand(o)),
-        hand_keypoints(hand_network, HandKeypointOptions{o.min_hand_score}),
-        hand_regressor(hand_network, BuiltinBodyModel(), Regressor(o)),
+        hands(Hands(o)),
         faces(o.faces ? std::make_unique<DlibFaceLandmarkDetector>(o.face) : nullptr) {}
 };
 
@@ -141,7 +123,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       std::vector<double> palm_scores;
       if (options_.palm_detector) {
         ScopedTimer timer(&t.palm_ms);
-        for (const DetectedBox& palm : impl_->palms.Detect(frame, *roi)) {
+        for (const DetectedBox& palm : impl_->hands.palms.Detect(frame, *roi)) {
           if (!CentreInside(palm.box, *roi)) continue;
           boxes.push_back(palm.box);
           palm_scores.push_back(palm.score);
@@ -158,8 +140,8 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
         hand.palm_score = palm_scores[b];
         {
           ScopedTimer timer(&t.hand_landmark_ms);
-          hand.keypoints = impl_->hand_keypoints.Detect(frame, hand.box);
-          const HandLandmarks landmarks = impl_->hand_network.Run(frame, hand.box);  // cached passes
+          hand.keypoints = impl_->hands.keypoints.Detect(frame, hand.box);
+          const HandLandmarks landmarks = impl_->hands.network.Run(frame, hand.box);  // cached passes
           hand.hand_score = landmarks.score;
           hand.right_hand_probability = landmarks.right_hand;
         }
@@ -169,7 +151,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
         hand.side = is_left ? BodyPart::kLeftHand : BodyPart::kRightHand;
         {
           ScopedTimer timer(&t.hand_fit_ms);
-          hand.regression = impl_->hand_regressor.Regress(frame, hand.box, hand.side);
+          hand.regression = impl_->hands.regressor.Regress(frame, hand.box, hand.side);
         }
         proposals.push_back(std::move(p));
       }

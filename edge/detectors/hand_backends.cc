@@ -1,0 +1,51 @@
+#include "edge/detectors/hand_backends.h"
+
+#include <stdexcept>
+
+#include "common/body_model/builtin_model.h"
+
+namespace tcap {
+namespace {
+
+PalmDetectorOptions PalmOptions(const HandBackendOptions& o) {
+  o.Validate();
+  PalmDetectorOptions p;
+  p.model_dir = o.model_dir;
+  return p;
+}
+
+HandLandmarkOptions NetworkOptions(const HandBackendOptions& o) {
+  HandLandmarkOptions h;
+  h.model_dir = o.model_dir;
+  h.model = "handlandmark-" + o.hands;
+  h.rotation_pass = o.rotation_pass;
+  return h;
+}
+
+HandRegressorOptions RegressorOptions(const HandBackendOptions& o) {
+  HandRegressorOptions r;
+  r.min_hand_score = o.min_hand_score;
+  r.min_side_probability = o.min_side_probability;
+  return r;
+}
+
+}  // namespace
+
+void HandBackendOptions::Validate() const {
+  if (model_dir.empty())
+    throw std::invalid_argument("HandBackendOptions.model_dir is empty: set it to the folder tcap models import wrote");
+  if (hands != "full" && hands != "lite")
+    throw std::invalid_argument("HandBackendOptions.hands must be \"full\" or \"lite\", got \"" + hands + "\"");
+  if (!(min_hand_score >= 0 && min_hand_score <= 1))
+    throw std::invalid_argument("HandBackendOptions.min_hand_score must be in [0, 1]");
+  if (!(min_side_probability >= 0 && min_side_probability <= 0.5))
+    throw std::invalid_argument("HandBackendOptions.min_side_probability must be in [0, 0.5]");
+}
+
+HandBackends::HandBackends(const HandBackendOptions& options)
+    : palms(PalmOptions(options)),
+      network(NetworkOptions(options)),
+      keypoints(network, HandKeypointOptions{options.min_hand_score}),
+      regressor(network, BuiltinBodyModel(), RegressorOptions(options)) {}
+
+}  // namespace tcap

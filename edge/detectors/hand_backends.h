@@ -1,0 +1,39 @@
+#pragma once
+/// @file The real hand backends of one edge together: the palm detector (HandDetector) and
+/// one hand landmark network shared by the keypoint detector (HandKeypointDetector) and the
+/// pose regressor (HandPoseRegressor), so each hand box costs one set of forward passes.
+/// What ImageDetector (one image) and CameraPartSource (a camera's frames) both run.
+
+#include <string>
+
+#include "edge/detectors/hand_landmark_keypoints.h"
+#include "edge/detectors/hand_landmark_network.h"
+#include "edge/detectors/hand_landmark_regressor.h"
+#include "edge/detectors/palm_hand_detector.h"
+
+namespace tcap {
+
+/// Which hand networks run and how.
+struct HandBackendOptions {
+  std::string model_dir;       ///< the folder tcap models import wrote (required)
+  std::string hands = "full";  ///< hand landmark network: "full" or "lite" (about 0.6 x the time)
+  bool rotation_pass = true;   ///< HandLandmarkOptions::rotation_pass
+  double min_hand_score = 0.5;        ///< hand presence below this: no keypoints, no regression
+  double min_side_probability = 0.2;  ///< HandRegressorOptions::min_side_probability
+  /// @throws std::invalid_argument naming the first invalid field.
+  void Validate() const;
+};
+
+/// The loaded networks. Not thread safe: one instance per thread.
+struct HandBackends {
+  /// @throws std::invalid_argument for invalid options; std::runtime_error for a missing
+  /// model, naming it and the fix.
+  explicit HandBackends(const HandBackendOptions& options);
+
+  PalmHandDetector palms;
+  HandLandmarkNetwork network;
+  HandLandmarkKeypointDetector keypoints;
+  HandLandmarkPoseRegressor regressor;
+};
+
+}  // namespace tcap
