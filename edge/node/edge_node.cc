@@ -181,8 +181,13 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
       }
       skeleton_wait.Add(std::chrono::duration<double, std::milli>(Clock::now() - published).count());
     }
-    // Only frames f - 2 (pipelined) and later are needed from here on.
+    // Only frames f - 2 (pipelined) and later are needed from here on: older skeletons go,
+    // and the older detections are emptied (a live camera would otherwise keep them all).
     skeletons.erase(skeletons.begin(), skeletons.lower_bound(static_cast<int64_t>(f) - 2));
+    for (int old = f - 3; old >= 0 && old < static_cast<int>(detected.size()) && !detected[old].candidates.empty();
+         --old) {
+      detected[static_cast<size_t>(old)] = ViewDetections();
+    }
     const auto t0 = Clock::now();
     const auto people =
         EdgePeopleForFrame(options_.parts, camera_, f, skeletons, detected, options_.association_max_pixels);
