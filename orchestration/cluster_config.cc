@@ -85,8 +85,9 @@ void ReadPartsAndFit(const ConfigReader& r, const YAML::Node& root, ClusterConfi
   if (c->parts == "false") c->parts = "off";  // an unquoted `off` may come back as YAML 1.1's false
   if (c->parts != "off" && c->parts != "sync" && c->parts != "pipelined")
     r.Fail("parts", "expected off, sync or pipelined, found '" + c->parts + "'");
-  if (c->parts != "off" && !c->synthetic_total)
-    r.Fail("parts", "'" + c->parts + "' needs a rig.synthetic_total rig (the only part source for now); use off");
+  if (c->parts != "off" && !c->synthetic_total && !c->FromFrames())
+    r.Fail("parts", "'" + c->parts + "' needs a part source: a rig.synthetic_total rig or cameras on video or "
+                    "image frames; use off");
   c->skeleton_deadline_ms = r.Get<double>(root, "skeleton_deadline_ms", "", c->skeleton_deadline_ms);
   if (!(c->skeleton_deadline_ms >= 0 && c->skeleton_deadline_ms <= 10000))
     r.Fail("skeleton_deadline_ms", "must be in [0, 10000] (ms)");
@@ -186,10 +187,11 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     }
     if (c.SyntheticWorld() && node.source.kind != CameraSourceConfig::Kind::kSynthetic)
       r.Fail(where + "source", "a synthetic rig's cameras take synthetic sources");
-    // The body detector's COCO17 and the recordings' BODY25 cannot meet in one fusion.
+    // Recorded detections and camera frames (through the body detector) in one fusion
+    // would mix two detectors' scores and, without parts or fit, two layouts.
     if (!c.cameras.empty() && node.source.FromFrames() != c.cameras.front().source.FromFrames())
-      r.Fail(where + "source", "mixes recorded detections (BODY25) with camera frames (COCO17): give every camera "
-                               "the same kind of source");
+      r.Fail(where + "source", "mixes recorded detections with camera frames: give every camera the same kind of "
+                               "source");
     c.cameras.push_back(node);
   }
   const int world_cameras = c.synthetic_total ? c.synthetic_total_rig.cameras : c.synthetic_rig.cameras;
@@ -214,8 +216,6 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   }
   if (const YAML::Node detectors = root["detectors"]) ReadDetectors(r, detectors, &c);
   ReadPartsAndFit(r, root, &c);
-  if (c.fit && c.FromFrames())
-    r.Fail("fit", "the SMPL-X fit reads BODY25 skeletons; edges on camera frames send COCO17: use fit: false");
   if (const YAML::Node dds = root["dds"]) {
     c.dds_domain = r.Get<int>(dds, "domain", "dds.", c.dds_domain);
     c.dds_config = r.Get<std::string>(dds, "config", "dds.", c.dds_config);

@@ -26,8 +26,8 @@ struct CameraSourceConfig {
 /// whose source is a camera's frames (video or images).
 struct DetectorsConfig {
   std::string body = "256";  ///< MoveNet MultiPose input (tcap-edge --body-model)
-  /// The hand landmark model (handlandmark-full or -lite) for the part stage on camera
-  /// frames; validated now, passed on once that stage runs on real frames.
+  /// The hand landmark model (handlandmark-full or -lite) of the part stage on camera
+  /// frames (tcap-edge --hand-model).
   std::string hand = "full";
   std::string models;        ///< tcap models import's folder (tcap-edge --models); empty: the edge's default
 };
@@ -70,6 +70,9 @@ struct ClusterConfig {
   DetectorsConfig detectors;
   /// Whether the edges detect on camera frames (every camera's source is video or images).
   bool FromFrames() const { return !cameras.empty() && cameras.front().source.FromFrames(); }
+  /// The layout edges on camera frames send: BODY25 when the part stage or the fit needs it
+  /// (their RoIs and the body model read BODY_25 joints), else MoveNet's own COCO17.
+  std::string FrameLayout() const { return parts != "off" || fit ? "BODY25" : "COCO17"; }
   std::string fusion_host = "localhost";
   double deadline_ms = 40.0;     ///< fusion frame-assembly deadline
   /// `fit:` (top level) or `fusion.fit:`: fusion fits SMPL-X bodies with the edges' hand and

@@ -69,7 +69,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
-  if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", "COCO17"});
+  if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", c.FrameLayout()});
   for (auto& f : CommonFlags(c, frames)) fusion.argv.push_back(f);
   specs.push_back(std::move(fusion));
 
@@ -83,9 +83,10 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
       edge.argv.insert(edge.argv.end(), {"--detections", cam.source.detections});
     if (cam.source.FromFrames()) {
       const bool video = cam.source.kind == CameraSourceConfig::Kind::kVideo;
-      edge.argv.insert(edge.argv.end(),
-                       {video ? "--video" : "--images", cam.source.frames, "--body-model", c.detectors.body});
+      edge.argv.insert(edge.argv.end(), {video ? "--video" : "--images", cam.source.frames, "--body-model",
+                                         c.detectors.body, "--body-layout", c.FrameLayout()});
       if (!c.detectors.models.empty()) edge.argv.insert(edge.argv.end(), {"--models", c.detectors.models});
+      if (c.parts != "off") edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand});
     }
     if (c.parts != "off")
       edge.argv.insert(edge.argv.end(),

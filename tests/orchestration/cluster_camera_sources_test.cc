@@ -43,12 +43,35 @@ TEST(ClusterCameraSources, VideoAndImageSourcesWithDetectorsReachTheCommandLines
   const auto specs = ClusterProcesses(c, args, 1);
   ASSERT_EQ(specs.size(), 3u);
   EXPECT_TRUE(Has(specs[0].argv, {"--layout", "COCO17"}));
-  EXPECT_TRUE(Has(specs[1].argv, {"--video", dir + "/a.avi", "--body-model", "384x640", "--models", dir + "/models"}));
+  EXPECT_TRUE(Has(specs[1].argv, {"--video", dir + "/a.avi", "--body-model", "384x640", "--body-layout", "COCO17",
+                                  "--models", dir + "/models"}));
+  EXPECT_FALSE(Has(specs[1].argv, {"--parts"}));
   EXPECT_TRUE(Has(specs[2].argv, {"--images", dir + "/frames/b"}));
   // Recorded detections stay BODY25: no layout flag for their fusion.
   const ClusterConfig replay = LoadClusterConfig(
       Write("replay", "name: r\nrig: {calibration: c.json}\ncameras: [{id: a, source: {replay: d}}]\n"));
   EXPECT_FALSE(Has(ClusterProcesses(replay, args, 1)[0].argv, {"--layout"}));
+}
+
+TEST(ClusterCameraSources, PartsAndFitOnCameraFramesRunBody25) {
+  const std::string path = Write("parts",
+                                 "name: cams\nrig: {calibration: calib.json}\n"
+                                 "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {video: b.avi}}]\n"
+                                 "detectors: {hand: lite}\nparts: sync\nfit: true\n");
+  const ClusterConfig c = LoadClusterConfig(path);
+  EXPECT_EQ(c.FrameLayout(), "BODY25");
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  args.bin_dir = "/opt/tcap/bin";
+  const auto specs = ClusterProcesses(c, args, 1);
+  ASSERT_EQ(specs.size(), 3u);
+  EXPECT_TRUE(Has(specs[0].argv, {"--fit"}));
+  EXPECT_TRUE(Has(specs[0].argv, {"--layout", "BODY25"}));
+  for (int e = 1; e <= 2; ++e) {
+    EXPECT_TRUE(Has(specs[e].argv, {"--body-layout", "BODY25"}));
+    EXPECT_TRUE(Has(specs[e].argv, {"--hand-model", "lite"}));
+    EXPECT_TRUE(Has(specs[e].argv, {"--parts", "sync"}));
+  }
 }
 
 TEST(ClusterCameraSources, ErrorsNameTheKey) {
@@ -67,7 +90,6 @@ TEST(ClusterCameraSources, ErrorsNameTheKey) {
   expect_error(rig + "cameras: [{id: a, source: {video: ''}}]\n", "cameras[0].source.video");
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {replay: d}}]\n",
                "cameras[1].source");
-  expect_error(rig + "cameras: [{id: a, source: {images: f}}]\nfit: true\n", "fit");
   expect_error("name: x\nrig: {synthetic: {}}\ncameras: [{id: '0', source: {video: a.avi}}]\n", "cameras[0].source");
 }
 
