@@ -86,7 +86,9 @@ int RunCli(int argc, char** argv) {
       ->capture_default_str();
   bench_interaction->add_option("--seed", interaction.seed, "Seed")->capture_default_str();
   bench_interaction->add_option("--frames", interaction.frames, "Frames")->capture_default_str()->check(CLI::PositiveNumber);
-  bench_interaction->add_option("--views", interaction.views, "Camera counts to run (each)")->capture_default_str();
+  bench_interaction->add_option("--views", interaction.views, "Camera counts to run (each), e.g. 6,8")
+      ->delimiter(',')
+      ->capture_default_str();
   bench_interaction->add_option("--paf-confusion-px", interaction.detector.paf_confusion_distance_px,
                                 "Detector: joints of two people closer than this get PAFs across them")->capture_default_str();
   bench_interaction->add_option("--pixel-noise", interaction.detector.pixel_noise_sigma, "Detector: noise sigma (px)")
