@@ -37,7 +37,7 @@ FitWorker::FitWorker(const BodyModel& model, std::vector<Camera> cameras, Fittin
           delta.face_views += f.face_views;
         }
         WriteSmplFrame(out_dir_, static_cast<int>(job.frame), people);
-        if (listener) listener(job.frame, fitter->model(), fitted);
+        if (listener) listener(job.frame, fitter->model(), job.skeletons, fitted);
         delta.frames = 1;
         delta.bodies = static_cast<int64_t>(fitted.size());
       } catch (const std::exception& e) {

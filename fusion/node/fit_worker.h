@@ -34,10 +34,12 @@ struct FitStats {
 };
 
 /// Called on the worker thread after each frame's fit (once its SMPL-X file is written),
-/// with the frame id, the fitter's model and the fitted bodies; the fusion node renders
-/// and publishes the frame's visibility masks from it (feedback). What it throws counts as
-/// the frame's failure.
-using FitListener = std::function<void(int64_t frame, const BodyModel& model, const std::vector<FittedBody>& fitted)>;
+/// with the frame id, the fitter's model, the skeletons the fit started from and the fitted
+/// bodies (one per skeleton, in the same order); the fusion node renders and publishes the
+/// frame's visibility masks from it and refines its tracks (feedback). What it throws
+/// counts as the frame's failure.
+using FitListener = std::function<void(int64_t frame, const BodyModel& model, const std::vector<Skeleton3D>& skeletons,
+                                       const std::vector<FittedBody>& fitted)>;
 
 /// One worker thread fitting submitted frames in submission order.
 class FitWorker {

@@ -102,33 +102,26 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
   std::mutex mask_latency_mutex;
   LatencyWindow mask_latency(100000);
   FitListener publish_masks;
-  // Feedback into the tracks: the skeletons each fit started from (by frame), and per fitted
-  // person the fitted extremities waiting for the network thread (CarryRefinement).
+  // Feedback into the tracks: per fitted person the skeleton the fit started from and the
+  // fitted extremities, waiting for the network thread (CarryRefinement).
   struct PendingRefinement {
     Skeleton3D at_fit;
     Eigen::Matrix3Xd fitted;
     std::vector<bool> refine;
   };
   std::mutex refine_mutex;
-  std::map<int64_t, std::vector<Skeleton3D>> fit_skeletons;
   std::vector<PendingRefinement> pending_refinements;
   if (options_.feedback) {
     masks_topic.emplace(participant);
     masks_writer.emplace(participant, *masks_topic);
     if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
-    publish_masks = [&](int64_t frame, const BodyModel& model, const std::vector<FittedBody>& fitted) {
+    publish_masks = [&](int64_t frame, const BodyModel& model, const std::vector<Skeleton3D>& skeletons,
+                        const std::vector<FittedBody>& fitted) {
       {
         std::lock_guard lock(refine_mutex);
-        const auto it = fit_skeletons.find(frame);
-        if (it != fit_skeletons.end()) {
-          for (const FittedBody& body : fitted) {
-            for (const Skeleton3D& skeleton : it->second) {
-              if (skeleton.id != body.id) continue;
-              auto [joints, refine] = RefinedExtremities(model, body);
-              pending_refinements.push_back({skeleton, std::move(joints), std::move(refine)});
-            }
-          }
-          fit_skeletons.erase(fit_skeletons.begin(), std::next(it));
+        for (size_t i = 0; i < fitted.size() && i < skeletons.size(); ++i) {
+          auto [joints, refine] = RefinedExtremities(model, fitted[i]);
+          pending_refinements.push_back({skeletons[i], std::move(joints), std::move(refine)});
         }
       }
       const auto t0 = Clock::now();
@@ -162,10 +155,6 @@ FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
     std::vector<PartObservation> parts;
     if (const auto it = parts_of_frame.find(frame); it != parts_of_frame.end()) parts = std::move(it->second);
     parts_of_frame.erase(parts_of_frame.begin(), parts_of_frame.upper_bound(frame));
-    if (options_.feedback) {
-      std::lock_guard lock(refine_mutex);
-      fit_skeletons[frame] = fit_pending->second;
-    }
     fitter->Submit(frame, std::move(fit_pending->second), std::move(parts));
     last_fitted = frame;
     fit_pending.reset();
