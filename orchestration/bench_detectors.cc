@@ -6,7 +6,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
-#include "edge/detectors/network_model.h"
 
 namespace tcap {
 namespace {
@@ -75,8 +74,6 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
       image = cv::imread(args.image);
       if (image.empty()) throw std::runtime_error("image " + args.image + " not found or not readable");
     }
-    if (!fs::is_directory(args.models))
-      throw std::runtime_error("model folder " + args.models + " not found: " + kModelFix);
     out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
         << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
     char line[256];

@@ -153,12 +153,6 @@ int RunDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
       err << "tcap detect: " << args.image << " is not an image OpenCV can read (JPEG, PNG, ...)\n";
       return 2;
     }
-    if (!fs::is_directory(args.models)) {
-      err << "tcap detect: model folder " << args.models
-          << " not found: run scripts/fetch_models.sh, then tcap models import --npm build/npm/node_modules --out "
-          << args.models << "\n";
-      return 2;
-    }
     ImageDetectorOptions options;
     options.model_dir = args.models;
     options.body = args.body;

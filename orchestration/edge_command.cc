@@ -105,8 +105,8 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
           std::move(input), std::make_unique<MoveNetBodyDetector>(body), cameras[index], err);
       if (*part_mode != PartMode::kOff) {
         CameraPartOptions parts;
-        parts.model_dir = args.models;
-        parts.hands = args.hand_model;
+        parts.hand.model_dir = args.models;
+        parts.hand.hands = args.hand_model;
         camera_parts = std::make_unique<CameraPartSource>(*camera_source, index, parts);
       }
       detection_source = std::move(camera_source);

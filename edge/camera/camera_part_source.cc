@@ -1,16 +1,10 @@
 #include "edge/camera/camera_part_source.h"
 
-#include <stdexcept>
-
-#include "edge/detectors/hand_backends.h"
 
 namespace tcap {
 
 void CameraPartOptions::Validate() const {
-  if (model_dir.empty())
-    throw std::invalid_argument("CameraPartOptions.model_dir is empty: set it to the folder tcap models import wrote");
-  if (hands != "full" && hands != "lite")
-    throw std::invalid_argument("CameraPartOptions.hands must be \"full\" or \"lite\", got \"" + hands + "\"");
+  hand.Validate();
   face.Validate();
 }
 
@@ -18,14 +12,7 @@ struct CameraPartSource::Networks {
   HandBackends hands;
   DlibFaceLandmarkDetector faces;
 
-  static HandBackendOptions Hands(const CameraPartOptions& o) {
-    HandBackendOptions h;
-    h.model_dir = o.model_dir;
-    h.hands = o.hands;
-    h.rotation_pass = o.rotation_pass;
-    return h;
-  }
-  explicit Networks(const CameraPartOptions& o) : hands(Hands(o)), faces(o.face) {}
+  explicit Networks(const CameraPartOptions& o) : hands(o.hand), faces(o.face) {}
 };
 
 namespace {

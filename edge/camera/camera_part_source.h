@@ -7,19 +7,17 @@
 
 #include <memory>
 #include <optional>
-#include <string>
 
 #include "edge/camera/camera_detection_source.h"
 #include "edge/detectors/dlib_face_detector.h"
+#include "edge/detectors/hand_backends.h"
 #include "edge/node/part_source.h"
 
 namespace tcap {
 
 /// Which networks a camera edge's part bootstrapping runs.
 struct CameraPartOptions {
-  std::string model_dir;       ///< the folder tcap models import wrote (required)
-  std::string hands = "full";  ///< hand landmark network: "full" or "lite"
-  bool rotation_pass = true;   ///< HandLandmarkOptions::rotation_pass
+  HandBackendOptions hand;  ///< model_dir is required
   DlibFaceOptions face;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;

@@ -44,16 +44,21 @@ void ImageDetectorOptions::Validate() const {
     throw std::invalid_argument("ImageDetectorOptions.model_dir is empty: set it to the folder tcap models import wrote");
   if (body != "256" && body != "384x640")
     throw std::invalid_argument("ImageDetectorOptions.body must be \"256\" or \"384x640\", got \"" + body + "\"");
-  if (hands != "full" && hands != "lite")
-    throw std::invalid_argument("ImageDetectorOptions.hands must be \"full\" or \"lite\", got \"" + hands + "\"");
+  HandOptions().Validate();
   rois.Validate();
-  if (!(min_hand_score >= 0 && min_hand_score <= 1))
-    throw std::invalid_argument("ImageDetectorOptions.min_hand_score must be in [0, 1]");
-  if (!(min_side_probability >= 0 && min_side_probability <= 0.5))
-    throw std::invalid_argument("ImageDetectorOptions.min_side_probability must be in [0, 0.5]");
   if (!(hand_nms_iou > 0 && hand_nms_iou <= 1))
     throw std::invalid_argument("ImageDetectorOptions.hand_nms_iou must be in (0, 1]");
   if (faces) face.Validate();
+}
+
+HandBackendOptions ImageDetectorOptions::HandOptions() const {
+  HandBackendOptions h;
+  h.model_dir = model_dir;
+  h.hands = hands;
+  h.rotation_pass = rotation_pass;
+  h.min_hand_score = min_hand_score;
+  h.min_side_probability = min_side_probability;
+  return h;
 }
 
 struct ImageDetector::Impl {
@@ -68,18 +73,9 @@ struct ImageDetector::Impl {
     b.model = o.BodyModel();
     return b;
   }
-  static HandBackendOptions Hands(const ImageDetectorOptions& o) {
-    HandBackendOptions h;
-    h.model_dir = o.model_dir;
-    h.hands = o.hands;
-    h.rotation_pass = o.rotation_pass;
-    h.min_hand_score = o.min_hand_score;
-    h.min_side_probability = o.min_side_probability;
-    return h;
-  }
   explicit Impl(const ImageDetectorOptions& o)
       : body(Body(o)),
-        hands(Hands(o)),
+        hands(o.HandOptions()),
         faces(o.faces ? std::make_unique<DlibFaceLandmarkDetector>(o.face) : nullptr) {}
 };
 

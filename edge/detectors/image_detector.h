@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "edge/detectors/dlib_face_detector.h"
+#include "edge/detectors/hand_backends.h"
 #include "edge/detectors/movenet_decoder.h"
 #include "edge/detectors/person_rois.h"
 
@@ -59,6 +60,8 @@ struct ImageDetectorOptions {
   /// The ONNX model names the options select.
   std::string BodyModel() const { return "movenet-multipose-" + body; }
   std::string HandModel() const { return "handlandmark-" + hands; }
+  /// The hand backends these options select (HandBackends).
+  HandBackendOptions HandOptions() const;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
 };

@@ -32,8 +32,8 @@ TEST(CameraPartSource, ServesTheBackendsOnTheFrameTheDetectionsCameFrom) {
                                std::make_unique<MoveNetBodyDetector>(body), Calibrated(kFrame), log);
   EXPECT_EQ(frames.layout().name, "BODY25");
   CameraPartOptions options;
-  options.model_dir = ModelDir();
-  options.hands = "lite";
+  options.hand.model_dir = ModelDir();
+  options.hand.hands = "lite";
   CameraPartSource parts(frames, 3, options);
 
   ViewFrame view;
@@ -70,13 +70,13 @@ TEST(CameraPartSource, ServesTheBackendsOnTheFrameTheDetectionsCameFrom) {
 TEST(CameraPartSource, InvalidOptionsNameTheField) {
   CameraPartOptions options;
   EXPECT_THROW(options.Validate(), std::invalid_argument);
-  options.model_dir = "x";
-  options.hands = "medium";
+  options.hand.model_dir = "x";
+  options.hand.hands = "medium";
   try {
     options.Validate();
     ADD_FAILURE() << "hands = medium was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("CameraPartOptions.hands"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("HandBackendOptions.hands"), std::string::npos) << e.what();
   }
 }
 
