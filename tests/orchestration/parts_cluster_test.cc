@@ -36,9 +36,8 @@ constexpr int kCameras = 3;
 using testing_process::SpawnLogged;
 using testing_process::WaitExit;
 
+using testing_process::ReadJson;
 using testing_process::Slurp;
-
-nlohmann::json ReadJson(const std::filesystem::path& path) { return nlohmann::json::parse(Slurp(path)); }
 
 SyntheticTotalArgs World(int frames) {
   SyntheticTotalArgs a;

@@ -13,6 +13,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 extern char** environ;
 
 namespace tcap::testing_process {
@@ -24,6 +26,9 @@ inline std::string Slurp(const std::filesystem::path& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+/// A JSON file (a node's --summary), parsed.
+inline nlohmann::json ReadJson(const std::filesystem::path& path) { return nlohmann::json::parse(Slurp(path)); }
 
 /// Starts `args` (args[0] a path) with stdout and stderr sent to `log`; -1 if it cannot start.
 inline pid_t SpawnLogged(std::vector<std::string> args, const std::string& log) {
