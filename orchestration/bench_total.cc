@@ -10,6 +10,7 @@
 #include "common/body_model/smplx_file.h"
 #include "common/math/hungarian.h"
 #include "common/metrics/latency.h"
+#include "common/skeleton/body25.h"
 #include "fusion/association/four_d_associator.h"
 #include "fusion/fitting/total_fitter.h"
 #include "fusion/output/smpl_writer.h"
@@ -18,15 +19,8 @@
 namespace tcap {
 namespace {
 
-constexpr int kHeadKeypoints[] = {0, 15, 16, 17, 18};  // nose, eyes, ears (BODY_25)
-constexpr double kMatchDistance = 0.5;                 // m between pelvises to call a track that person
+constexpr double kMatchDistance = 0.5;  // m between pelvises to call a track that person
 
-bool IsHeadKeypoint(int j) {
-  for (int h : kHeadKeypoints) {
-    if (h == j) return true;
-  }
-  return false;
-}
 
 struct ErrorSum {
   double sum = 0.0;
@@ -130,12 +124,12 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
       const Eigen::Matrix3Xd body25 = model.Points(params, k.body25);
       for (int j = 0; j < 25; ++j) {
         Eigen::Matrix3Xd e = body25.col(j), g = truth.body25.col(j);
-        (IsHeadKeypoint(j) ? head : body).Add(e, g);
+        (body25::IsHeadJoint(j) ? head : body).Add(e, g);
         if (skeletons[s].joints(3, j) > 0) {
           const Eigen::Matrix3Xd x = skeletons[s].joints.col(j).head<3>();
-          if (!IsHeadKeypoint(j)) skeleton_body.Add(x, g);
-          if (IsHeadKeypoint(j)) skeleton_head.Add(x, g);
-          if (j == 4 || j == 7) skeleton_wrist.Add(x, g);
+          if (!body25::IsHeadJoint(j)) skeleton_body.Add(x, g);
+          if (body25::IsHeadJoint(j)) skeleton_head.Add(x, g);
+          if (j == body25::kRWrist || j == body25::kLWrist) skeleton_wrist.Add(x, g);
         }
       }
       left.Add(model.Points(params, k.left_hand), truth.left_hand);

@@ -6,15 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/skeleton/body25.h"
+
 namespace tcap {
 namespace {
 
-// BODY_25 joint indices (FORMAT.md 1.1).
-enum Body25 : int {
-  kNose = 0, kNeck = 1, kRShoulder = 2, kRElbow = 3, kRWrist = 4, kLShoulder = 5, kLElbow = 6,
-  kLWrist = 7, kMidHip = 8, kRHip = 9, kRKnee = 10, kRAnkle = 11, kLHip = 12, kLKnee = 13,
-  kLAnkle = 14, kREye = 15, kLEye = 16, kREar = 17, kLEar = 18,
-};
+using namespace body25;
 
 // BODY_25 source of every SHELF15 joint that is copied (FORMAT.md 7); -1 = synthesised head.
 constexpr int kShelfFromBody25[15] = {kRAnkle, kRKnee, kRHip,  kLHip,   kLKnee, kLAnkle, kRWrist, kRElbow,

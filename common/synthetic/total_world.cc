@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/render/label_renderer.h"
+#include "common/skeleton/body25.h"
 #include "common/skeleton/layout.h"
 #include "common/synthetic/random.h"
 
@@ -27,7 +28,8 @@ std::vector<Camera> RigFor(const TotalWorldOptions& o, const TotalScenario& s) {
   return MakeCircularRig(rig);
 }
 
-constexpr int kRWrist = 4, kLWrist = 7;  // BODY_25
+using body25::kLWrist;
+using body25::kRWrist;
 
 }  // namespace
 

@@ -4,12 +4,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/skeleton/body25.h"
+
 namespace tcap {
 namespace {
 
 // BODY_25 indices.
-constexpr int kNose = 0, kRElbow = 3, kRWrist = 4, kLElbow = 6, kLWrist = 7;
-constexpr int kHeadJoints[] = {0, 15, 16, 17, 18};  // nose, eyes, ears
+using namespace body25;
 
 bool Circle(const Camera& camera, const Eigen::Vector3d& centre, double radius_m, double min_px, RoiAlpha* roi) {
   if (!camera.Project(centre, &roi->centre)) return false;

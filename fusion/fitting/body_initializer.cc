@@ -3,12 +3,12 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 
+#include "common/skeleton/body25.h"
+
 namespace tcap {
 namespace {
 
-// BODY_25 indices.
-constexpr int kNeck = 1, kRShoulder = 2, kRElbow = 3, kRWrist = 4, kLShoulder = 5, kLElbow = 6, kLWrist = 7,
-              kMidHip = 8, kRHip = 9, kRKnee = 10, kRAnkle = 11, kLHip = 12, kLKnee = 13, kLAnkle = 14;
+using namespace body25;
 
 struct Bone {
   int joint, child;      // SMPL-X

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/skeleton/body25.h"
+
 namespace tcap {
 
 TotalFitter::TotalFitter(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options)
@@ -65,11 +67,10 @@ std::pair<Eigen::Matrix3Xd, std::vector<bool>> RefinedExtremities(const BodyMode
   const std::vector<ModelPoint>& body25 = model.keypoints().body25;
   if (body25.size() != 25) throw std::invalid_argument("RefinedExtremities: model " + model.name() + " has no BODY_25 keypoints");
   std::vector<bool> refine(25, false);
-  // BODY_25: 4 right wrist, 7 left wrist; 0 nose, 15-18 eyes and ears.
-  refine[7] = body.left_hand_views > 0;
-  refine[4] = body.hand_views > body.left_hand_views;
+  refine[body25::kLWrist] = body.left_hand_views > 0;
+  refine[body25::kRWrist] = body.hand_views > body.left_hand_views;
   if (body.face_views > 0) {
-    for (int j : {0, 15, 16, 17, 18}) refine[j] = true;
+    for (int j : body25::kHeadJoints) refine[j] = true;
   }
   return {model.Points(body.params, body25), refine};
 }
