@@ -136,13 +136,8 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
     for (int i = 0; i < src.size(); ++i) {
       dst[i].pixel = Eigen::Vector2d(src[i].x(), src[i].y());
       dst[i].score = src[i].score();
-      // Occupancy priors: all or none, one per person of tau_person_ids, each in [0, 1].
-      const auto& tau = src[i].tau();
-      if (!tau.empty() && tau.size() != in.tau_person_ids_size()) {
-        throw IoError(where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i) + " has " +
-                      Count(tau.size()) + " tau values, tau_person_ids has " + Count(in.tau_person_ids_size()));
-      }
-      for (double t : tau) {
+      // Occupancy priors in [0, 1]; their count is checked with the rest of the shape below.
+      for (double t : src[i].tau()) {
         if (!(t >= 0.0 && t <= 1.0)) {
           throw IoError(where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i) +
                         " has tau " + std::to_string(t) + ", outside [0, 1]");
@@ -167,6 +162,7 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
       for (std::size_t c = 0; c < cols; ++c)
         m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = paf.values(static_cast<int>(r * cols + c));
   }
+  if (const auto error = DetectionsShapeError(out, layout)) throw IoError(where + ": " + *error);
   return out;
 }
 

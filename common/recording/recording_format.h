@@ -47,8 +47,8 @@ SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& w
 void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out);
 /// Builds ViewDetections from a message, checking its shape against `layout`.
 /// @throws IoError "<where>: <what is inconsistent>" for wrong joint, limb, row, column or
-/// value counts, or a candidate whose tau count differs from tau_person_ids' or whose tau
-/// values leave [0, 1].
+/// value counts, tau values outside [0, 1], or any other DetectionsShapeError (a
+/// candidate whose tau count differs from tau_person_ids').
 ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, const SkeletonLayout& layout,
                                        const std::string& where);
 

@@ -306,7 +306,8 @@ TEST(RecordingRoundTrip, OccupancyPriorsSurviveAndBadOnesAreRefused) {
     ViewDetectionsFromProto(short_tau, Body25Layout(), "rec");
     ADD_FAILURE() << "a candidate with one tau for two people was accepted";
   } catch (const IoError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("candidate 0 has 1 tau values, tau_person_ids has 2"));
+    EXPECT_THAT(e.what(), HasSubstr("candidate 0 of " + Body25Layout().joint_names[joint] +
+                                    " has 1 occupancy priors (tau) but the view names 2 persons"));
   }
   recording::BodyDetections bad_tau = det;
   bad_tau.mutable_joints(joint)->mutable_candidates(0)->set_tau(0, 1.5);
