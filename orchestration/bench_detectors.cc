@@ -23,6 +23,12 @@ double Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double Mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (const double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
 }  // namespace
 
 cv::Mat TwoPersonCrop(const std::string& assets) {
@@ -61,6 +67,7 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
   }
   cv::setNumThreads(previous_threads);
   row.median = {Median(body), Median(palm), Median(landmarks), Median(fit), Median(face), Median(total)};
+  row.mean = {Mean(body), Mean(palm), Mean(landmarks), Mean(fit), Mean(face), Mean(total)};
   return row;
 }
 
@@ -77,36 +84,43 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
     out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
         << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
     char line[256];
-    std::snprintf(line, sizeof line, "%-8s %-5s %-6s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "body", "hands",
-                  "boxes", "thr", "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
+    std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-6s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "mode", "body",
+                  "hands", "boxes", "thr", "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
     out << line;
-    const auto row = [&](const char* body, const char* hands, bool palm, bool rotation, int threads) {
+    const auto row = [&](bool video, const char* body, const char* hands, bool palm, bool rotation, int threads) {
       ImageDetectorOptions options;
       options.model_dir = args.models;
       options.body = body;
       options.hands = hands;
       options.palm_detector = palm;
       options.rotation_pass = rotation;
+      options.track_hands = video;
+      options.face.track = video;
       const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
-      const DetectorTimings& m = r.median;
-      std::snprintf(line, sizeof line, "%-8s %-5s %-6s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n", body,
-                    hands, palm ? "palm" : rotation ? "roi" : "roi/1", threads, r.people, r.hands_found,
-                    r.faces_found, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms, m.face_ms, m.total_ms);
+      const DetectorTimings& m = video ? r.mean : r.median;
+      std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-6s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
+                    video ? "video" : "first", body, hands, palm ? "palm" : rotation ? "roi" : "roi/1", threads,
+                    r.people, r.hands_found, r.faces_found, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms,
+                    m.face_ms, m.total_ms);
       out << line << std::flush;
     };
-    for (const char* body : {"256", "384x640"}) {
+    for (const bool video : {false, true}) {
       for (const char* hands : {"lite", "full"}) {
-        for (const int threads : {2, 1}) row(body, hands, true, true, threads);
+        for (const int threads : {2, 1}) row(video, "256", hands, true, true, threads);
+      }
+      // The fast profile: no palm pass (the wrist RoI is the hand box); roi/1: one hand-network pass.
+      for (const char* hands : {"lite", "full"}) {
+        row(video, "256", hands, false, true, 2);
+        if (!video) row(video, "256", hands, false, false, 2);
       }
     }
-    // The fast profile: no palm pass (the wrist RoI is the hand box), one hand-network pass.
-    for (const char* hands : {"lite", "full"}) {
-      row("256", hands, false, true, 2);
-      row("256", hands, false, false, 2);
-    }
-    out << "boxes: palm = palm detector in each wrist RoI, roi = the RoI itself, roi/1 = the RoI and one hand-network "
-           "pass; hand_nn: hand landmark network, every hand box; fit: hand pose fit; face: dlib HOG + 68 landmarks; "
-           "total includes RoIs and NMS\n";
+    for (const char* hands : {"lite", "full"}) row(false, "384x640", hands, true, true, 2);
+    out << "mode: first = every run a first frame (median), video = consecutive frames, hands and faces tracked "
+           "(mean per frame; an empty hand RoI is searched every "
+        << ImageDetectorOptions{}.hand_search_interval
+        << " frames); boxes: palm = palm detector in each wrist RoI, roi = the RoI itself, roi/1 = the RoI and one "
+           "hand-network pass; hand_nn: hand landmark network, every hand box; fit: hand pose fit; face: dlib (HOG "
+           "unless tracked) + 68 landmarks; total includes RoIs and NMS\n";
     return 0;
   } catch (const std::exception& e) {
     err << "tcap bench detectors: " << e.what() << "\n";

@@ -2,8 +2,12 @@
 /// @file `tcap bench detectors`: the per-view latency of the edge's real networks
 /// (ImageDetector: MoveNet, palm detector, hand landmarks + hand pose fit, dlib face) on a
 /// photo of two people, so body + 4 hands + 2 faces, as one camera of a rig would see them.
-/// Medians of repeated runs, per network and in total, for both MoveNet sizes and both
-/// hand landmark networks, on 2 OpenCV threads and on 1.
+/// Per network and in total, for both MoveNet sizes and both hand landmark networks, on 2
+/// OpenCV threads and on 1, in two modes: "first", every run a first frame (no tracking;
+/// median of the runs), and "video", the runs as consecutive frames of one camera, hands
+/// and faces tracked from frame to frame (hand_tracking.h, DlibFaceOptions::track; mean
+/// per frame, as the cost alternates by design between frames that search empty hand
+/// RoIs and frames that do not).
 
 #include <opencv2/core.hpp>
 #include <ostream>
@@ -36,6 +40,7 @@ struct DetectorBenchRow {
   int threads = 1;
   int people = 0, hands_found = 0, faces_found = 0;  ///< of the last run
   DetectorTimings median;                            ///< per column, over the repeats
+  DetectorTimings mean;                              ///< per column, over the repeats
 };
 
 /// Times `image` under `options` on `threads` OpenCV threads (restored afterwards).

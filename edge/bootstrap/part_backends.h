@@ -29,6 +29,10 @@ struct ViewFrame {
 struct DetectedBox {
   PixelBox box;
   double score = 0.0;
+  /// The turn of the box's crop (radians, CropTransform's sense) that puts the hand upright,
+  /// where the detector knows it (the palm's wrist -> middle-finger keypoints, a tracked
+  /// hand's landmarks); the landmark network then crops at it (hand_landmark_network.h).
+  std::optional<double> angle;
 };
 
 /// Finds hands inside a region (RoI_alpha): tight boxes (RoI_beta), possibly none or several.
@@ -36,6 +40,10 @@ class HandDetector {
  public:
   virtual ~HandDetector() = default;
   virtual std::vector<DetectedBox> Detect(const ViewFrame& frame, const PixelBox& roi) = 0;
+  /// Whether the last Detect() searched its RoI. A tracking detector skips RoIs whose
+  /// search is not due (hand_tracking.h); an empty answer then means "not looked", and the
+  /// caller's fallback to the RoI itself should not run either.
+  virtual bool SearchedLastRoi() const { return true; }
 };
 
 /// 21 hand keypoints in a crop (OpenPose hand order): 3 x 21 of pixel x, y, confidence

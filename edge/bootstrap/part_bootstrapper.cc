@@ -88,7 +88,7 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
       boxes = {{roi.box, 1.0}};
     } else {
       boxes = timed([&] { return backends.hands->Detect(frame, roi.box); });
-      fallback = boxes.empty() && options_.fallback_to_roi_alpha;
+      fallback = boxes.empty() && options_.fallback_to_roi_alpha && backends.hands->SearchedLastRoi();
       if (fallback) boxes = {{roi.box, 0.0}};
     }
     for (const DetectedBox& box : boxes) {

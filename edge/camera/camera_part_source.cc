@@ -33,7 +33,7 @@ std::optional<PartBackends> CameraPartSource::Prepare(int frame, ViewFrame* view
   view->frame = frame;
   view->view = camera_index_;
   view->image = image;
-  return PartBackends{&networks_->hands.palms, &networks_->hands.keypoints, &networks_->hands.regressor, &networks_->faces};
+  return PartBackends{&networks_->hands.detector, &networks_->hands.keypoints, &networks_->hands.regressor, &networks_->faces};
 }
 
 }  // namespace tcap

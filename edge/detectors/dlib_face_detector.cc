@@ -14,6 +14,9 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "edge/detectors/last_frame_memory.h"
+#include "edge/detectors/search_schedule.h"
+
 namespace tcap {
 namespace {
 
@@ -63,16 +66,28 @@ void DlibFaceOptions::Validate() const {
   Require(fallback_box_scale > 0 && fallback_box_scale <= 1, "fallback_box_scale (must be in (0, 1])");
   Require(hog_confidence > 0 && hog_confidence <= 1, "hog_confidence (must be in (0, 1])");
   Require(fallback_confidence > 0 && fallback_confidence <= 1, "fallback_confidence (must be in (0, 1])");
+  Require(hog_search_interval >= 1, "hog_search_interval (must be >= 1)");
 }
 
 struct DlibFaceLandmarkDetector::Impl {
+  /// A face to track: its landmarks' extent (image pixels) and HOG's box relative to it.
+  struct TrackedFace {
+    Eigen::Vector2d centre;       // of the landmarks' extent
+    double extent = 0;            // its larger side
+    Eigen::Vector2d box_offset;   // (HOG box centre - centre) / extent
+    double box_scale = 0;         // HOG box side / extent
+  };
   std::shared_ptr<const dlib::shape_predictor> predictor;
   dlib::frontal_face_detector hog = dlib::get_frontal_face_detector();
+  LastFrameMemory<TrackedFace> tracked;
+  SearchSchedule schedule;
+  explicit Impl(const DlibFaceOptions& o)
+      : schedule(o.track ? o.hog_search_interval : 1, 0.3, "DlibFaceOptions.hog_search_interval") {}
 };
 
 DlibFaceLandmarkDetector::DlibFaceLandmarkDetector(DlibFaceOptions options) : options_(std::move(options)) {
   options_.Validate();
-  impl_ = std::make_unique<Impl>();
+  impl_ = std::make_unique<Impl>(options_);
   impl_->predictor = SharedPredictor(options_.predictor_path);
 }
 
@@ -107,17 +122,41 @@ std::optional<FaceDetection> DlibFaceLandmarkDetector::Detect(const ViewFrame& f
   const double rx = (roi.x - crop.x) * scale, ry = (roi.y - crop.y) * scale;
   const double rw = roi.width * scale, rh = roi.height * scale;
   const dlib::dpoint roi_centre(rx + rw / 2, ry + rh / 2);
-  std::vector<dlib::rect_detection> found;
-  impl_->hog(pixels, found, options_.hog_threshold);
+  const auto to_scaled = [&](const Eigen::Vector2d& xy) {  // image pixel -> scaled crop (inverse of the map below)
+    return Eigen::Vector2d((xy.x() + 0.5 - crop.x) * scale - 0.5, (xy.y() + 0.5 - crop.y) * scale - 0.5);
+  };
   std::optional<dlib::rectangle> face;
-  double best = std::numeric_limits<double>::infinity();
-  for (const dlib::rect_detection& d : found) {
-    const dlib::dpoint c = dlib::dcenter(d.rect);
-    if (c.x() < rx || c.x() > rx + rw || c.y() < ry || c.y() > ry + rh) continue;
-    const double distance = dlib::length(c - roi_centre);
-    if (distance < best) best = distance, face = d.rect;
+  const Impl::TrackedFace* track = nullptr;
+  if (options_.track) {
+    const Eigen::Vector2d centre(roi.x + roi.width / 2, roi.y + roi.height / 2);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Impl::TrackedFace& t : impl_->tracked.Previous(frame)) {
+      const bool inside = t.centre.x() >= roi.x && t.centre.x() <= roi.x + roi.width && t.centre.y() >= roi.y &&
+                          t.centre.y() <= roi.y + roi.height;
+      if (inside && (t.centre - centre).norm() < best) best = (t.centre - centre).norm(), track = &t;
+    }
   }
-  const bool from_hog = face.has_value();
+  if (track) {
+    const Eigen::Vector2d c = to_scaled(track->centre + track->extent * track->box_offset);
+    const double side = track->box_scale * track->extent * scale;
+    face = dlib::rectangle(std::lround(c.x() - side / 2), std::lround(c.y() - side / 2), std::lround(c.x() + side / 2),
+                           std::lround(c.y() + side / 2));
+    ++tracked_faces_;
+  } else if (impl_->schedule.Due(frame, roi)) {
+    // Of HOG's faces, the one centred in the RoI nearest its centre.
+    impl_->schedule.Searched(frame, roi);
+    std::vector<dlib::rect_detection> found;
+    impl_->hog(pixels, found, options_.hog_threshold);
+    ++hog_runs_;
+    double best = std::numeric_limits<double>::infinity();
+    for (const dlib::rect_detection& d : found) {
+      const dlib::dpoint c = dlib::dcenter(d.rect);
+      if (c.x() < rx || c.x() > rx + rw || c.y() < ry || c.y() > ry + rh) continue;
+      const double distance = dlib::length(c - roi_centre);
+      if (distance < best) best = distance, face = d.rect;
+    }
+  }
+  const bool from_hog = face.has_value();  // found by HOG now, or tracked from a face HOG found
   if (!from_hog) {
     if (!options_.fallback_to_roi) return std::nullopt;
     const auto side = static_cast<unsigned long>(std::lround(options_.fallback_box_scale * std::min(rw, rh)));
@@ -139,6 +178,20 @@ std::optional<FaceDetection> DlibFaceLandmarkDetector::Detect(const ViewFrame& f
   }
   if (!(low.array() <= high.array()).all()) return std::nullopt;  // every landmark fell off the image
   out.box = PixelBox{low.x(), low.y(), high.x() - low.x(), high.y() - low.y()};
+  if (options_.track && from_hog) {
+    Impl::TrackedFace t;
+    t.centre = 0.5 * (low + high);
+    t.extent = std::max(1.0, (high - low).maxCoeff());
+    if (track) {
+      t.box_offset = track->box_offset, t.box_scale = track->box_scale;
+    } else {  // HOG's box (scaled crop) in image pixels, relative to this extent
+      const dlib::dpoint c = dlib::dcenter(*face);
+      const Eigen::Vector2d box_centre(crop.x + (c.x() + 0.5) / scale - 0.5, crop.y + (c.y() + 0.5) / scale - 0.5);
+      t.box_offset = (box_centre - t.centre) / t.extent;
+      t.box_scale = face->width() / scale / t.extent;
+    }
+    impl_->tracked.Record(frame, t);
+  }
   return out;
 }
 

@@ -5,6 +5,12 @@
 /// places the 68 landmarks in iBUG order, the layout tcap uses for faces (part_observation.h;
 /// Zhang et al., ICCV 2021, Section 4 use the same 68 points). The model is Debian's
 /// libdlib-data file shape_predictor_68_face_landmarks.dat.
+///
+/// Tracking (DlibFaceOptions::track): HOG is most of the cost (about 10 ms a face; the
+/// predictor about 1 ms). A face HOG found in a view's previous frame, centred in this
+/// frame's RoI, gives the box from its landmarks instead: HOG's box kept where it was
+/// relative to the landmarks' extent when HOG found it, as MediaPipe crops each frame from
+/// the last frame's face landmarks.
 
 #include <memory>
 #include <string>
@@ -38,6 +44,13 @@ struct DlibFaceOptions {
   double hog_confidence = 0.9;
   /// Landmark confidence on a fallback box: lower, as nothing confirmed there is a face.
   double fallback_confidence = 0.4;
+  /// Track faces found by HOG into the next frame (see the file comment). Faces on a
+  /// fallback box are not tracked: the next frame runs HOG again.
+  bool track = true;
+  /// With track, a RoI where HOG found no face is searched again after this many frames
+  /// (search_schedule.h); in between it gets the fallback box (or nothing without
+  /// fallback_to_roi). 1: HOG every frame.
+  int hog_search_interval = 2;
 
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
@@ -62,12 +75,16 @@ class DlibFaceLandmarkDetector : public FaceLandmarkDetector {
   /// @throws std::invalid_argument when frame.image is null or not 8-bit 1 or 3 channel.
   std::optional<FaceDetection> Detect(const ViewFrame& frame, const PixelBox& roi) override;
 
+  int hog_runs() const { return hog_runs_; }          ///< RoIs HOG searched so far
+  int tracked_faces() const { return tracked_faces_; }  ///< faces placed from tracking so far
+
   const DlibFaceOptions& options() const { return options_; }
 
  private:
   struct Impl;
   DlibFaceOptions options_;
   std::unique_ptr<Impl> impl_;
+  int hog_runs_ = 0, tracked_faces_ = 0;
 };
 
 }  // namespace tcap

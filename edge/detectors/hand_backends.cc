@@ -19,6 +19,7 @@ HandLandmarkOptions NetworkOptions(const HandBackendOptions& o) {
   h.model_dir = o.model_dir;
   h.model = "handlandmark-" + o.hands;
   h.rotation_pass = o.rotation_pass;
+  h.track = o.track;
   return h;
 }
 
@@ -27,6 +28,12 @@ HandRegressorOptions RegressorOptions(const HandBackendOptions& o) {
   r.min_hand_score = o.min_hand_score;
   r.min_side_probability = o.min_side_probability;
   return r;
+}
+
+HandTrackingOptions TrackingOptions(const HandBackendOptions& o) {
+  HandTrackingOptions t = o.tracking;
+  if (!o.track) t.search_interval = 1;
+  return t;
 }
 
 }  // namespace
@@ -40,11 +47,13 @@ void HandBackendOptions::Validate() const {
     throw std::invalid_argument("HandBackendOptions.min_hand_score must be in [0, 1]");
   if (!(min_side_probability >= 0 && min_side_probability <= 0.5))
     throw std::invalid_argument("HandBackendOptions.min_side_probability must be in [0, 0.5]");
+  tracking.Validate();
 }
 
 HandBackends::HandBackends(const HandBackendOptions& options)
     : palms(PalmOptions(options)),
       network(NetworkOptions(options)),
+      detector(palms, network, TrackingOptions(options)),
       keypoints(network, HandKeypointOptions{options.min_hand_score}),
       regressor(network, BuiltinBodyModel(), RegressorOptions(options)) {}
 

@@ -1,14 +1,16 @@
 #pragma once
-/// @file The real hand backends of one edge together: the palm detector (HandDetector) and
-/// one hand landmark network shared by the keypoint detector (HandKeypointDetector) and the
-/// pose regressor (HandPoseRegressor), so each hand box costs one set of forward passes.
-/// What ImageDetector (one image) and CameraPartSource (a camera's frames) both run.
+/// @file The real hand backends of one edge together: the palm detector behind tracking
+/// (TrackedHandDetector, the HandDetector) and one hand landmark network shared by the
+/// keypoint detector (HandKeypointDetector) and the pose regressor (HandPoseRegressor), so
+/// each hand box costs one set of forward passes. What ImageDetector (one image) and
+/// CameraPartSource (a camera's frames) both run.
 
 #include <string>
 
 #include "edge/detectors/hand_landmark_keypoints.h"
 #include "edge/detectors/hand_landmark_network.h"
 #include "edge/detectors/hand_landmark_regressor.h"
+#include "edge/detectors/hand_tracking.h"
 #include "edge/detectors/palm_hand_detector.h"
 
 namespace tcap {
@@ -18,6 +20,11 @@ struct HandBackendOptions {
   std::string model_dir;       ///< the folder tcap models import wrote (required)
   std::string hands = "full";  ///< hand landmark network: "full" or "lite" (about 0.6 x the time)
   bool rotation_pass = true;   ///< HandLandmarkOptions::rotation_pass
+  /// Track hands from frame to frame (HandLandmarkOptions::track, TrackedHandDetector):
+  /// a tracked hand skips the palm detector and, mostly, the second landmark pass.
+  bool track = true;
+  /// How often RoIs without a tracked hand are searched (with track; without, every frame).
+  HandTrackingOptions tracking;
   double min_hand_score = 0.5;        ///< hand presence below this: no keypoints, no regression
   double min_side_probability = 0.2;  ///< HandRegressorOptions::min_side_probability
   /// @throws std::invalid_argument naming the first invalid field.
@@ -32,6 +39,7 @@ struct HandBackends {
 
   PalmHandDetector palms;
   HandLandmarkNetwork network;
+  TrackedHandDetector detector;  ///< the HandDetector: tracked boxes, else `palms`
   HandLandmarkKeypointDetector keypoints;
   HandLandmarkPoseRegressor regressor;
 };

@@ -11,8 +11,42 @@ namespace tcap {
 namespace {
 
 constexpr int kPoints = 21;
+constexpr double kPi = 3.14159265358979323846;
+
+// a - b wrapped to (-pi, pi].
+double AngleDifference(double a, double b) {
+  double d = std::fmod(a - b, 2 * kPi);
+  if (d > kPi) d -= 2 * kPi;
+  if (d <= -kPi) d += 2 * kPi;
+  return d;
+}
+
+bool Inside(const Eigen::Vector2d& p, const PixelBox& b) {
+  return p.x() >= b.x && p.x() <= b.x + b.width && p.y() >= b.y && p.y() <= b.y + b.height;
+}
 
 }  // namespace
+
+double UprightAngle(const HandLandmarks& hand) {
+  const Eigen::Vector2d d = hand.image.col(9).head<2>() - hand.image.col(0).head<2>();
+  return d.norm() < 1e-6 ? 0.0 : std::atan2(d.x(), -d.y());
+}
+
+PixelBox HandBoxOfLandmarks(const HandLandmarks& hand, double scale) {
+  const double angle = UprightAngle(hand);
+  // Axes of the upright hand in the image: across (x) and along toward the wrist (y).
+  const Eigen::Vector2d across(std::cos(angle), std::sin(angle)), along(-std::sin(angle), std::cos(angle));
+  Eigen::Vector2d low = Eigen::Vector2d::Constant(1e300), high = -low;
+  for (int k = 0; k < kPoints; ++k) {
+    const Eigen::Vector2d p = hand.image.col(k).head<2>();
+    const Eigen::Vector2d q(p.dot(across), p.dot(along));
+    low = low.cwiseMin(q), high = high.cwiseMax(q);
+  }
+  const Eigen::Vector2d mid = 0.5 * (low + high);
+  const Eigen::Vector2d centre = mid.x() * across + mid.y() * along;
+  const double side = scale * (high - low).maxCoeff();
+  return {centre.x() - 0.5 * side, centre.y() - 0.5 * side, side, side};
+}
 
 void HandLandmarkOptions::Validate() const {
   if (model_dir.empty())
@@ -21,6 +55,9 @@ void HandLandmarkOptions::Validate() const {
   if (model.empty()) throw std::invalid_argument("HandLandmarkOptions.model is empty");
   if (!(crop_margin >= 1.0)) throw std::invalid_argument("HandLandmarkOptions.crop_margin must be >= 1");
   if (!(min_rotation >= 0)) throw std::invalid_argument("HandLandmarkOptions.min_rotation must be >= 0");
+  if (!(track_min_score >= 0 && track_min_score <= 1))
+    throw std::invalid_argument("HandLandmarkOptions.track_min_score must be in [0, 1]");
+  if (!(track_box_scale >= 1)) throw std::invalid_argument("HandLandmarkOptions.track_box_scale must be >= 1");
 }
 
 cv::Mat ColorImage(const ViewFrame& frame, const char* who) {
@@ -69,31 +106,72 @@ std::vector<HandLandmarks> HandLandmarkNetwork::Forward(const cv::Mat& image, co
   return result;
 }
 
-std::vector<HandLandmarks> HandLandmarkNetwork::RunBatch(const ViewFrame& frame, const std::vector<PixelBox>& crops) {
+std::vector<DetectedBox> HandLandmarkNetwork::TrackedBoxes(const ViewFrame& frame) const {
+  // One hand may have been found from two crops (both wrists' RoIs, a palm box and the
+  // RoI itself): of boxes overlapping by more than half, the higher score.
+  std::vector<DetectedBox> boxes;
+  for (const TrackedHand& t : tracked_.Previous(frame)) boxes.push_back({t.box.box, t.box.score, t.angle});
+  std::sort(boxes.begin(), boxes.end(), [](const DetectedBox& a, const DetectedBox& b) { return a.score > b.score; });
+  std::vector<DetectedBox> kept;
+  for (const DetectedBox& b : boxes) {
+    if (std::none_of(kept.begin(), kept.end(),
+                     [&](const DetectedBox& k) { return IntersectionOverUnion(k.box, b.box) > 0.5; }))
+      kept.push_back(b);
+  }
+  return kept;
+}
+
+void HandLandmarkNetwork::UseFrame(const ViewFrame& frame) {
   const std::tuple<int, int, const cv::Mat*> id{frame.frame, frame.view, frame.image};
-  if (id != cached_frame_) cache_.clear(), cached_frame_ = id;
+  if (id == cached_frame_) return;
+  cache_.clear();
+  hints_.clear();
+  cached_frame_ = id;
+}
+
+void HandLandmarkNetwork::HintAngle(const ViewFrame& frame, const PixelBox& crop, double angle) {
+  UseFrame(frame);
+  hints_[CropKey{crop.x, crop.y, crop.width, crop.height}] = angle;
+}
+
+double HandLandmarkNetwork::StartAngle(const ViewFrame& frame, const PixelBox& crop) const {
+  const auto hint = hints_.find(CropKey{crop.x, crop.y, crop.width, crop.height});
+  if (hint != hints_.end()) return hint->second;
+  if (!options_.track) return 0.0;
+  const Eigen::Vector2d centre(crop.x + 0.5 * crop.width, crop.y + 0.5 * crop.height);
+  double angle = 0, best = 1e300;
+  for (const TrackedHand& t : tracked_.Previous(frame)) {
+    const double d = (t.centre - centre).norm();
+    if (Inside(t.centre, crop) && d < best) best = d, angle = t.angle;
+  }
+  return angle;
+}
+
+std::vector<HandLandmarks> HandLandmarkNetwork::RunBatch(const ViewFrame& frame, const std::vector<PixelBox>& crops) {
+  UseFrame(frame);
   const int size = network_.spec().input_width;
   std::vector<CropKey> missing;
   std::vector<PixelBox> boxes;
-  std::vector<CropTransform> upright;
+  std::vector<double> start_angles;
+  std::vector<CropTransform> first;
   for (const PixelBox& c : crops) {
     const CropKey key{c.x, c.y, c.width, c.height};
     if (cache_.count(key) || std::find(missing.begin(), missing.end(), key) != missing.end()) continue;
     missing.push_back(key);
     boxes.push_back(c);
-    upright.push_back(SquareCropTransform(c, options_.crop_margin, size));
+    start_angles.push_back(StartAngle(frame, c));
+    first.push_back(SquareCropTransform(c, options_.crop_margin, size, start_angles.back()));
   }
   if (!missing.empty()) {
     const cv::Mat image = ColorImage(frame, "HandLandmarkNetwork");
-    std::vector<HandLandmarks> found = Forward(image, upright);
+    std::vector<HandLandmarks> found = Forward(image, first);
     // Second pass, as MediaPipe's tracker crops from the last landmarks: turn the crop so
     // that the wrist -> middle-finger MCP direction of the first pass points up.
     std::vector<CropTransform> turned;
     std::vector<size_t> which;
     for (size_t i = 0; i < found.size() && options_.rotation_pass; ++i) {
-      const Eigen::Vector2d d = found[i].image.col(9).head<2>() - found[i].image.col(0).head<2>();
-      const double angle = std::atan2(d.x(), -d.y());
-      if (d.norm() < 1e-6 || std::abs(angle) < options_.min_rotation) continue;
+      const double angle = UprightAngle(found[i]);
+      if (std::abs(AngleDifference(angle, start_angles[i])) < options_.min_rotation) continue;
       turned.push_back(SquareCropTransform(boxes[i], options_.crop_margin, size, angle));
       which.push_back(i);
     }
@@ -103,7 +181,14 @@ std::vector<HandLandmarks> HandLandmarkNetwork::RunBatch(const ViewFrame& frame,
         if (second[j].score >= found[which[j]].score) found[which[j]] = second[j];
       }
     }
-    for (size_t i = 0; i < missing.size(); ++i) cache_[missing[i]] = found[i];
+    for (size_t i = 0; i < missing.size(); ++i) {
+      cache_[missing[i]] = found[i];
+      if (!options_.track || found[i].score < options_.track_min_score) continue;
+      const PixelBox box = HandBoxOfLandmarks(found[i], options_.track_box_scale);
+      tracked_.Record(frame, {{box, found[i].score},
+                              {box.x + 0.5 * box.width, box.y + 0.5 * box.height},
+                              UprightAngle(found[i])});
+    }
   }
   std::vector<HandLandmarks> result;
   for (const PixelBox& c : crops) result.push_back(cache_.at(CropKey{c.x, c.y, c.width, c.height}));

@@ -17,6 +17,14 @@
 /// 0.96 turned by 180 degrees). The boxes here come without an angle, so a crop runs
 /// twice, as MediaPipe's tracker does over frames: upright, then turned so that the
 /// first pass's wrist -> middle-finger MCP points up; the pass with the higher score is kept.
+///
+/// A crop whose angle is known (HintAngle: the palm detector's keypoints, as MediaPipe turns
+/// its hand crop by the palm's wrist -> middle-finger direction) starts turned by it.
+/// Tracking (HandLandmarkOptions::track): the hands found in a view's previous frame are
+/// remembered. A crop that holds one starts at that hand's angle, so a tracked hand costs
+/// one pass (a second only if it turned by more than min_rotation since), and
+/// TrackedBoxes() gives their boxes for the next frame, in place of the palm detector
+/// (hand_tracking.h), as MediaPipe crops each frame from the last frame's landmarks.
 
 #include <Eigen/Core>
 #include <map>
@@ -26,6 +34,7 @@
 
 #include "edge/bootstrap/part_backends.h"
 #include "edge/detectors/crop_transform.h"
+#include "edge/detectors/last_frame_memory.h"
 #include "edge/detectors/network_model.h"
 
 namespace tcap {
@@ -47,6 +56,14 @@ struct HandLandmarkOptions {
   bool rotation_pass = true;
   /// The second pass runs only where the first pass's hand is turned by more than this (rad).
   double min_rotation = 0.35;
+  /// Remember each view's hands for the next frame (see the file comment).
+  bool track = true;
+  /// Hands with a presence score below this are not tracked.
+  double track_min_score = 0.5;
+  /// The tracked box's side as a multiple of the landmarks' extent (along and across the
+  /// hand): room for the hand to move between frames. The crop adds crop_margin, so the
+  /// network sees about 1.5 extents, what MediaPipe's landmark-to-crop step gives.
+  double track_box_scale = 1.15;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
 };
@@ -58,6 +75,14 @@ struct HandLandmarks {
   double score = 0.0;                                      ///< hand presence probability
   double right_hand = 0.5;                                 ///< probability that it is the person's right hand
 };
+
+/// The angle (radians, as CropTransform's) that turns a crop so that the hand's wrist ->
+/// middle-finger MCP points up in it; 0 for coincident points.
+double UprightAngle(const HandLandmarks& hand);
+
+/// The square box (image pixels) centred on the landmarks' extent measured along and across
+/// the hand (UprightAngle), of side `scale` times the larger extent.
+PixelBox HandBoxOfLandmarks(const HandLandmarks& hand, double scale);
 
 /// The network with a per-frame cache, so that the keypoint detector and the pose
 /// regressor of one edge share the forward passes of a crop when they share the instance,
@@ -74,6 +99,12 @@ class HandLandmarkNetwork {
   HandLandmarks Run(const ViewFrame& frame, const PixelBox& crop);
   /// The landmarks of several crops of one frame.
   std::vector<HandLandmarks> RunBatch(const ViewFrame& frame, const std::vector<PixelBox>& crops);
+  /// The boxes (HandBoxOfLandmarks) of the hands found in frame.frame - 1 of frame.view,
+  /// each with its presence score and angle; empty without tracking or after a skipped frame.
+  std::vector<DetectedBox> TrackedBoxes(const ViewFrame& frame) const;
+  /// Says that `crop` of `frame` holds a hand turned by `angle` (DetectedBox::angle): its
+  /// first pass is cropped at that angle. Holds for the frame, until RunBatch sees another.
+  void HintAngle(const ViewFrame& frame, const PixelBox& crop, double angle);
 
   const HandLandmarkOptions& options() const { return options_; }
   /// Forward passes run so far (cache hits excluded).
@@ -81,12 +112,24 @@ class HandLandmarkNetwork {
 
  private:
   using CropKey = std::tuple<double, double, double, double>;
+  struct TrackedHand {
+    DetectedBox box;
+    Eigen::Vector2d centre;  // of the landmarks' extent
+    double angle = 0;        // UprightAngle
+  };
   std::vector<HandLandmarks> Forward(const cv::Mat& image, const std::vector<CropTransform>& crops);
+  // The first pass's angle: the hint for `crop`, else the previous frame's hand centred
+  // inside it, else 0.
+  double StartAngle(const ViewFrame& frame, const PixelBox& crop) const;
+  // Starts a new cache when `frame` is not the cached one.
+  void UseFrame(const ViewFrame& frame);
   HandLandmarkOptions options_;
   NetworkModel network_;
+  LastFrameMemory<TrackedHand> tracked_;
   // The cache holds one frame: (frame, view, image) identifies it.
   std::tuple<int, int, const cv::Mat*> cached_frame_{-1, -1, nullptr};
   std::map<CropKey, HandLandmarks> cache_;
+  std::map<CropKey, double> hints_;  // HintAngle, for the cached frame
   int forward_count_ = 0;
 };
 

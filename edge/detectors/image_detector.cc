@@ -56,6 +56,8 @@ HandBackendOptions ImageDetectorOptions::HandOptions() const {
   h.model_dir = model_dir;
   h.hands = hands;
   h.rotation_pass = rotation_pass;
+  h.track = track_hands;
+  h.tracking.search_interval = hand_search_interval;
   h.min_hand_score = min_hand_score;
   h.min_side_probability = min_side_probability;
   return h;
@@ -119,13 +121,15 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       std::vector<double> palm_scores;
       if (options_.palm_detector) {
         ScopedTimer timer(&t.palm_ms);
-        for (const DetectedBox& palm : impl_->hands.palms.Detect(frame, *roi)) {
+        for (const DetectedBox& palm : impl_->hands.detector.Detect(frame, *roi)) {
           if (!CentreInside(palm.box, *roi)) continue;
           boxes.push_back(palm.box);
           palm_scores.push_back(palm.score);
         }
       }
-      if (boxes.empty() && (options_.fallback_to_roi || !options_.palm_detector)) {
+      // No fallback where the search was not due (HandTrackingOptions::search_interval).
+      const bool searched = !options_.palm_detector || impl_->hands.detector.SearchedLastRoi();
+      if (boxes.empty() && searched && (options_.fallback_to_roi || !options_.palm_detector)) {
         boxes.push_back(*roi);
         palm_scores.push_back(0.0);
       }

@@ -6,8 +6,9 @@
 ///  1. Bodies: MoveNet MultiPose (movenet_body_detector.h), COCO-17, image pixels.
 ///  2. Per person, RoIs from the 2D body (person_rois.h): one per confident wrist, one for
 ///     the head.
-///  3. Hands: the palm detector in each hand RoI (palm_hand_detector.h); palms whose hand
-///     box centre falls outside the RoI belong to another hand and are skipped. Where no
+///  3. Hands: the palm detector in each hand RoI (palm_hand_detector.h), or, for a hand the
+///     last call found there, its box from its landmarks (track_hands, hand_tracking.h);
+///     boxes whose centre falls outside the RoI belong to another hand and are skipped. Where no
 ///     palm is found, the RoI itself is tried (fallback_to_roi); with palm_detector off
 ///     the RoI is the only box. Each box runs the hand
 ///     landmark network (hand_landmark_network.h, one network shared by the keypoint
@@ -46,6 +47,13 @@ struct ImageDetectorOptions {
   std::string body = "256";   ///< MoveNet input: "256" or "384x640" (16:9 frames; about twice the time)
   std::string hands = "full"; ///< hand landmark network: "full" or "lite" (about 0.6 x the time)
   bool rotation_pass = true;  ///< the hand network's turned second pass (HandLandmarkOptions)
+  /// Track hands from one call to the next, as from frame to frame of a video
+  /// (HandBackendOptions::track): a hand found in the last call is cropped from its
+  /// landmarks, with no palm detector and one landmark pass. Off, every call is a first frame.
+  bool track_hands = true;
+  /// With track_hands, a hand RoI where nothing was found is searched (palm detector and
+  /// fallback) every this many calls (HandTrackingOptions::search_interval).
+  int hand_search_interval = 2;
   bool faces = true;          ///< run the dlib face backend
   PersonRoiOptions rois;
   bool fallback_to_roi = true;       ///< try the hand RoI itself where the palm detector finds nothing
@@ -69,7 +77,7 @@ struct ImageDetectorOptions {
 /// Milliseconds spent per network in one call.
 struct DetectorTimings {
   double body_ms = 0;            ///< MoveNet (letterbox, forward, decoding)
-  double palm_ms = 0;            ///< palm detector, every hand RoI
+  double palm_ms = 0;            ///< palm detector (or tracked boxes), every hand RoI
   double hand_landmark_ms = 0;   ///< hand landmark network, every hand box (both passes)
   double hand_fit_ms = 0;        ///< hand pose fit to the body model's hand
   double face_ms = 0;            ///< dlib HOG + shape predictor, every head RoI
@@ -80,7 +88,7 @@ struct DetectorTimings {
 struct ImageHand {
   BodyPart side = BodyPart::kLeftHand;  ///< chirality (step 5)
   PixelBox box;                         ///< RoI_beta: the palm detector's box, or the RoI (fallback)
-  double palm_score = 0;                ///< 0 for a fallback box
+  double palm_score = 0;                ///< 0 for a fallback box; a tracked box: the last presence score
   Eigen::Matrix3Xd keypoints;           ///< 3 x 21, image pixels x, y, confidence
   HandRegression regression;            ///< zero where the regressor rejected the crop
   double hand_score = 0;                ///< hand presence probability

@@ -135,6 +135,60 @@ TEST(DlibFaceLandmarkDetector, FallsBackToTheRoiWithLowerConfidenceWhereHogFinds
   EXPECT_FALSE(strict.Detect(ViewFrame{0, 0, &image}, kScreenshotFaces[0].roi).has_value());
 }
 
+TEST(DlibFaceLandmarkDetector, TracksHogFacesIntoTheNextFrameWithoutHog) {
+  SKIP_WITHOUT_ASSETS();
+  const cv::Mat image = ReadAsset("screenshot-facedetect.jpg");
+  DlibFaceLandmarkDetector tracking, untracked([] {
+    DlibFaceOptions o;
+    o.track = false;
+    return o;
+  }());
+  for (size_t i = 0; i < kScreenshotFaces.size(); ++i) {
+    const KnownFace& known = kScreenshotFaces[i];
+    const int view = static_cast<int>(i);  // one view per face: tracks do not mix
+    const std::optional<FaceDetection> first = tracking.Detect(ViewFrame{0, view, &image}, known.roi);
+    ASSERT_TRUE(first.has_value());
+    const int hog_before = tracking.hog_runs();
+    // The next frame (the same image): the box comes from the landmarks, HOG does not run,
+    // and the landmarks stay where HOG's box put them (the predictor sees about the same box).
+    const std::optional<FaceDetection> second = tracking.Detect(ViewFrame{1, view, &image}, known.roi);
+    ASSERT_TRUE(second.has_value());
+    EXPECT_EQ(tracking.hog_runs(), hog_before) << "face " << i;
+    EXPECT_EQ(tracking.tracked_faces(), static_cast<int>(i) + 1);
+    const double mean_shift = (second->landmarks.topRows(2) - first->landmarks.topRows(2)).colwise().norm().mean();
+    EXPECT_LT(mean_shift, 0.03 * first->box.Diagonal()) << "face " << i;
+    EXPECT_TRUE((second->landmarks.row(2).array() == tracking.options().hog_confidence).all());
+    ExpectInside(second->landmarks, known.face, "tracked face " + std::to_string(i));
+    // After a skipped frame nothing is tracked: HOG again.
+    tracking.Detect(ViewFrame{3, view, &image}, known.roi);
+    EXPECT_EQ(tracking.hog_runs(), hog_before + 1) << "face " << i;
+    // Without tracking, HOG every frame.
+    untracked.Detect(ViewFrame{0, view, &image}, known.roi);
+    untracked.Detect(ViewFrame{1, view, &image}, known.roi);
+  }
+  EXPECT_EQ(untracked.tracked_faces(), 0);
+  EXPECT_EQ(untracked.hog_runs(), 2 * static_cast<int>(kScreenshotFaces.size()));
+}
+
+TEST(DlibFaceLandmarkDetector, ARoiWithoutAFaceIsSearchedEveryHogSearchInterval) {
+  SKIP_WITHOUT_ASSETS();
+  const cv::Mat image = ReadAsset("screenshot-facedetect.jpg");
+  DlibFaceOptions options;
+  options.hog_search_interval = 3;
+  DlibFaceLandmarkDetector detector(options);
+  const PixelBox no_face{300, 60, 150, 150};  // the screenshot's menu text
+  std::vector<int> hog_per_frame;
+  for (int frame = 0; frame < 7; ++frame) {
+    const int before = detector.hog_runs();
+    const std::optional<FaceDetection> found = detector.Detect(ViewFrame{frame, 0, &image}, no_face);
+    ASSERT_TRUE(found.has_value()) << "the fallback box answers every frame";
+    EXPECT_TRUE((found->landmarks.row(2).array() <= options.fallback_confidence).all());
+    hog_per_frame.push_back(detector.hog_runs() - before);
+  }
+  EXPECT_EQ(hog_per_frame, (std::vector<int>{1, 0, 0, 1, 0, 0, 1}));
+  EXPECT_EQ(detector.tracked_faces(), 0) << "fallback faces are not tracked";
+}
+
 TEST(DlibFaceLandmarkDetector, GrayscaleImagesWorkAndRoisOffTheImageFindNothing) {
   SKIP_WITHOUT_ASSETS();
   DlibFaceLandmarkDetector detector;
