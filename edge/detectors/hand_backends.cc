@@ -38,6 +38,11 @@ HandTrackingOptions TrackingOptions(const HandBackendOptions& o) {
 
 }  // namespace
 
+std::vector<DetectedBox> WholeRoiHandDetector::Detect(const ViewFrame&, const PixelBox& roi) {
+  if (!(roi.width > 0 && roi.height > 0)) return {};
+  return {{roi, 0.0, std::nullopt}};
+}
+
 void HandBackendOptions::Validate() const {
   if (model_dir.empty())
     throw std::invalid_argument("HandBackendOptions.model_dir is empty: set it to the folder tcap models import wrote");
@@ -53,7 +58,7 @@ void HandBackendOptions::Validate() const {
 HandBackends::HandBackends(const HandBackendOptions& options)
     : palms(PalmOptions(options)),
       network(NetworkOptions(options)),
-      detector(palms, network, TrackingOptions(options)),
+      detector(options.palm_detector ? static_cast<HandDetector&>(palms) : whole_roi, network, TrackingOptions(options)),
       keypoints(network, HandKeypointOptions{options.min_hand_score}),
       regressor(network, BuiltinBodyModel(), RegressorOptions(options)) {}
 

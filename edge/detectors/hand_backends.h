@@ -20,6 +20,11 @@ struct HandBackendOptions {
   std::string model_dir;       ///< the folder tcap models import wrote (required)
   std::string hands = "full";  ///< hand landmark network: "full" or "lite" (about 0.6 x the time)
   bool rotation_pass = true;   ///< HandLandmarkOptions::rotation_pass
+  /// Search hand RoIs with the palm detector. Off, the RoI itself is the hand box
+  /// (WholeRoiHandDetector): the palm pass is the largest cost of a searched RoI (about 30
+  /// ms of a 2-core CPU), and the landmark network's presence score still rejects RoIs
+  /// without a hand, but its crop is then as loose as the RoI.
+  bool palm_detector = true;
   /// Track hands from frame to frame (HandLandmarkOptions::track, TrackedHandDetector):
   /// a tracked hand skips the palm detector and, mostly, the second landmark pass.
   bool track = true;
@@ -31,6 +36,12 @@ struct HandBackendOptions {
   void Validate() const;
 };
 
+/// The search of HandBackendOptions::palm_detector off: the RoI itself, score 0, as one box.
+class WholeRoiHandDetector : public HandDetector {
+ public:
+  std::vector<DetectedBox> Detect(const ViewFrame& frame, const PixelBox& roi) override;
+};
+
 /// The loaded networks. Not thread safe: one instance per thread.
 struct HandBackends {
   /// @throws std::invalid_argument for invalid options; std::runtime_error for a missing
@@ -38,8 +49,11 @@ struct HandBackends {
   explicit HandBackends(const HandBackendOptions& options);
 
   PalmHandDetector palms;
+  WholeRoiHandDetector whole_roi;
   HandLandmarkNetwork network;
-  TrackedHandDetector detector;  ///< the HandDetector: tracked boxes, else `palms`
+  /// The HandDetector: tracked boxes, else the search (`palms`, or `whole_roi` with the
+  /// palm detector off).
+  TrackedHandDetector detector;
   HandLandmarkKeypointDetector keypoints;
   HandLandmarkPoseRegressor regressor;
 };

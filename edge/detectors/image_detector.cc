@@ -56,6 +56,7 @@ HandBackendOptions ImageDetectorOptions::HandOptions() const {
   h.model_dir = model_dir;
   h.hands = hands;
   h.rotation_pass = rotation_pass;
+  h.palm_detector = palm_detector;
   h.track = track_hands;
   h.tracking.search_interval = hand_search_interval;
   h.min_hand_score = min_hand_score;
@@ -119,17 +120,17 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       if (!roi) continue;
       std::vector<PixelBox> boxes;
       std::vector<double> palm_scores;
-      if (options_.palm_detector) {
-        ScopedTimer timer(&t.palm_ms);
-        for (const DetectedBox& palm : impl_->hands.detector.Detect(frame, *roi)) {
-          if (!CentreInside(palm.box, *roi)) continue;
-          boxes.push_back(palm.box);
-          palm_scores.push_back(palm.score);
+      {
+        double untimed = 0;  // without the palm detector, the RoI (or a tracked box) costs nothing
+        ScopedTimer timer(options_.palm_detector ? &t.palm_ms : &untimed);
+        for (const DetectedBox& found : impl_->hands.detector.Detect(frame, *roi)) {
+          if (!CentreInside(found.box, *roi)) continue;
+          boxes.push_back(found.box);
+          palm_scores.push_back(found.score);
         }
       }
-      // No fallback where the search was not due (HandTrackingOptions::search_interval).
-      const bool searched = !options_.palm_detector || impl_->hands.detector.SearchedLastRoi();
-      if (boxes.empty() && searched && (options_.fallback_to_roi || !options_.palm_detector)) {
+      // Where the palm search found nothing, the RoI itself (not where the search was not due).
+      if (boxes.empty() && options_.palm_detector && options_.fallback_to_roi && impl_->hands.detector.SearchedLastRoi()) {
         boxes.push_back(*roi);
         palm_scores.push_back(0.0);
       }

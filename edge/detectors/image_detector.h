@@ -10,7 +10,7 @@
 ///     last call found there, its box from its landmarks (track_hands, hand_tracking.h);
 ///     boxes whose centre falls outside the RoI belong to another hand and are skipped. Where no
 ///     palm is found, the RoI itself is tried (fallback_to_roi); with palm_detector off
-///     the RoI is the only box. Each box runs the hand
+///     the RoI is the box where no hand is tracked. Each box runs the hand
 ///     landmark network (hand_landmark_network.h, one network shared by the keypoint
 ///     detector and the pose regressor, so one set of forward passes per box) -> 21
 ///     keypoints and a hand pose fit; boxes whose hand presence is below min_hand_score
@@ -57,9 +57,8 @@ struct ImageDetectorOptions {
   bool faces = true;          ///< run the dlib face backend
   PersonRoiOptions rois;
   bool fallback_to_roi = true;       ///< try the hand RoI itself where the palm detector finds nothing
-  /// Run the palm detector in each hand RoI (step 3). Off, the RoI itself is the hand box:
-  /// the palm pass is the largest cost per hand (about 28 ms of a 2-core CPU per RoI),
-  /// and the hand network's presence score still rejects RoIs without a hand.
+  /// Run the palm detector in each hand RoI (step 3; HandBackendOptions::palm_detector).
+  /// Off, the RoI itself is the hand box.
   bool palm_detector = true;
   double min_hand_score = 0.5;       ///< hand presence below this: no hand
   double min_side_probability = 0.2; ///< handedness below this for the wrist's side flips the side
