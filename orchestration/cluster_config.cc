@@ -93,18 +93,26 @@ void ReadPartsAndFit(const ConfigReader& r, const YAML::Node& root, ClusterConfi
     r.Fail("skeleton_deadline_ms", "must be in [0, 10000] (ms)");
 }
 
-/// `detectors: {body, hand, models}`.
+/// `detectors: {body, hand, palm, track, search_interval, models}`.
 void ReadDetectors(const ConfigReader& r, const YAML::Node& d, ClusterConfig* c) {
-  if (!d.IsMap()) r.Fail("detectors", "expected {body: 256|384x640, hand: full|lite, models: DIR}");
+  if (!d.IsMap())
+    r.Fail("detectors", "expected {body: 256|384x640, hand: full|lite, palm: BOOL, track: BOOL, search_interval: N, "
+                        "models: DIR}");
+  static const std::set<std::string> kKeys = {"body", "hand", "palm", "track", "search_interval", "models"};
   for (const auto& kv : d)
-    if (const std::string key = kv.first.as<std::string>(); key != "body" && key != "hand" && key != "models")
-      r.Fail("detectors." + key, "unknown key (expected body, hand or models)");
+    if (const std::string key = kv.first.as<std::string>(); !kKeys.count(key))
+      r.Fail("detectors." + key, "unknown key (expected body, hand, palm, track, search_interval or models)");
   DetectorsConfig& k = c->detectors;
   k.body = r.Get<std::string>(d, "body", "detectors.", k.body);
   if (k.body != "256" && k.body != "384x640")
     r.Fail("detectors.body", "expected 256 or 384x640 (MoveNet MultiPose input), found '" + k.body + "'");
   k.hand = r.Get<std::string>(d, "hand", "detectors.", k.hand);
   if (k.hand != "full" && k.hand != "lite") r.Fail("detectors.hand", "expected full or lite, found '" + k.hand + "'");
+  k.palm = r.Get<bool>(d, "palm", "detectors.", k.palm);
+  k.track = r.Get<bool>(d, "track", "detectors.", k.track);
+  k.search_interval = r.Get<int>(d, "search_interval", "detectors.", k.search_interval);
+  if (k.search_interval < 1)
+    r.Fail("detectors.search_interval", "expected a number of frames >= 1, found " + std::to_string(k.search_interval));
   k.models = r.Resolve(r.Get<std::string>(d, "models", "detectors.", k.models));
 }
 

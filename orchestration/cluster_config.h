@@ -22,13 +22,17 @@ struct CameraSourceConfig {
   bool FromFrames() const { return kind == Kind::kVideo || kind == Kind::kImages; }
 };
 
-/// `detectors: {body: 256|384x640, hand: full|lite, models: DIR}`: the backends of edges
-/// whose source is a camera's frames (video or images).
+/// `detectors: {body: 256|384x640, hand: full|lite, palm: true, track: true,
+/// search_interval: 2, models: DIR}`: the backends of edges whose source is a camera's
+/// frames (video or images).
 struct DetectorsConfig {
   std::string body = "256";  ///< MoveNet MultiPose input (tcap-edge --body-model)
   /// The hand landmark model (handlandmark-full or -lite) of the part stage on camera
   /// frames (tcap-edge --hand-model).
   std::string hand = "full";
+  bool palm = true;        ///< palm detector in hand RoIs (tcap-edge --no-palm when false)
+  bool track = true;       ///< hands and faces tracked from frame to frame (tcap-edge --no-track)
+  int search_interval = 2; ///< frames between searches of an empty hand or face RoI (--search-interval)
   std::string models;        ///< tcap models import's folder (tcap-edge --models); empty: the edge's default
 };
 

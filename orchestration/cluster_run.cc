@@ -86,7 +86,12 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
       edge.argv.insert(edge.argv.end(), {video ? "--video" : "--images", cam.source.frames, "--body-model",
                                          c.detectors.body, "--body-layout", c.FrameLayout()});
       if (!c.detectors.models.empty()) edge.argv.insert(edge.argv.end(), {"--models", c.detectors.models});
-      if (c.parts != "off") edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand});
+      if (c.parts != "off") {
+        edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand, "--search-interval",
+                                           std::to_string(c.detectors.search_interval)});
+        if (!c.detectors.palm) edge.argv.push_back("--no-palm");
+        if (!c.detectors.track) edge.argv.push_back("--no-track");
+      }
     }
     if (c.parts != "off")
       edge.argv.insert(edge.argv.end(),

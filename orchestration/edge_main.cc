@@ -26,6 +26,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--hand-model", args.hand_model, "With camera input and --parts: hand landmark network, full or lite")
       ->capture_default_str();
+  app.add_flag("!--no-palm", args.palm_detector,
+               "With camera input and --parts: the wrist RoI is the hand box (no palm detector)");
+  app.add_flag("!--no-track", args.track,
+               "With camera input and --parts: detect hands and faces afresh every frame (no tracking)");
+  app.add_option("--search-interval", args.search_interval,
+                 "With camera input and --parts: frames between searches of a hand or face RoI where nothing is "
+                 "tracked")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--fps", args.fps, "Publishing rate (Hz)")->capture_default_str();
   app.add_option("--first-frame", args.first_frame, "First frame")->capture_default_str();
   app.add_option("--last-frame", args.last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();

@@ -26,6 +26,9 @@ struct EdgeArgs {
   std::string body_model = "256";  ///< MoveNet input: "256" or "384x640" (16:9 frames)
   std::string body_layout = "COCO17";  ///< the detections' layout: COCO17 or BODY25 (needed by --parts and fusion's --fit)
   std::string hand_model = "full";     ///< with --parts on camera input: hand landmark network, full or lite
+  bool palm_detector = true;           ///< with --parts on camera input: HandBackendOptions::palm_detector
+  bool track = true;                   ///< with --parts on camera input: track hands and faces
+  int search_interval = 2;             ///< with --parts on camera input: HandTrackingOptions::search_interval
   double fps = 25.0;
   int first_frame = 0, last_frame = -1;
   long long start_wall_ns = 0;  ///< common capture time of the first frame (0: now)

@@ -69,9 +69,22 @@ TEST(ClusterCameraSources, PartsAndFitOnCameraFramesRunBody25) {
   EXPECT_TRUE(Has(specs[0].argv, {"--layout", "BODY25"}));
   for (int e = 1; e <= 2; ++e) {
     EXPECT_TRUE(Has(specs[e].argv, {"--body-layout", "BODY25"}));
-    EXPECT_TRUE(Has(specs[e].argv, {"--hand-model", "lite"}));
+    EXPECT_TRUE(Has(specs[e].argv, {"--hand-model", "lite", "--search-interval", "2"}));
     EXPECT_TRUE(Has(specs[e].argv, {"--parts", "sync"}));
+    EXPECT_FALSE(Has(specs[e].argv, {"--no-palm"}));
+    EXPECT_FALSE(Has(specs[e].argv, {"--no-track"}));
   }
+  // Tracking and the palm detector are chosen in the config too.
+  const ClusterConfig fast = LoadClusterConfig(Write("fast",
+                                                     "name: cams\nrig: {calibration: calib.json}\n"
+                                                     "cameras: [{id: a, source: {video: a.avi}}]\n"
+                                                     "detectors: {hand: lite, palm: false, track: false, "
+                                                     "search_interval: 4}\nparts: pipelined\n"));
+  EXPECT_FALSE(fast.detectors.palm);
+  EXPECT_FALSE(fast.detectors.track);
+  EXPECT_EQ(fast.detectors.search_interval, 4);
+  const auto fast_specs = ClusterProcesses(fast, args, 1);
+  EXPECT_TRUE(Has(fast_specs[1].argv, {"--search-interval", "4", "--no-palm", "--no-track"}));
 }
 
 TEST(ClusterCameraSources, ErrorsNameTheKey) {
@@ -87,6 +100,9 @@ TEST(ClusterCameraSources, ErrorsNameTheKey) {
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {body: 512}\n", "detectors.body");
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {hand: huge}\n", "detectors.hand");
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {face: dlib}\n", "detectors.face");
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {search_interval: 0}\n",
+               "detectors.search_interval");
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {track: maybe}\n", "detectors.track");
   expect_error(rig + "cameras: [{id: a, source: {video: ''}}]\n", "cameras[0].source.video");
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {replay: d}}]\n",
                "cameras[1].source");
