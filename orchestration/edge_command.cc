@@ -143,6 +143,7 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     if (args.use_masks) options.apply_mask = OccupancyApplier(args.dump_masks);
     options.mask_max_age = args.mask_max_age;
     std::unique_ptr<PartSource> part_source;
+    const CameraPartSource* camera_part_view = camera_parts.get();  // for its tracking counts
     if (*part_mode != PartMode::kOff)
       part_source = camera_parts ? std::unique_ptr<PartSource>(std::move(camera_parts)) : std::move(total_source);
     const bool from_camera = detection_source != nullptr;
@@ -160,6 +161,14 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
                          "bootstrap p50 {:.3f} ms max {:.3f} ms, skeleton wait p50 {:.3f} ms max {:.3f} ms\n",
                          args.camera, args.parts, s.parts_published, s.frames_bootstrapped, s.late_skeletons,
                          s.bootstrap_p50_ms, s.bootstrap_max_ms, s.skeleton_wait_p50_ms, s.skeleton_wait_max_ms);
+    CameraPartTracking tracking;
+    if (camera_part_view) {
+      tracking = camera_part_view->tracking();
+      out << fmt::format("tcap-edge {}: tracking: hand RoIs {} tracked, {} searched, {} not due; faces {} tracked, "
+                         "{} HOG searches\n",
+                         args.camera, tracking.hand_rois_tracked, tracking.hand_rois_searched,
+                         tracking.hand_rois_skipped, tracking.faces_tracked, tracking.face_hog_runs);
+    }
     if (args.use_masks)
       out << fmt::format("tcap-edge {}: masks: {} received, {} malformed, {} frames with priors, {} without\n",
                          args.camera, s.masks_received, s.malformed_masks, s.frames_with_mask, s.frames_without_mask);
@@ -186,7 +195,12 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
                                 {"bootstrap_p50_ms", s.bootstrap_p50_ms},
                                 {"bootstrap_max_ms", s.bootstrap_max_ms},
                                 {"skeleton_wait_p50_ms", s.skeleton_wait_p50_ms},
-                                {"skeleton_wait_max_ms", s.skeleton_wait_max_ms}});
+                                {"skeleton_wait_max_ms", s.skeleton_wait_max_ms},
+                                {"hand_rois_tracked", tracking.hand_rois_tracked},
+                                {"hand_rois_searched", tracking.hand_rois_searched},
+                                {"hand_rois_skipped", tracking.hand_rois_skipped},
+                                {"faces_tracked", tracking.faces_tracked},
+                                {"face_hog_runs", tracking.face_hog_runs}});
     return 0;
   } catch (const std::exception& e) {
     err << "tcap-edge: " << e.what() << "\n";

@@ -27,6 +27,12 @@ CameraPartSource::CameraPartSource(const CameraDetectionSource& frames, int came
 
 CameraPartSource::~CameraPartSource() = default;
 
+CameraPartTracking CameraPartSource::tracking() const {
+  const TrackedHandDetector& hands = networks_->hands.detector;
+  return {hands.tracked_rois(), hands.searched_rois(), hands.skipped_rois(), networks_->faces.tracked_faces(),
+          networks_->faces.hog_runs()};
+}
+
 std::optional<PartBackends> CameraPartSource::Prepare(int frame, ViewFrame* view) {
   const cv::Mat* image = frames_->Image(frame);
   if (image == nullptr) return std::nullopt;

@@ -15,6 +15,15 @@
 
 namespace tcap {
 
+/// What tracking saved so far (hand_tracking.h, DlibFaceOptions::track).
+struct CameraPartTracking {
+  int hand_rois_tracked = 0;   ///< hand RoIs answered from the last frame's hands
+  int hand_rois_searched = 0;  ///< hand RoIs the palm detector (or the RoI itself) searched
+  int hand_rois_skipped = 0;   ///< hand RoIs whose search was not due
+  int faces_tracked = 0;       ///< faces placed from the last frame's landmarks
+  int face_hog_runs = 0;       ///< head RoIs HOG searched
+};
+
 /// Which networks a camera edge's part bootstrapping runs.
 struct CameraPartOptions {
   HandBackendOptions hand;  ///< model_dir is required
@@ -37,6 +46,9 @@ class CameraPartSource : public PartSource {
   /// The backends on frame `frame`'s image, or nothing when that frame was not read (or
   /// is no longer kept: CameraDetectionSource::kKeptImages).
   std::optional<PartBackends> Prepare(int frame, ViewFrame* view) override;
+
+  /// Counts since construction.
+  CameraPartTracking tracking() const;
 
  private:
   struct Networks;

@@ -65,6 +65,31 @@ TEST(CameraPartSource, ServesTheBackendsOnTheFrameTheDetectionsCameFrom) {
   for (int f = 1; f <= CameraDetectionSource::kKeptImages; ++f) ASSERT_TRUE(frames.Detect(f).has_value());
   EXPECT_FALSE(parts.Prepare(0, &view).has_value());
   EXPECT_TRUE(parts.Prepare(CameraDetectionSource::kKeptImages, &view).has_value());
+
+  // Two consecutive frames: hands found in the first are tracked into the second, and the
+  // wrist RoIs where none was found are not searched again at once (search_interval 2).
+  std::vector<PixelBox> rois;
+  for (const char* wrist : {"LWrist", "RWrist"}) {
+    for (const auto& c : detections->candidates[Body25Layout().JointIndex(wrist)])
+      rois.push_back({c.pixel.x() - 60, c.pixel.y() - 60, 120, 120});
+  }
+  ASSERT_GE(rois.size(), 4u);
+  const int first = CameraDetectionSource::kKeptImages - 1;
+  int hands_found = 0;
+  for (const int frame : {first, first + 1}) {
+    const std::optional<PartBackends> b = parts.Prepare(frame, &view);
+    ASSERT_TRUE(b.has_value());
+    for (const PixelBox& roi : rois) {
+      for (const DetectedBox& box : b->hands->Detect(view, roi))
+        hands_found += frame == first && b->hand_keypoints->Detect(view, box.box)(2, 0) > 0;
+    }
+  }
+  ASSERT_GE(hands_found, 1);
+  const CameraPartTracking t = parts.tracking();
+  EXPECT_EQ(t.hand_rois_searched, static_cast<int>(rois.size())) << "every RoI searched in the first frame only";
+  EXPECT_GE(t.hand_rois_tracked, 1);
+  EXPECT_EQ(t.hand_rois_tracked + t.hand_rois_skipped, static_cast<int>(rois.size()));
+  EXPECT_EQ(t.face_hog_runs, 1);  // the face above
 }
 
 TEST(CameraPartSource, InvalidOptionsNameTheField) {
