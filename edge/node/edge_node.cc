@@ -110,7 +110,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
   const int source_last = count ? *count - 1 : std::numeric_limits<int>::max();
   const int last = options_.last_frame < 0 ? source_last : std::min(options_.last_frame, source_last);
   // The part stage associates skeletons with the detections of earlier frames.
-  std::vector<ViewDetections> detected;
+  DetectionHistory detected;
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.fps));
   const int64_t period_ns = static_cast<int64_t>(1e9 / options_.fps);
   const int64_t now_ns = dds::WallClockNs();
@@ -181,13 +181,10 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
       }
       skeleton_wait.Add(std::chrono::duration<double, std::milli>(Clock::now() - published).count());
     }
-    // Only frames f - 2 (pipelined) and later are needed from here on: older skeletons go,
-    // and the older detections are emptied (a live camera would otherwise keep them all).
+    // Only frames f - 2 (pipelined) and later are needed from here on: older skeletons and
+    // detections go (a live camera would otherwise keep them all).
     skeletons.erase(skeletons.begin(), skeletons.lower_bound(static_cast<int64_t>(f) - 2));
-    for (int old = f - 3; old >= 0 && old < static_cast<int>(detected.size()) && !detected[old].candidates.empty();
-         --old) {
-      detected[static_cast<size_t>(old)] = ViewDetections();
-    }
+    detected.erase(detected.begin(), detected.lower_bound(static_cast<int64_t>(f) - 2));
     const auto t0 = Clock::now();
     const auto people =
         EdgePeopleForFrame(options_.parts, camera_, f, skeletons, detected, options_.association_max_pixels);
@@ -220,8 +217,7 @@ EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
     const auto t0 = Clock::now();
     detect_latency.Add(std::chrono::duration<double, std::milli>(t0 - detect_start).count());
     if (bootstrapping) {
-      if (static_cast<int>(detected.size()) <= f) detected.resize(static_cast<size_t>(f) + 1);
-      detected[static_cast<size_t>(f)] = *view;
+      detected[f] = *view;
     }
     dds::DetectionsMessage message;
     message.header = header;

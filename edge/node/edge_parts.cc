@@ -19,14 +19,20 @@ std::optional<PartMode> ParsePartMode(std::string_view name) {
   return std::nullopt;
 }
 
+DetectionHistory DetectionHistoryOf(const std::vector<ViewDetections>& frames) {
+  DetectionHistory history;
+  for (size_t f = 0; f < frames.size(); ++f) history.emplace(static_cast<int64_t>(f), frames[f]);
+  return history;
+}
+
 std::optional<std::vector<PersonInView>> EdgePeopleForFrame(PartMode mode, const Camera& camera, int64_t frame,
                                                             const SkeletonHistory& skeletons,
-                                                            const std::vector<ViewDetections>& detections,
-                                                            double max_pixels) {
+                                                            const DetectionHistory& detections, double max_pixels) {
   auto associated = [&](int64_t f) -> std::optional<std::vector<PersonInView>> {
     const auto it = skeletons.find(f);
-    if (it == skeletons.end() || f < 0 || f >= static_cast<int64_t>(detections.size())) return std::nullopt;
-    return AssociateInView(camera, it->second, detections[static_cast<size_t>(f)], max_pixels);
+    const auto view = detections.find(f);
+    if (it == skeletons.end() || view == detections.end()) return std::nullopt;
+    return AssociateInView(camera, it->second, view->second, max_pixels);
   };
   switch (mode) {
     case PartMode::kOff: return std::nullopt;

@@ -37,16 +37,21 @@ std::optional<PartMode> ParsePartMode(std::string_view name);
 
 /// The skeletons an edge received, by frame id.
 using SkeletonHistory = std::map<int64_t, std::vector<Skeleton3D>>;
+/// The detections an edge made, by frame id (the last few frames the part stage still needs).
+using DetectionHistory = std::map<int64_t, ViewDetections>;
+
+/// The history of every frame of `frames` (frame id = index), for offline use.
+DetectionHistory DetectionHistoryOf(const std::vector<ViewDetections>& frames);
 
 /// The people frame `frame` is bootstrapped with in `mode` (not kOff), or nothing when the
 /// skeletons it needs are not in `skeletons`: kSynchronous associates frame `frame`'s
-/// skeletons with `detections[frame]` (AssociateInView); kPipelined associates frames
+/// skeletons with `detections.at(frame)` (AssociateInView); kPipelined associates frames
 /// frame - 1 and frame - 2 with their own detections and moves the former forward with
 /// PredictPeople (frame - 2 may be missing: no motion then). Frames without detections
 /// (outside `detections`) count as missing.
 std::optional<std::vector<PersonInView>> EdgePeopleForFrame(PartMode mode, const Camera& camera, int64_t frame,
                                                             const SkeletonHistory& skeletons,
-                                                            const std::vector<ViewDetections>& detections,
+                                                            const DetectionHistory& detections,
                                                             double max_pixels);
 
 /// Bootstraps frame `frame` of view `view` for `people` with the backends `source` gives

@@ -41,7 +41,8 @@ TEST(EdgeParts, ModeNamesRoundTrip) {
 }
 
 TEST(EdgeParts, SynchronousUsesTheFramesOwnSkeletons) {
-  const std::vector<ViewDetections> detections = {WristDetections(0.0), WristDetections(0.1), WristDetections(0.2)};
+  const DetectionHistory detections =
+      DetectionHistoryOf({WristDetections(0.0), WristDetections(0.1), WristDetections(0.2)});
   SkeletonHistory history = {{0, {Wrist(0.0)}}, {1, {Wrist(0.1)}}};
   EXPECT_FALSE(EdgePeopleForFrame(PartMode::kSynchronous, testing::FrontCamera(), 2, history, detections, 25).has_value());
   EXPECT_FALSE(EdgePeopleForFrame(PartMode::kOff, testing::FrontCamera(), 1, history, detections, 25).has_value());
@@ -56,7 +57,8 @@ TEST(EdgeParts, SynchronousUsesTheFramesOwnSkeletons) {
 }
 
 TEST(EdgeParts, PipelinedMovesTheLastFrameForward) {
-  const std::vector<ViewDetections> detections = {WristDetections(0.0), WristDetections(0.1), WristDetections(0.2)};
+  const DetectionHistory detections =
+      DetectionHistoryOf({WristDetections(0.0), WristDetections(0.1), WristDetections(0.2)});
   // Only frame 1's skeletons: frame 2 gets them unmoved, with frame 1's association.
   SkeletonHistory history = {{1, {Wrist(0.1)}}};
   auto people = EdgePeopleForFrame(PartMode::kPipelined, testing::FrontCamera(), 2, history, detections, 25);

@@ -126,7 +126,11 @@ OfflineCheck CompareWithOffline(const std::filesystem::path& recording, PartMode
   SkeletonHistory skeletons;
   for (const RecordedSkeletons& s : reader.Skeletons()) skeletons[s.frame_id] = OverTheWire(s.people);
   std::vector<std::unique_ptr<SyntheticTotalSource>> sources;
-  for (int c = 0; c < kCameras; ++c) sources.push_back(std::make_unique<SyntheticTotalSource>(World(frames), c));
+  std::vector<DetectionHistory> detections;
+  for (int c = 0; c < kCameras; ++c) {
+    sources.push_back(std::make_unique<SyntheticTotalSource>(World(frames), c));
+    detections.push_back(DetectionHistoryOf(sources.back()->detections()));
+  }
   const PartBootstrapper bootstrapper(BuiltinBodyModel(), BootstrapOptions{});
   OfflineCheck check;
   for (const RecordedPartObservations& sample : reader.PartObservations()) {
@@ -139,7 +143,7 @@ OfflineCheck CompareWithOffline(const std::filesystem::path& recording, PartMode
       for (const Skeleton3D& s : skeletons.at(source_frame)) ids.insert(s.id);
     for (const PartObservation& p : sample.parts) check.foreign_ids += !ids.count(p.person_id);
     const Camera& camera = sources[c]->cameras()[c];
-    const auto people = EdgePeopleForFrame(mode, camera, f, skeletons, sources[c]->detections(), 25.0);
+    const auto people = EdgePeopleForFrame(mode, camera, f, skeletons, detections[c], 25.0);
     if (!people) continue;
     const std::vector<PartObservation> offline =
         OverTheWire(c, BootstrapEdgeFrame(bootstrapper, camera, c, static_cast<int>(f), *people, *sources[c]));
