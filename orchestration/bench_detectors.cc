@@ -44,7 +44,7 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
   cv::setNumThreads(threads);
   DetectorBenchRow row;
   row.body = options.body;
-  row.hands = options.hands;
+  row.hands = options.hand.hands;
   row.threads = threads;
   ImageDetector detector(options);
   detector.Detect(image);  // warm-up: first-run allocations of OpenCV DNN
@@ -87,19 +87,21 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
     std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-6s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "mode", "body",
                   "hands", "boxes", "thr", "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
     out << line;
-    const auto row = [&](bool video, const char* body, const char* hands, bool palm, bool rotation, int threads) {
+    const auto row = [&](bool video, const char* body, const char* hands, bool palm, bool rotation, int threads,
+                         const char* palm_model = "handdetect-128") {
       ImageDetectorOptions options;
       options.model_dir = args.models;
       options.body = body;
-      options.hands = hands;
-      options.palm_detector = palm;
-      options.rotation_pass = rotation;
-      options.track_hands = video;
+      options.hand.hands = hands;
+      options.hand.palm_detector = palm;
+      options.hand.palm_model = palm_model;
+      options.hand.rotation_pass = rotation;
+      options.hand.track = video;
       options.face.track = video;
       const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
       const DetectorTimings& m = video ? r.mean : r.median;
       std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-6s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
-                    video ? "video" : "first", body, hands, palm ? "palm" : rotation ? "roi" : "roi/1", threads,
+                    video ? "video" : "first", body, hands, !palm ? (rotation ? "roi" : "roi/1") : std::string(palm_model) == "handdetect" ? "palm256" : "palm", threads,
                     r.people, r.hands_found, r.faces_found, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms,
                     m.face_ms, m.total_ms);
       out << line << std::flush;
@@ -115,10 +117,11 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
       }
     }
     for (const char* hands : {"lite", "full"}) row(false, "384x640", hands, true, true, 2);
+    row(false, "256", "lite", true, true, 2, "handdetect");
     out << "mode: first = every run a first frame (median), video = consecutive frames, hands and faces tracked "
            "(mean per frame; an empty hand RoI is searched every "
-        << ImageDetectorOptions{}.hand_search_interval
-        << " frames); boxes: palm = palm detector in each wrist RoI, roi = the RoI itself, roi/1 = the RoI and one "
+        << HandTrackingOptions{}.search_interval
+        << " frames); boxes: palm = palm detector (128 x 128 grid) in each wrist RoI, palm256 = its 256 x 256 input, roi = the RoI itself, roi/1 = the RoI and one "
            "hand-network pass; hand_nn: hand landmark network, every hand box; fit: hand pose fit; face: dlib (HOG "
            "unless tracked) + 68 landmarks; total includes RoIs and NMS\n";
     return 0;

@@ -156,9 +156,10 @@ int RunDetect(const DetectArgs& args, std::ostream& out, std::ostream& err) {
     ImageDetectorOptions options;
     options.model_dir = args.models;
     options.body = args.body;
-    options.hands = args.hands;
-    options.rotation_pass = args.rotation_pass;
-    options.palm_detector = args.palm_detector;
+    options.hand.hands = args.hands;
+    options.hand.rotation_pass = args.rotation_pass;
+    options.hand.palm_detector = args.palm_detector;
+    options.hand.track = false;  // one image
     options.faces = args.faces;
     ImageDetector detector(options);
     const ImageDetections found = detector.Detect(image);

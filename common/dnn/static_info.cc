@@ -335,6 +335,25 @@ std::vector<StaticInfo> InferStaticInfo(const TfjsGraphModel& model, const TfjsN
     out.dtype = DataType::kFloat32;
     out.shape = ConstIn(n, in, 0, "output_shape").AsInts();
     if (out.shape.size() != 4) Fail(n, "output_shape must have 4 values");
+    // The constant was computed at export for the model's own input size. Imported at
+    // another size (a recipe's smaller input), it no longer fits the input: the output is
+    // then what TF gives for this input, in * stride (SAME) or (in - 1) * stride + k (VALID).
+    const StaticInfo& x = In(n, in, 2);
+    const std::vector<std::int64_t> strides = n.Ints("strides");
+    std::vector<std::int64_t> dilations = n.Ints("dilations");
+    if (dilations.size() != 4) dilations = {1, 1, 1, 1};
+    const Shape filter = In(n, in, 1).shape;
+    if (x.shape.size() == 4 && strides.size() == 4 && filter.size() == 4) {
+      const bool same = n.String("padding", "VALID") == "SAME";
+      for (int a = 1; a <= 2; ++a) {
+        const std::int64_t stride = strides[a], k = (filter[a - 1] - 1) * dilations[a] + 1;
+        const std::int64_t fits_from = same ? (x.shape[a] - 1) * stride + 1 : (x.shape[a] - 1) * stride + k;
+        const std::int64_t fits_to = same ? x.shape[a] * stride : fits_from + stride - 1;
+        if (out.shape[a] < fits_from || out.shape[a] > fits_to)
+          out.shape[a] = same ? x.shape[a] * stride : (x.shape[a] - 1) * stride + k;
+      }
+      out.shape[0] = x.shape[0];
+    }
     return {out};
   }
   if (op == "Mean") {

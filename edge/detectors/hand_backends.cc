@@ -11,6 +11,7 @@ PalmDetectorOptions PalmOptions(const HandBackendOptions& o) {
   o.Validate();
   PalmDetectorOptions p;
   p.model_dir = o.model_dir;
+  p.model = o.palm_model;
   return p;
 }
 
@@ -48,6 +49,9 @@ void HandBackendOptions::Validate() const {
     throw std::invalid_argument("HandBackendOptions.model_dir is empty: set it to the folder tcap models import wrote");
   if (hands != "full" && hands != "lite")
     throw std::invalid_argument("HandBackendOptions.hands must be \"full\" or \"lite\", got \"" + hands + "\"");
+  if (palm_model != "handdetect" && palm_model != "handdetect-192" && palm_model != "handdetect-128")
+    throw std::invalid_argument("HandBackendOptions.palm_model must be handdetect, handdetect-192 or handdetect-128, got \"" +
+                                palm_model + "\"");
   if (!(min_hand_score >= 0 && min_hand_score <= 1))
     throw std::invalid_argument("HandBackendOptions.min_hand_score must be in [0, 1]");
   if (!(min_side_probability >= 0 && min_side_probability <= 0.5))

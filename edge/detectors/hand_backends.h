@@ -25,6 +25,11 @@ struct HandBackendOptions {
   /// ms of a 2-core CPU), and the landmark network's presence score still rejects RoIs
   /// without a hand, but its crop is then as loose as the RoI.
   bool palm_detector = true;
+  /// The palm model: "handdetect-128" (the exported 256 x 256 network imported at 128 x 128,
+  /// models/recipes.json), "handdetect-192" or "handdetect" (256). In a hand RoI a palm is
+  /// large (PalmDetectorOptions::roi_margin), and the coarse grid finds the hands the 256
+  /// input finds on the test photos (palm_input_size_test.cc) in about 0.4 x the time.
+  std::string palm_model = "handdetect-128";
   /// Track hands from frame to frame (HandLandmarkOptions::track, TrackedHandDetector):
   /// a tracked hand skips the palm detector and, mostly, the second landmark pass.
   bool track = true;

@@ -52,15 +52,8 @@ void ImageDetectorOptions::Validate() const {
 }
 
 HandBackendOptions ImageDetectorOptions::HandOptions() const {
-  HandBackendOptions h;
+  HandBackendOptions h = hand;
   h.model_dir = model_dir;
-  h.hands = hands;
-  h.rotation_pass = rotation_pass;
-  h.palm_detector = palm_detector;
-  h.track = track_hands;
-  h.tracking.search_interval = hand_search_interval;
-  h.min_hand_score = min_hand_score;
-  h.min_side_probability = min_side_probability;
   return h;
 }
 
@@ -122,7 +115,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       std::vector<double> palm_scores;
       {
         double untimed = 0;  // without the palm detector, the RoI (or a tracked box) costs nothing
-        ScopedTimer timer(options_.palm_detector ? &t.palm_ms : &untimed);
+        ScopedTimer timer(options_.hand.palm_detector ? &t.palm_ms : &untimed);
         for (const DetectedBox& found : impl_->hands.detector.Detect(frame, *roi)) {
           if (!CentreInside(found.box, *roi)) continue;
           boxes.push_back(found.box);
@@ -130,7 +123,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
         }
       }
       // Where the palm search found nothing, the RoI itself (not where the search was not due).
-      if (boxes.empty() && options_.palm_detector && options_.fallback_to_roi && impl_->hands.detector.SearchedLastRoi()) {
+      if (boxes.empty() && options_.hand.palm_detector && options_.fallback_to_roi && impl_->hands.detector.SearchedLastRoi()) {
         boxes.push_back(*roi);
         palm_scores.push_back(0.0);
       }
@@ -146,9 +139,9 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
           hand.hand_score = landmarks.score;
           hand.right_hand_probability = landmarks.right_hand;
         }
-        if (hand.hand_score < options_.min_hand_score) continue;
+        if (hand.hand_score < options_.hand.min_hand_score) continue;
         const double side_probability = left ? 1 - hand.right_hand_probability : hand.right_hand_probability;
-        const bool is_left = side_probability < options_.min_side_probability ? !left : left;
+        const bool is_left = side_probability < options_.hand.min_side_probability ? !left : left;
         hand.side = is_left ? BodyPart::kLeftHand : BodyPart::kRightHand;
         {
           ScopedTimer timer(&t.hand_fit_ms);

@@ -7,7 +7,7 @@
 ///  2. Per person, RoIs from the 2D body (person_rois.h): one per confident wrist, one for
 ///     the head.
 ///  3. Hands: the palm detector in each hand RoI (palm_hand_detector.h), or, for a hand the
-///     last call found there, its box from its landmarks (track_hands, hand_tracking.h);
+///     last call found there, its box from its landmarks (hand.track, hand_tracking.h);
 ///     boxes whose centre falls outside the RoI belong to another hand and are skipped. Where no
 ///     palm is found, the RoI itself is tried (fallback_to_roi); with palm_detector off
 ///     the RoI is the box where no hand is tracked. Each box runs the hand
@@ -45,29 +45,21 @@ namespace tcap {
 struct ImageDetectorOptions {
   std::string model_dir;      ///< the folder tcap models import wrote (required)
   std::string body = "256";   ///< MoveNet input: "256" or "384x640" (16:9 frames; about twice the time)
-  std::string hands = "full"; ///< hand landmark network: "full" or "lite" (about 0.6 x the time)
-  bool rotation_pass = true;  ///< the hand network's turned second pass (HandLandmarkOptions)
-  /// Track hands from one call to the next, as from frame to frame of a video
-  /// (HandBackendOptions::track): a hand found in the last call is cropped from its
-  /// landmarks, with no palm detector and one landmark pass. Off, every call is a first frame.
-  bool track_hands = true;
-  /// With track_hands, a hand RoI where nothing was found is searched (palm detector and
-  /// fallback) every this many calls (HandTrackingOptions::search_interval).
-  int hand_search_interval = 2;
+  /// The hand backends (their model_dir is this model_dir): network size, palm detector
+  /// (off: the RoI itself is the hand box), the turned second pass, and tracking from one
+  /// call to the next as from frame to frame of a video (off: every call is a first frame).
+  /// min_hand_score drops boxes below it; handedness below min_side_probability for the
+  /// wrist's side flips the side (step 5).
+  HandBackendOptions hand;
   bool faces = true;          ///< run the dlib face backend
   PersonRoiOptions rois;
   bool fallback_to_roi = true;       ///< try the hand RoI itself where the palm detector finds nothing
-  /// Run the palm detector in each hand RoI (step 3; HandBackendOptions::palm_detector).
-  /// Off, the RoI itself is the hand box.
-  bool palm_detector = true;
-  double min_hand_score = 0.5;       ///< hand presence below this: no hand
-  double min_side_probability = 0.2; ///< handedness below this for the wrist's side flips the side
   double hand_nms_iou = 0.5;         ///< duplicate hand boxes (step 4)
   DlibFaceOptions face;
   /// The ONNX model names the options select.
   std::string BodyModel() const { return "movenet-multipose-" + body; }
-  std::string HandModel() const { return "handlandmark-" + hands; }
-  /// The hand backends these options select (HandBackends).
+  std::string HandModel() const { return "handlandmark-" + hand.hands; }
+  /// `hand` with this model_dir (HandBackends).
   HandBackendOptions HandOptions() const;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;

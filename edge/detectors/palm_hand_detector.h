@@ -18,7 +18,7 @@ namespace tcap {
 /// Where the palm model is and how palms become hand boxes.
 struct PalmDetectorOptions {
   std::string model_dir;  ///< the folder tcap models import wrote (required)
-  std::string model = "handdetect";
+  std::string model = "handdetect-128";  ///< or "handdetect-192", "handdetect" (256; HandBackendOptions::palm_model)
   /// The RoI is cropped as a square of its longer side times this. The detector was trained
   /// on whole frames where a palm is small; a RoI_alpha (0.3 m) filled by a hand hides it.
   /// Measured on samples.jpg's group photo (12 wrist RoIs): 1 palm found at 1.0, 10 at 2.0.

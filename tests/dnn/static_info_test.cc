@@ -73,3 +73,33 @@ TEST(BroadcastShapes, FollowsNumpyRules) {
 
 }  // namespace
 }  // namespace tcap::dnn
+
+namespace tcap::dnn {
+namespace {
+
+// A transposed convolution's output_shape is a constant of the exported input size; at
+// another recipe input it is recomputed from the input (SAME: in * stride).
+TEST(InferStaticInfo, TransposedConvolutionOutputFollowsTheImportedInputSize) {
+  testing_dnn::TinyModel m;
+  m.Input("x", 3);
+  m.IntConst("output_shape", {4}, {1, 8, 8, 2});
+  m.Const("filter", {2, 2, 2, 3}, std::vector<float>(24, 0.5f));
+  m.Node("up", "Conv2DBackpropInput", {"output_shape", "filter", "x"},
+         {{"strides", testing_dnn::AttrInts({1, 2, 2, 1})}, {"padding", testing_dnn::AttrString("SAME")}});
+  testing_dnn::ScratchDir dir;
+  const TfjsGraphModel model = TfjsGraphModel::Load(m.Write(dir, "up"));
+  auto output_at = [&](std::int64_t side) {
+    const std::vector<std::int64_t> input = {1, side, side, 3};
+    auto info = [&](const std::string& name, const std::vector<const StaticInfo*>& in) {
+      return InferStaticInfo(model, *model.FindNode(name), in, input).at(0);
+    };
+    const StaticInfo x = info("x", {}), shape = info("output_shape", {}), filter = info("filter", {});
+    return info("up", {&shape, &filter, &x}).shape;
+  };
+  EXPECT_EQ(output_at(4), (std::vector<std::int64_t>{1, 8, 8, 2}));  // the exported size: the constant
+  EXPECT_EQ(output_at(2), (std::vector<std::int64_t>{1, 4, 4, 2}));
+  EXPECT_EQ(output_at(6), (std::vector<std::int64_t>{1, 12, 12, 2}));
+}
+
+}  // namespace
+}  // namespace tcap::dnn

@@ -51,7 +51,7 @@ void ExpectConsistent(const ImageDetections& found, const ImageDetectorOptions& 
       }
     }
     for (const ImageHand& h : p.hands) {
-      EXPECT_GE(h.hand_score, o.min_hand_score);
+      EXPECT_GE(h.hand_score, o.hand.min_hand_score);
       ASSERT_EQ(h.keypoints.cols(), 21);
       // The keypoints lie in the (possibly turned) square the landmark network saw.
       const double half_diagonal = std::max(h.box.width, h.box.height) * 1.3 / std::sqrt(2.0);
@@ -106,7 +106,7 @@ TEST(ImageDetector, WithoutThePalmDetectorTheWristRoiIsTheHandBox) {
   const cv::Mat image = Sample(kTwoPeople);
   ASSERT_FALSE(image.empty());
   ImageDetectorOptions o = Options();
-  o.palm_detector = false;
+  o.hand.palm_detector = false;
   o.faces = false;
   const ImageDetections found = ImageDetector(o).Detect(image);
   ASSERT_EQ(found.people.size(), 2u);
@@ -150,7 +150,7 @@ TEST(ImageDetector, OptionsAndMissingModelsAreReported) {
   o.body = "320";
   EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([&] { o.Validate(); }).find("body"), std::string::npos);
   o = Options();
-  o.hands = "heavy";
+  o.hand.hands = "heavy";
   EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([&] { o.Validate(); }).find("hands"), std::string::npos);
   o = Options();
   o.model_dir = "";
