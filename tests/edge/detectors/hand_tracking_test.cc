@@ -11,6 +11,7 @@
 #include "edge/detectors/hand_backends.h"
 #include "edge/detectors/movenet_body_detector.h"
 #include "edge/detectors/person_rois.h"
+#include "tests/common/error_message.h"
 #include "tests/edge/detectors/real_assets.h"
 
 namespace tcap {
@@ -132,12 +133,11 @@ TEST_F(HandTrackingOnTheGroupPhoto, WithoutTrackingEveryFrameSearchesEveryRoi) {
 TEST(HandTrackingOptions, NamesTheBadField) {
   HandTrackingOptions o;
   o.search_interval = 0;
-  try {
-    o.Validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("search_interval"), std::string::npos);
-  }
+  EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([&] { o.Validate(); }).find("search_interval"),
+            std::string::npos);
+  o = HandTrackingOptions{};
+  o.roi_overlap = 1;
+  EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([&] { o.Validate(); }).find("roi_overlap"), std::string::npos);
 }
 
 }  // namespace

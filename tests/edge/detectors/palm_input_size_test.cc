@@ -9,6 +9,7 @@
 #include "edge/detectors/hand_backends.h"
 #include "edge/detectors/movenet_body_detector.h"
 #include "edge/detectors/person_rois.h"
+#include "tests/common/error_message.h"
 #include "tests/edge/detectors/real_assets.h"
 
 namespace tcap {
@@ -76,12 +77,7 @@ TEST(PalmInputSize, AnUnknownPalmModelIsNamed) {
   HandBackendOptions o;
   o.model_dir = "/x";
   o.palm_model = "handdetect-64";
-  try {
-    o.Validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("palm_model"), std::string::npos);
-  }
+  EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([&] { o.Validate(); }).find("palm_model"), std::string::npos);
 }
 
 }  // namespace

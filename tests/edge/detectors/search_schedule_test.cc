@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "tests/common/error_message.h"
+
 namespace tcap {
 namespace {
 
@@ -40,13 +42,11 @@ TEST(SearchSchedule, FollowsTheRoiByOverlapAndRestartsAfterASkippedFrame) {
 }
 
 TEST(SearchSchedule, RejectsBadSettingsNamingTheCaller) {
-  EXPECT_THROW(SearchSchedule(0, 0.3, "X"), std::invalid_argument);
-  try {
-    SearchSchedule(2, 1.5, "HandTrackingOptions");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("HandTrackingOptions"), std::string::npos);
-  }
+  EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([] { SearchSchedule(0, 0.3, "X"); }).find("X: the search interval"),
+            std::string::npos);
+  EXPECT_NE(testing::ErrorMessage<std::invalid_argument>([] { SearchSchedule(2, 1.5, "HandTrackingOptions"); })
+                .find("HandTrackingOptions: the RoI overlap"),
+            std::string::npos);
 }
 
 }  // namespace
