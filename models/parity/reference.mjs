@@ -40,7 +40,37 @@ export function inputValue(y, x, c, range) {
   throw new Error(`unknown range ${range}`);
 }
 
-function ioHandler(modelJson) {
+const kBytes = { float32: 4, int32: 4, float16: 2, uint16: 2, uint8: 1 };
+
+// A model exported at one input size and run at another (a recipe's smaller palm input):
+// TF.js checks the input against the exported Placeholder shape and takes the output_shape
+// of each Conv2DBackpropInput as the exported constant, so both are set for the recipe's
+// input; the output_shapes' spatial dims are scaled by the recipe's input over the exported one (the networks
+// are fully convolutional), written into the weights before loading.
+function rescaleTransposedConvolutions(json, specs, data, recipeInput) {
+  const placeholder = json.modelTopology.node.find((n) => n.op === 'Placeholder');
+  const dims = placeholder.attr.shape.shape.dim.map((d) => Number(d.size));
+  const ry = recipeInput.height / dims[1], rx = recipeInput.width / dims[2];
+  if (ry === 1 && rx === 1) return;
+  placeholder.attr.shape.shape.dim[1].size = String(recipeInput.height);
+  placeholder.attr.shape.shape.dim[2].size = String(recipeInput.width);
+  const offsets = {};
+  let offset = 0;
+  for (const spec of specs) {
+    offsets[spec.name] = { offset, spec };
+    const count = spec.shape.reduce((a, b) => a * b, 1);
+    offset += count * kBytes[spec.quantization ? spec.quantization.dtype : spec.dtype];
+  }
+  for (const node of json.modelTopology.node.filter((n) => n.op === 'Conv2DBackpropInput')) {
+    const { offset: at, spec } = offsets[node.input[0]];
+    if (spec.dtype !== 'int32' || spec.quantization) throw new Error(`${node.name}: output_shape is not plain int32`);
+    const shape = new Int32Array(data.buffer, data.byteOffset + at, 4);
+    shape[1] = Math.round(shape[1] * ry);
+    shape[2] = Math.round(shape[2] * rx);
+  }
+}
+
+function ioHandler(modelJson, recipeInput) {
   return {
     load: async () => {
       const json = JSON.parse(fs.readFileSync(modelJson, 'utf8'));
@@ -51,6 +81,7 @@ function ioHandler(modelJson) {
         specs.push(...group.weights);
       }
       const data = Buffer.concat(buffers);
+      rescaleTransposedConvolutions(json, specs, data, recipeInput);
       return {
         modelTopology: json.modelTopology, format: json.format, generatedBy: json.generatedBy,
         convertedBy: json.convertedBy, signature: json.signature, userDefinedMetadata: json.userDefinedMetadata,
@@ -81,7 +112,7 @@ const recipes = JSON.parse(fs.readFileSync(path.join(here, '..', 'recipes.json')
 for (const r of recipes) {
   if (args.only && r.name !== args.only) continue;
   const modelJson = path.join(npmDir, r.package, r.model_json);
-  const model = await tf.loadGraphModel(ioHandler(modelJson));
+  const model = await tf.loadGraphModel(ioHandler(modelJson, r.input));
   const placeholder = JSON.parse(fs.readFileSync(modelJson, 'utf8')).modelTopology.node.find((n) => n.op === 'Placeholder');
   const isInt = placeholder.attr.dtype.type === 'DT_INT32';
   const { height: H, width: W, range } = r.input;
