@@ -58,6 +58,8 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
     fit.push_back(t.hand_fit_ms);
     face.push_back(t.face_ms);
     total.push_back(t.total_ms);
+    row.palm_passes += static_cast<double>(t.palm_passes) / repeats;
+    row.hand_passes += static_cast<double>(t.hand_passes) / repeats;
     row.people = static_cast<int>(found.people.size());
     row.hands_found = row.faces_found = 0;
     for (const ImagePerson& p : found.people) {
@@ -74,6 +76,7 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
 int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::ostream& err) {
   try {
     if (args.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
+    if (args.search_interval < 1) throw std::invalid_argument("--search-interval must be >= 1");
     cv::Mat image;
     if (args.image.empty()) {
       image = TwoPersonCrop(args.assets);
@@ -84,8 +87,9 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
     out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
         << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
     char line[256];
-    std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-6s %3s %7s %6s %6s %7s %7s %7s %7s %7s %7s\n", "mode", "body",
-                  "hands", "boxes", "thr", "people", "hands", "faces", "body", "palm", "hand_nn", "fit", "face", "total");
+    std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-7s %3s %6s %5s %5s %5s %5s %7s %7s %7s %7s %7s %7s\n", "mode",
+                  "body", "hands", "boxes", "thr", "people", "hands", "faces", "palm#", "hand#", "body", "palm", "hand_nn",
+                  "fit", "face", "total");
     out << line;
     const auto row = [&](bool video, const char* body, const char* hands, bool palm, bool rotation, int threads,
                          const char* palm_model = "handdetect-128") {
@@ -97,13 +101,17 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
       options.hand.palm_model = palm_model;
       options.hand.rotation_pass = rotation;
       options.hand.track = video;
+      options.hand.tracking.search_interval = args.search_interval;
+      options.face.hog_search_interval = args.search_interval;
       options.face.track = video;
       const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
       const DetectorTimings& m = video ? r.mean : r.median;
-      std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-6s %3d %7d %6d %6d %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
-                    video ? "video" : "first", body, hands, !palm ? (rotation ? "roi" : "roi/1") : std::string(palm_model) == "handdetect" ? "palm256" : "palm", threads,
-                    r.people, r.hands_found, r.faces_found, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms,
-                    m.face_ms, m.total_ms);
+      const char* boxes = !palm ? (rotation ? "roi" : "roi/1") : std::string(palm_model) == "handdetect" ? "palm256" : "palm";
+      std::snprintf(line, sizeof line,
+                    "%-5s %-8s %-5s %-7s %3d %6d %5d %5d %5.1f %5.1f %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
+                    video ? "video" : "first", body, hands, boxes, threads, r.people, r.hands_found, r.faces_found,
+                    r.palm_passes, r.hand_passes, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms, m.face_ms,
+                    m.total_ms);
       out << line << std::flush;
     };
     for (const bool video : {false, true}) {
@@ -120,9 +128,9 @@ int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::os
     row(false, "256", "lite", true, true, 2, "handdetect");
     out << "mode: first = every run a first frame (median), video = consecutive frames, hands and faces tracked "
            "(mean per frame; an empty hand RoI is searched every "
-        << HandTrackingOptions{}.search_interval
+        << args.search_interval
         << " frames); boxes: palm = palm detector (128 x 128 grid) in each wrist RoI, palm256 = its 256 x 256 input, roi = the RoI itself, roi/1 = the RoI and one "
-           "hand-network pass; hand_nn: hand landmark network, every hand box; fit: hand pose fit; face: dlib (HOG "
+           "hand-network pass; palm#, hand#: palm and hand-network forward passes per frame; hand_nn: hand landmark network, every hand box; fit: hand pose fit; face: dlib (HOG "
            "unless tracked) + 68 landmarks; total includes RoIs and NMS\n";
     return 0;
   } catch (const std::exception& e) {

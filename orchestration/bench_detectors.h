@@ -23,6 +23,8 @@ struct BenchDetectorsArgs {
   int repeats = 10;                     ///< timed runs per configuration (after one warm-up)
   std::string image;                    ///< a photo to use instead of the default two-person crop
   std::string models = "build/models";  ///< the folder tcap models import wrote
+  /// Video rows: frames between searches of an empty hand or head RoI (HandTrackingOptions).
+  int search_interval = HandTrackingOptions{}.search_interval;
   /// Where scripts/fetch_models.sh put @vladmandic/human's sample photos (the default image).
   std::string assets = "build/npm/node_modules/@vladmandic/human/assets";
 };
@@ -41,6 +43,7 @@ struct DetectorBenchRow {
   int people = 0, hands_found = 0, faces_found = 0;  ///< of the last run
   DetectorTimings median;                            ///< per column, over the repeats
   DetectorTimings mean;                              ///< per column, over the repeats
+  double palm_passes = 0, hand_passes = 0;           ///< forward passes per run, mean over the repeats
 };
 
 /// Times `image` under `options` on `threads` OpenCV threads (restored afterwards).

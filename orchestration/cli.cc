@@ -153,6 +153,9 @@ int RunCli(int argc, char** argv) {
   bench_detectors->add_option("--image", detectors_bench.image, "A photo instead of the built-in two-person crop")
       ->check(CLI::ExistingFile);
   bench_detectors->add_option("--models", detectors_bench.models, "Model folder")->capture_default_str();
+  bench_detectors->add_option("--search-interval", detectors_bench.search_interval,
+                              "Video rows: frames between searches of a hand or head RoI where nothing is tracked")
+      ->capture_default_str();
 
   DetectArgs detect;
   CLI::App* detect_cmd = app.add_subcommand("detect", "Run the edge networks on one image and draw what they find");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <stdexcept>
@@ -94,6 +95,8 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
   DetectorTimings& t = out.timings;
   const Clock::time_point start = Clock::now();
   const ViewFrame frame{impl_->calls++, 0, &input};
+  const int hand_passes_before = impl_->hands.network.forward_count();
+  const int palm_passes_before = impl_->hands.detector.searched_rois();
   const cv::Mat image = ColorImage(frame, "ImageDetector");
 
   BodyDetections bodies;
@@ -111,6 +114,13 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       const std::optional<PixelBox> roi = HandRoiOf(person.body.keypoints, left, options_.rois, &wrist);
       person.hand_rois[left ? 0 : 1] = roi;
       if (!roi) continue;
+      // The RoI itself as a crop (the fallback, or the box without the palm detector) starts
+      // turned along the forearm, elbow -> wrist, where the fingers most likely point (as
+      // MediaPipe crops a hand from the pose): one pass instead of upright + turned.
+      const Eigen::Vector3d elbow = person.body.keypoints.col(left ? 7 : 8);
+      const Eigen::Vector2d forearm = wrist - elbow.head<2>();
+      if (elbow.z() >= options_.rois.min_keypoint_score && forearm.norm() > 1)
+        impl_->hands.network.HintAngle(frame, *roi, std::atan2(forearm.x(), -forearm.y()));
       std::vector<PixelBox> boxes;
       std::vector<double> palm_scores;
       {
@@ -171,6 +181,8 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
   }
   for (const Proposal* p : kept) out.people[p->person].hands.push_back(p->hand);
   t.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  t.hand_passes = impl_->hands.network.forward_count() - hand_passes_before;
+  t.palm_passes = options_.hand.palm_detector ? impl_->hands.detector.searched_rois() - palm_passes_before : 0;
   return out;
 }
 

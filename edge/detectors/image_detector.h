@@ -73,6 +73,8 @@ struct DetectorTimings {
   double hand_fit_ms = 0;        ///< hand pose fit to the body model's hand
   double face_ms = 0;            ///< dlib HOG + shape predictor, every head RoI
   double total_ms = 0;           ///< the whole call
+  int palm_passes = 0;           ///< palm detector forward passes (RoIs searched)
+  int hand_passes = 0;           ///< hand landmark network forward passes
 };
 
 /// One hand.
