@@ -96,12 +96,12 @@ void ReadPartsAndFit(const ConfigReader& r, const YAML::Node& root, ClusterConfi
 /// `detectors: {body, hand, palm, track, search_interval, models}`.
 void ReadDetectors(const ConfigReader& r, const YAML::Node& d, ClusterConfig* c) {
   if (!d.IsMap())
-    r.Fail("detectors", "expected {body: 256|384x640, hand: full|lite, palm: BOOL, track: BOOL, search_interval: N, "
-                        "models: DIR}");
-  static const std::set<std::string> kKeys = {"body", "hand", "palm", "track", "search_interval", "models"};
+    r.Fail("detectors", "expected {body: 256|384x640, hand: full|lite, palm: BOOL, palm_model: NAME, track: BOOL, "
+                        "search_interval: N, models: DIR}");
+  static const std::set<std::string> kKeys = {"body", "hand", "palm", "palm_model", "track", "search_interval", "models"};
   for (const auto& kv : d)
     if (const std::string key = kv.first.as<std::string>(); !kKeys.count(key))
-      r.Fail("detectors." + key, "unknown key (expected body, hand, palm, track, search_interval or models)");
+      r.Fail("detectors." + key, "unknown key (expected body, hand, palm, palm_model, track, search_interval or models)");
   DetectorsConfig& k = c->detectors;
   k.body = r.Get<std::string>(d, "body", "detectors.", k.body);
   if (k.body != "256" && k.body != "384x640")
@@ -109,6 +109,9 @@ void ReadDetectors(const ConfigReader& r, const YAML::Node& d, ClusterConfig* c)
   k.hand = r.Get<std::string>(d, "hand", "detectors.", k.hand);
   if (k.hand != "full" && k.hand != "lite") r.Fail("detectors.hand", "expected full or lite, found '" + k.hand + "'");
   k.palm = r.Get<bool>(d, "palm", "detectors.", k.palm);
+  k.palm_model = r.Get<std::string>(d, "palm_model", "detectors.", k.palm_model);
+  if (k.palm_model != "handdetect-128" && k.palm_model != "handdetect-192" && k.palm_model != "handdetect")
+    r.Fail("detectors.palm_model", "expected handdetect-128, handdetect-192 or handdetect, found '" + k.palm_model + "'");
   k.track = r.Get<bool>(d, "track", "detectors.", k.track);
   k.search_interval = r.Get<int>(d, "search_interval", "detectors.", k.search_interval);
   if (k.search_interval < 1)

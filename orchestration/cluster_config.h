@@ -22,8 +22,8 @@ struct CameraSourceConfig {
   bool FromFrames() const { return kind == Kind::kVideo || kind == Kind::kImages; }
 };
 
-/// `detectors: {body: 256|384x640, hand: full|lite, palm: true, track: true,
-/// search_interval: 2, models: DIR}`: the backends of edges whose source is a camera's
+/// `detectors: {body: 256|384x640, hand: full|lite, palm: true, palm_model: handdetect-128,
+/// track: true, search_interval: 2, models: DIR}`: the backends of edges whose source is a camera's
 /// frames (video or images).
 struct DetectorsConfig {
   std::string body = "256";  ///< MoveNet MultiPose input (tcap-edge --body-model)
@@ -31,6 +31,7 @@ struct DetectorsConfig {
   /// frames (tcap-edge --hand-model).
   std::string hand = "full";
   bool palm = true;        ///< palm detector in hand RoIs (tcap-edge --no-palm when false)
+  std::string palm_model = "handdetect-128";  ///< HandBackendOptions::palm_model (tcap-edge --palm-model)
   bool track = true;       ///< hands and faces tracked from frame to frame (tcap-edge --no-track)
   int search_interval = 2; ///< frames between searches of an empty hand or face RoI (--search-interval)
   std::string models;        ///< tcap models import's folder (tcap-edge --models); empty: the edge's default

@@ -87,8 +87,8 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
                                          c.detectors.body, "--body-layout", c.FrameLayout()});
       if (!c.detectors.models.empty()) edge.argv.insert(edge.argv.end(), {"--models", c.detectors.models});
       if (c.parts != "off") {
-        edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand, "--search-interval",
-                                           std::to_string(c.detectors.search_interval)});
+        edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand, "--palm-model", c.detectors.palm_model,
+                                           "--search-interval", std::to_string(c.detectors.search_interval)});
         if (!c.detectors.palm) edge.argv.push_back("--no-palm");
         if (!c.detectors.track) edge.argv.push_back("--no-track");
       }

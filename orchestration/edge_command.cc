@@ -108,6 +108,7 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
         parts.hand.model_dir = args.models;
         parts.hand.hands = args.hand_model;
         parts.hand.palm_detector = args.palm_detector;
+        parts.hand.palm_model = args.palm_model;
         parts.hand.track = parts.face.track = args.track;
         parts.hand.tracking.search_interval = parts.face.hog_search_interval = args.search_interval;
         camera_parts = std::make_unique<CameraPartSource>(*camera_source, index, parts);

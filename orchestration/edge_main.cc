@@ -28,6 +28,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("!--no-palm", args.palm_detector,
                "With camera input and --parts: the wrist RoI is the hand box (no palm detector)");
+  app.add_option("--palm-model", args.palm_model,
+                 "With camera input and --parts: the palm detector's input, handdetect-128, handdetect-192 or "
+                 "handdetect (256)")
+      ->check(CLI::IsMember({"handdetect-128", "handdetect-192", "handdetect"}))
+      ->capture_default_str();
   app.add_flag("!--no-track", args.track,
                "With camera input and --parts: detect hands and faces afresh every frame (no tracking)");
   app.add_option("--search-interval", args.search_interval,

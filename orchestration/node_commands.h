@@ -27,6 +27,7 @@ struct EdgeArgs {
   std::string body_layout = "COCO17";  ///< the detections' layout: COCO17 or BODY25 (needed by --parts and fusion's --fit)
   std::string hand_model = "full";     ///< with --parts on camera input: hand landmark network, full or lite
   bool palm_detector = true;           ///< with --parts on camera input: HandBackendOptions::palm_detector
+  std::string palm_model = "handdetect-128";  ///< with --parts on camera input: HandBackendOptions::palm_model
   bool track = true;                   ///< with --parts on camera input: track hands and faces
   int search_interval = 2;             ///< with --parts on camera input: HandTrackingOptions::search_interval
   double fps = 25.0;

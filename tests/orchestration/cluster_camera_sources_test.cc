@@ -69,7 +69,7 @@ TEST(ClusterCameraSources, PartsAndFitOnCameraFramesRunBody25) {
   EXPECT_TRUE(Has(specs[0].argv, {"--layout", "BODY25"}));
   for (int e = 1; e <= 2; ++e) {
     EXPECT_TRUE(Has(specs[e].argv, {"--body-layout", "BODY25"}));
-    EXPECT_TRUE(Has(specs[e].argv, {"--hand-model", "lite", "--search-interval", "2"}));
+    EXPECT_TRUE(Has(specs[e].argv, {"--hand-model", "lite", "--palm-model", "handdetect-128", "--search-interval", "2"}));
     EXPECT_TRUE(Has(specs[e].argv, {"--parts", "sync"}));
     EXPECT_FALSE(Has(specs[e].argv, {"--no-palm"}));
     EXPECT_FALSE(Has(specs[e].argv, {"--no-track"}));
@@ -79,12 +79,13 @@ TEST(ClusterCameraSources, PartsAndFitOnCameraFramesRunBody25) {
                                                      "name: cams\nrig: {calibration: calib.json}\n"
                                                      "cameras: [{id: a, source: {video: a.avi}}]\n"
                                                      "detectors: {hand: lite, palm: false, track: false, "
-                                                     "search_interval: 4}\nparts: pipelined\n"));
+                                                     "search_interval: 4, palm_model: handdetect}\n"
+                                                     "parts: pipelined\n"));
   EXPECT_FALSE(fast.detectors.palm);
   EXPECT_FALSE(fast.detectors.track);
   EXPECT_EQ(fast.detectors.search_interval, 4);
   const auto fast_specs = ClusterProcesses(fast, args, 1);
-  EXPECT_TRUE(Has(fast_specs[1].argv, {"--search-interval", "4", "--no-palm", "--no-track"}));
+  EXPECT_TRUE(Has(fast_specs[1].argv, {"--palm-model", "handdetect", "--search-interval", "4", "--no-palm", "--no-track"}));
 }
 
 TEST(ClusterCameraSources, ErrorsNameTheKey) {
@@ -103,6 +104,8 @@ TEST(ClusterCameraSources, ErrorsNameTheKey) {
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {search_interval: 0}\n",
                "detectors.search_interval");
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {track: maybe}\n", "detectors.track");
+  expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}]\ndetectors: {palm_model: yolo}\n",
+               "detectors.palm_model");
   expect_error(rig + "cameras: [{id: a, source: {video: ''}}]\n", "cameras[0].source.video");
   expect_error(rig + "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {replay: d}}]\n",
                "cameras[1].source");
