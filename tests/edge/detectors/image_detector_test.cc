@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/common/error_message.h"
@@ -143,6 +145,51 @@ TEST(ImageDetector, FindsHandsInTheGroupPhoto) {
   EXPECT_LE(hands, 2 * found.people.size()) << "duplicates are removed";
   EXPECT_EQ(found.timings.face_ms, 0);
   ExpectConsistent(found, o);
+}
+
+// Calls as frames of a video: tracking keeps the hands and faces of the first frame (the
+// image does not change) with fewer passes: no palm search where a hand is tracked, and
+// empty RoIs searched every second frame.
+TEST(ImageDetector, VideoFramesKeepTheFirstFramesHandsAndFacesWithFewerPasses) {
+  TCAP_SKIP_WITHOUT_REAL_MODELS();
+  const cv::Mat image = Sample(kGroupPhoto);
+  ImageDetectorOptions o = Options("384x640");
+  o.hand.hands = "lite";
+  ImageDetector video(o);
+  const ImageDetections first = video.Detect(image);
+  auto hands_of = [](const ImageDetections& d) {
+    std::vector<Eigen::Vector2d> wrists;
+    for (const ImagePerson& p : d.people)
+      for (const ImageHand& h : p.hands) wrists.push_back(h.keypoints.col(0).head<2>());
+    return wrists;
+  };
+  auto faces_of = [](const ImageDetections& d) {
+    int n = 0;
+    for (const ImagePerson& p : d.people) n += p.face.has_value();
+    return n;
+  };
+  const std::vector<Eigen::Vector2d> hands0 = hands_of(first);
+  ASSERT_GE(hands0.size(), 2u);
+  int palm_passes = 0, hand_passes = 0;
+  for (int frame = 1; frame <= 4; ++frame) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    const ImageDetections next = video.Detect(image);
+    ExpectConsistent(next, o);
+    EXPECT_EQ(next.people.size(), first.people.size());
+    EXPECT_EQ(faces_of(next), faces_of(first));
+    const std::vector<Eigen::Vector2d> hands = hands_of(next);
+    EXPECT_EQ(hands.size(), hands0.size());
+    for (const Eigen::Vector2d& w : hands0) {
+      EXPECT_TRUE(std::any_of(hands.begin(), hands.end(), [&](const Eigen::Vector2d& v) { return (v - w).norm() < 15; }))
+          << "the hand at (" << w.x() << ", " << w.y() << ") is lost";
+    }
+    palm_passes += next.timings.palm_passes;
+    hand_passes += next.timings.hand_passes;
+  }
+  std::cout << "first frame: " << first.timings.palm_passes << " palm and " << first.timings.hand_passes
+            << " hand passes; frames 1-4: " << palm_passes / 4.0 << " and " << hand_passes / 4.0 << " per frame\n";
+  EXPECT_LE(2 * palm_passes, 4 * first.timings.palm_passes) << "at most half the palm searches";
+  EXPECT_LT(hand_passes, 4 * first.timings.hand_passes);
 }
 
 TEST(ImageDetector, OptionsAndMissingModelsAreReported) {
