@@ -6,6 +6,7 @@
 /// (synthetic_part_backends.h); real networks implement the same interfaces.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,13 @@ struct DetectedBox {
   std::optional<double> angle;
 };
 
+/// The crop turn (DetectedBox::angle) that makes `direction` (image pixels, e.g. wrist ->
+/// middle-finger MCP, or elbow -> wrist) point up; nothing for a direction under 1e-6 px.
+inline std::optional<double> AngleToUpright(const Eigen::Vector2d& direction) {
+  if (direction.norm() < 1e-6) return std::nullopt;
+  return std::atan2(direction.x(), -direction.y());
+}
+
 /// Finds hands inside a region (RoI_alpha): tight boxes (RoI_beta), possibly none or several.
 class HandDetector {
  public:
@@ -52,6 +60,9 @@ class HandKeypointDetector {
  public:
   virtual ~HandKeypointDetector() = default;
   virtual Eigen::Matrix3Xd Detect(const ViewFrame& frame, const PixelBox& crop) = 0;
+  /// Detect() on a box a hand detector gave: a backend that turns its crop uses box.angle
+  /// where known (the default ignores it).
+  virtual Eigen::Matrix3Xd DetectInBox(const ViewFrame& frame, const DetectedBox& box) { return Detect(frame, box.box); }
 };
 
 /// Hand pose regression of a crop by the regressor built for `side` (kLeftHand or kRightHand).

@@ -91,12 +91,19 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
       fallback = boxes.empty() && options_.fallback_to_roi_alpha && backends.hands->SearchedLastRoi();
       if (fallback) boxes = {{roi.box, 0.0}};
     }
+    // Boxes without a known turn (the RoI itself, a detector without keypoints) get the
+    // forearm's: RoI_alpha's centre lies beyond the 3D wrist along it (Eq. 1).
+    Eigen::Vector2d wrist;
+    if (camera.Project(roi.wrist_world, &wrist)) {
+      for (DetectedBox& box : boxes)
+        if (!box.angle) box.angle = AngleToUpright(roi.centre - wrist);
+    }
     for (const DetectedBox& box : boxes) {
       if (!(box.box.width > 0 && box.box.height > 0)) continue;
       const CropKey crop{box.box.x, box.box.y, box.box.width, box.box.height, -1};
       auto kp = keypoint_cache.find(crop);
       if (kp == keypoint_cache.end()) {
-        kp = keypoint_cache.emplace(crop, timed([&] { return backends.hand_keypoints->Detect(frame, box.box); })).first;
+        kp = keypoint_cache.emplace(crop, timed([&] { return backends.hand_keypoints->DetectInBox(frame, box); })).first;
       }
       const Eigen::Matrix3Xd& keypoints = kp->second;
       if (keypoints.rows() != 3 || keypoints.cols() != 21) {

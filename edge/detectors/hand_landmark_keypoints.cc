@@ -32,4 +32,9 @@ Eigen::Matrix3Xd HandLandmarkKeypointDetector::Detect(const ViewFrame& frame, co
   return HandKeypointMatrix(landmarks, frame.image->cols, frame.image->rows, options_.min_hand_score);
 }
 
+Eigen::Matrix3Xd HandLandmarkKeypointDetector::DetectInBox(const ViewFrame& frame, const DetectedBox& box) {
+  if (box.angle) network_.HintAngle(frame, box.box, *box.angle);
+  return Detect(frame, box.box);
+}
+
 }  // namespace tcap

@@ -26,6 +26,8 @@ class HandLandmarkKeypointDetector : public HandKeypointDetector {
   HandLandmarkKeypointDetector(HandLandmarkNetwork& network, HandKeypointOptions options = {});
   /// @throws std::invalid_argument when frame.image is null or not 8-bit.
   Eigen::Matrix3Xd Detect(const ViewFrame& frame, const PixelBox& crop) override;
+  /// Detect() with the crop turned by box.angle where known (HandLandmarkNetwork::HintAngle).
+  Eigen::Matrix3Xd DetectInBox(const ViewFrame& frame, const DetectedBox& box) override;
 
  private:
   HandLandmarkNetwork& network_;

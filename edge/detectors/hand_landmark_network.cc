@@ -28,8 +28,7 @@ bool Inside(const Eigen::Vector2d& p, const PixelBox& b) {
 }  // namespace
 
 double UprightAngle(const HandLandmarks& hand) {
-  const Eigen::Vector2d d = hand.image.col(9).head<2>() - hand.image.col(0).head<2>();
-  return d.norm() < 1e-6 ? 0.0 : std::atan2(d.x(), -d.y());
+  return AngleToUpright(hand.image.col(9).head<2>() - hand.image.col(0).head<2>()).value_or(0.0);
 }
 
 PixelBox HandBoxOfLandmarks(const HandLandmarks& hand, double scale) {

@@ -9,7 +9,7 @@ void HandTrackingOptions::Validate() const {
   if (!(roi_overlap > 0 && roi_overlap < 1)) throw std::invalid_argument("HandTrackingOptions.roi_overlap must be in (0, 1)");
 }
 
-TrackedHandDetector::TrackedHandDetector(HandDetector& detector, HandLandmarkNetwork& network,
+TrackedHandDetector::TrackedHandDetector(HandDetector& detector, const HandLandmarkNetwork& network,
                                          HandTrackingOptions options)
     : detector_(&detector),
       network_(&network),
@@ -22,15 +22,9 @@ std::vector<DetectedBox> TrackedHandDetector::Detect(const ViewFrame& frame, con
     const double cx = b.box.x + 0.5 * b.box.width, cy = b.box.y + 0.5 * b.box.height;
     if (cx >= roi.x && cx <= roi.x + roi.width && cy >= roi.y && cy <= roi.y + roi.height) inside.push_back(b);
   }
-  const auto hinted = [&](std::vector<DetectedBox> boxes) {
-    for (const DetectedBox& b : boxes) {
-      if (b.angle) network_->HintAngle(frame, b.box, *b.angle);
-    }
-    return boxes;
-  };
   if (!inside.empty()) {
     ++tracked_rois_;
-    return hinted(inside);  // TrackedBoxes sorts by score
+    return inside;  // TrackedBoxes sorts by score
   }
   if (!schedule_.Due(frame, roi)) {
     ++skipped_rois_;
@@ -39,7 +33,7 @@ std::vector<DetectedBox> TrackedHandDetector::Detect(const ViewFrame& frame, con
   ++searched_rois_;
   last_searched_ = true;
   schedule_.Searched(frame, roi);
-  return hinted(detector_->Detect(frame, roi));
+  return detector_->Detect(frame, roi);
 }
 
 }  // namespace tcap

@@ -31,10 +31,10 @@ struct HandTrackingOptions {
 /// A HandDetector that prefers tracked hands to `detector`'s search. Not thread safe.
 class TrackedHandDetector : public HandDetector {
  public:
-  /// `detector` and `network` (the one that finds the landmarks of these boxes: its memory
-  /// is read, and each box's angle handed to it, HintAngle) must outlive this detector.
+  /// `detector` and `network` (the one that finds the landmarks of these boxes, whose
+  /// memory is read) must outlive this detector.
   /// @throws std::invalid_argument for invalid options.
-  TrackedHandDetector(HandDetector& detector, HandLandmarkNetwork& network, HandTrackingOptions options = {});
+  TrackedHandDetector(HandDetector& detector, const HandLandmarkNetwork& network, HandTrackingOptions options = {});
 
   /// The tracked boxes whose centre lies in `roi`, highest score first; where there is
   /// none, what the detector finds in `roi`, or nothing when the RoI's search is not due.
@@ -48,7 +48,7 @@ class TrackedHandDetector : public HandDetector {
 
  private:
   HandDetector* detector_;
-  HandLandmarkNetwork* network_;
+  const HandLandmarkNetwork* network_;
   SearchSchedule schedule_;
   bool last_searched_ = false;
   int tracked_rois_ = 0, searched_rois_ = 0, skipped_rois_ = 0;

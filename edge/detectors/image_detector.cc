@@ -114,37 +114,33 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
       const std::optional<PixelBox> roi = HandRoiOf(person.body.keypoints, left, options_.rois, &wrist);
       person.hand_rois[left ? 0 : 1] = roi;
       if (!roi) continue;
-      // The RoI itself as a crop (the fallback, or the box without the palm detector) starts
+      // The RoI itself as a crop (the fallback, or the box without the palm detector) is
       // turned along the forearm, elbow -> wrist, where the fingers most likely point (as
       // MediaPipe crops a hand from the pose): one pass instead of upright + turned.
       const Eigen::Vector3d elbow = person.body.keypoints.col(left ? 7 : 8);
-      const Eigen::Vector2d forearm = wrist - elbow.head<2>();
-      if (elbow.z() >= options_.rois.min_keypoint_score && forearm.norm() > 1)
-        impl_->hands.network.HintAngle(frame, *roi, std::atan2(forearm.x(), -forearm.y()));
-      std::vector<PixelBox> boxes;
-      std::vector<double> palm_scores;
+      const std::optional<double> forearm =
+          elbow.z() >= options_.rois.min_keypoint_score ? AngleToUpright(wrist - elbow.head<2>()) : std::nullopt;
+      std::vector<DetectedBox> boxes;
       {
         double untimed = 0;  // without the palm detector, the RoI (or a tracked box) costs nothing
         ScopedTimer timer(options_.hand.palm_detector ? &t.palm_ms : &untimed);
-        for (const DetectedBox& found : impl_->hands.detector.Detect(frame, *roi)) {
+        for (DetectedBox& found : impl_->hands.detector.Detect(frame, *roi)) {
           if (!CentreInside(found.box, *roi)) continue;
-          boxes.push_back(found.box);
-          palm_scores.push_back(found.score);
+          if (!found.angle) found.angle = forearm;
+          boxes.push_back(found);
         }
       }
       // Where the palm search found nothing, the RoI itself (not where the search was not due).
-      if (boxes.empty() && options_.hand.palm_detector && options_.fallback_to_roi && impl_->hands.detector.SearchedLastRoi()) {
-        boxes.push_back(*roi);
-        palm_scores.push_back(0.0);
-      }
-      for (size_t b = 0; b < boxes.size(); ++b) {
+      if (boxes.empty() && options_.hand.palm_detector && options_.fallback_to_roi && impl_->hands.detector.SearchedLastRoi())
+        boxes.push_back({*roi, 0.0, forearm});
+      for (const DetectedBox& box : boxes) {
         Proposal p{static_cast<int>(i), wrist, {}};
         ImageHand& hand = p.hand;
-        hand.box = boxes[b];
-        hand.palm_score = palm_scores[b];
+        hand.box = box.box;
+        hand.palm_score = box.score;
         {
           ScopedTimer timer(&t.hand_landmark_ms);
-          hand.keypoints = impl_->hands.keypoints.Detect(frame, hand.box);
+          hand.keypoints = impl_->hands.keypoints.DetectInBox(frame, box);
           const HandLandmarks landmarks = impl_->hands.network.Run(frame, hand.box);  // cached passes
           hand.hand_score = landmarks.score;
           hand.right_hand_probability = landmarks.right_hand;

@@ -51,10 +51,8 @@ std::vector<DetectedBox> PalmHandDetector::Detect(const ViewFrame& frame, const 
     // Input -> image: the box's corner maps like a point, its size scales.
     const Eigen::Vector2d corner = t.ToImagePixel(Eigen::Vector2d(in_input.x, in_input.y));
     // The crop is not turned, so the palm's direction in the input is its direction in the image.
-    const Eigen::Vector2d fingers = palm.keypoints.col(2) - palm.keypoints.col(0);
-    std::optional<double> angle;
-    if (fingers.norm() > 1e-9) angle = std::atan2(fingers.x(), -fingers.y());
-    boxes.push_back({{corner.x(), corner.y(), t.scale * in_input.width, t.scale * in_input.height}, palm.score, angle});
+    boxes.push_back({{corner.x(), corner.y(), t.scale * in_input.width, t.scale * in_input.height}, palm.score,
+                     AngleToUpright(palm.keypoints.col(2) - palm.keypoints.col(0))});
   }
   return boxes;
 }

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/body_model/builtin_model.h"
 #include "common/synthetic/total_world.h"
+#include "common/skeleton/body25.h"
 #include "edge/bootstrap/synthetic_part_backends.h"
 
 namespace tcap {
@@ -75,6 +78,56 @@ TEST(PartBootstrapper, DoubleCheckNmsGivesShakingHandsToTheirOwners) {
   const double baseline_accuracy = double(baseline.correct) / baseline.retained;
   EXPECT_GT(nms_accuracy, 0.9);
   EXPECT_GT(nms_accuracy, baseline_accuracy + 0.15);
+}
+
+// A hand detector that finds nothing, and a keypoint detector that notes the boxes it gets.
+struct FindsNothing : HandDetector {
+  std::vector<DetectedBox> Detect(const ViewFrame&, const PixelBox&) override { return {}; }
+};
+struct NotesBoxes : HandKeypointDetector {
+  explicit NotesBoxes(HandKeypointDetector& inner) : inner(&inner) {}
+  Eigen::Matrix3Xd Detect(const ViewFrame& frame, const PixelBox& crop) override { return inner->Detect(frame, crop); }
+  Eigen::Matrix3Xd DetectInBox(const ViewFrame& frame, const DetectedBox& box) override {
+    boxes.push_back(box);
+    return Detect(frame, box.box);
+  }
+  HandKeypointDetector* inner;
+  std::vector<DetectedBox> boxes;
+};
+
+TEST(PartBootstrapper, TheRoiAsAHandBoxIsTurnedAlongTheForearm) {
+  TotalWorldOptions o;
+  o.scenario = "handshake";
+  o.frame_count = 24;
+  const TotalWorld world(BuiltinBodyModel(), o);
+  const TotalFrame frame = world.Frame(20);
+  const Camera& camera = world.cameras()[0];
+  SyntheticPartBackends synthetic;
+  synthetic.scene.SetView(20, 0, &frame.view_parts[0]);
+  FindsNothing nothing;
+  NotesBoxes noted(synthetic.keypoints);
+  PartBackends backends = synthetic.Backends();
+  backends.hands = &nothing;
+  backends.hand_keypoints = &noted;
+  const std::vector<PersonInView> people = PeopleInView(frame, camera);
+  const PartBootstrapper bootstrapper(BuiltinBodyModel(), BootstrapOptions{});
+  bootstrapper.Run(camera, ViewFrame{20, 0, nullptr}, people, backends);
+  ASSERT_GE(noted.boxes.size(), 2u) << "the fallback: every hand RoI itself";
+  for (const DetectedBox& box : noted.boxes) {
+    ASSERT_TRUE(box.angle.has_value());
+    // The forearm of the hand whose RoI this is: elbow -> wrist in the image, the one
+    // whose projected wrist is nearest the box centre.
+    const Eigen::Vector2d centre(box.box.x + box.box.width / 2, box.box.y + box.box.height / 2);
+    double best = 1e300, expected = 0;
+    for (const PersonInView& p : people) {
+      for (const auto& [elbow, wrist] : {std::pair{body25::kLElbow, body25::kLWrist}, std::pair{body25::kRElbow, body25::kRWrist}}) {
+        Eigen::Vector2d e, w;
+        if (!camera.Project(p.joints.col(elbow).head<3>(), &e) || !camera.Project(p.joints.col(wrist).head<3>(), &w)) continue;
+        if ((w - centre).norm() < best) best = (w - centre).norm(), expected = *AngleToUpright(w - e);
+      }
+    }
+    EXPECT_NEAR(std::remainder(*box.angle - expected, 2 * M_PI), 0, 0.05) << "box at " << centre.transpose();
+  }
 }
 
 TEST(PartBootstrapper, RequiresEveryBackend) {

@@ -81,7 +81,7 @@ TEST(CameraPartSource, ServesTheBackendsOnTheFrameTheDetectionsCameFrom) {
     ASSERT_TRUE(b.has_value());
     for (const PixelBox& roi : rois) {
       for (const DetectedBox& box : b->hands->Detect(view, roi))
-        hands_found += frame == first && b->hand_keypoints->Detect(view, box.box)(2, 0) > 0;
+        hands_found += frame == first && b->hand_keypoints->DetectInBox(view, box)(2, 0) > 0;
     }
   }
   ASSERT_GE(hands_found, 1);

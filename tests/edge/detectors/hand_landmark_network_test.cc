@@ -79,6 +79,7 @@ TEST(HandLandmarkNetwork, HandednessFollowsAMirror) {
       const std::optional<PixelBox> roi = HandRoiOf(person.keypoints, left, PersonRoiOptions{});
       if (!roi) continue;
       for (const DetectedBox& box : hands.detector.Detect(frame, *roi)) {
+        hands.keypoints.DetectInBox(frame, box);  // at the palm's angle
         const HandLandmarks found = hands.network.Run(frame, box.box);
         if (found.score < 0.5) continue;
         const PixelBox flipped{image.cols - box.box.x - box.box.width, box.box.y, box.box.width, box.box.height};

@@ -62,7 +62,8 @@ class HandTrackingOnTheGroupPhoto : public ::testing::Test {
     for (const PixelBox& roi : rois_) {
       bool found = false;
       for (const DetectedBox& box : hands.detector.Detect(view, roi)) {
-        const HandLandmarks lm = hands.network.Run(view, box.box);
+        hands.keypoints.DetectInBox(view, box);  // at the box's angle
+        const HandLandmarks lm = hands.network.Run(view, box.box);  // the same passes, cached
         if (lm.score < 0.5) continue;
         out.hands.push_back(lm);
         found = true;

@@ -39,7 +39,7 @@ PalmRun ConfirmedHands(const cv::Mat& image, const std::vector<MoveNetPerson>& p
       const std::vector<DetectedBox> palms = hands.palms.Detect(frame, *roi);
       run.ms_per_roi += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       for (const DetectedBox& b : palms) {
-        if (b.angle) hands.network.HintAngle(frame, b.box, *b.angle);
+        hands.keypoints.DetectInBox(frame, b);  // at the palm's angle
         const HandLandmarks lm = hands.network.Run(frame, b.box);
         if (lm.score < 0.5) continue;
         const Eigen::Vector2d wrist = lm.image.col(0).head<2>();
