@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   tcap::AddSyntheticTotalFlag(app, &args.total);
   app.add_option("--parts", args.parts,
                  "Hand and face bootstrapping: off, sync (RoIs from the frame's own skeletons, waiting for them) "
-                 "or pipelined (RoIs from the previous frame's skeletons, no wait); needs --synthetic-total")
+                 "or pipelined (RoIs from the previous frame's skeletons, no wait); needs --synthetic-total, or camera "
+                 "input with --body-layout BODY25")
       ->check(CLI::IsMember({"off", "sync", "pipelined"}))
       ->capture_default_str();
   app.add_option("--skeleton-deadline-ms", args.skeleton_deadline_ms,
