@@ -38,10 +38,8 @@ std::optional<ViewDetections> CameraDetectionSource::Detect(int frame) {
     case FrameStatus::kWrongSize: ++skips_.wrong_size; break;
   }
   if (read.status != FrameStatus::kOk) {
-    // Not FrameStatusName: its object file brings OpenFrameSource and with it OpenCV's video
-    // stack (FFmpeg), which crashes civetweb's /metrics threads in a binary that serves them.
-    *log_ << "tcap-edge: skipping frame " << frame << " ("
-          << (read.status == FrameStatus::kFailed ? "failed" : "wrong size") << "): " << read.reason << "\n";
+    *log_ << "tcap-edge: skipping frame " << frame << " (" << FrameStatusName(read.status) << "): " << read.reason
+          << "\n";
     return std::nullopt;
   }
   const auto t0 = std::chrono::steady_clock::now();

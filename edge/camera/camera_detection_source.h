@@ -42,7 +42,6 @@ class CameraDetectionSource : public DetectionSource {
 
   /// Per detected frame: the network's time (letterbox, forward pass, decoding), ms.
   LatencySummary detect_latency() const { return detect_ms_.Summary(); }
-  const FrameSource& frames() const { return *frames_; }
 
  private:
   std::unique_ptr<FrameSource> frames_;

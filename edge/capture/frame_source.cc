@@ -10,16 +10,6 @@
 
 namespace tcap {
 
-const char* FrameStatusName(FrameStatus status) {
-  switch (status) {
-    case FrameStatus::kOk: return "ok";
-    case FrameStatus::kEnded: return "ended";
-    case FrameStatus::kFailed: return "failed";
-    case FrameStatus::kWrongSize: return "wrong size";
-  }
-  return "?";
-}
-
 std::unique_ptr<FrameSource> OpenFrameSource(const std::string& input) {
   const bool device = !input.empty() && input.size() <= 4 &&
                       std::all_of(input.begin(), input.end(), [](unsigned char c) { return std::isdigit(c); });

@@ -18,8 +18,18 @@ enum class FrameStatus {
   kWrongSize,  ///< decoded, but not the size the camera's calibration expects (SynchronizedFrameReader)
 };
 
-/// "ok", "ended", "failed" or "wrong size".
-const char* FrameStatusName(FrameStatus status);
+/// "ok", "ended", "failed" or "wrong size". Inline: a binary that names statuses need not
+/// link OpenFrameSource, whose sources bring OpenCV's video stack (FFmpeg), which breaks
+/// civetweb's /metrics threads.
+inline const char* FrameStatusName(FrameStatus status) {
+  switch (status) {
+    case FrameStatus::kOk: return "ok";
+    case FrameStatus::kEnded: return "ended";
+    case FrameStatus::kFailed: return "failed";
+    case FrameStatus::kWrongSize: return "wrong size";
+  }
+  return "?";
+}
 
 /// One frame read: the image (8-bit BGR) when kOk, else empty with the reason.
 struct FrameRead {
