@@ -38,6 +38,10 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
   std::vector<std::vector<bool>> taken(joint_count);  // [joint][candidate], this view
   // Scores joint j's untaken candidates for the people still without one (only_lost: and
   // without a prediction of it), then takes the best pairs greedily.
+  // Whether the second sweep (below) has anyone to place.
+  const bool any_lost = std::any_of(people.begin(), people.end(), [](const PersonPrediction& p) {
+    return std::find(p.known.begin(), p.known.end(), false) != p.known.end();
+  });
   const auto assign_joint = [&](int v, int j, bool only_lost, ViewAssignment& assignment) {
     const auto& candidates = graph.Candidates(v, j);
     scored.clear();
@@ -85,7 +89,8 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
     // and limb neighbours later in the order (the torso's root) such a joint had nothing to
     // be scored by; now its neighbours' PAFs can place it, so it comes back instead of
     // staying lost while the rest of the person is tracked.
-    for (auto it = limbs.order.rbegin(); it != limbs.order.rend(); ++it) assign_joint(v, *it, true, assignment);
+    if (any_lost)
+      for (auto it = limbs.order.rbegin(); it != limbs.order.rend(); ++it) assign_joint(v, *it, true, assignment);
   }
   return result;
 }
