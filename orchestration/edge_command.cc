@@ -52,8 +52,8 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     }
     const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
     std::unique_ptr<SyntheticTotalSource> total_source;
-    const bool camera_input = !args.video.empty() || !args.images.empty() || args.device >= 0;
-    if (*part_mode != PartMode::kOff && !total.enabled() && !camera_input) {
+    const int camera_inputs = !args.video.empty() + !args.images.empty() + (args.device >= 0);
+    if (*part_mode != PartMode::kOff && !total.enabled() && camera_inputs == 0) {
       err << "tcap-edge: --parts needs a part source: --synthetic-total, or camera input (--video, --images, "
              "--device)\n";
       return 2;
@@ -69,7 +69,6 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
           << (synthetic.enabled() || total.enabled() ? "synthetic" : args.calibration) << ")\n";
       return 2;
     }
-    const int camera_inputs = !args.video.empty() + !args.images.empty() + (args.device >= 0);
     if (camera_inputs > 1) {
       err << "tcap-edge: give one of --video, --images and --device\n";
       return 2;

@@ -7,13 +7,12 @@
 /// Why a fit and which network: the interface's regression is hand model parameters
 /// (45 joint rotations and an orientation, HandRegression), which tcap projects through
 /// its own hand at the body's 3D wrist (regressed_hand.h); a second keypoint network
-/// gives no parameters, so the landmarks must be fitted to the model in any case. The
-/// two modalities should still fail independently, so by default the regressor runs the
-/// other landmark network than the keypoint detector (handlandmark-lite beside -full):
-/// two distinct networks, one seen through 2D pixels, one through 3D shape and the body's
-/// wrist. Give both backends the same HandLandmarkNetwork to spend one network per crop
-/// instead (measured per pass, 2 threads, loaded machine: full 29 ms, lite 17 ms; so
-/// full + lite costs 1.6 x full alone) at the price of less independent modalities.
+/// gives no parameters, so the landmarks must be fitted to the model in any case. The two
+/// modalities fail independently only in part when they share one network: the keypoints
+/// are its 2D pixels, the regression its 3D world landmarks seen through the body's wrist.
+/// HandBackends shares one HandLandmarkNetwork (one set of passes per crop); give the
+/// regressor another network (handlandmark-lite beside -full) for more independent
+/// modalities, at 1.6 x the cost (per pass, 2 threads, loaded machine: full 29 ms, lite 17).
 ///
 /// Chirality: the regressor built for `side` fits that side's model hand (a left hand's
 /// landmarks fit a right model hand badly, so zeta drops); in addition, where the
