@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
@@ -76,17 +75,9 @@ struct ImageDetector::Impl {
         faces(o.faces ? std::make_unique<DlibFaceLandmarkDetector>(o.face) : nullptr) {}
 };
 
-namespace {
-const ImageDetectorOptions& CheckModelDir(const ImageDetectorOptions& o) {
-  o.Validate();
-  if (!std::filesystem::is_directory(o.model_dir))
-    throw std::runtime_error("model folder " + o.model_dir + " not found: " + kModelFix);
-  return o;
-}
-}  // namespace
-
+// A missing model folder is named by the first network loaded (NetworkModel, with the fix).
 ImageDetector::ImageDetector(ImageDetectorOptions options)
-    : options_(std::move(options)), impl_(std::make_unique<Impl>(CheckModelDir(options_))) {}
+    : options_((options.Validate(), std::move(options))), impl_(std::make_unique<Impl>(options_)) {}
 
 ImageDetector::~ImageDetector() = default;
 
