@@ -24,6 +24,11 @@ struct PixelBox {
   /// sqrt(w^2 + h^2), the "diag" of Eqs. 2 and 3.
   double Diagonal() const;
   double Area() const { return width * height; }
+  Eigen::Vector2d Centre() const { return {x + 0.5 * width, y + 0.5 * height}; }
+  /// Whether `p` lies in the box, edges included.
+  bool Contains(const Eigen::Vector2d& p) const {
+    return p.x() >= x && p.x() <= x + width && p.y() >= y && p.y() <= y + height;
+  }
 };
 
 /// Area (px^2) of the intersection of two boxes (0 when they do not overlap).

@@ -122,18 +122,20 @@ std::optional<FaceDetection> DlibFaceLandmarkDetector::Detect(const ViewFrame& f
   const double rx = (roi.x - crop.x) * scale, ry = (roi.y - crop.y) * scale;
   const double rw = roi.width * scale, rh = roi.height * scale;
   const dlib::dpoint roi_centre(rx + rw / 2, ry + rh / 2);
-  const auto to_scaled = [&](const Eigen::Vector2d& xy) {  // image pixel -> scaled crop (inverse of the map below)
+  // Image pixel <-> scaled crop: pixel centres map as cv::resize maps them.
+  const auto to_scaled = [&](const Eigen::Vector2d& xy) {
     return Eigen::Vector2d((xy.x() + 0.5 - crop.x) * scale - 0.5, (xy.y() + 0.5 - crop.y) * scale - 0.5);
+  };
+  const auto to_image = [&](double sx, double sy) {
+    return Eigen::Vector2d(crop.x + (sx + 0.5) / scale - 0.5, crop.y + (sy + 0.5) / scale - 0.5);
   };
   std::optional<dlib::rectangle> face;
   const Impl::TrackedFace* track = nullptr;
   if (options_.track) {
-    const Eigen::Vector2d centre(roi.x + roi.width / 2, roi.y + roi.height / 2);
     double best = std::numeric_limits<double>::infinity();
     for (const Impl::TrackedFace& t : impl_->tracked.Previous(frame)) {
-      const bool inside = t.centre.x() >= roi.x && t.centre.x() <= roi.x + roi.width && t.centre.y() >= roi.y &&
-                          t.centre.y() <= roi.y + roi.height;
-      if (inside && (t.centre - centre).norm() < best) best = (t.centre - centre).norm(), track = &t;
+      const double d = (t.centre - roi.Centre()).norm();
+      if (roi.Contains(t.centre) && d < best) best = d, track = &t;
     }
   }
   if (track) {
@@ -170,8 +172,7 @@ std::optional<FaceDetection> DlibFaceLandmarkDetector::Detect(const ViewFrame& f
   Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), high = -low;
   for (int k = 0; k < kFaceLandmarks; ++k) {
     const dlib::point p = shape.part(k);
-    // Pixel centres map back as cv::resize maps them.
-    const Eigen::Vector2d xy(crop.x + (p.x() + 0.5) / scale - 0.5, crop.y + (p.y() + 0.5) / scale - 0.5);
+    const Eigen::Vector2d xy = to_image(p.x(), p.y());
     const bool inside = xy.x() >= 0 && xy.y() >= 0 && xy.x() <= image->cols - 1 && xy.y() <= image->rows - 1;
     out.landmarks.col(k) << xy, inside ? confidence : 0.0;
     if (inside) low = low.cwiseMin(xy), high = high.cwiseMax(xy);
@@ -186,8 +187,7 @@ std::optional<FaceDetection> DlibFaceLandmarkDetector::Detect(const ViewFrame& f
       t.box_offset = track->box_offset, t.box_scale = track->box_scale;
     } else {  // HOG's box (scaled crop) in image pixels, relative to this extent
       const dlib::dpoint c = dlib::dcenter(*face);
-      const Eigen::Vector2d box_centre(crop.x + (c.x() + 0.5) / scale - 0.5, crop.y + (c.y() + 0.5) / scale - 0.5);
-      t.box_offset = (box_centre - t.centre) / t.extent;
+      t.box_offset = (to_image(c.x(), c.y()) - t.centre) / t.extent;
       t.box_scale = face->width() / scale / t.extent;
     }
     impl_->tracked.Record(frame, t);

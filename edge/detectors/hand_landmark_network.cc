@@ -21,10 +21,6 @@ double AngleDifference(double a, double b) {
   return d;
 }
 
-bool Inside(const Eigen::Vector2d& p, const PixelBox& b) {
-  return p.x() >= b.x && p.x() <= b.x + b.width && p.y() >= b.y && p.y() <= b.y + b.height;
-}
-
 }  // namespace
 
 double UprightAngle(const HandLandmarks& hand) {
@@ -137,11 +133,10 @@ double HandLandmarkNetwork::StartAngle(const ViewFrame& frame, const PixelBox& c
   const auto hint = hints_.find(CropKey{crop.x, crop.y, crop.width, crop.height});
   if (hint != hints_.end()) return hint->second;
   if (!options_.track) return 0.0;
-  const Eigen::Vector2d centre(crop.x + 0.5 * crop.width, crop.y + 0.5 * crop.height);
   double angle = 0, best = 1e300;
   for (const TrackedHand& t : tracked_.Previous(frame)) {
-    const double d = (t.centre - centre).norm();
-    if (Inside(t.centre, crop) && d < best) best = d, angle = t.angle;
+    const double d = (t.box.box.Centre() - crop.Centre()).norm();
+    if (crop.Contains(t.box.box.Centre()) && d < best) best = d, angle = t.angle;
   }
   return angle;
 }
@@ -184,9 +179,7 @@ std::vector<HandLandmarks> HandLandmarkNetwork::RunBatch(const ViewFrame& frame,
       cache_[missing[i]] = found[i];
       if (!options_.track || found[i].score < options_.track_min_score) continue;
       const PixelBox box = HandBoxOfLandmarks(found[i], options_.track_box_scale);
-      tracked_.Record(frame, {{box, found[i].score},
-                              {box.x + 0.5 * box.width, box.y + 0.5 * box.height},
-                              UprightAngle(found[i])});
+      tracked_.Record(frame, {{box, found[i].score}, UprightAngle(found[i])});
     }
   }
   std::vector<HandLandmarks> result;

@@ -113,9 +113,8 @@ class HandLandmarkNetwork {
  private:
   using CropKey = std::tuple<double, double, double, double>;
   struct TrackedHand {
-    DetectedBox box;
-    Eigen::Vector2d centre;  // of the landmarks' extent
-    double angle = 0;        // UprightAngle
+    DetectedBox box;    // HandBoxOfLandmarks: centred on the landmarks' extent
+    double angle = 0;   // UprightAngle
   };
   std::vector<HandLandmarks> Forward(const cv::Mat& image, const std::vector<CropTransform>& crops);
   // The first pass's angle: the hint for `crop`, else the previous frame's hand centred

@@ -18,10 +18,8 @@ TrackedHandDetector::TrackedHandDetector(HandDetector& detector, const HandLandm
 std::vector<DetectedBox> TrackedHandDetector::Detect(const ViewFrame& frame, const PixelBox& roi) {
   last_searched_ = false;
   std::vector<DetectedBox> inside;
-  for (const DetectedBox& b : network_->TrackedBoxes(frame)) {
-    const double cx = b.box.x + 0.5 * b.box.width, cy = b.box.y + 0.5 * b.box.height;
-    if (cx >= roi.x && cx <= roi.x + roi.width && cy >= roi.y && cy <= roi.y + roi.height) inside.push_back(b);
-  }
+  for (const DetectedBox& b : network_->TrackedBoxes(frame))
+    if (roi.Contains(b.box.Centre())) inside.push_back(b);
   if (!inside.empty()) {
     ++tracked_rois_;
     return inside;  // TrackedBoxes sorts by score

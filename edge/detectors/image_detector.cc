@@ -25,11 +25,6 @@ class ScopedTimer {
   Clock::time_point start_;
 };
 
-bool CentreInside(const PixelBox& box, const PixelBox& roi) {
-  const double cx = box.x + box.width / 2, cy = box.y + box.height / 2;
-  return cx >= roi.x && cx <= roi.x + roi.width && cy >= roi.y && cy <= roi.y + roi.height;
-}
-
 // A hand proposal before duplicates are removed.
 struct Proposal {
   int person = 0;
@@ -116,7 +111,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
         double untimed = 0;  // without the palm detector, the RoI (or a tracked box) costs nothing
         ScopedTimer timer(options_.hand.palm_detector ? &t.palm_ms : &untimed);
         for (DetectedBox& found : impl_->hands.detector.Detect(frame, *roi)) {
-          if (!CentreInside(found.box, *roi)) continue;
+          if (!roi->Contains(found.box.Centre())) continue;
           if (!found.angle) found.angle = forearm;
           boxes.push_back(found);
         }
