@@ -8,11 +8,6 @@
 namespace tcap::dnn::detail {
 namespace {
 
-std::pair<std::int64_t, std::int64_t> Hw(const TfjsNode& n, const std::string& key) {
-  const auto v = n.Ints(key);
-  return v.size() == 4 ? std::make_pair(v[1], v[2]) : std::make_pair<std::int64_t, std::int64_t>(1, 1);
-}
-
 /// ONNX pads [top, left, bottom, right] of a conv/pool node on an input of `in_shape` (NHWC).
 std::vector<std::int64_t> Pads(const TfjsNode& n, const std::vector<std::int64_t>& in_shape, std::int64_t kh,
                                std::int64_t kw, std::int64_t sh, std::int64_t sw, std::int64_t dh, std::int64_t dw) {
@@ -65,8 +60,8 @@ Value ConvLike(Converter& c, const TfjsNode& n, bool depthwise) {
   }
   std::vector<std::string> inputs = {input, c.Constant(weights, n.name + "/weights")};
   if (const Tensor* bias = FusedBias(c, n, 2)) inputs.push_back(c.Constant(*bias, n.name + "/bias"));
-  const auto [sh, sw] = Hw(n, "strides");
-  const auto [dh, dw] = Hw(n, "dilations");
+  const auto [sh, sw] = SpatialAttr(n, "strides");
+  const auto [dh, dw] = SpatialAttr(n, "dilations");
   onnx::NodeProto& conv = c.builder().AddNode("Conv", inputs, n.name + (n.Strings("fused_ops").size() > 1 ? "/conv" : ""));
   SetAttr(conv, "kernel_shape", std::vector<std::int64_t>{kh, kw});
   SetAttr(conv, "strides", std::vector<std::int64_t>{sh, sw});
@@ -82,8 +77,8 @@ Value ConvTranspose(Converter& c, const TfjsNode& n) {
   const Tensor& filter = c.ConstInput(n, 1, "filter");  // [kh, kw, out_channels, in_channels]
   const std::vector<std::int64_t>& out_shape = c.Info(n).shape;
   const std::int64_t kh = filter.shape[0], kw = filter.shape[1];
-  const auto [sh, sw] = Hw(n, "strides");
-  const auto [dh, dw] = Hw(n, "dilations");
+  const auto [sh, sw] = SpatialAttr(n, "strides");
+  const auto [dh, dw] = SpatialAttr(n, "dilations");
   // TF pads the forward convolution (out -> in); ConvTranspose crops the same pixels.
   std::vector<std::int64_t> pads = {0, 0, 0, 0}, extra(2);
   if (n.String("padding", "VALID") == "SAME") {
@@ -108,7 +103,7 @@ Value ConvTranspose(Converter& c, const TfjsNode& n) {
 Value Pool(Converter& c, const TfjsNode& n, bool max) {
   const Value& x = c.Emit(n.inputs.at(0));
   const auto k = n.Ints("ksize");
-  const auto [sh, sw] = Hw(n, "strides");
+  const auto [sh, sw] = SpatialAttr(n, "strides");
   onnx::NodeProto& node = c.builder().AddNode(max ? "MaxPool" : "AveragePool", {c.AsNchw(x, n)}, n.name);
   SetAttr(node, "kernel_shape", std::vector<std::int64_t>{k[1], k[2]});
   SetAttr(node, "strides", std::vector<std::int64_t>{sh, sw});

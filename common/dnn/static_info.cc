@@ -116,14 +116,6 @@ std::int64_t SpatialOutput(const TfjsNode& n, std::int64_t input, std::int64_t k
   return ConvOutputSize(input, kernel, stride, dilation, pad);
 }
 
-/// Strides or dilations [1, h, w, 1] of an NHWC node.
-std::pair<std::int64_t, std::int64_t> HwAttr(const TfjsNode& n, const std::string& key) {
-  const auto v = n.Ints(key);
-  if (v.empty()) return {1, 1};
-  if (v.size() != 4 || v[0] != 1 || v[3] != 1) Fail(n, key + " must be [1,h,w,1] (NHWC)");
-  return {v[1], v[2]};
-}
-
 void RequireNhwc(const TfjsNode& n) {
   const std::string format = n.String("data_format", "NHWC");
   if (format != "NHWC") Fail(n, "data_format " + format + " is not supported (TF.js graphs are NHWC)");
@@ -135,6 +127,13 @@ const std::set<std::string> kBinary = {"Add", "AddV2", "Sub", "Mul", "RealDiv", 
                                        "BiasAdd"};
 
 }  // namespace
+
+std::pair<std::int64_t, std::int64_t> SpatialAttr(const TfjsNode& n, const std::string& key) {
+  const auto v = n.Ints(key);
+  if (v.empty()) return {1, 1};
+  if (v.size() != 4 || v[0] != 1 || v[3] != 1) Fail(n, key + " must be [1,h,w,1] (NHWC)");
+  return {v[1], v[2]};
+}
 
 std::vector<std::int64_t> BroadcastShapes(const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b) {
   const size_t rank = std::max(a.size(), b.size());
@@ -322,9 +321,9 @@ std::vector<StaticInfo> InferStaticInfo(const TfjsGraphModel& model, const TfjsN
       kh = f[0], kw = f[1];
       channels = (op == "Conv2D" || op == "_FusedConv2D") ? f[3] : f[2] * f[3];
     }
-    const auto [sh, sw] = HwAttr(n, "strides");
+    const auto [sh, sw] = SpatialAttr(n, "strides");
     const auto [dh, dw] = (op == "MaxPool" || op == "AvgPool") ? std::pair<std::int64_t, std::int64_t>{1, 1}
-                                                               : HwAttr(n, "dilations");
+                                                               : SpatialAttr(n, "dilations");
     out.dtype = DataType::kFloat32;
     out.shape = {x.shape[0], SpatialOutput(n, x.shape[1], kh, sh, dh, 1), SpatialOutput(n, x.shape[2], kw, sw, dw, 2),
                  channels};
@@ -339,14 +338,13 @@ std::vector<StaticInfo> InferStaticInfo(const TfjsGraphModel& model, const TfjsN
     // another size (a recipe's smaller input), it no longer fits the input: the output is
     // then what TF gives for this input, in * stride (SAME) or (in - 1) * stride + k (VALID).
     const StaticInfo& x = In(n, in, 2);
-    const std::vector<std::int64_t> strides = n.Ints("strides");
-    std::vector<std::int64_t> dilations = n.Ints("dilations");
-    if (dilations.size() != 4) dilations = {1, 1, 1, 1};
+    const auto [sh, sw] = SpatialAttr(n, "strides");
+    const auto [dh, dw] = SpatialAttr(n, "dilations");
     const Shape filter = In(n, in, 1).shape;
-    if (x.shape.size() == 4 && strides.size() == 4 && filter.size() == 4) {
+    if (x.shape.size() == 4 && filter.size() == 4) {
       const bool same = n.String("padding", "VALID") == "SAME";
       for (int a = 1; a <= 2; ++a) {
-        const std::int64_t stride = strides[a], k = (filter[a - 1] - 1) * dilations[a] + 1;
+        const std::int64_t stride = a == 1 ? sh : sw, k = (filter[a - 1] - 1) * (a == 1 ? dh : dw) + 1;
         const std::int64_t fits_from = same ? (x.shape[a] - 1) * stride + 1 : (x.shape[a] - 1) * stride + k;
         const std::int64_t fits_to = same ? x.shape[a] * stride : fits_from + stride - 1;
         if (out.shape[a] < fits_from || out.shape[a] > fits_to)

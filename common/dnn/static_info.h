@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/dnn/tensor.h"
@@ -21,6 +22,10 @@ struct StaticInfo {
   std::vector<std::int64_t> shape;
   std::optional<Tensor> value;
 };
+
+/// Strides or dilations [1, h, w, 1] of an NHWC node as (h, w); (1, 1) when absent.
+/// @throws IoError naming the node for another shape.
+std::pair<std::int64_t, std::int64_t> SpatialAttr(const TfjsNode& node, const std::string& key);
 
 /// numpy/TF broadcasting of two shapes. @throws std::invalid_argument when incompatible.
 std::vector<std::int64_t> BroadcastShapes(const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b);
