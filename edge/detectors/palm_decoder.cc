@@ -10,16 +10,6 @@ namespace {
 
 constexpr int kValues = 19;
 
-double BoxIou(const Palm& a, const Palm& b) {
-  const Eigen::Vector2d a0 = a.centre - 0.5 * a.size, a1 = a.centre + 0.5 * a.size;
-  const Eigen::Vector2d b0 = b.centre - 0.5 * b.size, b1 = b.centre + 0.5 * b.size;
-  const double w = std::min(a1.x(), b1.x()) - std::max(a0.x(), b0.x());
-  const double h = std::min(a1.y(), b1.y()) - std::max(a0.y(), b0.y());
-  if (w <= 0 || h <= 0) return 0.0;
-  const double inter = w * h;
-  return inter / (a.size.prod() + b.size.prod() - inter);
-}
-
 }  // namespace
 
 void PalmDecoderOptions::Validate() const {
@@ -62,7 +52,7 @@ std::vector<Palm> WeightedNms(std::vector<Palm> palms, double iou) {
     Palm mean;
     double weight = 0;
     for (size_t j = i; j < palms.size(); ++j) {
-      if (used[j] || (j != i && BoxIou(palms[i], palms[j]) <= iou)) continue;
+      if (used[j] || (j != i && IntersectionOverUnion(palms[i].Box(), palms[j].Box()) <= iou)) continue;
       used[j] = true;
       mean.centre += palms[j].score * palms[j].centre;
       mean.size += palms[j].score * palms[j].size;

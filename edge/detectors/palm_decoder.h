@@ -18,6 +18,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "common/parts/part_observation.h"
+
 namespace tcap {
 
 /// One anchor centre, normalised to [0, 1] of the input.
@@ -33,6 +35,8 @@ struct Palm {
   Eigen::Vector2d size = Eigen::Vector2d::Zero();  ///< width, height
   Eigen::Matrix<double, 2, 7> keypoints = Eigen::Matrix<double, 2, 7>::Zero();
   double score = 0.0;
+  /// The box, input pixels.
+  PixelBox Box() const { return {centre.x() - 0.5 * size.x(), centre.y() - 0.5 * size.y(), size.x(), size.y()}; }
 };
 
 /// Thresholds of palm decoding (MediaPipe palm_detection_cpu defaults).
