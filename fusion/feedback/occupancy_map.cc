@@ -30,19 +30,12 @@ OccupancyMap OccupancyMap::Render(const Camera& camera, const std::vector<Occupa
   // One image per thread, reused: a fresh one per view costs page faults.
   thread_local LabelImage image;
   RenderLabels(camera, meshes, render, &image);
-  OccupancyMap map;
-  map.width_ = image.width;
-  map.height_ = image.height;
-  map.full_width_ = camera.width();
-  map.full_height_ = camera.height();
-  map.falloff_px_ = options.falloff_px;
-  map.person_ids_ = std::move(ids);
-  map.labels_.resize(image.labels.size());
   // Renderer labels are mesh indices < 254 or -1, so +1 fits a byte (0 = background).
-  std::transform(image.labels.begin(), image.labels.end(), map.labels_.begin(),
+  std::vector<uint8_t> labels(image.labels.size());
+  std::transform(image.labels.begin(), image.labels.end(), labels.begin(),
                  [](int16_t label) { return static_cast<uint8_t>(label + 1); });
-  map.ComputeDistances();
-  return map;
+  return FromLabels(image.width, image.height, camera.width(), camera.height(), std::move(ids), std::move(labels),
+                    options.falloff_px);
 }
 
 OccupancyMap OccupancyMap::FromLabels(int width, int height, int full_width, int full_height,
