@@ -15,6 +15,7 @@
 #include "orchestration/eval_shelf.h"
 #include "orchestration/cluster_render.h"
 #include "orchestration/cluster_run.h"
+#include "orchestration/command.h"
 #include "orchestration/models_command.h"
 #include "orchestration/monitor.h"
 #include "orchestration/replay.h"
@@ -202,7 +203,11 @@ int RunCli(int argc, char** argv) {
   import_cmd->add_option("--only", models_import.only, "Import only this recipe");
   import_cmd->add_flag("--force", models_import.force, "Convert even when up to date");
 
+  // Commands that register themselves (command.h) set this when parsed.
+  CommandAction action;
+
   CLI11_PARSE(app, argc, argv);
+  if (action) return action();
   if (monitor_cmd->parsed()) return RunMonitor(monitor, std::cout, std::cerr);
   if (detect_cmd->parsed()) return RunDetect(detect, std::cout, std::cerr);
   if (bench_detectors->parsed()) return RunBenchDetectors(detectors_bench, std::cout, std::cerr);
