@@ -2,12 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <map>
 
 #include "common/body_model/builtin_model.h"
 #include "common/skeleton/layout.h"
 #include "fusion/association/four_d_associator.h"
-#include "fusion/feedback/feedback_loop.h"
+#include "fusion/pipeline/fusion_pipeline.h"
 #include "orchestration/bench_total.h"
 
 namespace tcap {
@@ -15,11 +16,8 @@ namespace tcap {
 InteractionScore RunInteraction(const BodyModel& model, const TotalWorldOptions& options, bool feedback,
                                 int warmup_frames) {
   const TotalWorld world(model, options);
-  FourDAssociator associator(world.cameras(), Body25Layout());
-  FittingOptions body_only;
-  body_only.run_stage2 = false;
-  body_only.threads = 1;
-  FeedbackLoop loop(model, world.cameras(), body_only);
+  FusionPipeline pipeline(model, world.cameras(), BodyFeedbackOptions());
+  std::vector<OccupancyMap> maps;
   const SkeletonLayout& layout = Body25Layout();
   InteractionScore score;
   std::map<int, int> last_track;  // true person -> track id
@@ -27,11 +25,12 @@ InteractionScore RunInteraction(const BodyModel& model, const TotalWorldOptions&
   long joint_count = 0, limbs = 0, wrong = 0;
   for (int t = 0; t < world.frame_count(); ++t) {
     TotalFrame frame = world.Frame(t);
-    if (feedback) loop.Attach(&frame.detections);
-    const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections);
+    if (feedback) AttachMaps(maps, &frame.detections);
+    const std::vector<Skeleton3D> skeletons = pipeline.Associate(frame.detections);
     if (feedback) {
-      loop.Update(skeletons);
-      feedback_sum += loop.fit_ms() + loop.render_ms();
+      const auto t0 = std::chrono::steady_clock::now();
+      maps = pipeline.Fit(t, skeletons, {}).maps;
+      feedback_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
     if (t < warmup_frames) continue;
     const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);

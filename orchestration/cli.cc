@@ -18,6 +18,7 @@
 #include "orchestration/command.h"
 #include "orchestration/models_command.h"
 #include "orchestration/monitor.h"
+#include "orchestration/process_command.h"
 #include "orchestration/replay.h"
 
 namespace tcap {
@@ -205,6 +206,7 @@ int RunCli(int argc, char** argv) {
 
   // Commands that register themselves (command.h) set this when parsed.
   CommandAction action;
+  AddProcessCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);
   if (action) return action();

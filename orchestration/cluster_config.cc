@@ -188,6 +188,8 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
       node.source.frames = r.Resolve(r.Get<std::string>(source, video ? "video" : "images", where + "source.", ""));
       if (node.source.frames.empty())
         r.Fail(where + "source." + (video ? "video" : "images"), video ? "expected a video file" : "expected a folder");
+      node.source.offset = r.Get<int>(source, "offset", where + "source.", 0);
+      if (node.source.offset < 0) r.Fail(where + "source.offset", "must be >= 0 (frames to skip at the input's start)");
     } else if (source && source["synthetic"]) {
       node.source.kind = CameraSourceConfig::Kind::kSynthetic;
     } else if (source) {

@@ -18,6 +18,9 @@ struct CameraSourceConfig {
   Kind kind = Kind::kSynthetic;
   std::string detections;  ///< kReplay: a detection folder (as for `tcap replay`)
   std::string frames;      ///< kVideo: a video file; kImages: an image folder or printf pattern
+  /// kVideo, kImages: `offset:` rig frame f is the input's frame f + offset (synchronises
+  /// cameras that were not started together; tcap-edge --offset).
+  int offset = 0;
 
   bool FromFrames() const { return kind == Kind::kVideo || kind == Kind::kImages; }
 };
@@ -74,6 +77,8 @@ struct ClusterConfig {
   std::vector<CameraNodeConfig> cameras;
   DetectorsConfig detectors;
   /// Whether the edges detect on camera frames (every camera's source is video or images).
+  /// Such a rig is recorded: fusion takes every frame whole (tcap-fusion --recorded) and the
+  /// edges advance on its acknowledgements (tcap-edge --paced), however slow detection is.
   bool FromFrames() const { return !cameras.empty() && cameras.front().source.FromFrames(); }
   /// The layout edges on camera frames send: BODY25 when the part stage or the fit needs it
   /// (their RoIs and the body model read BODY_25 joints), else MoveNet's own COCO17.

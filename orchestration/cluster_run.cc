@@ -15,6 +15,8 @@
 #include "common/dds/topics.h"
 #include "orchestration/dds_args.h"
 #include "orchestration/monitor.h"
+#include "orchestration/node_commands.h"
+#include "orchestration/recorded_rig.h"
 
 namespace tcap {
 namespace {
@@ -69,7 +71,9 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
-  if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", c.FrameLayout()});
+  if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", c.FrameLayout(), "--recorded"});
+  if (c.FromFrames() && c.fit && c.parts != "off") fusion.argv.push_back("--expect-parts");
+  fusion.final_exit_codes = {kExitNoPeople};
   for (auto& f : CommonFlags(c, frames)) fusion.argv.push_back(f);
   specs.push_back(std::move(fusion));
 
@@ -84,7 +88,8 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
     if (cam.source.FromFrames()) {
       const bool video = cam.source.kind == CameraSourceConfig::Kind::kVideo;
       edge.argv.insert(edge.argv.end(), {video ? "--video" : "--images", cam.source.frames, "--body-model",
-                                         c.detectors.body, "--body-layout", c.FrameLayout()});
+                                         c.detectors.body, "--body-layout", c.FrameLayout(), "--paced"});
+      if (cam.source.offset > 0) edge.argv.insert(edge.argv.end(), {"--offset", std::to_string(cam.source.offset)});
       if (!c.detectors.models.empty()) edge.argv.insert(edge.argv.end(), {"--models", c.detectors.models});
       if (c.parts != "off") {
         edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand, "--palm-model", c.detectors.palm_model,
@@ -130,7 +135,9 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
   Supervisor supervisor;
   const std::atomic<bool>& stop = StopOnSignals();
   try {
-    for (ProcessSpec& spec : ClusterProcesses(config, args, start_ns)) supervisor.Start(std::move(spec));
+    ClusterRunArgs run = args;
+    if (config.FromFrames()) run.frames = PrepareRecordedRig(config, args.out, args.frames > 0 ? args.frames : config.frames, out);
+    for (ProcessSpec& spec : ClusterProcesses(config, run, start_ns)) supervisor.Start(std::move(spec));
   } catch (const std::exception& e) {
     err << "tcap cluster: " << e.what() << "\n";
     return 2;
@@ -200,7 +207,10 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
                        f.is_object() ? f.value("smpl_frames", 0LL) : 0LL);
   }
   out << "summary: " << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
-  return stop ? 130 : (supervisor.processes()[0].last_exit_code == 0 ? 0 : 1);
+  const int fusion_exit = supervisor.processes()[0].last_exit_code;
+  if (fusion_exit == kExitNoPeople)
+    err << "tcap cluster: error: fusion produced no person in any frame (see " << args.out << "/logs/fusion.log)\n";
+  return stop ? 130 : (fusion_exit == 0 ? 0 : 1);
 }
 
 }  // namespace tcap

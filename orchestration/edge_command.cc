@@ -10,6 +10,8 @@
 #include "common/io/detection_io.h"
 #include "edge/camera/camera_detection_source.h"
 #include "edge/camera/camera_part_source.h"
+#include "edge/capture/offset_frame_source.h"
+#include "orchestration/camera_edge_setup.h"
 #include "edge/node/edge_node.h"
 #include "fusion/feedback/mask_exr.h"
 #include "fusion/feedback/mask_message.h"
@@ -76,43 +78,23 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     std::unique_ptr<DetectionSource> detection_source;
     std::unique_ptr<CameraPartSource> camera_parts;  // looks at detection_source's frames
     if (camera_inputs == 1) {
-      if (args.models.empty() || !std::filesystem::is_directory(args.models)) {
-        err << "tcap-edge: --models '" << args.models
-            << "' is not a folder: give the folder tcap models import wrote (build/models)\n";
-        return 2;
-      }
-      if (args.body_model != "256" && args.body_model != "384x640") {
-        err << "tcap-edge: --body-model must be 256 or 384x640, not '" << args.body_model << "'\n";
-        return 2;
-      }
-      if (args.body_layout != "COCO17" && args.body_layout != "BODY25") {
-        err << "tcap-edge: --body-layout must be COCO17 or BODY25, not '" << args.body_layout << "'\n";
-        return 2;
-      }
-      if (*part_mode != PartMode::kOff && args.body_layout != "BODY25") {
-        err << "tcap-edge: --parts on camera input needs --body-layout BODY25 (the hand and head RoIs use its joints)\n";
-        return 2;
-      }
-      MoveNetBodyOptions body;
-      body.model_dir = args.models;
-      body.model = "movenet-multipose-" + args.body_model;
-      body.layout = args.body_layout;
+      CameraNetworks networks;
+      networks.models = args.models;
+      networks.body_model = args.body_model;
+      networks.body_layout = args.body_layout;
+      networks.hand_model = args.hand_model;
+      networks.palm_detector = args.palm_detector;
+      networks.palm_model = args.palm_model;
+      networks.track = args.track;
+      networks.search_interval = args.search_interval;
       std::unique_ptr<FrameSource> input =
           OpenFrameSource(!args.video.empty() ? args.video : !args.images.empty() ? args.images
                                                                                  : std::to_string(args.device));
-      auto camera_source = std::make_unique<CameraDetectionSource>(
-          std::move(input), std::make_unique<MoveNetBodyDetector>(body), cameras[index], err);
-      if (*part_mode != PartMode::kOff) {
-        CameraPartOptions parts;
-        parts.hand.model_dir = args.models;
-        parts.hand.hands = args.hand_model;
-        parts.hand.palm_detector = args.palm_detector;
-        parts.hand.palm_model = args.palm_model;
-        parts.hand.track = parts.face.track = args.track;
-        parts.hand.tracking.search_interval = parts.face.hog_search_interval = args.search_interval;
-        camera_parts = std::make_unique<CameraPartSource>(*camera_source, index, parts);
-      }
-      detection_source = std::move(camera_source);
+      if (args.offset != 0) input = std::make_unique<OffsetFrameSource>(std::move(input), args.offset);
+      CameraEdgeSources sources =
+          OpenCameraEdge(cameras[index], index, std::move(input), networks, *part_mode != PartMode::kOff, err);
+      detection_source = std::move(sources.detections);
+      camera_parts = std::move(sources.parts);
     }
     std::vector<ViewDetections> frames;
     if (detection_source) {
@@ -136,6 +118,8 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
     options.dds = ParticipantFrom(args.dds);
     options.parts = *part_mode;
     options.skeleton_deadline_ms = args.skeleton_deadline_ms;
+    options.paced = args.paced;
+    options.ack_timeout_s = args.ack_timeout_s;
     if (!args.dump_masks.empty() && !args.use_masks) {
       err << "tcap-edge: --dump-masks needs --use-masks\n";
       return 2;
@@ -169,6 +153,10 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
                          args.camera, tracking.hand_rois_tracked, tracking.hand_rois_searched,
                          tracking.hand_rois_skipped, tracking.faces_tracked, tracking.face_hog_runs);
     }
+    if (args.paced)
+      out << fmt::format("tcap-edge {}: paced by fusion: ack wait p50 {:.1f} ms max {:.1f} ms, {} timeouts, {} frames "
+                         "skipped\n",
+                         args.camera, s.ack_wait_p50_ms, s.ack_wait_max_ms, s.ack_timeouts, s.frames_skipped);
     if (args.use_masks)
       out << fmt::format("tcap-edge {}: masks: {} received, {} malformed, {} frames with priors, {} without\n",
                          args.camera, s.masks_received, s.malformed_masks, s.frames_with_mask, s.frames_without_mask);
@@ -200,7 +188,11 @@ int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err) {
                                 {"hand_rois_searched", tracking.hand_rois_searched},
                                 {"hand_rois_skipped", tracking.hand_rois_skipped},
                                 {"faces_tracked", tracking.faces_tracked},
-                                {"face_hog_runs", tracking.face_hog_runs}});
+                                {"face_hog_runs", tracking.face_hog_runs},
+                                {"paced", args.paced},
+                                {"ack_timeouts", s.ack_timeouts},
+                                {"frames_skipped", s.frames_skipped},
+                                {"ack_wait_p50_ms", s.ack_wait_p50_ms}});
     return 0;
   } catch (const std::exception& e) {
     err << "tcap-edge: " << e.what() << "\n";

@@ -65,6 +65,13 @@ int main(int argc, char** argv) {
   app.add_option("--dump-masks", args.dump_masks,
                  "With --use-masks: write each received mask as OpenEXR to DIR/<frame>_<camera index>.exr");
   app.add_option("--summary", args.summary, "Write the run's summary as JSON to this file");
+  app.add_option("--offset", args.offset, "Camera input: rig frame f is the input's frame f + OFFSET")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_flag("--paced", args.paced,
+               "Recorded input under flow control: send frame t once fusion (run with --recorded) acknowledged "
+               "frame t - 1; no frame is dropped for lateness");
+  app.add_option("--ack-timeout", args.ack_timeout_s, "With --paced: longest wait for fusion's acknowledgement (s)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   const bool camera_input = !args.video.empty() || !args.images.empty() || args.device >= 0;
   if (!args.synthetic.enabled() && !args.total.enabled() &&

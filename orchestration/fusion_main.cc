@@ -20,6 +20,13 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout", args.idle_timeout_s, "Stop when no detection arrived for this long (s)")
       ->capture_default_str();
   app.add_option("--fps", args.fps, "Frame rate of the rig (Hz)")->capture_default_str();
+  app.add_flag("--recorded", args.recorded,
+               "Recorded sources (video files, image folders) under flow control: every frame is taken whole from "
+               "every live edge (edges run with --paced); no deadline");
+  app.add_flag("--expect-parts", args.expect_parts,
+               "With --recorded and --fit: fit a frame once every view's part sample arrived (edges with --parts)");
+  app.add_option("--stall", args.stall_s, "With --recorded: how long a silent edge is waited for before it is dropped (s)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--record", args.record, "Write a tcap recording of every sample (replay it with tcap replay --recording)");
   // Off unless asked: several fusion nodes on one machine (tests, local clusters) would
   // otherwise race for the same port. A bare --metrics means the default address.

@@ -42,6 +42,24 @@ SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRi
   return total;
 }
 
+namespace {
+
+/// The exit status of a finished fusion run, with the warnings it deserves.
+int FusionVerdict(const FusionRunSummary& s, double deadline_ms, std::ostream& err) {
+  if (s.views_expected > 0 && 2 * s.views_missing > s.views_expected)
+    err << fmt::format("tcap-fusion: warning: {} of {} views ({:.0f} %) were missing from their frames (deadline {:.0f} "
+                       "ms): the results are built from few views. Recorded sources (video files, image folders) "
+                       "are taken whole with --recorded (tcap process, or the cluster's video sources)\n",
+                       s.views_missing, s.views_expected, 100.0 * s.views_missing / s.views_expected, deadline_ms);
+  if (s.frames_with_people > 0) return 0;
+  err << fmt::format("tcap-fusion: error: no person was produced in {} frames{}\n", s.frames,
+                     s.frames == 0 ? " (no detections arrived: are the edges on the same --domain and --dds-config?)"
+                                   : " (check the calibration against the videos, and the edges' logs)");
+  return kExitNoPeople;
+}
+
+}  // namespace
+
 int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& err) {
   try {
     SyntheticRigArgs synthetic = args.synthetic;
@@ -61,6 +79,9 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
     options.expected_frames = args.frames;
     options.idle_timeout_s = args.idle_timeout_s;
     options.assembly.deadline_ms = args.deadline_ms;
+    options.recorded = args.recorded;
+    options.expect_parts = args.expect_parts;
+    if (args.stall_s > 0) options.assembly.stall_ms = args.stall_s * 1000;
     options.association.frame_rate_hz = args.fps;
     options.dds = ParticipantFrom(args.dds);
     FusionNode node(options, cameras);
@@ -81,12 +102,19 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                          "{} views received with tau; {} tracked joints refined by the fitted hands and head\n",
                          s.masks_published, s.masks_dumped, s.mask_p50_ms, s.mask_max_ms, s.views_with_tau,
                          s.joints_refined);
+    out << fmt::format("tcap-fusion: {} frames with people, {} of {} views missing ({})\n", s.frames_with_people,
+                       s.views_missing, s.views_expected, args.recorded ? "recorded: frames taken whole" : "live");
     out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", "camera", "received", "late", "missing", "rejected");
     for (size_t c = 0; c < s.cameras.size(); ++c)
       out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>9}\n", cameras[c].name(), s.cameras[c].received,
                          s.cameras[c].late, s.cameras[c].missing, s.cameras[c].rejected);
     nlohmann::json summary = {{"frames", s.frames},
                               {"complete_frames", s.complete_frames},
+                              {"frames_with_people", s.frames_with_people},
+                              {"views_missing", s.views_missing},
+                              {"views_expected", s.views_expected},
+                              {"late_warnings", s.late_warnings},
+                              {"recorded", args.recorded},
                               {"malformed", s.malformed},
                               {"processing_p50_ms", s.processing_p50_ms},
                               {"processing_max_ms", s.processing_max_ms},
@@ -117,7 +145,7 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
                                     {"missing", s.cameras[c].missing},
                                     {"rejected", s.cameras[c].rejected}});
     WriteNodeSummary(args.summary, summary);
-    return 0;
+    return FusionVerdict(s, args.deadline_ms, err);
   } catch (const std::exception& e) {
     err << "tcap-fusion: " << e.what() << "\n";
     return 2;

@@ -47,6 +47,11 @@ struct EdgeArgs {
   /// <dir>/<frame 6 digits>_<camera index>.exr (WriteMaskExr). Empty: no dumps.
   std::string dump_masks;
   std::string summary;          ///< write the run's summary as JSON here
+  /// Camera input: rig frame f is the input's frame f + offset (>= 0).
+  int offset = 0;
+  /// Recorded input under flow control (EdgeNodeOptions::paced; fusion runs --recorded).
+  bool paced = false;
+  double ack_timeout_s = 60;    ///< paced: EdgeNodeOptions::ack_timeout_s
   DdsArgs dds;
 };
 
@@ -67,8 +72,16 @@ struct FusionArgs {
   bool feedback = false;       ///< with fit: publish every view's visibility mask of the fitted bodies
   std::string dump_masks;      ///< with feedback: write each mask as <dir>/<frame>_<camera>.exr
   std::string summary;       ///< write the run's summary as JSON here
+  /// Recorded sources under flow control (FusionNodeOptions::recorded): frames taken whole.
+  bool recorded = false;
+  bool expect_parts = false;  ///< with recorded and fit: wait for every view's part sample
+  double stall_s = 0;         ///< recorded: how long a silent edge is waited for (0: default)
   DdsArgs dds;
 };
+
+/// tcap-fusion's exit status when it ran but produced no person in any frame (a run that
+/// produced nothing never ends as a silent success). The supervisor does not restart it.
+inline constexpr int kExitNoPeople = 3;
 
 /// Adds the `--synthetic-*` flags of a synthetic rig to a node's command line parser.
 void AddSyntheticRigFlags(CLI::App& app, SyntheticRigArgs* args);

@@ -9,9 +9,8 @@
 
 #include "common/io/keypoints3d_io.h"
 #include "common/body_model/builtin_model.h"
-#include "fusion/association/four_d_associator.h"
-#include "fusion/feedback/feedback_loop.h"
 #include "fusion/feedback/mask_exr.h"
+#include "fusion/pipeline/fusion_pipeline.h"
 #include "orchestration/recorded_sequence.h"
 #include "orchestration/progress.h"
 
@@ -35,14 +34,11 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
   const std::filesystem::path folder = std::filesystem::path(args.out) / "keypoints3d";
   std::filesystem::create_directories(folder);
 
-  FourDAssociator associator(cameras, Body25Layout(), args.options);
-  std::optional<FeedbackLoop> feedback;
-  if (args.feedback) {
-    FittingOptions body_only;
-    body_only.run_stage2 = false;  // no hands or faces in a body-only sequence
-    body_only.threads = 1;
-    feedback.emplace(BuiltinBodyModel(), cameras, body_only);
-  }
+  FusionPipelineOptions pipeline_options;
+  pipeline_options.association = args.options;
+  if (args.feedback) pipeline_options = BodyFeedbackOptions(args.options);  // no hands or faces here
+  FusionPipeline pipeline(BuiltinBodyModel(), cameras, pipeline_options);
+  std::vector<OccupancyMap> maps;
   if (!args.dump_masks.empty()) {
     if (!args.feedback) {
       err << "tcap replay: --dump-masks needs --feedback\n";
@@ -58,20 +54,21 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
   for (int f = first; f <= last; ++f) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Skeleton3D> people;
-    if (feedback) {
+    if (args.feedback) {
       FrameDetections frame = frames[f];
-      feedback->Attach(&frame);
-      people = associator.Process(frame);
+      AttachMaps(maps, &frame);
+      people = pipeline.Associate(frame);
     } else {
-      people = associator.Process(frames[f]);
+      people = pipeline.Associate(frames[f]);
     }
-    association_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (feedback) {
-      feedback->Update(people);
-      feedback_ms += feedback->fit_ms() + feedback->render_ms();
+    const auto t1 = std::chrono::steady_clock::now();
+    association_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    if (args.feedback) {
+      maps = pipeline.Fit(sequence->frame_ids[f], people, {}).maps;
+      feedback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
       if (!args.dump_masks.empty())
-        for (size_t c = 0; c < feedback->maps().size(); ++c)
-          WriteMaskExr(MaskExrPath(args.dump_masks, sequence->frame_ids[f], static_cast<int>(c)), feedback->maps()[c]);
+        for (size_t c = 0; c < maps.size(); ++c)
+          WriteMaskExr(MaskExrPath(args.dump_masks, sequence->frame_ids[f], static_cast<int>(c)), maps[c]);
     }
     for (const auto& p : people) ids.insert(p.id);
     WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(sequence->frame_ids[f]))).string(), people);
@@ -83,7 +80,7 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
   out << fmt::format("replay: {} frames, {} cameras, {} people (ids), {:.2f} ms/frame association+tracking, "
                      "{}{:.2f} ms/frame total, output {}\n",
                      processed, cameras.size(), ids.size(), association_ms / processed,
-                     feedback ? fmt::format("{:.2f} ms/frame feedback (fit + masks), ", feedback_ms / processed) : "",
+                     args.feedback ? fmt::format("{:.2f} ms/frame feedback (fit + masks), ", feedback_ms / processed) : "",
                      wall_ms / processed, folder.string());
   return 0;
 }

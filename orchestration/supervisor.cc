@@ -45,7 +45,9 @@ void Supervisor::Launch(ProcessState& p) {
 void Supervisor::Reaped(ProcessState& p, int status) {
   p.pid = -1;
   p.last_exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  if (p.last_exit_code == 0 || !p.spec.restart_on_failure || p.restarts >= options_.max_restarts) {
+  const bool final_code = std::find(p.spec.final_exit_codes.begin(), p.spec.final_exit_codes.end(),
+                                    p.last_exit_code) != p.spec.final_exit_codes.end();
+  if (p.last_exit_code == 0 || final_code || !p.spec.restart_on_failure || p.restarts >= options_.max_restarts) {
     p.finished = true;
     return;
   }

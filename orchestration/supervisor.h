@@ -17,6 +17,9 @@ struct ProcessSpec {
   std::string log_path;           ///< stdout and stderr go here (appended across restarts)
   /// Restart after a crash (non-zero exit or signal). A clean exit (0) is final.
   bool restart_on_failure = true;
+  /// Non-zero exit codes that are final too: the process finished and said it failed
+  /// (e.g. kExitNoPeople of tcap-fusion); a restart would only repeat it.
+  std::vector<int> final_exit_codes;
 };
 
 /// Options of Supervisor.

@@ -9,28 +9,25 @@ namespace tcap {
 CameraDetectionSource::CameraDetectionSource(std::unique_ptr<FrameSource> frames,
                                              std::unique_ptr<MoveNetBodyDetector> detector, const Camera& camera,
                                              std::ostream& log)
-    : frames_(std::move(frames)), detector_(std::move(detector)), expected_(camera.width(), camera.height()),
-      log_(&log) {
+    : frames_(std::move(frames)), detector_(std::move(detector)), log_(&log) {
   if (!frames_) throw std::invalid_argument("CameraDetectionSource: no frame source");
   if (!detector_) throw std::invalid_argument("CameraDetectionSource: no body detector");
+  const cv::Size calibrated(camera.width(), camera.height());
   const cv::Size size = frames_->ImageSize();
   // A live device reports 0 x 0 until its first frame; its frames are checked one by one.
-  if (size.area() > 0 && size != expected_)
-    throw std::runtime_error("camera " + camera.name() + ": " + frames_->Name() + " gives " +
-                             std::to_string(size.width) + "x" + std::to_string(size.height) +
-                             " frames but the calibration is for " + std::to_string(expected_.width) + "x" +
-                             std::to_string(expected_.height) +
-                             ": give the calibration made at the video's resolution (imgSize)");
+  fit_ = FitFramesToCalibration(camera.name(), frames_->Name(), size.area() > 0 ? size : calibrated, calibrated);
+  if (fit_.rule != FrameSizeRule::kExact) *log_ << "tcap-edge: " << fit_.explanation << "\n";
 }
 
 std::optional<ViewDetections> CameraDetectionSource::Detect(int frame) {
   FrameRead read = frames_->Read(frame);
-  if (read.status == FrameStatus::kOk && read.image.size() != expected_) {
+  if (read.status == FrameStatus::kOk && read.image.size() != fit_.frames) {
     read.status = FrameStatus::kWrongSize;
     read.reason = frames_->Name() + " frame " + std::to_string(frame) + " is " + std::to_string(read.image.cols) +
-                  "x" + std::to_string(read.image.rows) + ", the calibration " + std::to_string(expected_.width) +
-                  "x" + std::to_string(expected_.height);
+                  "x" + std::to_string(read.image.rows) + ", the camera's frames " + std::to_string(fit_.frames.width) +
+                  "x" + std::to_string(fit_.frames.height);
   }
+  if (read.status == FrameStatus::kOk) read.image = ApplyFrameFit(fit_, std::move(read.image));
   switch (read.status) {
     case FrameStatus::kOk: break;
     case FrameStatus::kEnded: return std::nullopt;

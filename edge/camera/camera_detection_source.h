@@ -12,19 +12,22 @@
 #include "common/geometry/camera.h"
 #include "common/metrics/latency.h"
 #include "edge/camera/detection_source.h"
+#include "edge/capture/frame_fit.h"
 #include "edge/capture/frame_source.h"
 #include "edge/detectors/movenet_body_detector.h"
 
 namespace tcap {
 
-/// Runs a body detector over a camera's frames. A frame that fails to decode, or that is
-/// not the size the camera was calibrated at (its intrinsics would not hold), is skipped
-/// with one line on `log` naming the frame and the reason, and counted; later frames go on.
+/// Runs a body detector over a camera's frames. Frames a few pixels off the calibrated size,
+/// or at its aspect ratio, are mapped to it by the rule FitFramesToCalibration states (said
+/// once on `log`). A frame that fails to decode, or whose size differs from the source's
+/// (its intrinsics would not hold), is skipped with one line on `log` naming the frame and
+/// the reason, and counted; later frames go on.
 class CameraDetectionSource : public DetectionSource {
  public:
   /// `camera` is the calibration of the frames (its width and height are checked).
   /// @throws std::invalid_argument for a null source or detector; std::runtime_error when
-  /// the source's image size differs from the calibration's, naming both and the fix.
+  /// the source's image size cannot be fitted to the calibration's, naming both and the fix.
   CameraDetectionSource(std::unique_ptr<FrameSource> frames, std::unique_ptr<MoveNetBodyDetector> detector,
                         const Camera& camera, std::ostream& log);
 
@@ -40,13 +43,17 @@ class CameraDetectionSource : public DetectionSource {
   const cv::Mat* Image(int frame) const;
   static constexpr int kKeptImages = 4;
 
+  /// How the source's frames map to the calibration (the frames' size as the source first
+  /// reported it; a live device's is the calibration's until known).
+  const FrameFit& frame_fit() const { return fit_; }
+
   /// Per detected frame: the network's time (letterbox, forward pass, decoding), ms.
   LatencySummary detect_latency() const { return detect_ms_.Summary(); }
 
  private:
   std::unique_ptr<FrameSource> frames_;
   std::unique_ptr<MoveNetBodyDetector> detector_;
-  cv::Size expected_;
+  FrameFit fit_;
   std::ostream* log_;
   DetectionSkips skips_;
   LatencyWindow detect_ms_{100000};

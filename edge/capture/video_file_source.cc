@@ -17,6 +17,8 @@ VideoFileSource::VideoFileSource(std::string path) : path_(std::move(path)), nam
   if (count >= 1 && std::isfinite(count)) frame_count_ = static_cast<int>(std::lround(count));
   size_ = cv::Size(static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)),
                    static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT)));
+  const double fps = capture_.get(cv::CAP_PROP_FPS);
+  if (fps > 0 && std::isfinite(fps)) fps_ = fps;
 }
 
 void VideoFileSource::Open() {

@@ -25,6 +25,8 @@ class VideoFileSource : public FrameSource {
   std::optional<int> FrameCount() const override { return frame_count_; }
   cv::Size ImageSize() const override { return size_; }
   const std::string& Name() const override { return name_; }
+  /// The container's frame rate (Hz), when it states one.
+  std::optional<double> fps() const { return fps_; }
 
  private:
   void Open();
@@ -33,6 +35,7 @@ class VideoFileSource : public FrameSource {
   std::string path_, name_;
   cv::VideoCapture capture_;
   std::optional<int> frame_count_;
+  std::optional<double> fps_;
   cv::Size size_;
   int next_ = 0;  ///< index of the frame the next read of capture_ gives
 };

@@ -1,12 +1,12 @@
 #include "edge/node/edge_node.h"
 
 #include <chrono>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 
-#include "common/body_model/builtin_model.h"
 #include "common/dds/convert.h"
 #include "common/dds/error.h"
 #include "common/dds/topics.h"
@@ -26,8 +26,24 @@ void EdgeNodeOptions::Validate() const {
   require(skeleton_deadline_ms >= 0, "skeleton_deadline_ms must be >= 0");
   require(association_max_pixels > 0, "association_max_pixels must be > 0");
   require(mask_max_age >= 1, "mask_max_age must be >= 1");
+  require(ack_timeout_s > 0, "ack_timeout_s must be > 0");
   bootstrap.Validate();
 }
+
+namespace {
+
+EdgePipelineOptions PipelineOptions(const EdgeNodeOptions& options) {
+  options.Validate();
+  EdgePipelineOptions p;
+  p.camera_index = options.camera_index;
+  p.parts = options.parts;
+  p.association_max_pixels = options.association_max_pixels;
+  p.bootstrap = options.bootstrap;
+  p.hand_model = options.hand_model;
+  return p;
+}
+
+}  // namespace
 
 EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetections> frames,
                    std::unique_ptr<PartSource> parts)
@@ -36,246 +52,351 @@ EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::vector<ViewDetec
 
 EdgeNode::EdgeNode(EdgeNodeOptions options, Camera camera, std::unique_ptr<DetectionSource> detections,
                    std::unique_ptr<PartSource> parts)
-    : options_(std::move(options)), camera_(std::move(camera)), detections_(std::move(detections)),
-      parts_(std::move(parts)) {
-  options_.Validate();
-  if (!detections_) throw std::invalid_argument("EdgeNode: no detection source");
-  if (options_.parts != PartMode::kOff && !parts_)
-    throw std::invalid_argument("EdgeNode: part mode " + std::string(PartModeName(options_.parts)) +
-                                " needs a part source");
-  if (options_.node_id.empty()) options_.node_id = "edge-" + camera_.name();
+    : options_(std::move(options)),
+      pipeline_(PipelineOptions(options_), std::move(camera), std::move(detections), std::move(parts)) {
+  if (options_.node_id.empty()) options_.node_id = "edge-" + pipeline_.camera().name();
 }
 
-EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
-  using Clock = std::chrono::steady_clock;
-  EdgeRunSummary summary;
-  dds::Participant participant(options_.dds);
-  dds::Topic<tcap_CameraCalibration> calibration_topic(participant);
-  dds::Topic<tcap_BodyDetections> detections_topic(participant);
-  dds::Topic<tcap_Skeletons> skeletons_topic(participant);
-  dds::Topic<tcap_NodeHealth> health_topic(participant);
-  dds::Writer<tcap_CameraCalibration> calibration_writer(participant, calibration_topic);
-  dds::Writer<tcap_BodyDetections> detections_writer(participant, detections_topic);
-  dds::Writer<tcap_NodeHealth> health_writer(participant, health_topic);
-  dds::Reader<tcap_Skeletons> skeletons_reader(participant, skeletons_topic);
-  dds::Topic<tcap_VisibilityMask> masks_topic(participant);
-  dds::Reader<tcap_VisibilityMask> masks_reader(participant, masks_topic);
-  dds::Topic<tcap_PartObservations> parts_topic(participant);
-  dds::Writer<tcap_PartObservations> parts_writer(participant, parts_topic);
-  dds::ReadCondition skeletons_ready(skeletons_reader);
-  dds::WaitSet skeletons_waitset(participant);
-  skeletons_waitset.Attach(skeletons_ready, 1);
-  const bool bootstrapping = options_.parts != PartMode::kOff;
-  std::optional<PartBootstrapper> bootstrapper;
-  if (bootstrapping)
-    bootstrapper.emplace(options_.hand_model ? *options_.hand_model : BuiltinBodyModel(), options_.bootstrap);
-  // Skeletons come back from fusion: kept by frame for the part stage (the last few frames
-  // only). This camera's latest mask is kept for the occupancy priors (apply_mask).
-  SkeletonHistory skeletons;
-  std::optional<dds::MaskMessage> latest_mask;
-  auto take_feedback = [&] {
-    const size_t taken = skeletons_reader.Take([&](const tcap_Skeletons& sample, const dds_sample_info_t&) {
-      if (!bootstrapping) return;
-      try {
-        dds::SkeletonsMessage message = dds::FromWire(sample);
-        skeletons[static_cast<int64_t>(message.header.frame_id)] = std::move(message.persons);
-      } catch (const dds::MalformedSample&) {
-        ++summary.malformed_skeletons;
-      }
-    });
-    summary.skeletons_received += static_cast<int64_t>(taken);
-    masks_reader.Take([&](const tcap_VisibilityMask& mask, const dds_sample_info_t&) {
-      if (mask.header.camera_id != options_.camera_index) return;
-      ++summary.masks_received;
-      if (!options_.apply_mask) return;
-      try {
-        dds::MaskMessage message = dds::FromWire(mask);
-        if (!latest_mask || message.header.frame_id >= latest_mask->header.frame_id) latest_mask = std::move(message);
-      } catch (const dds::MalformedSample&) {
-        ++summary.malformed_masks;
-      }
-    });
-  };
+namespace {
 
-  dds::Header header;
-  header.camera_id = options_.camera_index;
-  header.node_id = options_.node_id;
-  header.capture_time_ns = dds::WallClockNs();
-  auto calibration = dds::ToWire(camera_, header);
-  calibration_writer.WriteStamped(*calibration);
-  detections_writer.WaitForReaders(1, std::chrono::milliseconds(static_cast<int64_t>(options_.wait_for_fusion_s * 1000)));
+using Clock = std::chrono::steady_clock;
 
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// The node's DDS endpoints.
+struct EdgeEndpoints {
+  explicit EdgeEndpoints(const dds::ParticipantOptions& options)
+      : participant(options),
+        calibration_topic(participant),
+        detections_topic(participant),
+        skeletons_topic(participant),
+        health_topic(participant),
+        masks_topic(participant),
+        parts_topic(participant),
+        calibration_writer(participant, calibration_topic),
+        detections_writer(participant, detections_topic),
+        health_writer(participant, health_topic),
+        skeletons_reader(participant, skeletons_topic),
+        masks_reader(participant, masks_topic),
+        parts_writer(participant, parts_topic),
+        feedback_ready(skeletons_reader),
+        masks_ready(masks_reader),
+        waitset(participant) {
+    waitset.Attach(feedback_ready, 1);
+    waitset.Attach(masks_ready, 2);
+  }
+  dds::Participant participant;
+  dds::Topic<tcap_CameraCalibration> calibration_topic;
+  dds::Topic<tcap_BodyDetections> detections_topic;
+  dds::Topic<tcap_Skeletons> skeletons_topic;
+  dds::Topic<tcap_NodeHealth> health_topic;
+  dds::Topic<tcap_VisibilityMask> masks_topic;
+  dds::Topic<tcap_PartObservations> parts_topic;
+  dds::Writer<tcap_CameraCalibration> calibration_writer;
+  dds::Writer<tcap_BodyDetections> detections_writer;
+  dds::Writer<tcap_NodeHealth> health_writer;
+  dds::Reader<tcap_Skeletons> skeletons_reader;
+  dds::Reader<tcap_VisibilityMask> masks_reader;
+  dds::Writer<tcap_PartObservations> parts_writer;
+  dds::ReadCondition feedback_ready, masks_ready;
+  dds::WaitSet waitset;
+};
+
+/// One run of the node: the loop's state and its steps.
+class EdgeLoop {
+ public:
+  EdgeLoop(const EdgeNodeOptions& options, EdgePipeline& pipeline, const std::atomic<bool>& stop)
+      : options_(options), pipeline_(pipeline), stop_(stop), dds_(options.dds) {}
+  EdgeRunSummary Run();
+
+ private:
+  void Start();
+  void TakeFeedback();
+  /// Waits (bounded) until `ready` holds, taking feedback; false on timeout or stop.
+  template <class Ready>
+  bool WaitFor(Ready ready, Clock::time_point until);
+  bool WaitForAck(int frame);
+  void ApplyMask(int frame, dds::DetectionsMessage* message, const ViewDetections& view);
+  void PublishDetections(int frame, const ViewDetections& view);
+  void BootstrapFrame(int frame);
+  void ReportHealth(uint64_t frame_id);
+  void Finish();
+
+  const EdgeNodeOptions& options_;
+  EdgePipeline& pipeline_;
+  const std::atomic<bool>& stop_;
+  EdgeEndpoints dds_;
+  EdgeRunSummary summary_;
+  dds::Header header_;
+  std::optional<dds::MaskMessage> latest_mask_;
+  int64_t latest_skeletons_ = -1;  ///< newest frame fusion published skeletons for
+  int64_t first_ = 0, last_ = 0;
+  int64_t start_ns_ = 0, period_ns_ = 0;
+  Clock::time_point start_;
+  Clock::duration period_{};
+  Clock::time_point next_health_;
+  dds::Header frame_header_;  ///< of the frame last published
+  Clock::time_point published_;
+  LatencyWindow publish_{1000}, detect_{1000}, bootstrap_{1000}, skeleton_wait_{1000}, ack_wait_{1000};
+};
+
+void EdgeLoop::TakeFeedback() {
+  const size_t taken = dds_.skeletons_reader.Take([&](const tcap_Skeletons& sample, const dds_sample_info_t&) {
+    try {
+      dds::SkeletonsMessage message = dds::FromWire(sample);
+      const int64_t frame = static_cast<int64_t>(message.header.frame_id);
+      latest_skeletons_ = std::max(latest_skeletons_, frame);
+      pipeline_.AddSkeletons(frame, std::move(message.persons));
+    } catch (const dds::MalformedSample&) {
+      ++summary_.malformed_skeletons;
+    }
+  });
+  summary_.skeletons_received += static_cast<int64_t>(taken);
+  dds_.masks_reader.Take([&](const tcap_VisibilityMask& mask, const dds_sample_info_t&) {
+    if (mask.header.camera_id != options_.camera_index) return;
+    ++summary_.masks_received;
+    if (!options_.apply_mask) return;
+    try {
+      dds::MaskMessage message = dds::FromWire(mask);
+      if (!latest_mask_ || message.header.frame_id >= latest_mask_->header.frame_id) latest_mask_ = std::move(message);
+    } catch (const dds::MalformedSample&) {
+      ++summary_.malformed_masks;
+    }
+  });
+}
+
+template <class Ready>
+bool EdgeLoop::WaitFor(Ready ready, Clock::time_point until) {
+  TakeFeedback();
+  while (!ready()) {
+    const auto now = Clock::now();
+    if (stop_ || now >= until) return false;
+    dds_.waitset.Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::min<Clock::duration>(until - now, std::chrono::milliseconds(100))));
+    TakeFeedback();
+  }
+  return true;
+}
+
+void EdgeLoop::Start() {
+  header_.camera_id = options_.camera_index;
+  header_.node_id = options_.node_id;
+  header_.capture_time_ns = dds::WallClockNs();
+  auto calibration = dds::ToWire(pipeline_.camera(), header_);
+  dds_.calibration_writer.WriteStamped(*calibration);
+  dds_.detections_writer.WaitForReaders(
+      1, std::chrono::milliseconds(static_cast<int64_t>(options_.wait_for_fusion_s * 1000)));
   // A live source (no frame count) runs until stopped or last_frame.
-  const std::optional<int> count = detections_->FrameCount();
-  const int source_last = count ? *count - 1 : std::numeric_limits<int>::max();
-  const int last = options_.last_frame < 0 ? source_last : std::min(options_.last_frame, source_last);
-  // The part stage associates skeletons with the detections of earlier frames.
-  DetectionHistory detected;
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.fps));
-  const int64_t period_ns = static_cast<int64_t>(1e9 / options_.fps);
+  const std::optional<int> count = pipeline_.FrameCount();
+  const int64_t source_last = count ? *count - 1 : std::numeric_limits<int>::max();
+  last_ = options_.last_frame < 0 ? source_last : std::min<int64_t>(options_.last_frame, source_last);
+  period_ = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options_.fps));
+  period_ns_ = static_cast<int64_t>(1e9 / options_.fps);
   const int64_t now_ns = dds::WallClockNs();
-  int64_t start_ns = now_ns;
-  int first = options_.first_frame;
-  if (options_.start_wall_ns > 0) {
-    start_ns = options_.start_wall_ns;
-    if (start_ns < now_ns) {
+  start_ns_ = now_ns;
+  first_ = options_.first_frame;
+  if (options_.start_wall_ns > 0 && !options_.paced) {
+    start_ns_ = options_.start_wall_ns;
+    if (start_ns_ < now_ns) {
       // Joining a running rig (a restarted edge): the frames already due are gone, as they
       // would be for a live camera; carry on with the next one on the rig's schedule.
-      const int64_t due = (now_ns - start_ns + period_ns - 1) / period_ns;
-      first += static_cast<int>(due);
-      start_ns += due * period_ns;
+      const int64_t due = (now_ns - start_ns_ + period_ns_ - 1) / period_ns_;
+      first_ += due;
+      start_ns_ += due * period_ns_;
     }
   }
   // The schedule is anchored to the wall-clock start itself, not to when this thread woke
   // up, so publishing never lags the capture stamps by the sleep's own delay.
-  const auto start = Clock::now() + std::chrono::nanoseconds(start_ns - now_ns);
-  std::this_thread::sleep_until(start);
-  LatencyWindow publish(1000), detect_latency(1000), bootstrap_latency(1000), skeleton_wait(1000);
-  auto next_health = start + std::chrono::seconds(1);
-  auto report_health = [&](uint64_t frame_id) {
-    dds::HealthReport report;
-    report.node_id = options_.node_id;
-    report.role = "edge";
-    report.last_frame_id = frame_id;
-    report.frames = static_cast<uint64_t>(summary.published);
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    report.fps = elapsed > 0 ? summary.published / elapsed : 0;
-    const LatencySummary s = publish.Summary();
-    report.stages.push_back({"publish", s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
-    const LatencySummary d = detect_latency.Summary();
-    report.stages.push_back({"detect", d.p50, d.p90, d.p99, d.max, static_cast<uint32_t>(d.count)});
-    const DetectionSkips skips = detections_->skips();
-    if (skips.failed + skips.wrong_size > 0) {
-      report.counters.push_back({"frames_failed", static_cast<uint64_t>(skips.failed)});
-      report.counters.push_back({"frames_wrong_size", static_cast<uint64_t>(skips.wrong_size)});
-    }
-    if (bootstrapping) {
-      for (const auto& [name, window] :
-           {std::pair{"bootstrap", &bootstrap_latency}, std::pair{"skeleton_wait", &skeleton_wait}}) {
-        const LatencySummary w = window->Summary();
-        if (w.count > 0) report.stages.push_back({name, w.p50, w.p90, w.p99, w.max, static_cast<uint32_t>(w.count)});
-      }
-      report.counters.push_back({"parts_published", static_cast<uint64_t>(summary.parts_published)});
-      report.counters.push_back({"frames_bootstrapped", static_cast<uint64_t>(summary.frames_bootstrapped)});
-      report.counters.push_back({"late_skeletons", static_cast<uint64_t>(summary.late_skeletons)});
-    }
-    report.dropped = static_cast<uint64_t>(summary.dropped);
-    report.counters.push_back({"skeletons_received", static_cast<uint64_t>(summary.skeletons_received)});
-    report.counters.push_back({"masks_received", static_cast<uint64_t>(summary.masks_received)});
-    if (options_.apply_mask)
-      report.counters.push_back({"frames_without_mask", static_cast<uint64_t>(summary.frames_without_mask)});
-    auto wire = dds::ToWire(report);
-    health_writer.WriteStamped(*wire);
-  };
+  start_ = Clock::now() + std::chrono::nanoseconds(start_ns_ - now_ns);
+  std::this_thread::sleep_until(start_);
+  next_health_ = start_ + std::chrono::seconds(1);
+}
 
-  // The part stage of frame f, right after its detections went out (see PartMode).
-  auto bootstrap_frame = [&](int f, const dds::Header& frame_header, Clock::time_point published) {
-    if (options_.parts == PartMode::kSynchronous) {
-      const auto deadline = published + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double, std::milli>(options_.skeleton_deadline_ms));
-      while (!skeletons.count(f) && !stop) {
-        const auto now = Clock::now();
-        if (now >= deadline) break;
-        skeletons_waitset.Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - now));
-        take_feedback();
-      }
-      skeleton_wait.Add(std::chrono::duration<double, std::milli>(Clock::now() - published).count());
-    }
-    // Only frames f - 2 (pipelined) and later are needed from here on: older skeletons and
-    // detections go (a live camera would otherwise keep them all).
-    skeletons.erase(skeletons.begin(), skeletons.lower_bound(static_cast<int64_t>(f) - 2));
-    detected.erase(detected.begin(), detected.lower_bound(static_cast<int64_t>(f) - 2));
-    const auto t0 = Clock::now();
-    const auto people =
-        EdgePeopleForFrame(options_.parts, camera_, f, skeletons, detected, options_.association_max_pixels);
-    if (!people) {
-      ++summary.late_skeletons;
-      return;
-    }
-    dds::PartObservationsMessage message;
-    message.header = frame_header;
-    message.parts = BootstrapEdgeFrame(*bootstrapper, camera_, options_.camera_index, f, *people, *parts_);
-    auto wire = dds::ToWire(message);
-    if (parts_writer.WriteStamped(*wire)) {
-      ++summary.part_samples;
-      summary.parts_published += static_cast<int64_t>(message.parts.size());
-    } else {
-      ++summary.dropped;
-    }
-    ++summary.frames_bootstrapped;
-    bootstrap_latency.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-  };
+bool EdgeLoop::WaitForAck(int frame) {
+  if (frame <= first_) return true;
+  const auto t0 = Clock::now();
+  const auto until = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.ack_timeout_s));
+  const bool acked = WaitFor(
+      [&] {
+        if (latest_skeletons_ < frame - 1) return false;
+        if (!options_.apply_mask) return true;
+        return latest_mask_ && static_cast<int64_t>(latest_mask_->header.frame_id) >= frame - 1;
+      },
+      until);
+  ack_wait_.Add(MsSince(t0));
+  if (!acked && !stop_) {
+    ++summary_.ack_timeouts;
+    std::cerr << "tcap-edge " << pipeline_.camera().name() << ": no acknowledgement of frame " << frame - 1
+              << " from fusion within " << options_.ack_timeout_s << " s; sending frame " << frame << " anyway\n";
+  }
+  return acked;
+}
 
-  int last_read = first;
-  for (int f = first; f <= last && !stop; ++f) {
-    const int k = f - first;
-    last_read = f;
-    std::this_thread::sleep_until(start + k * period);
-    const auto detect_start = Clock::now();
-    std::optional<ViewDetections> view = detections_->Detect(f);
-    if (!view) continue;  // counted by the source (skips), said on its log
-    const auto t0 = Clock::now();
-    detect_latency.Add(std::chrono::duration<double, std::milli>(t0 - detect_start).count());
-    if (bootstrapping) {
-      detected[f] = *view;
-    }
-    dds::DetectionsMessage message;
-    message.header = header;
-    message.header.frame_id = static_cast<uint64_t>(f);
-    message.header.capture_time_ns = start_ns + k * period_ns;
-    message.layout = detections_->layout().name;
-    message.view = *view;
-    if (options_.apply_mask) {
-      // Whatever arrived so far; a missing or stale mask never holds the frame back.
-      take_feedback();
-      const bool fresh = latest_mask && static_cast<int64_t>(latest_mask->header.frame_id) < f &&
-                         static_cast<int64_t>(latest_mask->header.frame_id) >= f - options_.mask_max_age;
-      bool applied = false;
-      if (fresh) {
-        try {
-          options_.apply_mask(*latest_mask, &message.view);
-          applied = true;
-        } catch (const std::exception&) {
-          // A mask the applier cannot use (or a failed dump): this frame goes out without
-          // priors, as detected (the applier may have touched the copy).
-          message.view = *view;
-          ++summary.malformed_masks;
-          latest_mask.reset();
-        }
-      }
-      ++(applied ? summary.frames_with_mask : summary.frames_without_mask);
-    }
-    auto wire = dds::ToWire(message);
-    if (detections_writer.WriteStamped(*wire)) ++summary.published;
-    else ++summary.dropped;
-    const auto published = Clock::now();
-    publish.Add(std::chrono::duration<double, std::milli>(published - t0).count());
-    take_feedback();
-    if (bootstrapping) bootstrap_frame(f, message.header, published);
-    if (Clock::now() >= next_health) {
-      report_health(static_cast<uint64_t>(f));
-      next_health += std::chrono::seconds(1);
+void EdgeLoop::ApplyMask(int frame, dds::DetectionsMessage* message, const ViewDetections& view) {
+  // Whatever arrived so far; a missing or stale mask never holds the frame back.
+  TakeFeedback();
+  const bool fresh = latest_mask_ && static_cast<int64_t>(latest_mask_->header.frame_id) < frame &&
+                     static_cast<int64_t>(latest_mask_->header.frame_id) >= frame - options_.mask_max_age;
+  bool applied = false;
+  if (fresh) {
+    try {
+      options_.apply_mask(*latest_mask_, &message->view);
+      applied = true;
+    } catch (const std::exception&) {
+      // A mask the applier cannot use (or a failed dump): this frame goes out without
+      // priors, as detected (the applier may have touched the copy).
+      message->view = view;
+      ++summary_.malformed_masks;
+      latest_mask_.reset();
     }
   }
-  report_health(static_cast<uint64_t>(last_read));
-  detections_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
-  if (bootstrapping) parts_writer.WaitForAcks(std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000)));
-  take_feedback();
-  const LatencySummary s = publish.Summary();
-  summary.publish_p50_ms = s.p50;
-  summary.publish_max_ms = s.max;
-  const LatencySummary d = detect_latency.Summary();
-  summary.detect_p50_ms = d.p50;
-  summary.detect_max_ms = d.max;
-  summary.frames_failed = detections_->skips().failed;
-  summary.frames_wrong_size = detections_->skips().wrong_size;
-  const LatencySummary b = bootstrap_latency.Summary();
-  summary.bootstrap_p50_ms = b.p50;
-  summary.bootstrap_max_ms = b.max;
-  const LatencySummary w = skeleton_wait.Summary();
-  summary.skeleton_wait_p50_ms = w.p50;
-  summary.skeleton_wait_max_ms = w.max;
-  return summary;
+  ++(applied ? summary_.frames_with_mask : summary_.frames_without_mask);
+}
+
+void EdgeLoop::PublishDetections(int frame, const ViewDetections& view) {
+  const auto t0 = Clock::now();
+  dds::DetectionsMessage message;
+  message.header = header_;
+  message.header.frame_id = static_cast<uint64_t>(frame);
+  message.header.capture_time_ns = start_ns_ + (frame - first_) * period_ns_;
+  message.layout = pipeline_.layout().name;
+  message.view = view;
+  if (options_.apply_mask) ApplyMask(frame, &message, view);
+  auto wire = dds::ToWire(message);
+  if (dds_.detections_writer.WriteStamped(*wire)) ++summary_.published;
+  else ++summary_.dropped;
+  published_ = Clock::now();
+  publish_.Add(std::chrono::duration<double, std::milli>(published_ - t0).count());
+  frame_header_ = message.header;
+}
+
+// The part stage of frame f, right after its detections went out (see PartMode).
+void EdgeLoop::BootstrapFrame(int frame) {
+  if (options_.parts == PartMode::kSynchronous) {
+    const double wait_s = options_.paced ? options_.ack_timeout_s : options_.skeleton_deadline_ms / 1000;
+    WaitFor([&] { return pipeline_.HasSkeletons(frame); },
+            published_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s)));
+    skeleton_wait_.Add(MsSince(published_));
+  }
+  const auto t0 = Clock::now();
+  std::optional<std::vector<PartObservation>> parts = pipeline_.Bootstrap(frame);
+  if (!parts) {
+    ++summary_.late_skeletons;
+    if (!options_.paced) return;  // paced: fusion counts on one sample per frame
+  }
+  dds::PartObservationsMessage message;
+  message.header = frame_header_;
+  if (parts) message.parts = std::move(*parts);
+  auto wire = dds::ToWire(message);
+  if (dds_.parts_writer.WriteStamped(*wire)) {
+    ++summary_.part_samples;
+    summary_.parts_published += static_cast<int64_t>(message.parts.size());
+  } else {
+    ++summary_.dropped;
+  }
+  if (!parts) return;
+  ++summary_.frames_bootstrapped;
+  bootstrap_.Add(MsSince(t0));
+}
+
+EdgeRunSummary EdgeLoop::Run() {
+  Start();
+  int64_t last_read = first_;
+  for (int64_t f = first_; f <= last_ && !stop_; ++f) {
+    if (options_.paced && latest_skeletons_ >= f) {
+      summary_.frames_skipped += latest_skeletons_ + 1 - f;  // fusion is past these (a restart)
+      f = latest_skeletons_ + 1;
+      if (f > last_) break;
+    }
+    last_read = f;
+    if (!options_.paced) std::this_thread::sleep_until(start_ + (f - first_) * period_);
+    const auto detect_start = Clock::now();
+    std::optional<ViewDetections> view = pipeline_.Detect(static_cast<int>(f));
+    if (view) {
+      detect_.Add(MsSince(detect_start));
+    } else if (options_.paced) {
+      // Counted by the source (skips) and said on its log; fusion waits for every view of
+      // a recorded frame, so the frame goes out without people instead of not at all.
+      view = ViewDetections::Empty(pipeline_.layout().joint_count(), pipeline_.layout().limb_count());
+    } else {
+      continue;  // counted by the source (skips), said on its log
+    }
+    if (options_.paced) WaitForAck(static_cast<int>(f));
+    PublishDetections(static_cast<int>(f), *view);
+    TakeFeedback();
+    if (pipeline_.bootstrapping()) BootstrapFrame(static_cast<int>(f));
+    if (Clock::now() >= next_health_) {
+      ReportHealth(static_cast<uint64_t>(f));
+      next_health_ += std::chrono::seconds(1);
+    }
+  }
+  ReportHealth(static_cast<uint64_t>(last_read));
+  Finish();
+  return summary_;
+}
+
+void EdgeLoop::ReportHealth(uint64_t frame_id) {
+  dds::HealthReport report;
+  report.node_id = options_.node_id;
+  report.role = "edge";
+  report.last_frame_id = frame_id;
+  report.frames = static_cast<uint64_t>(summary_.published);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  report.fps = elapsed > 0 ? summary_.published / elapsed : 0;
+  auto stage = [&](const char* name, const LatencyWindow& window) {
+    const LatencySummary s = window.Summary();
+    report.stages.push_back({name, s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
+  };
+  stage("publish", publish_);
+  stage("detect", detect_);
+  const DetectionSkips skips = pipeline_.skips();
+  if (skips.failed + skips.wrong_size > 0) {
+    report.counters.push_back({"frames_failed", static_cast<uint64_t>(skips.failed)});
+    report.counters.push_back({"frames_wrong_size", static_cast<uint64_t>(skips.wrong_size)});
+  }
+  if (pipeline_.bootstrapping()) {
+    if (bootstrap_.Summary().count > 0) stage("bootstrap", bootstrap_);
+    if (skeleton_wait_.Summary().count > 0) stage("skeleton_wait", skeleton_wait_);
+    report.counters.push_back({"parts_published", static_cast<uint64_t>(summary_.parts_published)});
+    report.counters.push_back({"frames_bootstrapped", static_cast<uint64_t>(summary_.frames_bootstrapped)});
+    report.counters.push_back({"late_skeletons", static_cast<uint64_t>(summary_.late_skeletons)});
+  }
+  if (options_.paced) stage("ack_wait", ack_wait_);
+  report.dropped = static_cast<uint64_t>(summary_.dropped);
+  report.counters.push_back({"skeletons_received", static_cast<uint64_t>(summary_.skeletons_received)});
+  report.counters.push_back({"masks_received", static_cast<uint64_t>(summary_.masks_received)});
+  if (options_.apply_mask)
+    report.counters.push_back({"frames_without_mask", static_cast<uint64_t>(summary_.frames_without_mask)});
+  auto wire = dds::ToWire(report);
+  dds_.health_writer.WriteStamped(*wire);
+}
+
+void EdgeLoop::Finish() {
+  const auto linger = std::chrono::milliseconds(static_cast<int64_t>(options_.linger_s * 1000));
+  dds_.detections_writer.WaitForAcks(linger);
+  if (pipeline_.bootstrapping()) dds_.parts_writer.WaitForAcks(linger);
+  TakeFeedback();
+  const LatencySummary s = publish_.Summary(), d = detect_.Summary(), b = bootstrap_.Summary(),
+                       w = skeleton_wait_.Summary(), a = ack_wait_.Summary();
+  summary_.publish_p50_ms = s.p50;
+  summary_.publish_max_ms = s.max;
+  summary_.detect_p50_ms = d.p50;
+  summary_.detect_max_ms = d.max;
+  summary_.frames_failed = pipeline_.skips().failed;
+  summary_.frames_wrong_size = pipeline_.skips().wrong_size;
+  summary_.bootstrap_p50_ms = b.p50;
+  summary_.bootstrap_max_ms = b.max;
+  summary_.skeleton_wait_p50_ms = w.p50;
+  summary_.skeleton_wait_max_ms = w.max;
+  summary_.ack_wait_p50_ms = a.p50;
+  summary_.ack_wait_max_ms = a.max;
+}
+
+}  // namespace
+
+EdgeRunSummary EdgeNode::Run(const std::atomic<bool>& stop) {
+  EdgeLoop loop(options_, pipeline_, stop);
+  return loop.Run();
 }
 
 }  // namespace tcap

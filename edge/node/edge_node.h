@@ -20,6 +20,7 @@
 #include "edge/camera/detection_source.h"
 #include "edge/bootstrap/bootstrap_options.h"
 #include "edge/node/edge_parts.h"
+#include "edge/node/edge_pipeline.h"
 #include "edge/node/part_source.h"
 
 namespace tcap {
@@ -66,6 +67,18 @@ struct EdgeNodeOptions {
   /// The model whose hands place the regressions (PartBootstrapper); null: BuiltinBodyModel().
   /// Must outlive the node.
   const BodyModel* hand_model = nullptr;
+  /// Recorded sources (video files, image folders) under flow control, with a fusion node
+  /// run `recorded`: frames go out as fast as they are detected (fps only stamps their
+  /// capture times), but frame t only once fusion acknowledged frame t - 1 by publishing its
+  /// skeletons (and, with apply_mask, the mask of frame t - 1 for this camera arrived).
+  /// kSynchronous waits for frame t's skeletons without skeleton_deadline_ms. Every frame
+  /// gets a part sample (empty when it has no people) so that fusion knows its parts are
+  /// complete. An edge that receives skeletons of a frame it has not sent yet (restarted
+  /// mid-run) skips to the frame after them.
+  bool paced = false;
+  /// paced: the longest wait for fusion's acknowledgement; past it the frame goes out
+  /// anyway, counted in EdgeRunSummary::ack_timeouts (s).
+  double ack_timeout_s = 60.0;
   /// @throws std::invalid_argument naming the offending field.
   void Validate() const;
 };
@@ -97,10 +110,15 @@ struct EdgeRunSummary {
   double bootstrap_p50_ms = 0, bootstrap_max_ms = 0;
   /// kSynchronous, per frame: from the detections' publication to the skeletons (or the deadline).
   double skeleton_wait_p50_ms = 0, skeleton_wait_max_ms = 0;
+  /// paced: frames whose acknowledgement did not come within ack_timeout_s, and frames
+  /// skipped because fusion had already gone past them (a restarted edge).
+  int64_t ack_timeouts = 0, frames_skipped = 0;
+  /// paced, per frame: time spent waiting for fusion's acknowledgement (ms).
+  double ack_wait_p50_ms = 0, ack_wait_max_ms = 0;
 };
 
 /// Publishes one camera's detections frame by frame at `fps` (capture time = start +
-/// frame / fps), its calibration once (transient-local, for late joiners), and a health
+/// frame / fps), or as fast as fusion takes them (paced), its calibration once (transient-local, for late joiners), and a health
 /// report every second; takes the skeletons and this camera's visibility masks that the
 /// fusion node sends back. With options.parts set it also bootstraps every frame's hands
 /// and faces (PartMode) and publishes them on the part observations topic, with the
@@ -122,9 +140,7 @@ class EdgeNode {
 
  private:
   EdgeNodeOptions options_;
-  Camera camera_;
-  std::unique_ptr<DetectionSource> detections_;
-  std::unique_ptr<PartSource> parts_;
+  EdgePipeline pipeline_;
 };
 
 }  // namespace tcap

@@ -15,10 +15,11 @@ void FrameAssemblerOptions::Validate() const {
   require(deadline_ms >= 0, "deadline_ms must be >= 0");
   require(drop_after_missed >= 1, "drop_after_missed must be >= 1");
   require(max_pending_frames >= 1, "max_pending_frames must be >= 1");
+  require(stall_ms > 0, "stall_ms must be > 0");
 }
 
 FrameAssembler::FrameAssembler(const FrameAssemblerOptions& options, const SkeletonLayout& layout)
-    : options_(options), layout_(&layout), delivery_(options.camera_count) {
+    : options_(options), layout_(&layout), delivery_(options.camera_count), last_heard_(options.camera_count) {
   options_.Validate();
   layout.Validate();
 }
@@ -41,6 +42,7 @@ bool Acceptable(const ViewDetections& d, const SkeletonLayout& layout) {
 SampleVerdict FrameAssembler::Add(int camera, int64_t frame_id, ViewDetections detections, Clock::time_point now) {
   if (camera < 0 || camera >= options_.camera_count) return SampleVerdict::kBadCamera;
   CameraDelivery& cam = delivery_[camera];
+  last_heard_[camera] = now;
   if (frame_id <= last_assembled_) {
     ++cam.late;
     return SampleVerdict::kLate;
@@ -54,7 +56,8 @@ SampleVerdict FrameAssembler::Add(int camera, int64_t frame_id, ViewDetections d
   if (it == pending_.end() || it->frame_id != frame_id) {
     const auto deadline = now + std::chrono::duration_cast<Clock::duration>(
                                     std::chrono::duration<double, std::milli>(options_.deadline_ms));
-    it = pending_.insert(it, Pending{frame_id, deadline, std::vector<std::optional<ViewDetections>>(options_.camera_count)});
+    it = pending_.insert(
+        it, Pending{frame_id, deadline, now, std::vector<std::optional<ViewDetections>>(options_.camera_count)});
   }
   if (it->views[camera]) {
     ++cam.rejected;
@@ -95,12 +98,29 @@ AssembledFrame FrameAssembler::Assemble(Pending&& p) {
   return frame;
 }
 
+FrameAssembler::Clock::time_point FrameAssembler::StallTime(const Pending& p, int c) const {
+  const Clock::time_point heard = last_heard_[c] ? std::max(*last_heard_[c], p.created) : p.created;
+  return heard + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(options_.stall_ms));
+}
+
+void FrameAssembler::DropStalled(const Pending& p, Clock::time_point now) {
+  for (int c = 0; c < options_.camera_count; ++c) {
+    CameraDelivery& cam = delivery_[c];
+    if (cam.expected && !p.views[c] && now >= StallTime(p, c)) {
+      cam.expected = false;
+      ++cam.stalls;
+    }
+  }
+}
+
 std::vector<AssembledFrame> FrameAssembler::Poll(Clock::time_point now) {
   std::vector<AssembledFrame> ready;
   while (!pending_.empty()) {
     Pending& oldest = pending_.front();
     const bool overfull = static_cast<int>(pending_.size()) > options_.max_pending_frames;
-    if (!Complete(oldest) && now < oldest.deadline && !overfull) break;
+    if (options_.complete_frames) DropStalled(oldest, now);
+    const bool timed_out = !options_.complete_frames && now >= oldest.deadline;
+    if (!Complete(oldest) && !timed_out && !overfull) break;
     ready.push_back(Assemble(std::move(oldest)));
     pending_.pop_front();
   }
@@ -118,7 +138,15 @@ std::vector<AssembledFrame> FrameAssembler::Flush() {
 
 std::optional<FrameAssembler::Clock::time_point> FrameAssembler::NextDeadline() const {
   if (pending_.empty()) return std::nullopt;
-  return pending_.front().deadline;
+  const Pending& oldest = pending_.front();
+  if (!options_.complete_frames) return oldest.deadline;
+  std::optional<Clock::time_point> earliest;
+  for (int c = 0; c < options_.camera_count; ++c)
+    if (delivery_[c].expected && !oldest.views[c]) {
+      const Clock::time_point t = StallTime(oldest, c);
+      if (!earliest || t < *earliest) earliest = t;
+    }
+  return earliest;
 }
 
 }  // namespace tcap

@@ -25,6 +25,14 @@ struct FrameAssemblerOptions {
   /// Frames waiting at once; beyond this the oldest is completed at once (bounded memory
   /// and latency even when the clock stalls).
   int max_pending_frames = 8;
+  /// Recorded sources (video files, image folders) under flow control: no frame is
+  /// completed for lateness. A frame waits for every expected camera however slow its
+  /// detection is; deadline_ms is not used. A camera that sent nothing at all for stall_ms
+  /// while a frame waits for it (a dead or hung edge) leaves the expected set, and rejoins
+  /// with its next sample, as in live mode.
+  bool complete_frames = false;
+  /// complete_frames: how long a silent camera is waited for (ms).
+  double stall_ms = 30000.0;
   /// @throws std::invalid_argument naming the offending field.
   void Validate() const;
 };
@@ -54,11 +62,13 @@ struct CameraDelivery {
   int64_t rejected = 0;   ///< duplicates, malformed samples
   int consecutive_missed = 0;
   bool expected = true;   ///< part of the set frames wait for
+  int64_t stalls = 0;     ///< complete_frames: times it left the expected set for silence
 };
 
 /// Collects the per-camera samples of each frame and hands out frames in frame-id order:
-/// a frame is ready when every expected camera delivered, or when its deadline (first
-/// arrival + deadline_ms) passed, or when too many frames wait. Cameras that keep missing
+/// a frame is ready when every expected camera delivered, or (live) when its deadline
+/// (first arrival + deadline_ms) passed, or (complete_frames) when the cameras it waits
+/// for stalled, or when too many frames wait. Cameras that keep missing
 /// frames are dropped from the expected set and re-admitted when they deliver again.
 /// Time is passed in explicitly, so the class runs the same live, in replay and in tests.
 class FrameAssembler {
@@ -85,16 +95,22 @@ class FrameAssembler {
  private:
   struct Pending {
     int64_t frame_id;
-    Clock::time_point deadline;
+    Clock::time_point deadline;  ///< live mode
+    Clock::time_point created;   ///< first sample's arrival
     std::vector<std::optional<ViewDetections>> views;
   };
   bool Complete(const Pending& p) const;
+  /// complete_frames: when camera `c` counts as stalled for frame `p`.
+  Clock::time_point StallTime(const Pending& p, int c) const;
+  /// complete_frames: drops the cameras `p` waits for that stalled by `now`.
+  void DropStalled(const Pending& p, Clock::time_point now);
   AssembledFrame Assemble(Pending&& p);
 
   FrameAssemblerOptions options_;
   const SkeletonLayout* layout_;
   std::deque<Pending> pending_;  ///< ascending frame id
   std::vector<CameraDelivery> delivery_;
+  std::vector<std::optional<Clock::time_point>> last_heard_;  ///< per camera: its latest sample
   int64_t last_assembled_ = -1;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file The occupancy maps of one frame's fitted bodies in every view: each body posed with
 /// its mesh (BodyModel::Pose) and all of them rendered into each camera (OccupancyMap::Render).
-/// What FeedbackLoop::Update does after its fit, for callers that fit elsewhere (the fusion
-/// node's FitWorker, the feedback benchmark).
+/// What FusionPipeline::Fit does after its fit with feedback on; the feedback benchmark
+/// times it alone.
 
 #include <vector>
 

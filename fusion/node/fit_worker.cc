@@ -2,61 +2,59 @@
 
 #include <chrono>
 #include <exception>
-#include <memory>
 
 #include "common/metrics/latency.h"
-#include "fusion/fitting/total_fitter.h"
 #include "fusion/output/smpl_writer.h"
 
 namespace tcap {
 
-FitWorker::FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir,
-                     FitListener listener)
-    : out_dir_(std::move(out_dir)) {
-  // Build the fitter here so invalid options throw in the caller's thread.
-  auto fitter = std::make_shared<TotalFitter>(model, cameras, options);
-  thread_ = std::thread([this, fitter, listener = std::move(listener)] {
-    LatencyWindow latency(100000);
-    for (;;) {
-      Job job;
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return closing_ || !queue_.empty(); });
-        if (queue_.empty()) break;
-        job = std::move(queue_.front());
-        queue_.pop_front();
-      }
-      const auto t0 = std::chrono::steady_clock::now();
-      FitStats delta;
-      try {
-        const std::vector<FittedBody> fitted = fitter->Fit(job.skeletons, job.parts);
-        std::vector<FittedPerson> people;
-        for (const FittedBody& f : fitted) {
-          people.push_back({f.id, f.params, fitter->model().Pose(f.params, false).joints, {}});
-          delta.hand_views += f.hand_views;
-          delta.face_views += f.face_views;
-        }
-        WriteSmplFrame(out_dir_, static_cast<int>(job.frame), people);
-        if (listener) listener(job.frame, fitter->model(), job.skeletons, fitted);
-        delta.frames = 1;
-        delta.bodies = static_cast<int64_t>(fitted.size());
-      } catch (const std::exception& e) {
-        delta.failures = 1;
-        delta.last_error = e.what();
-      }
-      latency.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      const LatencySummary s = latency.Summary();
-      std::lock_guard lock(mutex_);
-      stats_.frames += delta.frames;
-      stats_.bodies += delta.bodies;
-      stats_.hand_views += delta.hand_views;
-      stats_.face_views += delta.face_views;
-      stats_.failures += delta.failures;
-      if (delta.failures) stats_.last_error = delta.last_error;
-      stats_.fit_p50_ms = s.p50;
-      stats_.fit_max_ms = s.max;
+void CountFit(const FittedFrame& fitted, FitStats* stats) {
+  stats->frames += 1;
+  stats->bodies += static_cast<int64_t>(fitted.bodies.size());
+  stats->hand_views += fitted.hand_views;
+  stats->face_views += fitted.face_views;
+}
+
+FitWorker::FitWorker(FusionPipeline& pipeline, std::string out_dir, FitListener listener)
+    : pipeline_(&pipeline), out_dir_(std::move(out_dir)), listener_(std::move(listener)) {
+  if (!pipeline.options().fit) throw std::invalid_argument("FitWorker: the pipeline was built without fit");
+  thread_ = std::thread([this] { Work(); });
+}
+
+void FitWorker::Work() {
+  LatencyWindow latency(100000);
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+      if (queue_.empty()) break;
+      job = std::move(queue_.front());
+      queue_.pop_front();
     }
-  });
+    const auto t0 = std::chrono::steady_clock::now();
+    FitStats delta;
+    try {
+      const FittedFrame fitted = pipeline_->Fit(job.frame, job.skeletons, job.parts);
+      WriteSmplFrame(out_dir_, static_cast<int>(job.frame), fitted.people);
+      if (listener_) listener_(fitted);
+      CountFit(fitted, &delta);
+    } catch (const std::exception& e) {
+      delta.failures = 1;
+      delta.last_error = e.what();
+    }
+    latency.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const LatencySummary s = latency.Summary();
+    std::lock_guard lock(mutex_);
+    stats_.frames += delta.frames;
+    stats_.bodies += delta.bodies;
+    stats_.hand_views += delta.hand_views;
+    stats_.face_views += delta.face_views;
+    stats_.failures += delta.failures;
+    if (delta.failures) stats_.last_error = delta.last_error;
+    stats_.fit_p50_ms = s.p50;
+    stats_.fit_max_ms = s.max;
+  }
 }
 
 FitWorker::~FitWorker() { Finish(); }

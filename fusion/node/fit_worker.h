@@ -1,8 +1,9 @@
 #pragma once
 /// @file The fusion node's body fitting off the network loop: frames (skeletons and the
 /// part observations received for them) are queued and fitted in order on one worker
-/// thread with TotalFitter, each result written as `<out>/smpl/NNNNNN.json`. The network
-/// loop never waits for a fit, so a slow fit delays the SMPL-X files, not the skeletons.
+/// thread by the rig's FusionPipeline, each result written as `<out>/smpl/NNNNNN.json`.
+/// The network loop never waits for a fit, so a slow fit delays the SMPL-X files, not the
+/// skeletons.
 
 #include <condition_variable>
 #include <cstdint>
@@ -13,12 +14,9 @@
 #include <thread>
 #include <vector>
 
-#include "common/body_model/body_model.h"
-#include "common/geometry/camera.h"
 #include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
-#include "fusion/fitting/fitting_options.h"
-#include "fusion/fitting/total_fitter.h"
+#include "fusion/pipeline/fusion_pipeline.h"
 
 namespace tcap {
 
@@ -33,22 +31,20 @@ struct FitStats {
   double fit_p50_ms = 0, fit_max_ms = 0;  ///< per frame, fit + write
 };
 
-/// Called on the worker thread after each frame's fit (once its SMPL-X file is written),
-/// with the frame id, the fitter's model, the skeletons the fit started from and the fitted
-/// bodies (one per skeleton, in the same order); the fusion node renders and publishes the
-/// frame's visibility masks from it and refines its tracks (feedback). What it throws
-/// counts as the frame's failure.
-using FitListener = std::function<void(int64_t frame, const BodyModel& model, const std::vector<Skeleton3D>& skeletons,
-                                       const std::vector<FittedBody>& fitted)>;
+/// Called on the worker thread after each frame's fit (once its SMPL-X file is written);
+/// the fusion node publishes the frame's visibility masks from it (feedback). What it
+/// throws counts as the frame's failure.
+using FitListener = std::function<void(const FittedFrame& fitted)>;
+
+/// Adds one fitted frame's counts to `stats` (frames, bodies, hand and face views).
+void CountFit(const FittedFrame& fitted, FitStats* stats);
 
 /// One worker thread fitting submitted frames in submission order.
 class FitWorker {
  public:
-  /// `model` must outlive the worker. Starts the thread.
-  /// @throws std::invalid_argument as TotalFitter does.
-  /// `listener` (may be empty) is called after every successful fit.
-  FitWorker(const BodyModel& model, std::vector<Camera> cameras, FittingOptions options, std::string out_dir,
-            FitListener listener = {});
+  /// `pipeline` (built with fit) must outlive the worker; only the worker calls its Fit.
+  /// `listener` (may be empty) is called after every successful fit. Starts the thread.
+  FitWorker(FusionPipeline& pipeline, std::string out_dir, FitListener listener = {});
   /// Finish()es.
   ~FitWorker();
   FitWorker(const FitWorker&) = delete;
@@ -67,7 +63,11 @@ class FitWorker {
     std::vector<Skeleton3D> skeletons;
     std::vector<PartObservation> parts;
   };
+  void Work();
+
+  FusionPipeline* pipeline_;
   std::string out_dir_;
+  FitListener listener_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Job> queue_;

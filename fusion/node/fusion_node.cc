@@ -2,30 +2,33 @@
 
 #include <algorithm>
 #include <atomic>
-#include <mutex>
 #include <chrono>
+#include <deque>
 #include <filesystem>
+#include <iostream>
 #include <map>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
+#include <fmt/format.h>
+
+#include "common/body_model/builtin_model.h"
 #include "common/dds/convert.h"
 #include "common/dds/error.h"
 #include "common/dds/topics.h"
-#include "common/body_model/builtin_model.h"
 #include "common/dds/waitset.h"
 #include "common/io/keypoints3d_io.h"
 #include "common/metrics/latency.h"
 #include "common/recording/recording_writer.h"
 #include "common/skeleton/layout.h"
-#include "fusion/association/four_d_associator.h"
-#include "fusion/feedback/extremity_refinement.h"
 #include "fusion/feedback/mask_exr.h"
 #include "fusion/feedback/mask_message.h"
-#include "fusion/feedback/render_occupancy.h"
 #include "fusion/node/fit_worker.h"
 #include "fusion/node/health_exporter.h"
+#include "fusion/pipeline/fusion_pipeline.h"
 
 namespace tcap {
 
@@ -41,6 +44,9 @@ void FusionNodeOptions::Validate() const {
   if (!dump_masks.empty() && !feedback) throw std::invalid_argument("FusionNodeOptions: dump_masks needs feedback");
   if (feedback) occupancy.Validate();
   if (!(final_parts_wait_ms >= 0)) throw std::invalid_argument("FusionNodeOptions: final_parts_wait_ms must be >= 0");
+  if (!(late_warning_fraction > 0 && late_warning_fraction <= 1))
+    throw std::invalid_argument("FusionNodeOptions: late_warning_fraction must be in (0, 1]");
+  if (!(late_window_s > 0)) throw std::invalid_argument("FusionNodeOptions: late_window_s must be > 0");
   association.Validate();
 }
 
@@ -48,318 +54,440 @@ FusionNode::FusionNode(FusionNodeOptions options, std::vector<Camera> cameras)
     : options_(std::move(options)), cameras_(std::move(cameras)) {
   if (cameras_.empty()) throw std::invalid_argument("FusionNode: the rig has no camera");
   options_.assembly.camera_count = static_cast<int>(cameras_.size());
+  options_.assembly.complete_frames = options_.recorded;
+  if (options_.recorded) options_.idle_timeout_s = std::max(options_.idle_timeout_s, options_.assembly.stall_ms / 1000);
   options_.Validate();
   options_.assembly.Validate();
 }
 
-FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
-  using Clock = std::chrono::steady_clock;
-  FusionRunSummary summary;
-  dds::Participant participant(options_.dds);
-  dds::Topic<tcap_BodyDetections> detections_topic(participant);
-  dds::Topic<tcap_Skeletons> skeletons_topic(participant);
-  dds::Topic<tcap_NodeHealth> health_topic(participant);
-  dds::Reader<tcap_BodyDetections> detections_reader(participant, detections_topic);
-  dds::Writer<tcap_Skeletons> skeletons_writer(participant, skeletons_topic);
-  dds::Writer<tcap_NodeHealth> health_writer(participant, health_topic);
-  dds::Topic<tcap_PartObservations> parts_topic(participant);
-  dds::Reader<tcap_PartObservations> parts_reader(participant, parts_topic);
-  dds::ReadCondition data(detections_reader);
-  dds::WaitSet waitset(participant);
-  waitset.Attach(data, 1);
-  // The health reader is not on the waitset: the loop wakes at least every 100 ms anyway,
-  // soon enough for 1 Hz reports, and detections keep the wake-ups they had.
-  std::optional<HealthExporter> exporter;
-  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
-  if (!options_.metrics_address.empty()) {
-    exporter.emplace(options_.metrics_address);
-    health_reader.emplace(participant, health_topic);
-  }
+namespace {
 
-  const SkeletonLayout& layout = *FindLayout(options_.layout);
-  FrameAssembler assembler(options_.assembly, layout);
-  FourDAssociator associator(cameras_, layout, options_.association);
-  std::filesystem::path folder;
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// The node's DDS endpoints.
+struct FusionEndpoints {
+  explicit FusionEndpoints(const FusionNodeOptions& options)
+      : participant(options.dds),
+        detections_topic(participant),
+        skeletons_topic(participant),
+        health_topic(participant),
+        parts_topic(participant),
+        detections_reader(participant, detections_topic),
+        skeletons_writer(participant, skeletons_topic),
+        health_writer(participant, health_topic),
+        parts_reader(participant, parts_topic),
+        data(detections_reader),
+        waitset(participant) {
+    waitset.Attach(data, 1);
+    // The health reader is not on the waitset: the loop wakes at least every 100 ms anyway,
+    // soon enough for 1 Hz reports, and detections keep the wake-ups they had.
+    if (!options.metrics_address.empty()) health_reader.emplace(participant, health_topic);
+    if (options.feedback) {
+      masks_topic.emplace(participant);
+      masks_writer.emplace(participant, *masks_topic);
+    }
+  }
+  dds::Participant participant;
+  dds::Topic<tcap_BodyDetections> detections_topic;
+  dds::Topic<tcap_Skeletons> skeletons_topic;
+  dds::Topic<tcap_NodeHealth> health_topic;
+  dds::Topic<tcap_PartObservations> parts_topic;
+  dds::Reader<tcap_BodyDetections> detections_reader;
+  dds::Writer<tcap_Skeletons> skeletons_writer;
+  dds::Writer<tcap_NodeHealth> health_writer;
+  dds::Reader<tcap_PartObservations> parts_reader;
+  dds::ReadCondition data;
+  dds::WaitSet waitset;
+  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
+  std::optional<dds::Topic<tcap_VisibilityMask>> masks_topic;
+  std::optional<dds::Writer<tcap_VisibilityMask>> masks_writer;
+};
+
+FusionPipelineOptions PipelineOptions(const FusionNodeOptions& options) {
+  FusionPipelineOptions p;
+  p.layout = options.layout;
+  p.association = options.association;
+  p.fit = options.fit;
+  p.fitting = options.fitting;
+  p.fitting.threads = 1;  // the network loop keeps a core
+  p.feedback = options.feedback;
+  p.occupancy = options.occupancy;
+  return p;
+}
+
+/// A processed frame waiting to be fitted (see FusionNodeOptions::fit and ::recorded).
+struct PendingFit {
+  int64_t frame = 0;
+  std::vector<Skeleton3D> people;
+  std::vector<bool> present;  ///< cameras that delivered the frame
+  Clock::time_point processed;
+};
+
+/// One run of the node: the loop's state and its steps.
+class FusionLoop {
+ public:
+  FusionLoop(const FusionNodeOptions& options, const std::vector<Camera>& cameras);
+  FusionRunSummary Run(const std::atomic<bool>& stop);
+
+ private:
+  bool Finished() const;
+  void TakeDetections();
+  void AcceptDetections(dds::DetectionsMessage message);
+  void TakeParts();
+  void Process(std::vector<AssembledFrame> frames);
+  void PublishSkeletons(const AssembledFrame& frame, const std::vector<Skeleton3D>& people);
+  bool FitReady(const PendingFit& pending, bool draining) const;
+  void SubmitReadyFits(bool draining);
+  void PublishMasks(const FittedFrame& fitted);
+  void WarnWhenLate(Clock::time_point now);
+  void ReportHealth();
+  void ExportHealth();
+  void WaitForLastParts(const std::atomic<bool>& stop);
+  void Finish();
+
+  const FusionNodeOptions& options_;
+  const std::vector<Camera>& cameras_;
+  const SkeletonLayout& layout_;
+  FusionEndpoints dds_;
+  std::optional<HealthExporter> exporter_;
+  FrameAssembler assembler_;
+  FusionPipeline pipeline_;
+  std::filesystem::path keypoints_folder_;
+  RecordingWriter recorder_;
+  FusionRunSummary summary_;
+  LatencyWindow end_to_end_{100000}, processing_{100000};
+  std::map<int64_t, int64_t> capture_ns_of_frame_;  ///< earliest capture time per waiting frame
+  /// Part observations by frame until the frame is fitted, and the cameras that sent them.
+  std::map<int64_t, std::vector<PartObservation>> parts_of_frame_;
+  std::map<int64_t, std::set<int>> part_cameras_of_frame_;
+  std::deque<PendingFit> fits_;
+  int64_t last_fitted_ = -1;
+  // Feedback: the fit worker renders, encodes and writes the masks of each fitted frame
+  // (Cyclone's writers are thread-safe); the counters are read once the worker finished.
+  std::atomic<int64_t> masks_published_{0}, masks_dumped_{0};
+  std::mutex mask_latency_mutex_;
+  LatencyWindow mask_latency_{100000};
+  std::optional<FitWorker> fitter_;  // last: joined before what its listener uses goes
+  const Clock::time_point start_ = Clock::now();
+  Clock::time_point last_sample_ = start_, next_health_ = start_ + std::chrono::seconds(1);
+  bool any_sample_ = false;
+  /// Live mode lateness over the current warning window.
+  Clock::time_point late_window_start_ = start_;
+  int64_t window_missing_ = 0, window_expected_ = 0;
+};
+
+FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camera>& cameras)
+    : options_(options),
+      cameras_(cameras),
+      layout_(*FindLayout(options.layout)),
+      dds_(options),
+      assembler_(options.assembly, layout_),
+      pipeline_(BuiltinBodyModel(), cameras, PipelineOptions(options)) {
+  if (!options_.metrics_address.empty()) exporter_.emplace(options_.metrics_address);
   if (!options_.out.empty()) {
-    folder = std::filesystem::path(options_.out) / "keypoints3d";
-    std::filesystem::create_directories(folder);
+    keypoints_folder_ = std::filesystem::path(options_.out) / "keypoints3d";
+    std::filesystem::create_directories(keypoints_folder_);
   }
   // Process crash safety without a disk flush per sample: each record still reaches the OS
   // at once; a power cut may lose the last records, and the reader recovers the rest.
-  RecordingWriter recorder;
-  if (!options_.record.empty()) recorder.Open(options_.record, cameras_, layout, RecordingWriterOptions{false});
-  LatencyWindow end_to_end(100000), processing(100000);
-  // Part observations by frame, until the frame is handed to the fitter; the frame waiting
-  // for its parts (see FusionNodeOptions::fit) and the last frame handed over.
-  std::map<int64_t, std::vector<PartObservation>> parts_of_frame;
-  std::optional<std::pair<int64_t, std::vector<Skeleton3D>>> fit_pending;
-  int64_t last_fitted = -1;
-  // Feedback: the fit worker renders, encodes and writes the masks of each fitted frame
-  // (Cyclone's writers are thread-safe); the counters are read once the worker finished.
-  std::optional<dds::Topic<tcap_VisibilityMask>> masks_topic;
-  std::optional<dds::Writer<tcap_VisibilityMask>> masks_writer;
-  std::atomic<int64_t> masks_published{0}, masks_dumped{0};
-  std::mutex mask_latency_mutex;
-  LatencyWindow mask_latency(100000);
-  FitListener publish_masks;
-  // Feedback into the tracks: per fitted person the skeleton the fit started from and the
-  // fitted extremities, waiting for the network thread (CarryRefinement).
-  struct PendingRefinement {
-    Skeleton3D at_fit;
-    Eigen::Matrix3Xd fitted;
-    std::vector<bool> refine;
-  };
-  std::mutex refine_mutex;
-  std::vector<PendingRefinement> pending_refinements;
-  if (options_.feedback) {
-    masks_topic.emplace(participant);
-    masks_writer.emplace(participant, *masks_topic);
-    if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
-    publish_masks = [&](int64_t frame, const BodyModel& model, const std::vector<Skeleton3D>& skeletons,
-                        const std::vector<FittedBody>& fitted) {
-      {
-        std::lock_guard lock(refine_mutex);
-        for (size_t i = 0; i < fitted.size() && i < skeletons.size(); ++i) {
-          auto [joints, refine] = RefinedExtremities(model, fitted[i]);
-          pending_refinements.push_back({skeletons[i], std::move(joints), std::move(refine)});
-        }
-      }
-      const auto t0 = Clock::now();
-      const std::vector<OccupancyMap> maps = RenderOccupancy(model, cameras_, fitted, options_.occupancy);
-      for (size_t c = 0; c < maps.size(); ++c) {
-        dds::Header header;
-        header.camera_id = static_cast<int>(c);
-        header.frame_id = static_cast<uint64_t>(frame);
-        header.node_id = options_.node_id;
-        header.capture_time_ns = dds::WallClockNs();
-        auto wire = dds::ToWire(MaskFromOccupancy(maps[c], cameras_[c], header));
-        if (masks_writer->WriteStamped(*wire)) ++masks_published;
-        if (!options_.dump_masks.empty()) {
-          WriteMaskExr(MaskExrPath(options_.dump_masks, frame, static_cast<int>(c)), maps[c]);
-          ++masks_dumped;
-        }
-      }
-      std::lock_guard lock(mask_latency_mutex);
-      mask_latency.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    };
-  }
-  std::optional<FitWorker> fitter;  // after what its listener uses: joined before those go
+  if (!options_.record.empty()) recorder_.Open(options_.record, cameras_, layout_, RecordingWriterOptions{false});
+  if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
   if (options_.fit) {
-    FittingOptions fitting = options_.fitting;
-    fitting.threads = 1;
-    fitter.emplace(BuiltinBodyModel(), cameras_, fitting, options_.out, publish_masks);
+    FitListener listener;
+    if (options_.feedback) listener = [this](const FittedFrame& fitted) { PublishMasks(fitted); };
+    fitter_.emplace(pipeline_, options_.out, std::move(listener));
   }
-  auto submit_pending_fit = [&] {
-    if (!fit_pending) return;
-    const int64_t frame = fit_pending->first;
-    std::vector<PartObservation> parts;
-    if (const auto it = parts_of_frame.find(frame); it != parts_of_frame.end()) parts = std::move(it->second);
-    parts_of_frame.erase(parts_of_frame.begin(), parts_of_frame.upper_bound(frame));
-    fitter->Submit(frame, std::move(fit_pending->second), std::move(parts));
-    last_fitted = frame;
-    fit_pending.reset();
-  };
-  auto take_parts = [&] {
-    parts_reader.Take([&](const tcap_PartObservations& sample, const dds_sample_info_t&) {
-      try {
-        dds::PartObservationsMessage message = dds::FromWire(sample);
-        const int camera = message.header.camera_id;
-        const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
-        if (camera < 0 || camera >= static_cast<int>(cameras_.size())) {
-          ++summary.parts_malformed;
-          return;
-        }
-        ++summary.part_samples;
-        summary.parts_received += static_cast<int64_t>(message.parts.size());
-        if (recorder.is_open())
-          recorder.AppendPartObservations(camera, frame_id, message.header.capture_time_ns, message.header.send_time_ns,
-                                          message.parts);
-        if (!fitter) return;
-        if (frame_id <= last_fitted) {
-          summary.parts_after_fit += static_cast<int64_t>(message.parts.size());
-          return;
-        }
-        auto& parts = parts_of_frame[frame_id];
-        parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()),
-                     std::make_move_iterator(message.parts.end()));
-      } catch (const dds::MalformedSample&) {
-        ++summary.parts_malformed;
-      }
-    });
-  };
-  std::map<int64_t, int64_t> capture_ns_of_frame;  ///< earliest capture time per waiting frame
-  const auto start = Clock::now();
-  auto last_sample = start;
-  bool any_sample = false;
-  auto next_health = start + std::chrono::seconds(1);
+}
 
-  auto report_health = [&] {
-    dds::HealthReport report;
-    report.node_id = options_.node_id;
-    report.role = "fusion";
-    report.last_frame_id = static_cast<uint64_t>(std::max<int64_t>(0, assembler.last_assembled()));
-    report.frames = static_cast<uint64_t>(summary.frames);
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    report.fps = elapsed > 0 ? summary.frames / elapsed : 0;
-    for (const auto& [name, window] : {std::pair{"processing", &processing}, std::pair{"end_to_end", &end_to_end}}) {
-      const LatencySummary s = window->Summary();
-      report.stages.push_back({name, s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
-    }
-    report.queue_depths.push_back({"pending_frames", static_cast<uint64_t>(assembler.pending_frames())});
-    for (size_t c = 0; c < cameras_.size(); ++c) {
-      const CameraDelivery& d = assembler.delivery()[c];
-      report.late += static_cast<uint64_t>(d.late);
-      report.counters.push_back({"missing_" + cameras_[c].name(), static_cast<uint64_t>(d.missing)});
-    }
-    report.dropped = static_cast<uint64_t>(summary.malformed);
-    report.counters.push_back({"parts_received", static_cast<uint64_t>(summary.parts_received)});
-    report.counters.push_back({"parts_malformed", static_cast<uint64_t>(summary.parts_malformed)});
-    if (fitter) report.queue_depths.push_back({"fit_backlog", static_cast<uint64_t>(fitter->backlog())});
-    auto wire = dds::ToWire(report);
-    health_writer.WriteStamped(*wire);
-  };
+bool FusionLoop::Finished() const {
+  if (options_.expected_frames >= 0 && assembler_.last_assembled() >= options_.expected_frames - 1) return true;
+  const auto now = Clock::now();
+  const auto idle = std::chrono::duration<double>(options_.idle_timeout_s);
+  if (any_sample_) return now - last_sample_ > idle;
+  return now - start_ > idle * 6;
+}
 
-  // Every node's report, this node's own included (DDS delivers it locally too).
-  auto export_health = [&] {
-    health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
-      exporter->Update(dds::FromWire(sample), Clock::now());
-    });
-    exporter->ExpireStale(Clock::now());
-  };
-
-  auto process = [&](std::vector<AssembledFrame> frames) {
-    for (AssembledFrame& frame : frames) {
-      const auto t0 = Clock::now();
-      dds::SkeletonsMessage message;
-      message.layout = layout.name;
-      message.persons = associator.Process(frame.views);
-      if (options_.feedback) {
-        // The latest fits' wrists and heads, carried to this frame, refine the tracks.
-        std::vector<PendingRefinement> refinements;
-        {
-          std::lock_guard lock(refine_mutex);
-          refinements.swap(pending_refinements);
-        }
-        for (const PendingRefinement& r : refinements) {
-          for (const Skeleton3D& latest : message.persons) {
-            if (latest.id != r.at_fit.id) continue;
-            const auto [targets, refine] = CarryRefinement(r.fitted, r.refine, r.at_fit, latest);
-            summary.joints_refined += associator.RefineJoints(latest.id, targets, refine);
-          }
-        }
-      }
-      processing.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-      if (!folder.empty())
-        WriteKeypoints3D((folder / Keypoints3DFileName(static_cast<int>(frame.frame_id))).string(), message.persons);
-      message.header.frame_id = static_cast<uint64_t>(frame.frame_id);
-      message.header.node_id = options_.node_id;
-      if (const auto it = capture_ns_of_frame.find(frame.frame_id); it != capture_ns_of_frame.end()) {
-        message.header.capture_time_ns = it->second;
-        capture_ns_of_frame.erase(it);
-      }
-      auto wire = dds::ToWire(message);
-      skeletons_writer.WriteStamped(*wire);
-      if (recorder.is_open())
-        recorder.Append(frame.frame_id, message.header.capture_time_ns, wire->header.send_time_ns, message.persons);
-      // Capture (edge clock) to publish (this clock): across hosts this needs synchronised clocks.
-      if (message.header.capture_time_ns > 0)
-        end_to_end.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
-      ++summary.frames;
-      summary.complete_frames += frame.complete;
-      if (fitter) {
-        // Frame t - 1's parts have had a frame period to arrive: fit it, keep frame t waiting.
-        submit_pending_fit();
-        fit_pending.emplace(frame.frame_id, message.persons);
-      }
-    }
-  };
-
-  while (!stop) {
-    if (options_.expected_frames >= 0 && assembler.last_assembled() >= options_.expected_frames - 1) break;
-    const auto now = Clock::now();
-    if (any_sample && now - last_sample > std::chrono::duration<double>(options_.idle_timeout_s)) break;
-    if (!any_sample && now - start > std::chrono::duration<double>(options_.idle_timeout_s * 6)) break;
+FusionRunSummary FusionLoop::Run(const std::atomic<bool>& stop) {
+  while (!stop && !Finished()) {
     auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(100));
-    if (const auto deadline = assembler.NextDeadline())
-      wait = std::max(std::chrono::nanoseconds(0), std::min(wait, std::chrono::nanoseconds(*deadline - now)));
-    waitset.Wait(wait);
-    detections_reader.Take([&](const tcap_BodyDetections& sample, const dds_sample_info_t&) {
-      try {
-        dds::DetectionsMessage message = dds::FromWire(sample);
-        // An edge of another backend (or a mis-set rig): its joints are not this layout's.
-        if (FindLayout(message.layout) != &layout) throw dds::MalformedSample("detections in layout " + message.layout);
-        const int64_t capture_ns = message.header.capture_time_ns;
-        const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
-        const int camera = message.header.camera_id;
-        if (!message.view.tau_person_ids.empty()) ++summary.views_with_tau;
-        if (recorder.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
-            frame_id > assembler.last_assembled())
-          recorder.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
-        const SampleVerdict verdict = assembler.Add(camera, frame_id, std::move(message.view), Clock::now());
-        if (verdict == SampleVerdict::kBadCamera) ++summary.malformed;  // no camera to count it against
-        if (verdict == SampleVerdict::kAccepted) {
-          auto [it, inserted] = capture_ns_of_frame.emplace(frame_id, capture_ns);
-          if (!inserted) it->second = std::min(it->second, capture_ns);
-        }
-      } catch (const dds::MalformedSample&) {
-        ++summary.malformed;
-      }
-      any_sample = true;
-      last_sample = Clock::now();
-    });
-    take_parts();
-    summary.max_pending_frames = std::max(summary.max_pending_frames, assembler.pending_frames());
-    process(assembler.Poll(Clock::now()));
-    if (exporter) export_health();
-    if (Clock::now() >= next_health) {
-      report_health();
-      next_health += std::chrono::seconds(1);
+    if (const auto deadline = assembler_.NextDeadline())
+      wait = std::max(std::chrono::nanoseconds(0), std::min(wait, std::chrono::nanoseconds(*deadline - Clock::now())));
+    dds_.waitset.Wait(wait);
+    TakeDetections();
+    TakeParts();
+    summary_.max_pending_frames = std::max(summary_.max_pending_frames, assembler_.pending_frames());
+    Process(assembler_.Poll(Clock::now()));
+    SubmitReadyFits(false);
+    WarnWhenLate(Clock::now());
+    if (exporter_) ExportHealth();
+    if (Clock::now() >= next_health_) {
+      ReportHealth();
+      next_health_ += std::chrono::seconds(1);
     }
   }
-  process(assembler.Flush());
-  take_parts();
-  if (fit_pending) {
-    // The last frame's parts come one round trip after its skeletons (synchronous mode).
+  Process(assembler_.Flush());
+  WaitForLastParts(stop);
+  Finish();
+  return summary_;
+}
+
+void FusionLoop::TakeDetections() {
+  dds_.detections_reader.Take([&](const tcap_BodyDetections& sample, const dds_sample_info_t&) {
+    try {
+      AcceptDetections(dds::FromWire(sample));
+    } catch (const dds::MalformedSample&) {
+      ++summary_.malformed;
+    }
+    any_sample_ = true;
+    last_sample_ = Clock::now();
+  });
+}
+
+void FusionLoop::AcceptDetections(dds::DetectionsMessage message) {
+  // An edge of another backend (or a mis-set rig): its joints are not this layout's.
+  if (FindLayout(message.layout) != &layout_) throw dds::MalformedSample("detections in layout " + message.layout);
+  const int64_t capture_ns = message.header.capture_time_ns;
+  const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
+  const int camera = message.header.camera_id;
+  if (!message.view.tau_person_ids.empty()) ++summary_.views_with_tau;
+  if (recorder_.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
+      frame_id > assembler_.last_assembled())
+    recorder_.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
+  const SampleVerdict verdict = assembler_.Add(camera, frame_id, std::move(message.view), Clock::now());
+  if (verdict == SampleVerdict::kBadCamera) ++summary_.malformed;  // no camera to count it against
+  if (verdict == SampleVerdict::kAccepted) {
+    auto [it, inserted] = capture_ns_of_frame_.emplace(frame_id, capture_ns);
+    if (!inserted) it->second = std::min(it->second, capture_ns);
+  }
+}
+
+void FusionLoop::TakeParts() {
+  dds_.parts_reader.Take([&](const tcap_PartObservations& sample, const dds_sample_info_t&) {
+    try {
+      dds::PartObservationsMessage message = dds::FromWire(sample);
+      const int camera = message.header.camera_id;
+      const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
+      if (camera < 0 || camera >= static_cast<int>(cameras_.size())) {
+        ++summary_.parts_malformed;
+        return;
+      }
+      ++summary_.part_samples;
+      summary_.parts_received += static_cast<int64_t>(message.parts.size());
+      if (recorder_.is_open())
+        recorder_.AppendPartObservations(camera, frame_id, message.header.capture_time_ns,
+                                         message.header.send_time_ns, message.parts);
+      if (!fitter_) return;
+      if (frame_id <= last_fitted_) {
+        summary_.parts_after_fit += static_cast<int64_t>(message.parts.size());
+        return;
+      }
+      part_cameras_of_frame_[frame_id].insert(camera);
+      auto& parts = parts_of_frame_[frame_id];
+      parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()),
+                   std::make_move_iterator(message.parts.end()));
+    } catch (const dds::MalformedSample&) {
+      ++summary_.parts_malformed;
+    }
+  });
+}
+
+void FusionLoop::Process(std::vector<AssembledFrame> frames) {
+  for (AssembledFrame& frame : frames) {
+    const auto t0 = Clock::now();
+    std::vector<Skeleton3D> people = pipeline_.Associate(frame.views);
+    processing_.Add(MsSince(t0));
+    PublishSkeletons(frame, people);
+    ++summary_.frames;
+    summary_.complete_frames += frame.complete;
+    summary_.frames_with_people += !people.empty();
+    const int64_t missing = std::count(frame.present.begin(), frame.present.end(), false);
+    summary_.views_missing += missing;
+    summary_.views_expected += static_cast<int64_t>(frame.present.size());
+    window_missing_ += missing;
+    window_expected_ += static_cast<int64_t>(frame.present.size());
+    if (fitter_) fits_.push_back({frame.frame_id, std::move(people), frame.present, Clock::now()});
+  }
+}
+
+void FusionLoop::PublishSkeletons(const AssembledFrame& frame, const std::vector<Skeleton3D>& people) {
+  if (!keypoints_folder_.empty())
+    WriteKeypoints3D((keypoints_folder_ / Keypoints3DFileName(static_cast<int>(frame.frame_id))).string(), people);
+  dds::SkeletonsMessage message;
+  message.layout = layout_.name;
+  message.persons = people;
+  message.header.frame_id = static_cast<uint64_t>(frame.frame_id);
+  message.header.node_id = options_.node_id;
+  if (const auto it = capture_ns_of_frame_.find(frame.frame_id); it != capture_ns_of_frame_.end()) {
+    message.header.capture_time_ns = it->second;
+    capture_ns_of_frame_.erase(it);
+  }
+  auto wire = dds::ToWire(message);
+  dds_.skeletons_writer.WriteStamped(*wire);
+  if (recorder_.is_open())
+    recorder_.Append(frame.frame_id, message.header.capture_time_ns, wire->header.send_time_ns, message.persons);
+  // Capture (edge clock) to publish (this clock): across hosts this needs synchronised clocks.
+  if (message.header.capture_time_ns > 0)
+    end_to_end_.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
+}
+
+bool FusionLoop::FitReady(const PendingFit& pending, bool draining) const {
+  if (!options_.recorded) {
+    // Live: frame t - 1's parts have had a frame period to arrive once frame t is processed.
+    return draining || fits_.size() > 1;
+  }
+  if (!options_.expect_parts || draining) return true;
+  const auto stalled = std::chrono::duration<double, std::milli>(options_.assembly.stall_ms);
+  if (Clock::now() - pending.processed > stalled) return true;  // an edge died before its parts
+  const auto it = part_cameras_of_frame_.find(pending.frame);
+  for (size_t c = 0; c < pending.present.size(); ++c)
+    if (pending.present[c] && (it == part_cameras_of_frame_.end() || !it->second.count(static_cast<int>(c))))
+      return false;
+  return true;
+}
+
+void FusionLoop::SubmitReadyFits(bool draining) {
+  while (!fits_.empty() && FitReady(fits_.front(), draining)) {
+    PendingFit pending = std::move(fits_.front());
+    fits_.pop_front();
+    std::vector<PartObservation> parts;
+    if (const auto it = parts_of_frame_.find(pending.frame); it != parts_of_frame_.end()) parts = std::move(it->second);
+    // In camera order whatever order they arrived in, so the fit does not depend on timing.
+    std::stable_sort(parts.begin(), parts.end(), [](const PartObservation& a, const PartObservation& b) {
+      return a.view < b.view;
+    });
+    parts_of_frame_.erase(parts_of_frame_.begin(), parts_of_frame_.upper_bound(pending.frame));
+    part_cameras_of_frame_.erase(part_cameras_of_frame_.begin(), part_cameras_of_frame_.upper_bound(pending.frame));
+    fitter_->Submit(pending.frame, std::move(pending.people), std::move(parts));
+    last_fitted_ = pending.frame;
+  }
+}
+
+void FusionLoop::PublishMasks(const FittedFrame& fitted) {
+  const auto t0 = Clock::now();
+  for (size_t c = 0; c < fitted.maps.size(); ++c) {
+    dds::Header header;
+    header.camera_id = static_cast<int>(c);
+    header.frame_id = static_cast<uint64_t>(fitted.frame);
+    header.node_id = options_.node_id;
+    header.capture_time_ns = dds::WallClockNs();
+    auto wire = dds::ToWire(MaskFromOccupancy(fitted.maps[c], cameras_[c], header));
+    if (dds_.masks_writer->WriteStamped(*wire)) ++masks_published_;
+    if (!options_.dump_masks.empty()) {
+      WriteMaskExr(MaskExrPath(options_.dump_masks, fitted.frame, static_cast<int>(c)), fitted.maps[c]);
+      ++masks_dumped_;
+    }
+  }
+  std::lock_guard lock(mask_latency_mutex_);
+  mask_latency_.Add(MsSince(t0));
+}
+
+void FusionLoop::WarnWhenLate(Clock::time_point now) {
+  if (options_.recorded) return;  // nothing is late there: views missing are dead edges
+  if (now - late_window_start_ < std::chrono::duration<double>(options_.late_window_s)) return;
+  if (window_expected_ > 0 && window_missing_ > options_.late_warning_fraction * window_expected_) {
+    ++summary_.late_warnings;
+    std::cerr << fmt::format(
+        "tcap-fusion: warning: {} of the last {} views ({:.0f} %) missed the {:.0f} ms deadline: the edges are slower "
+        "than the frame rate. For video files or image folders run recorded (tcap process, or the cluster's video "
+        "sources), or raise --deadline-ms\n",
+        window_missing_, window_expected_, 100.0 * window_missing_ / window_expected_, options_.assembly.deadline_ms);
+  }
+  late_window_start_ = now;
+  window_missing_ = window_expected_ = 0;
+}
+
+void FusionLoop::ReportHealth() {
+  dds::HealthReport report;
+  report.node_id = options_.node_id;
+  report.role = "fusion";
+  report.last_frame_id = static_cast<uint64_t>(std::max<int64_t>(0, assembler_.last_assembled()));
+  report.frames = static_cast<uint64_t>(summary_.frames);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+  report.fps = elapsed > 0 ? summary_.frames / elapsed : 0;
+  for (const auto& [name, window] : {std::pair{"processing", &processing_}, std::pair{"end_to_end", &end_to_end_}}) {
+    const LatencySummary s = window->Summary();
+    report.stages.push_back({name, s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
+  }
+  report.queue_depths.push_back({"pending_frames", static_cast<uint64_t>(assembler_.pending_frames())});
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    const CameraDelivery& d = assembler_.delivery()[c];
+    report.late += static_cast<uint64_t>(d.late);
+    report.counters.push_back({"missing_" + cameras_[c].name(), static_cast<uint64_t>(d.missing)});
+  }
+  report.dropped = static_cast<uint64_t>(summary_.malformed);
+  report.counters.push_back({"parts_received", static_cast<uint64_t>(summary_.parts_received)});
+  report.counters.push_back({"parts_malformed", static_cast<uint64_t>(summary_.parts_malformed)});
+  if (fitter_) report.queue_depths.push_back({"fit_backlog", static_cast<uint64_t>(fitter_->backlog())});
+  auto wire = dds::ToWire(report);
+  dds_.health_writer.WriteStamped(*wire);
+}
+
+// Every node's report, this node's own included (DDS delivers it locally too).
+void FusionLoop::ExportHealth() {
+  dds_.health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
+    exporter_->Update(dds::FromWire(sample), Clock::now());
+  });
+  exporter_->ExpireStale(Clock::now());
+}
+
+void FusionLoop::WaitForLastParts(const std::atomic<bool>& stop) {
+  TakeParts();
+  SubmitReadyFits(false);
+  if (!fits_.empty()) {
+    // The last frames' parts come one round trip after their skeletons (synchronous mode).
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double, std::milli>(options_.final_parts_wait_ms));
-    while (Clock::now() < until && !stop) {
+    while (Clock::now() < until && !stop && !fits_.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      take_parts();
+      TakeParts();
+      SubmitReadyFits(false);
     }
-    submit_pending_fit();
   }
-  report_health();
-  skeletons_writer.WaitForAcks(std::chrono::milliseconds(2000));
-  take_parts();  // parts still arriving are recorded (and counted as after the fit)
-  if (fitter) {
-    const FitStats f = fitter->Finish();
-    summary.smpl_frames = f.frames;
-    summary.fitted_bodies = f.bodies;
-    summary.fit_hand_views = f.hand_views;
-    summary.fit_face_views = f.face_views;
-    summary.fit_failures = f.failures;
-    summary.fit_p50_ms = f.fit_p50_ms;
-    summary.fit_max_ms = f.fit_max_ms;
-    summary.masks_published = masks_published;
-    summary.masks_dumped = masks_dumped;
-    const LatencySummary m = mask_latency.Summary();
-    summary.mask_p50_ms = m.p50;
-    summary.mask_max_ms = m.max;
+  if (fitter_) SubmitReadyFits(true);
+}
+
+void FusionLoop::Finish() {
+  ReportHealth();
+  dds_.skeletons_writer.WaitForAcks(std::chrono::milliseconds(2000));
+  TakeParts();  // parts still arriving are recorded (and counted as after the fit)
+  if (fitter_) {
+    const FitStats f = fitter_->Finish();
+    summary_.smpl_frames = f.frames;
+    summary_.fitted_bodies = f.bodies;
+    summary_.fit_hand_views = f.hand_views;
+    summary_.fit_face_views = f.face_views;
+    summary_.fit_failures = f.failures;
+    summary_.fit_p50_ms = f.fit_p50_ms;
+    summary_.fit_max_ms = f.fit_max_ms;
+    summary_.masks_published = masks_published_;
+    summary_.masks_dumped = masks_dumped_;
+    const LatencySummary m = mask_latency_.Summary();
+    summary_.mask_p50_ms = m.p50;
+    summary_.mask_max_ms = m.max;
     // The last frame's masks go to edges that may still be running (or gone: best effort).
-    if (masks_writer) masks_writer->WaitForAcks(std::chrono::milliseconds(200));
+    if (dds_.masks_writer) dds_.masks_writer->WaitForAcks(std::chrono::milliseconds(200));
   }
-  recorder.Close();
-  summary.cameras = assembler.delivery();
-  const LatencySummary p = processing.Summary();
-  summary.processing_p50_ms = p.p50;
-  summary.processing_p99_ms = p.p99;
-  summary.processing_max_ms = p.max;
-  const LatencySummary e = end_to_end.Summary();
-  summary.end_to_end_p50_ms = e.p50;
-  summary.end_to_end_p90_ms = e.p90;
-  summary.end_to_end_p99_ms = e.p99;
-  summary.end_to_end_max_ms = e.max;
-  return summary;
+  summary_.joints_refined = pipeline_.joints_refined();
+  recorder_.Close();
+  summary_.cameras = assembler_.delivery();
+  const LatencySummary p = processing_.Summary();
+  summary_.processing_p50_ms = p.p50;
+  summary_.processing_p99_ms = p.p99;
+  summary_.processing_max_ms = p.max;
+  const LatencySummary e = end_to_end_.Summary();
+  summary_.end_to_end_p50_ms = e.p50;
+  summary_.end_to_end_p90_ms = e.p90;
+  summary_.end_to_end_p99_ms = e.p99;
+  summary_.end_to_end_max_ms = e.max;
+}
+
+}  // namespace
+
+FusionRunSummary FusionNode::Run(const std::atomic<bool>& stop) {
+  FusionLoop loop(options_, cameras_);
+  return loop.Run(stop);
 }
 
 }  // namespace tcap

@@ -58,8 +58,22 @@ struct FusionNodeOptions {
   /// Stop once frame id expected_frames - 1 (the rig's last) was assembled (-1: run until
   /// idle or stopped). A restarted fusion node thus ends where the rig does.
   int64_t expected_frames = -1;
-  /// Stop when no detection arrived for this long after the first one (s).
+  /// Stop when no detection arrived for this long after the first one (s); with
+  /// `recorded`, at least assembly.stall_ms.
   double idle_timeout_s = 5.0;
+  /// Recorded sources (video files, image folders) under flow control: every frame is
+  /// taken whole from every live edge however slow detection is (assembly.complete_frames),
+  /// and the edges advance on this node's acknowledgements (EdgeNodeOptions::paced). The
+  /// fit of frame t then waits for the part samples of every camera that delivered frame t
+  /// (with expect_parts), instead of running one frame behind, so that the results do not
+  /// depend on timing: the same as `tcap process` on the same input.
+  bool recorded = false;
+  /// recorded and fit: the edges bootstrap parts and send one part sample per frame.
+  bool expect_parts = false;
+  /// Live mode: a log line when more than this fraction of the views of the last
+  /// `late_window_s` seconds missed the deadline (the edges are slower than the frame rate).
+  double late_warning_fraction = 0.5;
+  double late_window_s = 5.0;
   FrameAssemblerOptions assembly;  ///< camera_count is set from the rig
   AssociationOptions association;
   dds::ParticipantOptions dds;
@@ -71,6 +85,12 @@ struct FusionNodeOptions {
 struct FusionRunSummary {
   int64_t frames = 0;            ///< frames assembled and processed
   int64_t complete_frames = 0;   ///< of those, with every expected camera
+  int64_t frames_with_people = 0;  ///< of those, with at least one person
+  /// Views of processed frames that missed them (CameraDelivery::missing, summed), and the
+  /// views expected (frames x cameras): a high ratio means detection is slower than the
+  /// frame rate; such a run says so in its log and summary.
+  int64_t views_missing = 0, views_expected = 0;
+  int64_t late_warnings = 0;     ///< log lines saying most views were late
   int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data, unknown camera)
   std::vector<CameraDelivery> cameras;
   /// Capture time to skeletons published.
@@ -103,7 +123,9 @@ struct FusionRunSummary {
 
 /// Runs the fusion loop until `expected_frames` frames are done, the edges fall silent for
 /// idle_timeout_s, or `stop` becomes true; every frame goes out, in order, within its
-/// deadline, with whatever views arrived. Publishes a health report every second.
+/// deadline (live) or once every live edge delivered it (recorded), with whatever views
+/// arrived. Frames go through the rig's FusionPipeline. Publishes a health report every
+/// second; warnings (most views late) go to std::cerr.
 class FusionNode {
  public:
   /// @throws std::invalid_argument on invalid options or an empty rig.

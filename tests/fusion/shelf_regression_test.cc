@@ -8,7 +8,7 @@
 #include "common/metrics/shelf_pcp.h"
 #include "common/body_model/builtin_model.h"
 #include "fusion/association/four_d_associator.h"
-#include "fusion/feedback/feedback_loop.h"
+#include "fusion/pipeline/fusion_pipeline.h"
 
 namespace tcap {
 namespace {
@@ -73,20 +73,18 @@ TEST(ShelfFeedback, FeedbackLosesOnNoActor) {
   std::vector<FrameDetections> frames = LoadDetectionSequence(kShelf + "/detection", cameras);
   frames.resize(150);
   const ShelfGroundTruth gt = LoadShelfGroundTruth(kShelf + "/gt_dev.txt");
-  FourDAssociator plain(cameras, Body25Layout()), with_feedback(cameras, Body25Layout());
-  FittingOptions body_only;
-  body_only.run_stage2 = false;
-  body_only.threads = 1;
-  FeedbackLoop feedback(BuiltinBodyModel(), cameras, body_only);
+  FourDAssociator plain(cameras, Body25Layout());
+  FusionPipeline with_feedback(BuiltinBodyModel(), cameras, BodyFeedbackOptions());
   std::vector<std::vector<Skeleton3D>> without, with;
+  std::vector<OccupancyMap> maps;
   int frames_with_priors = 0;
-  for (const FrameDetections& frame : frames) {
-    without.push_back(plain.Process(frame));
-    FrameDetections primed = frame;
-    feedback.Attach(&primed);
+  for (size_t t = 0; t < frames.size(); ++t) {
+    without.push_back(plain.Process(frames[t]));
+    FrameDetections primed = frames[t];
+    AttachMaps(maps, &primed);
     frames_with_priors += !primed[0].tau_person_ids.empty();
-    with.push_back(with_feedback.Process(primed));
-    feedback.Update(with.back());
+    with.push_back(with_feedback.Associate(primed));
+    maps = with_feedback.Fit(static_cast<int64_t>(t), with.back(), {}).maps;
   }
   EXPECT_EQ(frames_with_priors, 149);  // every frame after the first carries masks
   const ShelfReport a = EvaluateShelf(gt, without, ShelfEvalOptions{});
