@@ -10,6 +10,7 @@
 #include "orchestration/bench_interaction.h"
 #include "orchestration/bench_total.h"
 #include "orchestration/bench_transport.h"
+#include "orchestration/calibration_command.h"
 #include "orchestration/dds_args.h"
 #include "orchestration/detect_command.h"
 #include "orchestration/eval_shelf.h"
@@ -205,6 +206,7 @@ int RunCli(int argc, char** argv) {
 
   // Commands that register themselves (command.h) set this when parsed.
   CommandAction action;
+  AddCalibrationCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);
   if (action) return action();

@@ -11,7 +11,7 @@ packages=(
   libprotobuf-dev protobuf-compiler libonnx-dev
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
-  zlib1g-dev
+  zlib1g-dev libpugixml-dev libtomlplusplus-dev
 )
 
 missing=()

@@ -1,14 +1,17 @@
 #include "common/io/calibration_io.h"
 
-#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 
+#include "common/body_model/body_model.h"
+#include "common/io/calibration_qualisys.h"
+#include "common/io/calibration_toml.h"
 #include "common/io/io_error.h"
 #include "common/io/json_util.h"
 
@@ -21,12 +24,6 @@ using Matrix34d = Eigen::Matrix<double, 3, 4>;
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
-}
-
-Eigen::Matrix3d RotationFromRodrigues(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  if (angle < 1e-15) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
 }
 
 // Builds the camera, turning the constructor's std::invalid_argument (which already names
@@ -70,7 +67,7 @@ Camera ParseCamera4DA(const std::string& path, const std::string& name, const nl
   } else {
     const std::vector<double> r = numbers("R", {3, 9}, "Rodrigues 3-vector or row-major 3x3 rotation, world to camera");
     const std::vector<double> t = numbers("T", {3}, "translation, world to camera, metres");
-    rt.leftCols<3>() = r.size() == 3 ? RotationFromRodrigues(Eigen::Vector3d(r[0], r[1], r[2]))
+    rt.leftCols<3>() = r.size() == 3 ? AxisAngleToMatrix(Eigen::Vector3d(r[0], r[1], r[2]))
                                      : Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data()));
     rt.col(3) = Eigen::Vector3d(t[0], t[1], t[2]);
   }
@@ -224,7 +221,7 @@ Camera ParseCameraOpenCv(const OpenCvSource& src, const std::string& name) {
   }
   if (has_r) {
     const cv::Mat r = src.Matrix("R_" + name, {{3, 1}, {1, 3}}, "Rodrigues rotation vector, world to camera");
-    const Eigen::Matrix3d from_vec = RotationFromRodrigues({r.at<double>(0), r.at<double>(1), r.at<double>(2)});
+    const Eigen::Matrix3d from_vec = AxisAngleToMatrix({r.at<double>(0), r.at<double>(1), r.at<double>(2)});
     // EasyMocap writes both; a mismatch means one of them was edited by hand.
     if (has_rot && (from_vec - R).norm() > 1e-3) {
       src.Fail("camera \"" + name + "\": \"R_" + name + "\" (Rodrigues) and \"Rot_" + name + "\" disagree");
@@ -242,6 +239,13 @@ bool UsableKeyName(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
 }
 
+void CreateParentFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  if (ec) throw IoError(path + ": cannot create the folder " + parent.string() + ": " + ec.message());
+}
+
 cv::Mat ToMat(const Eigen::MatrixXd& m) {
   cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);
   for (int i = 0; i < out.rows; ++i)
@@ -251,12 +255,46 @@ cv::Mat ToMat(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
-std::vector<Camera> LoadCalibration(const std::string& path) {
+CalibrationFormat CalibrationFormatOf(const std::string& path) {
+  const std::string name = Lower(fs::path(path).filename().string());
   const std::string ext = Lower(fs::path(path).extension().string());
-  if (ext == ".json") return LoadCalibration4DA(path);
-  if (ext == ".yml" || ext == ".yaml" || ext == ".xml") return LoadCalibrationOpenCv(path);
+  if (name.size() > 8 && name.substr(name.size() - 8) == ".qca.txt") return CalibrationFormat::kQualisys;
+  if (ext == ".json") return CalibrationFormat::k4DA;
+  if (ext == ".yml" || ext == ".yaml" || ext == ".xml") return CalibrationFormat::kOpenCv;
+  if (ext == ".toml") return CalibrationFormat::kToml;
   throw IoError(path + ": unknown calibration extension \"" + ext +
-                "\" (expected .json for 4D-association, .yml/.yaml/.xml for OpenCV/EasyMocap)");
+                "\" (expected .json for 4D-association, .yml/.yaml/.xml for OpenCV/EasyMocap, .toml for "
+                "Pose2Sim/Anipose, .qca.txt for Qualisys)");
+}
+
+std::string CalibrationFormatName(CalibrationFormat format) {
+  switch (format) {
+    case CalibrationFormat::k4DA: return "4D-association JSON";
+    case CalibrationFormat::kOpenCv: return "EasyMocap OpenCV FileStorage";
+    case CalibrationFormat::kToml: return "Pose2Sim/Anipose TOML";
+    case CalibrationFormat::kQualisys: return "Qualisys .qca.txt";
+  }
+  return "unknown";
+}
+
+std::vector<Camera> LoadCalibration(const std::string& path) {
+  switch (CalibrationFormatOf(path)) {
+    case CalibrationFormat::k4DA: return LoadCalibration4DA(path);
+    case CalibrationFormat::kOpenCv: return LoadCalibrationOpenCv(path);
+    case CalibrationFormat::kToml: return LoadCalibrationToml(path);
+    case CalibrationFormat::kQualisys: return LoadCalibrationQualisys(path);
+  }
+  throw IoError(path + ": unknown calibration format");
+}
+
+void SaveCalibration(const std::string& path, const std::vector<Camera>& cameras) {
+  switch (CalibrationFormatOf(path)) {
+    case CalibrationFormat::k4DA: return SaveCalibration4DA(path, cameras);
+    case CalibrationFormat::kOpenCv: return SaveCalibrationOpenCv(path, cameras);
+    case CalibrationFormat::kToml: return SaveCalibrationToml(path, cameras);
+    case CalibrationFormat::kQualisys: break;
+  }
+  throw IoError(path + ": tcap reads Qualisys .qca.txt files but does not write them (write .toml, .yml or .json)");
 }
 
 std::vector<Camera> LoadCalibration4DA(const std::string& path) {
@@ -283,10 +321,7 @@ void SaveCalibrationOpenCv(const std::string& path, const std::vector<Camera>& c
       throw IoError(path + ": camera name \"" + c.name() + "\" cannot be used in OpenCV keys (use letters, digits, '_', '-')");
     }
   }
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) throw IoError(path + ": cannot create the folder " + parent.string() + ": " + ec.message());
+  CreateParentFolder(path);
   cv::FileStorage out;
   try {
     if (!out.open(path, cv::FileStorage::WRITE)) throw IoError(path + ": cannot open the file for writing");
@@ -301,8 +336,7 @@ void SaveCalibrationOpenCv(const std::string& path, const std::vector<Camera>& c
       if (dist.empty()) dist.assign(5, 0.0);
       out << "dist_" + n << cv::Mat(dist, true).reshape(1, 1);
       out << "W_" + n << c.width() << "H_" + n << c.height();
-      const Eigen::AngleAxisd aa(c.R());
-      out << "R_" + n << ToMat(aa.angle() * aa.axis());
+      out << "R_" + n << ToMat(MatrixToAxisAngle(c.R()));
       out << "Rot_" + n << ToMat(c.R());
       out << "T_" + n << ToMat(c.t());
     }
@@ -310,6 +344,25 @@ void SaveCalibrationOpenCv(const std::string& path, const std::vector<Camera>& c
   } catch (const cv::Exception& e) {
     throw IoError(path + ": cannot write the OpenCV FileStorage: " + e.what());
   }
+}
+
+void SaveCalibration4DA(const std::string& path, const std::vector<Camera>& cameras) {
+  nlohmann::json doc = nlohmann::json::object();
+  for (const Camera& c : cameras) {
+    if (doc.contains(c.name())) throw IoError(path + ": two cameras are named \"" + c.name() + "\" (JSON keys must differ)");
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> k_rows = c.K();
+    const Eigen::Matrix<double, 3, 4, Eigen::RowMajor> rt_rows = c.cam_from_world();
+    nlohmann::json& cam = doc[c.name()];
+    cam["K"] = std::vector<double>(k_rows.data(), k_rows.data() + 9);
+    cam["RT"] = std::vector<double>(rt_rows.data(), rt_rows.data() + 12);
+    cam["imgSize"] = {c.width(), c.height()};
+    if (!c.distortion().empty()) cam["distCoeff"] = c.distortion();
+  }
+  CreateParentFolder(path);
+  std::ofstream out(path, std::ios::binary);
+  out << doc.dump(2) << "\n";
+  out.close();
+  if (!out) throw IoError(path + ": cannot write the file");
 }
 
 }  // namespace tcap
