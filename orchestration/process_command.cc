@@ -55,8 +55,10 @@ std::vector<Skeleton3D> SkeletonsThroughWire(const std::vector<Skeleton3D>& peop
   return dds::FromWire(*dds::ToWire(message)).persons;
 }
 
-std::vector<PartObservation> PartsThroughWire(const std::vector<PartObservation>& parts) {
+std::vector<PartObservation> PartsThroughWire(const std::vector<PartObservation>& parts, int camera, int64_t frame) {
   dds::PartObservationsMessage message;
+  message.header.camera_id = camera;
+  message.header.frame_id = static_cast<uint64_t>(frame);
   message.parts = parts;
   return dds::FromWire(*dds::ToWire(message)).parts;
 }
@@ -233,7 +235,7 @@ void ProcessRun::PartStage(int frame, std::vector<std::vector<PartObservation>>*
     camera.bootstrap_ms.Add(MsSince(t0));
     ++camera.frames_bootstrapped;
     camera.parts += static_cast<int64_t>(found->size());
-    (*parts)[c] = PartsThroughWire(*found);
+    (*parts)[c] = PartsThroughWire(*found, static_cast<int>(c), frame);
   });
 }
 

@@ -36,10 +36,14 @@ FrameFit FitFramesToCalibration(const std::string& camera, const std::string& so
   const int dw = frames.width - calibrated.width, dh = frames.height - calibrated.height;
   if (std::abs(dw) <= options.max_crop_px && std::abs(dh) <= options.max_crop_px) {
     fit.rule = FrameSizeRule::kCrop;
+    auto edge = [](int d, const char* what, const char* side) {
+      return d == 0 ? std::string() : fmt::format("{} {} {} at the {}", std::abs(d), d < 0 ? "fewer" : "more", what, side);
+    };
+    const std::string cols = edge(dw, "columns", "right"), rows = edge(dh, "rows", "bottom");
     fit.explanation = fmt::format(
-        "{}: taken as the calibrated sensor with {} px {} columns and {} px {} rows at the right and bottom (an "
-        "encoder's block alignment); pixel coordinates are used as they are",
-        sizes, std::abs(dw), dw < 0 ? "fewer" : "more", std::abs(dh), dh < 0 ? "fewer" : "more");
+        "{}: taken as the calibrated sensor with {}{}{} (an encoder's 16-pixel block alignment); pixel coordinates are "
+        "used as they are",
+        sizes, cols, !cols.empty() && !rows.empty() ? " and " : "", rows);
     return fit;
   }
   const double aspect = static_cast<double>(frames.width) / frames.height;
