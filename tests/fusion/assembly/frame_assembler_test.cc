@@ -127,11 +127,46 @@ TEST(FrameAssembler, TooManyWaitingFramesForceTheOldestOut) {
   EXPECT_EQ(a.last_assembled(), 2);
 }
 
+// Recorded sources: a slow view is waited for far past the live deadline; only a camera
+// silent for stall_ms is dropped, and it rejoins with its next sample.
+TEST(FrameAssembler, CompleteFramesWaitForSlowViewsAndDropOnlyASilentCamera) {
+  FrameAssemblerOptions o = Options(2);
+  o.complete_frames = true;
+  o.stall_ms = 1000;
+  FrameAssembler a(o, Body25Layout());
+  const auto t0 = Clock::now();
+  a.Add(0, 0, Sample(), t0);
+  EXPECT_TRUE(a.Poll(t0 + milliseconds(900)).empty());  // 22 x the live deadline: still waiting
+  a.Add(1, 0, Sample(), t0 + milliseconds(950));
+  auto frames = a.Poll(t0 + milliseconds(950));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_TRUE(frames[0].complete);
+  // Camera 1 heard last at 950 ms: frame 1 waits for it until 1950 ms, then goes without.
+  a.Add(0, 1, Sample(), t0 + milliseconds(1000));
+  ASSERT_TRUE(a.NextDeadline().has_value());
+  EXPECT_EQ(*a.NextDeadline(), t0 + milliseconds(1950));
+  EXPECT_TRUE(a.Poll(t0 + milliseconds(1949)).empty());
+  frames = a.Poll(t0 + milliseconds(1950));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_FALSE(frames[0].present[1]);
+  EXPECT_EQ(a.delivery()[1].stalls, 1);
+  EXPECT_FALSE(a.delivery()[1].expected);
+  // Dropped, it holds nothing back; back, frames wait for it again.
+  a.Add(0, 2, Sample(), t0 + milliseconds(2000));
+  EXPECT_EQ(a.Poll(t0 + milliseconds(2000)).size(), 1u);
+  a.Add(1, 3, Sample(), t0 + milliseconds(2100));
+  EXPECT_TRUE(a.delivery()[1].expected);
+  EXPECT_TRUE(a.Poll(t0 + milliseconds(2100)).empty());  // frame 3 waits for camera 0 now
+}
+
 TEST(FrameAssembler, OptionsAreValidated) {
   FrameAssemblerOptions o;
   EXPECT_THROW(FrameAssembler(o, Body25Layout()), std::invalid_argument);
   o = Options(2);
   o.deadline_ms = -1;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = Options(2);
+  o.stall_ms = 0;
   EXPECT_THROW(o.Validate(), std::invalid_argument);
 }
 
