@@ -8,6 +8,7 @@
 #include "orchestration/bench_feedback.h"
 #include "orchestration/bench_hands.h"
 #include "orchestration/bench_interaction.h"
+#include "orchestration/bench_process.h"
 #include "orchestration/bench_total.h"
 #include "orchestration/bench_transport.h"
 #include "orchestration/calibration_command.h"
@@ -208,6 +209,7 @@ int RunCli(int argc, char** argv) {
   // Commands that register themselves (command.h) set this when parsed.
   CommandAction action;
   AddProcessCommand(app, &action);
+  AddBenchProcessCommand(*bench_cmd, &action);
   AddCalibrationCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);

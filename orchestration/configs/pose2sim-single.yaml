@@ -5,7 +5,8 @@
 # slow detection is, so the run equals `tcap process` on the same videos.
 name: pose2sim-single
 fps: 60
-calibration: ../../examples/pose2sim-single/Calib.qca.txt
+rig:
+  calibration: ../../examples/pose2sim-single/Calib.qca.txt
 parts: pipelined
 fit: true
 detectors: {body: 256, hand: full, palm: true, models: ../../build/models}
