@@ -132,6 +132,7 @@ class EdgeLoop {
   int64_t latest_skeletons_ = -1;  ///< newest frame fusion published skeletons for
   int64_t first_ = 0, last_ = 0;
   int64_t start_ns_ = 0, period_ns_ = 0;
+  int64_t read_ns_ = 0;  ///< wall clock when the current frame was read
   Clock::time_point start_;
   Clock::duration period_{};
   Clock::time_point next_health_;
@@ -258,7 +259,9 @@ void EdgeLoop::PublishDetections(int frame, const ViewDetections& view) {
   dds::DetectionsMessage message;
   message.header = header_;
   message.header.frame_id = static_cast<uint64_t>(frame);
-  message.header.capture_time_ns = start_ns_ + (frame - first_) * period_ns_;
+  // Paced, a frame is "captured" when it is read from its file: capture-to-skeletons is then
+  // the pipeline's latency, not how far the run is behind the videos' own clock.
+  message.header.capture_time_ns = options_.paced ? read_ns_ : start_ns_ + (frame - first_) * period_ns_;
   message.layout = pipeline_.layout().name;
   message.view = view;
   if (options_.apply_mask) ApplyMask(frame, &message, view);
@@ -311,6 +314,7 @@ EdgeRunSummary EdgeLoop::Run() {
     last_read = f;
     if (!options_.paced) std::this_thread::sleep_until(start_ + (f - first_) * period_);
     const auto detect_start = Clock::now();
+    read_ns_ = dds::WallClockNs();
     std::optional<ViewDetections> view = pipeline_.Detect(static_cast<int>(f));
     if (view) {
       detect_.Add(MsSince(detect_start));

@@ -68,8 +68,8 @@ struct EdgeNodeOptions {
   /// Must outlive the node.
   const BodyModel* hand_model = nullptr;
   /// Recorded sources (video files, image folders) under flow control, with a fusion node
-  /// run `recorded`: frames go out as fast as they are detected (fps only stamps their
-  /// capture times), but frame t only once fusion acknowledged frame t - 1 by publishing its
+  /// run `recorded`: frames go out as fast as they are detected (stamped with the time they
+  /// were read), but frame t only once fusion acknowledged frame t - 1 by publishing its
   /// skeletons (and, with apply_mask, the mask of frame t - 1 for this camera arrived).
   /// kSynchronous waits for frame t's skeletons without skeleton_deadline_ms. Every frame
   /// gets a part sample (empty when it has no people) so that fusion knows its parts are

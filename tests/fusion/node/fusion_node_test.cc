@@ -15,21 +15,30 @@
 namespace tcap {
 namespace {
 
-TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
+/// One person seen by `cameras` cameras for `frames` frames.
+SyntheticWorld OnePerson(int cameras, int frames) {
   SyntheticWorldOptions wo;
-  wo.camera_count = 2;
+  wo.camera_count = cameras;
   wo.person_count = 1;
-  wo.frame_count = 12;
-  const SyntheticWorld world(wo);
+  wo.frame_count = frames;
+  return SyntheticWorld(wo);
+}
 
-  dds::ParticipantOptions po;
-  po.domain_id = 160 + getpid() % 20;
-  po.config = dds::LoopbackConfigXml();
+/// A node for `frames` frames on a loopback domain of this test alone (`base` + pid).
+FusionNodeOptions TestNode(int frames, int base, double deadline_ms) {
   FusionNodeOptions options;
-  options.expected_frames = 12;
+  options.expected_frames = frames;
   options.idle_timeout_s = 3;
-  options.assembly.deadline_ms = 50;
-  options.dds = po;
+  options.assembly.deadline_ms = deadline_ms;
+  options.dds.domain_id = base + getpid() % 20;
+  options.dds.config = dds::LoopbackConfigXml();
+  return options;
+}
+
+TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
+  const SyntheticWorld world = OnePerson(2, 12);
+  const FusionNodeOptions options = TestNode(12, 160, 50);
+  const dds::ParticipantOptions po = options.dds;
   FusionNode node(options, world.cameras());
   std::atomic<bool> stop{false};
   FusionRunSummary summary;
@@ -64,6 +73,36 @@ TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
   EXPECT_EQ(summary.cameras[1].late, 1);
   EXPECT_EQ(summary.cameras[0].received, 12);
   EXPECT_EQ(summary.cameras[1].received, 12);
+}
+
+// Live: a camera whose views always miss the deadline is counted, view by view, in the
+// summary, and the warning window says so while it happens.
+TEST(FusionNodeDds, MostViewsLateIsCountedAndWarned) {
+  const SyntheticWorld world = OnePerson(3, 10);
+  FusionNodeOptions options = TestNode(10, 180, 20);
+  options.late_window_s = 0.2;
+  const dds::ParticipantOptions po = options.dds;
+  FusionNode node(options, world.cameras());
+  std::atomic<bool> stop{false};
+  FusionRunSummary summary;
+  std::thread fusion([&] { summary = node.Run(stop); });
+  dds::Participant participant(po);
+  dds::Topic<tcap_BodyDetections> topic(participant);
+  dds::Writer<tcap_BodyDetections> writer(participant, topic);
+  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  for (int f = 0; f < 10; ++f) {
+    dds::DetectionsMessage m;  // only camera 0 ever delivers: two views of three are missing
+    m.header.frame_id = static_cast<uint64_t>(f);
+    m.view = world.Frame(f).detections[0];
+    writer.WriteStamped(*dds::ToWire(m));
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  fusion.join();
+  EXPECT_EQ(summary.frames, 10);
+  EXPECT_EQ(summary.views_expected, 30);
+  EXPECT_EQ(summary.views_missing, 20);
+  EXPECT_GE(summary.late_warnings, 1);
+  EXPECT_EQ(summary.frames_with_people, 0);  // one view triangulates nobody
 }
 
 }  // namespace
