@@ -5,7 +5,9 @@ list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/node/.*")
 list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/feedback/mask_message\\.cc$")
 add_library(tcap_fusion ${TCAP_FUSION_SOURCES})
 target_include_directories(tcap_fusion PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+# OpenCV core and imgproc are public: the overlay drawing (fusion/output/overlay_*.h) draws on
+# cv::Mat. Never videoio here (see orchestration/edge_command.cc): video I/O stays in orchestration.
+target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres opencv_core opencv_imgproc PRIVATE nlohmann_json::nlohmann_json)
 # OpenEXR (Debian's libopenexr-dev, 3.x): the visibility mask dumps (fusion/feedback/mask_exr.h).
 find_package(OpenEXR CONFIG REQUIRED)
 target_link_libraries(tcap_fusion PRIVATE OpenEXR::OpenEXR)

@@ -17,6 +17,7 @@
 #include "orchestration/cluster_run.h"
 #include "orchestration/command.h"
 #include "orchestration/models_command.h"
+#include "orchestration/render_command.h"
 #include "orchestration/monitor.h"
 #include "orchestration/replay.h"
 
@@ -205,6 +206,7 @@ int RunCli(int argc, char** argv) {
 
   // Commands that register themselves (command.h) set this when parsed.
   CommandAction action;
+  AddRenderCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);
   if (action) return action();
