@@ -177,6 +177,21 @@ TEST_F(RenderCommandTest, FramesAVideoLacksAreBlackAndCounted) {
   EXPECT_EQ(ReadVideo("cam0").size(), static_cast<size_t>(kFrames));
 }
 
+TEST_F(RenderCommandTest, ScaleRuleResizesFramesToTheCalibration) {
+  // cam1's video at twice the calibrated size, its frames resized to the calibration.
+  testing_capture::WriteVideo((dir_ / "cam1_big.avi").string(), kVideoFrames, 1, {320, 240});
+  manifest_.cameras[1].input = (dir_ / "cam1_big.avi").string();
+  manifest_.cameras[1].size_rule = "scale";
+  RenderArgs args = Args();
+  args.scale = 0.5;
+  ASSERT_EQ(Render(args), 0) << err_.str();
+  EXPECT_EQ(ReadVideo("cam0").front().size(), cv::Size(80, 60));
+  EXPECT_EQ(ReadVideo("cam1").front().size(), cv::Size(80, 60));
+  manifest_.cameras[1].size_rule = "stretch";
+  EXPECT_EQ(Render(args), 2);
+  EXPECT_NE(err_.str().find("size_rule"), std::string::npos) << err_.str();
+}
+
 TEST_F(RenderCommandTest, MissingOrInconsistentInputsExitWith2NamingTheFile) {
   RenderArgs args = Args();
   args.run_dir = (dir_ / "nowhere").string();
