@@ -65,12 +65,13 @@ std::string OpenVideo(const std::string& stem, double fps, const cv::Size& size,
   throw RenderError("cannot write " + avi + " either: check that the folder is writable");
 }
 
-/// `name` made safe as a file name (anything but letters, digits, '-', '_', '.' becomes '_').
+/// Camera `name` made safe as a file name (anything but letters, digits, '-', '_', '.'
+/// becomes '_'), "camera_" before it where it would be the mosaic's.
 std::string FileStem(const std::string& name) {
   std::string stem = name;
   for (char& c : stem)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
-  return stem.empty() ? "camera" : stem;
+  return stem.empty() || stem == "mosaic" ? "camera_" + stem : stem;
 }
 
 /// Opens view `view`'s frames and sizes its overlay; a camera that cannot be read keeps a
