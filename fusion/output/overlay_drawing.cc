@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,17 @@ constexpr Chain kFaceChains[] = {
 };
 // How much lighter than the body a person's hands and face are drawn.
 constexpr double kPartTint = 0.45;
+// Distance (m) from the eyes, ears or nose to the top of the head, about: the id label
+// goes that far above the highest of them.
+constexpr double kHeadRadius = 0.12;
+
+/// Whether a layout's joint is on the head (nose, eyes, ears, "TopHead"...), by name.
+bool IsHeadJointName(std::string name) {
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* part : {"nose", "eye", "ear", "head"})
+    if (name.find(part) != std::string::npos) return true;
+  return false;
+}
 
 std::optional<cv::Point2d> Projected(const Camera& camera, const Eigen::Vector3d& world, double scale,
                                      const cv::Size& size) {
@@ -60,6 +72,26 @@ void Polyline(const Eigen::Matrix3Xd& keypoints, const std::vector<int>& chain, 
   }
 }
 
+/// Where the id of `person` goes: above the top of the head (the highest projected head
+/// joint, raised by the head's projected radius), or above the highest joint when no head
+/// joint is seen.
+std::optional<cv::Point2d> LabelAnchor(const Camera& camera, const Skeleton3D& person, const SkeletonLayout* layout,
+                                       const std::vector<std::optional<cv::Point2d>>& points,
+                                       const OverlayOptions& options) {
+  const bool named = layout != nullptr && layout->joint_count() == static_cast<int>(points.size());
+  std::optional<int> head, top;
+  for (int j = 0; j < static_cast<int>(points.size()); ++j) {
+    if (!points[j]) continue;
+    if (!top || points[j]->y < points[*top]->y) top = j;
+    if (named && IsHeadJointName(layout->joint_names[j]) && (!head || points[j]->y < points[*head]->y)) head = j;
+  }
+  const double gap = 4.0 * options.line_width + 4.0;
+  if (!head) return top ? std::optional<cv::Point2d>(cv::Point2d(points[*top]->x, points[*top]->y - gap)) : std::nullopt;
+  const double depth = camera.Depth(person.joints.col(*head).head<3>());
+  const double radius = options.scale * camera.K()(1, 1) * kHeadRadius / depth;
+  return cv::Point2d(points[*head]->x, points[*head]->y - radius - options.line_width - 2.0);
+}
+
 void RequireBgr(const cv::Mat* image, const char* who) {
   if (image == nullptr || image->type() != CV_8UC3)
     throw std::invalid_argument(std::string(who) + ": the image must be 8-bit BGR");
@@ -82,15 +114,12 @@ void DrawSkeleton(const Camera& camera, const Skeleton3D& person, const Skeleton
       if (parent >= 0 && points[j] && points[parent]) cv::line(*image, *points[j], *points[parent], colour, width, cv::LINE_AA);
     }
   // Dark rims first, then the dots: close joints (a face seen from afar) keep their colour.
-  std::optional<cv::Point2d> top;
-  for (const auto& p : points) {
-    if (!p) continue;
-    cv::circle(*image, *p, width + 2, {0, 0, 0}, cv::FILLED, cv::LINE_AA);
-    if (!top || p->y < top->y) top = p;
-  }
+  for (const auto& p : points)
+    if (p) cv::circle(*image, *p, width + 2, {0, 0, 0}, cv::FILLED, cv::LINE_AA);
   for (const auto& p : points)
     if (p) cv::circle(*image, *p, width + 1, colour, cv::FILLED, cv::LINE_AA);
-  if (top) Label(std::to_string(person.id), {top->x, top->y - 4.0 * width - 4.0}, colour, width, image);
+  if (const std::optional<cv::Point2d> anchor = LabelAnchor(camera, person, layout, points, options))
+    Label(std::to_string(person.id), *anchor, colour, width, image);
 }
 
 void DrawPart(const PartObservation& part, const OverlayOptions& options, cv::Mat* image) {

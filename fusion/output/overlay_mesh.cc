@@ -72,6 +72,32 @@ class DepthSurface {
   double step_x_, step_y_;
 };
 
+/// Gives background pixels with at least three 4-neighbours of one person that person and
+/// their mean depth. The built-in body's silhouette has see-through pinholes of a pixel
+/// (8 in 130,000 covered pixels in a view of the Pose2Sim run, pixels no projected
+/// triangle contains); drawn, each would be an outlined speck.
+void FillPinholes(LabelImage* labels) {
+  const LabelImage source = *labels;
+  constexpr int kDx[] = {-1, 1, 0, 0}, kDy[] = {0, 0, -1, 1};
+  for (int y = 0; y < source.height; ++y)
+    for (int x = 0; x < source.width; ++x) {
+      if (source.Label(x, y) >= 0) continue;
+      // Three of four neighbours share a label only if the first or the second has it.
+      for (int candidate : {source.Label(x - 1, y), source.Label(x + 1, y)}) {
+        if (candidate < 0) continue;
+        int count = 0;
+        float depth = 0;
+        for (int n = 0; n < 4; ++n)
+          if (source.Label(x + kDx[n], y + kDy[n]) == candidate) ++count, depth += source.Depth(x + kDx[n], y + kDy[n]);
+        if (count < 3) continue;
+        const size_t i = static_cast<size_t>(y) * source.width + x;
+        labels->labels[i] = static_cast<int16_t>(candidate);
+        labels->depth[i] = depth / count;
+        break;
+      }
+    }
+}
+
 bool OnOutline(const LabelImage& labels, int x, int y) {
   const int label = labels.Label(x, y);
   return labels.Label(x - 1, y) != label || labels.Label(x + 1, y) != label || labels.Label(x, y - 1) != label ||
@@ -143,10 +169,11 @@ void DrawMeshes(const Camera& camera, const std::vector<OverlayMesh>& meshes, co
   if (image == nullptr || image->type() != CV_8UC3)
     throw std::invalid_argument("DrawMeshes: the image must be 8-bit BGR");
   if (options.mesh == MeshStyle::kOff || meshes.empty()) return;
-  const LabelImage labels = RenderView(camera, meshes, faces, closed, options.scale);
+  LabelImage labels = RenderView(camera, meshes, faces, closed, options.scale);
   if (options.mesh == MeshStyle::kWire) return Wire(camera, labels, meshes, faces, options, image);
   std::vector<cv::Scalar> colours;
   for (const OverlayMesh& mesh : meshes) colours.push_back(TrackColour(mesh.id));
+  FillPinholes(&labels);
   Shade(camera, labels, colours, options.mesh_opacity, image);
 }
 

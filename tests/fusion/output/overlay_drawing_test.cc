@@ -106,6 +106,27 @@ TEST(DrawSkeleton, SkipsJointsBehindTheCameraAndDrawsLimbsToParents) {
   EXPECT_EQ(image.at<cv::Vec3b>(200, 160), kBackground);
 }
 
+TEST(DrawSkeleton, WritesTheIdAboveTheHeadNotAboveARaisedHand) {
+  const Camera camera = testing::FrontCamera(400, 320, 240);
+  OverlayOptions options;
+  options.scale = 1.0;
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(kBackground));
+  Skeleton3D s;
+  s.id = 6;
+  s.joints = Eigen::Matrix4Xd::Zero(4, 25);
+  s.joints.col(body25::kNose) << 0.0, -0.5, 3.0, 1.0;     // pixel (160, 53)
+  s.joints.col(body25::kRWrist) << 0.8, -0.7, 3.0, 1.0;   // pixel (267, 27): higher than the head
+  DrawSkeleton(camera, s, &Body25Layout(), options, &image);
+  const auto coloured = [&](const cv::Rect& r) {
+    cv::Mat mask;
+    cv::inRange(image(r), Bgr(TrackColour(6)), Bgr(TrackColour(6)), mask);
+    return cv::countNonZero(mask);
+  };
+  // The head's radius at 3 m is 16 pixels: the label sits in the 20 rows above y = 33.
+  EXPECT_GT(coloured(cv::Rect(148, 12, 24, 22)), 10);
+  EXPECT_EQ(coloured(cv::Rect(250, 0, 34, 18)), 0);
+}
+
 TEST(DrawPart, HandAndFaceKeypointsInTheTintedPersonColour) {
   OverlayOptions options;
   options.scale = 1.0;
@@ -199,6 +220,32 @@ TEST(DrawMeshes, BlendsWithOpacityAndWireDrawsOnTheBodyOnly) {
   cv::Mat off(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
   DrawMeshes(camera, meshes, model.data().faces, true, options, &off);
   EXPECT_EQ(cv::countNonZero(off.reshape(1)), 0);
+}
+
+TEST(DrawMeshes, ShadeFillsAOnePixelPinhole) {
+  // A square annulus 1 m away whose hole is the single pixel (32, 32).
+  const Camera camera = testing::FrontCamera(100, 64, 64);
+  const double a = 0.1, b = 0.005;
+  std::vector<OverlayMesh> meshes(1);
+  meshes[0].id = 2;
+  meshes[0].vertices.resize(3, 8);
+  meshes[0].vertices << -a, a, a, -a, -b, b, b, -b,  //
+      -a, -a, a, a, -b, -b, b, b,                    //
+      1, 1, 1, 1, 1, 1, 1, 1;
+  Eigen::Matrix3Xi faces(3, 8);
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    faces.col(2 * i) << i, j, 4 + j;
+    faces.col(2 * i + 1) << i, 4 + j, 4 + i;
+  }
+  OverlayOptions options;
+  options.scale = 1.0;
+  options.mesh_opacity = 1.0;
+  cv::Mat image(64, 64, CV_8UC3, cv::Scalar(0, 0, 0));
+  DrawMeshes(camera, meshes, faces, false, options, &image);
+  EXPECT_NE(image.at<cv::Vec3b>(32, 34), cv::Vec3b(0, 0, 0));  // the annulus
+  EXPECT_NE(image.at<cv::Vec3b>(32, 32), cv::Vec3b(0, 0, 0));  // its hole, filled
+  EXPECT_EQ(image.at<cv::Vec3b>(5, 5), cv::Vec3b(0, 0, 0));
 }
 
 TEST(DrawFrameOverlay, DrawsTheViewsOwnPartsAndRefusesMeshesWithoutFaces) {
