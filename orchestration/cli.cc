@@ -19,6 +19,7 @@
 #include "orchestration/cluster_run.h"
 #include "orchestration/command.h"
 #include "orchestration/models_command.h"
+#include "orchestration/render_command.h"
 #include "orchestration/monitor.h"
 #include "orchestration/process_command.h"
 #include "orchestration/replay.h"
@@ -211,6 +212,7 @@ int RunCli(int argc, char** argv) {
   AddProcessCommand(app, &action);
   AddBenchProcessCommand(*bench_cmd, &action);
   AddCalibrationCommand(app, &action);
+  AddRenderCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);
   if (action) return action();
