@@ -30,6 +30,7 @@
 #include "orchestration/camera_inputs.h"
 #include "orchestration/node_commands.h"
 #include "orchestration/progress.h"
+#include "orchestration/render_command.h"
 
 namespace tcap {
 namespace {
@@ -136,6 +137,8 @@ class ProcessRun {
   void RecordFrame(int frame, const std::vector<ViewDetections>& views,
                    const std::vector<std::vector<PartObservation>>& parts, const std::vector<Skeleton3D>& people);
   int Finish(int frames, double seconds);
+  /// The quality report and the pictures of the finished run, as asked.
+  int LookAtTheRun();
 
   const ProcessArgs& args_;
   std::ostream& out_;
@@ -341,6 +344,15 @@ int ProcessRun::Finish(int frames, double seconds) {
     err_ << "tcap process: error: no person was found in " << frames
          << " frames: check that the calibration belongs to these videos and that people are in view\n";
     return kExitNoPeople;
+  }
+  return LookAtTheRun();
+}
+
+int ProcessRun::LookAtTheRun() {
+  if (args_.render) {
+    RenderArgs render;
+    render.run_dir = args_.out;
+    if (const int code = RunRender(render, out_, err_); code != 0) return code;
   }
   return 0;
 }
