@@ -5,7 +5,10 @@ list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/node/.*")
 list(FILTER TCAP_FUSION_SOURCES EXCLUDE REGEX ".*/fusion/feedback/mask_message\\.cc$")
 add_library(tcap_fusion ${TCAP_FUSION_SOURCES})
 target_include_directories(tcap_fusion PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+# opencv_core is public: the quality report's plots are cv::Mat (fusion/quality/quality_plots.h);
+# imgcodecs writes them as PNG. No videoio here.
+target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres opencv_core
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt opencv_imgproc opencv_imgcodecs)
 # OpenEXR (Debian's libopenexr-dev, 3.x): the visibility mask dumps (fusion/feedback/mask_exr.h).
 find_package(OpenEXR CONFIG REQUIRED)
 target_link_libraries(tcap_fusion PRIVATE OpenEXR::OpenEXR)

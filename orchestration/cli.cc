@@ -19,6 +19,7 @@
 #include "orchestration/models_command.h"
 #include "orchestration/monitor.h"
 #include "orchestration/replay.h"
+#include "orchestration/report_command.h"
 
 namespace tcap {
 
@@ -205,6 +206,7 @@ int RunCli(int argc, char** argv) {
 
   // Commands that register themselves (command.h) set this when parsed.
   CommandAction action;
+  AddReportCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);
   if (action) return action();
