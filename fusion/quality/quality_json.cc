@@ -75,6 +75,7 @@ json Summary(const QualityReport& r) {
           {"reprojection_p90_px", Number(r.reprojection.all.p90_px)},
           {"reprojection_match_rate", Number(r.reprojection.all.match_rate())},
           {"median_bone_cv", Number(r.median_bone_cv)},
+          {"main_id_median_bone_cv", Number(r.MainTrack() ? r.MainTrack()->median_bone_cv : std::nan(""))},
           {"median_asymmetry", Number(r.median_asymmetry)},
           {"mean_acceleration", Number(r.mean_acceleration)},
           {"parts", Parts(r.parts)}};

@@ -106,6 +106,12 @@ double ErrorStats::match_rate() const { return Ratio(matched, projected); }
 double QualityReport::person_fraction() const { return Ratio(frames_with_person, frames); }
 double QualityReport::main_id_fraction() const { return Ratio(main_id_frames, frames); }
 
+const TrackReport* QualityReport::MainTrack() const {
+  for (const TrackReport& t : people)
+    if (t.id == main_id) return &t;
+  return nullptr;
+}
+
 QualityReport ComputeQualityReport(const QualityInputs& inputs, const QualityOptions& options) {
   options.Validate();
   for (std::size_t f = 0; f < inputs.frames.size(); ++f) CheckFrame(inputs, f);

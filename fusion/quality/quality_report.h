@@ -182,6 +182,8 @@ struct QualityReport {
   double person_fraction() const;
   /// main_id_frames / frames (NaN for an empty run).
   double main_id_fraction() const;
+  /// The main id's entry of `people`, or nullptr when nobody was tracked.
+  const TrackReport* MainTrack() const;
 };
 
 /// Computes the report. Frames must increase strictly by frame_id; a frame's `views`

@@ -16,7 +16,8 @@ namespace tcap::quality {
 void PrintQualityTable(const QualityReport& report, std::ostream& out);
 
 /// One line: people, the main id's share of the frames, median reprojection error and
-/// match rate, median bone CV and the hand/face observation rates.
+/// match rate, median bone CV (and the main id's own when there are several people) and
+/// the hand/face observation rates.
 std::string QualitySummaryLine(const QualityReport& report);
 
 }  // namespace tcap::quality

@@ -44,6 +44,7 @@ TEST(QualityOutput, JsonHoldsTheSummaryAndNullForUnknowns) {
   EXPECT_DOUBLE_EQ(j["summary"]["main_id_fraction"].get<double>(), 1.0);
   EXPECT_NEAR(j["summary"]["reprojection_median_px"].get<double>(), 5.0, 1e-9);
   EXPECT_NEAR(j["summary"]["mean_acceleration"].get<double>(), 0.02 * 25 * 25, 1e-6);
+  EXPECT_NEAR(j["summary"]["main_id_median_bone_cv"].get<double>(), 0.0, 1e-9);
   EXPECT_TRUE(j["summary"]["parts"]["left_hand"]["rate"].is_null());
   ASSERT_EQ(j["reprojection"]["cameras"].size(), 3u);
   EXPECT_EQ(j["reprojection"]["cameras"][0]["joints"].size(), 25u);
@@ -65,7 +66,8 @@ TEST(QualityOutput, TableAndSummaryLine) {
   const std::string line = QualitySummaryLine(r);
   EXPECT_NE(line.find("2 people (1 with >= 10 frames)"), std::string::npos) << line;
   EXPECT_NE(line.find("main id 2 in 100.0% of 12 frames"), std::string::npos) << line;
-  EXPECT_NE(line.find("reprojection median 5.0 px (100% matched)"), std::string::npos) << line;
+  EXPECT_NE(line.find("reprojection median 5.0 px (100% matched), bone CV median 0.0% (main id 0.0%)"),
+            std::string::npos) << line;
   EXPECT_NE(line.find("hands L 0% R 0%, face 0%"), std::string::npos) << line;
   EXPECT_NE(QualitySummaryLine(SmallReport(false)).find("no hand/face"), std::string::npos);
 }
