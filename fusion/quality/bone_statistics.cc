@@ -17,6 +17,10 @@ std::string MirrorName(const std::string& name) {
   return mirrored;
 }
 
+bool IsFaceKeypoint(const std::string& name) {
+  return name == "Nose" || name.ends_with("Eye") || name.ends_with("Ear");
+}
+
 bool IsLeft(const std::string& name) { return MirrorName(name) != name && name[0] == 'L'; }
 
 /// Lengths (m) of bone (a, b) per track frame; NaN where either joint is not estimated.
@@ -79,6 +83,7 @@ std::vector<BoneStats> MeasureBones(const SkeletonLayout& layout, const TrackSam
     s.mean_m = Mean(lengths);
     s.std_m = StandardDeviation(lengths);
     s.cv = s.mean_m > 0.0 ? s.std_m / s.mean_m : std::numeric_limits<double>::quiet_NaN();
+    s.face = IsFaceKeypoint(layout.joint_names[bone.first]) || IsFaceKeypoint(layout.joint_names[bone.second]);
     out.push_back(s);
   }
   return out;

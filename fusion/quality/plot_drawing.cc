@@ -134,8 +134,10 @@ cv::Mat DrawHeatTable(const HeatTable& table) {
     }
   }
   const cv::Rect grid(left, top, static_cast<int>(columns) * cell_width, static_cast<int>(rows) * cell_height);
-  if (table.summary_row && rows > 1)
-    cv::line(img, {grid.x, grid.br().y - cell_height}, {grid.br().x, grid.br().y - cell_height}, kAxis, 2);
+  if (table.summary_rows > 0 && static_cast<int>(rows) > table.summary_rows) {
+    const int y = grid.br().y - table.summary_rows * cell_height;
+    cv::line(img, {grid.x, y}, {grid.br().x, y}, kAxis, 2);
+  }
   if (table.summary_column && columns > 1)
     cv::line(img, {grid.br().x - cell_width, grid.y}, {grid.br().x - cell_width, grid.br().y}, kAxis, 2);
   DrawColourKey(img, kMargin, top + static_cast<int>(rows) * cell_height + 16, table);

@@ -21,7 +21,7 @@ struct HeatTable {
   double good = 0.0, bad = 1.0;
   double scale = 1.0;                     ///< cells show value * scale (e.g. 100 for %)
   int digits = 1;                         ///< decimals shown
-  bool summary_row = false;     ///< the last row summarises the others: a rule above it
+  int summary_rows = 0;         ///< the last rows summarise the others: a rule above them
   bool summary_column = false;  ///< the last column summarises the others: a rule left of it
 };
 

@@ -50,7 +50,7 @@ json Person(const TrackReport& t, const std::vector<std::string>& joint_names) {
   for (const auto& [first, last] : t.runs) runs.push_back({first, last});
   for (const BoneStats& b : t.bones)
     bones.push_back({{"bone", b.name}, {"samples", b.samples}, {"mean_m", Number(b.mean_m)}, {"std_m", Number(b.std_m)},
-                     {"cv", Number(b.cv)}});
+                     {"cv", Number(b.cv)}, {"face", b.face}});
   for (const SymmetryStats& s : t.symmetry)
     symmetry.push_back({{"left", s.left}, {"right", s.right}, {"samples", s.samples}, {"asymmetry", Number(s.asymmetry)}});
   for (std::size_t j = 0; j < t.joints.size(); ++j)
@@ -60,6 +60,7 @@ json Person(const TrackReport& t, const std::vector<std::string>& joint_names) {
   return {{"id", t.id},         {"frames", t.frames},
           {"first", t.first},   {"last", t.last},
           {"runs", runs},       {"median_bone_cv", Number(t.median_bone_cv)},
+          {"median_body_bone_cv", Number(t.median_body_bone_cv)},
           {"bones", bones},     {"median_asymmetry", Number(t.median_asymmetry)},
           {"symmetry", symmetry}, {"mean_acceleration", Number(t.mean_acceleration)},
           {"mean_speed", Number(t.mean_speed)}, {"joints", joints},
@@ -75,6 +76,7 @@ json Summary(const QualityReport& r) {
           {"reprojection_p90_px", Number(r.reprojection.all.p90_px)},
           {"reprojection_match_rate", Number(r.reprojection.all.match_rate())},
           {"median_bone_cv", Number(r.median_bone_cv)},
+          {"median_body_bone_cv", Number(r.median_body_bone_cv)},
           {"main_id_median_bone_cv", Number(r.MainTrack() ? r.MainTrack()->median_bone_cv : std::nan(""))},
           {"median_asymmetry", Number(r.median_asymmetry)},
           {"mean_acceleration", Number(r.mean_acceleration)},

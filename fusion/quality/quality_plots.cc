@@ -59,7 +59,7 @@ HeatTable Table(std::string title, std::string corner, double good, double bad, 
   t.bad = bad;
   t.scale = scale;
   t.digits = digits;
-  t.summary_row = true;  // every table here ends with an "all" or "median" row
+  t.summary_rows = 1;  // every table here ends with an "all" or "median" row
   return t;
 }
 
@@ -99,12 +99,15 @@ cv::Mat BonesPlot(const QualityReport& r) {
     asym.column_labels.push_back(label);
   }
   const TrackReport* any = r.people.empty() ? nullptr : &r.people.front();
-  for (std::size_t b = 0; any && b <= any->bones.size(); ++b) {
-    cv_table.row_labels.push_back(b < any->bones.size() ? any->bones[b].name : "median");
+  for (std::size_t b = 0; any && b < any->bones.size() + 2; ++b) {
+    const std::size_t n = any->bones.size();
+    cv_table.row_labels.push_back(b < n ? any->bones[b].name : b == n ? "median" : "median, no face");
     std::vector<double> row;
-    for (const TrackReport* t : people) row.push_back(b < t->bones.size() ? t->bones[b].cv : t->median_bone_cv);
+    for (const TrackReport* t : people)
+      row.push_back(b < n ? t->bones[b].cv : b == n ? t->median_bone_cv : t->median_body_bone_cv);
     cv_table.values.push_back(row);
   }
+  cv_table.summary_rows = 2;
   for (std::size_t p = 0; any && p <= any->symmetry.size(); ++p) {
     asym.row_labels.push_back(p < any->symmetry.size() ? WithoutSide(any->symmetry[p].left) : "median");
     std::vector<double> row;

@@ -42,6 +42,14 @@ void CheckFrame(const QualityInputs& inputs, std::size_t f) {
   }
 }
 
+/// The median CV of the measured `bones` (with or without the face bones).
+double MedianCv(const std::vector<BoneStats>& bones, bool with_face) {
+  std::vector<double> cvs;
+  for (const BoneStats& b : bones)
+    if (std::isfinite(b.cv) && (with_face || !b.face)) cvs.push_back(b.cv);
+  return Median(cvs);
+}
+
 TrackReport MeasureTrack(const QualityInputs& inputs, const TrackSamples& track) {
   TrackReport t;
   t.id = track.id;
@@ -50,10 +58,9 @@ TrackReport MeasureTrack(const QualityInputs& inputs, const TrackSamples& track)
   t.last = track.frame_ids.back();
   t.runs = ConsecutiveRuns(track.frame_ids);
   t.bones = MeasureBones(inputs.layout, track);
-  std::vector<double> cvs, asymmetries;
-  for (const BoneStats& b : t.bones)
-    if (std::isfinite(b.cv)) cvs.push_back(b.cv);
-  t.median_bone_cv = Median(cvs);
+  std::vector<double> asymmetries;
+  t.median_bone_cv = MedianCv(t.bones, true);
+  t.median_body_bone_cv = MedianCv(t.bones, false);
   t.symmetry = MeasureSymmetry(inputs.layout, track);
   for (const SymmetryStats& s : t.symmetry)
     if (std::isfinite(s.asymmetry)) asymmetries.push_back(s.asymmetry);
@@ -68,7 +75,8 @@ TrackReport MeasureTrack(const QualityInputs& inputs, const TrackSamples& track)
 
 /// The run's pooled figures (QualityReport::median_bone_cv ...) and its main id.
 void Pool(QualityReport* report) {
-  std::vector<double> cvs, asymmetries;
+  std::vector<double> asymmetries;
+  std::vector<BoneStats> bones;
   std::vector<JointMotion> motion;
   std::vector<std::array<PartRate, kPartKinds>> parts;
   std::vector<std::size_t> frames;
@@ -80,13 +88,13 @@ void Pool(QualityReport* report) {
       report->main_id_frames = t.frames;
     }
     if (static_cast<int>(t.frames) < report->options.min_track_frames) continue;
-    for (const BoneStats& b : t.bones)
-      if (std::isfinite(b.cv)) cvs.push_back(b.cv);
+    bones.insert(bones.end(), t.bones.begin(), t.bones.end());
     for (const SymmetryStats& s : t.symmetry)
       if (std::isfinite(s.asymmetry)) asymmetries.push_back(s.asymmetry);
     motion.insert(motion.end(), t.joints.begin(), t.joints.end());
   }
-  report->median_bone_cv = Median(cvs);
+  report->median_bone_cv = MedianCv(bones, true);
+  report->median_body_bone_cv = MedianCv(bones, false);
   report->median_asymmetry = Median(asymmetries);
   report->mean_acceleration = PoolMotion(motion).mean_acceleration;
   report->parts = PoolPartRates(parts, frames);

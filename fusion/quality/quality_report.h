@@ -109,6 +109,10 @@ struct BoneStats {
   double std_m = 0.0;       ///< population standard deviation (m)
   /// Coefficient of variation std / mean: 0 for a rigid bone; NaN when unmeasured.
   double cv = 0.0;
+  /// Whether a joint of the bone is a face keypoint (named Nose, *Eye or *Ear): a few
+  /// centimetres long, so detector noise gives it a large CV that says little about the
+  /// body.
+  bool face = false;
 };
 
 /// Left/right asymmetry of one mirrored bone pair: the median over the frames where both
@@ -148,6 +152,7 @@ struct TrackReport {
   std::vector<std::pair<std::int64_t, std::int64_t>> runs;
   std::vector<BoneStats> bones;           ///< one per non-root layout joint
   double median_bone_cv = 0.0;            ///< median over measured bones (NaN when none)
+  double median_body_bone_cv = 0.0;       ///< the same without face bones (BoneStats::face)
   std::vector<SymmetryStats> symmetry;    ///< one per mirrored bone pair
   double median_asymmetry = 0.0;          ///< median over measured pairs (NaN when none)
   std::vector<JointMotion> joints;        ///< per layout joint
@@ -171,9 +176,9 @@ struct QualityReport {
   ReprojectionReport reprojection;
   std::vector<TrackReport> people;        ///< by increasing id
   /// Pooled over the tracks with >= options.min_track_frames frames: the median of all
-  /// their bones' CVs, the median of all their pairs' asymmetries, the mean acceleration
-  /// of all their joint samples (NaN when there are none).
-  double median_bone_cv = 0.0, median_asymmetry = 0.0, mean_acceleration = 0.0;
+  /// their bones' CVs (and of their non-face bones' CVs), the median of all their pairs'
+  /// asymmetries, the mean acceleration of all their joint samples (NaN when there are none).
+  double median_bone_cv = 0.0, median_body_bone_cv = 0.0, median_asymmetry = 0.0, mean_acceleration = 0.0;
   bool parts_recorded = false;
   /// Pooled over every person-frame (NaN when the run recorded no parts).
   std::array<PartRate, kPartKinds> parts{};

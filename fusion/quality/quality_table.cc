@@ -44,15 +44,16 @@ void PrintReprojection(const QualityReport& r, std::ostream& out) {
 
 void PrintPeople(const QualityReport& r, std::ostream& out) {
   out << fmt::format("People ({} ids)\n", r.people.size());
-  out << fmt::format("  {:>5} {:>6} {:>4} {:>13} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6} {:>5}\n", "id", "frames", "runs",
-                     "first-last", "boneCV%", "asym%", "acc m/s2", "m/s", "Lhand%", "Rhand%", "face%");
+  out << fmt::format("  {:>5} {:>6} {:>4} {:>13} {:>7} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6} {:>5}\n", "id", "frames",
+                     "runs", "first-last", "boneCV%", "noface%", "asym%", "acc m/s2", "m/s", "Lhand%", "Rhand%", "face%");
   std::vector<const TrackReport*> order;
   for (const TrackReport& t : r.people) order.push_back(&t);
   std::stable_sort(order.begin(), order.end(), [](const TrackReport* a, const TrackReport* b) { return a->frames > b->frames; });
   for (std::size_t i = 0; i < std::min(order.size(), kMaxPeopleRows); ++i) {
     const TrackReport& t = *order[i];
-    out << fmt::format("  {:>5} {:>6} {:>4} {:>13} {} {} {} {} {} {} {}\n", t.id, t.frames, t.runs.size(),
-                       fmt::format("{}-{}", t.first, t.last), Pct(t.median_bone_cv, 7, 1), Pct(t.median_asymmetry, 6, 1),
+    out << fmt::format("  {:>5} {:>6} {:>4} {:>13} {} {} {} {} {} {} {} {}\n", t.id, t.frames, t.runs.size(),
+                       fmt::format("{}-{}", t.first, t.last), Pct(t.median_bone_cv, 7, 1),
+                       Pct(t.median_body_bone_cv, 7, 1), Pct(t.median_asymmetry, 6, 1),
                        Num(t.mean_acceleration, 8, 2), Num(t.mean_speed, 6, 2), Pct(t.parts[0].rate, 6),
                        Pct(t.parts[1].rate, 6), Pct(t.parts[2].rate, 5));
   }
@@ -76,10 +77,12 @@ std::string QualitySummaryLine(const QualityReport& r) {
                                  r.options.min_track_frames);
   if (r.main_id >= 0)
     line += fmt::format(", main id {} in {:.1f}% of {} frames", r.main_id, 100.0 * r.main_id_fraction(), r.frames);
-  line += fmt::format(", reprojection median {} px ({}% matched), bone CV median {}%", Num(r.reprojection.all.median_px, 0, 1),
-                      Pct(r.reprojection.all.match_rate(), 0), Pct(r.median_bone_cv, 0, 1));
+  line += fmt::format(", reprojection median {} px ({}% matched), bone CV median {}% ({}% without face bones",
+                      Num(r.reprojection.all.median_px, 0, 1), Pct(r.reprojection.all.match_rate(), 0),
+                      Pct(r.median_bone_cv, 0, 1), Pct(r.median_body_bone_cv, 0, 1));
   if (const TrackReport* main = r.MainTrack(); main && r.people.size() > 1)
-    line += fmt::format(" (main id {}%)", Pct(main->median_bone_cv, 0, 1));
+    line += fmt::format("; main id {}%", Pct(main->median_bone_cv, 0, 1));
+  line += ")";
   if (r.parts_recorded)
     line += fmt::format(", hands L {}% R {}%, face {}%", Pct(r.parts[0].rate, 0), Pct(r.parts[1].rate, 0),
                         Pct(r.parts[2].rate, 0));

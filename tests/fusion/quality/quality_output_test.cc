@@ -66,7 +66,7 @@ TEST(QualityOutput, TableAndSummaryLine) {
   const std::string line = QualitySummaryLine(r);
   EXPECT_NE(line.find("2 people (1 with >= 10 frames)"), std::string::npos) << line;
   EXPECT_NE(line.find("main id 2 in 100.0% of 12 frames"), std::string::npos) << line;
-  EXPECT_NE(line.find("reprojection median 5.0 px (100% matched), bone CV median 0.0% (main id 0.0%)"),
+  EXPECT_NE(line.find("reprojection median 5.0 px (100% matched), bone CV median 0.0% (0.0% without face bones; main id 0.0%)"),
             std::string::npos) << line;
   EXPECT_NE(line.find("hands L 0% R 0%, face 0%"), std::string::npos) << line;
   EXPECT_NE(QualitySummaryLine(SmallReport(false)).find("no hand/face"), std::string::npos);

@@ -63,6 +63,31 @@ TEST(QualityBones, CvOfBonesScalingByPlusMinusAIsA) {
   EXPECT_NEAR(r.median_bone_cv, a, 1e-9);
 }
 
+TEST(QualityBones, FaceBonesAreFlaggedAndLeftOutOfTheBodyMedian) {
+  using namespace body25;
+  QualityInputs in = EmptyRun(10);
+  const double a = 0.02, b = 0.2;  // CV of the torso bones and of the face bones
+  for (int f = 0; f < 10; ++f) {
+    const double body = f % 2 ? 1 + a : 1 - a, face = f % 2 ? 1 + b : 1 - b;
+    Skeleton3D p = Scaled(StandingPerson(0), body);
+    const Eigen::Vector3d neck = p.joints.col(kNeck).head<3>();
+    for (int j : kHeadJoints) p.joints.col(j).head<3>() = neck + face / body * (p.joints.col(j).head<3>() - neck);
+    // Only head and torso are estimated: 5 face bones, 5 torso bones.
+    for (int j : {kRElbow, kRWrist, kLElbow, kLWrist, kRKnee, kRAnkle, kLKnee, kLAnkle, kLBigToe, kLSmallToe, kLHeel,
+                  kRBigToe, kRSmallToe, kRHeel})
+      p.joints(3, j) = 0.0;
+    in.frames[f].people = {p};
+  }
+  const QualityReport r = ComputeQualityReport(in);
+  const TrackReport& t = Track(r, 0);
+  int face_bones = 0;
+  for (const BoneStats& bone : t.bones) face_bones += bone.face ? 1 : 0;
+  EXPECT_EQ(face_bones, 5);  // Neck-Nose, Nose-Eye x2, Eye-Ear x2
+  EXPECT_NEAR(t.median_body_bone_cv, a, 1e-9);
+  EXPECT_NEAR(t.median_bone_cv, 0.5 * (a + b), 1e-9);
+  EXPECT_NEAR(r.median_body_bone_cv, a, 1e-9);
+}
+
 TEST(QualityBones, AsymmetryOfALongerLeftForearm) {
   QualityInputs in = EmptyRun(12);
   for (QualityFrame& frame : in.frames) {
