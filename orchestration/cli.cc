@@ -23,6 +23,7 @@
 #include "orchestration/monitor.h"
 #include "orchestration/process_command.h"
 #include "orchestration/replay.h"
+#include "orchestration/report_command.h"
 
 namespace tcap {
 
@@ -213,6 +214,7 @@ int RunCli(int argc, char** argv) {
   AddBenchProcessCommand(*bench_cmd, &action);
   AddCalibrationCommand(app, &action);
   AddRenderCommand(app, &action);
+  AddReportCommand(app, &action);
 
   CLI11_PARSE(app, argc, argv);
   if (action) return action();
