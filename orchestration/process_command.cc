@@ -31,6 +31,7 @@
 #include "orchestration/node_commands.h"
 #include "orchestration/progress.h"
 #include "orchestration/render_command.h"
+#include "orchestration/report_command.h"
 
 namespace tcap {
 namespace {
@@ -349,6 +350,11 @@ int ProcessRun::Finish(int frames, double seconds) {
 }
 
 int ProcessRun::LookAtTheRun() {
+  if (args_.report) {
+    ReportArgs report;
+    report.run_dir = args_.out;
+    if (const int code = RunReport(report, out_, err_); code != 0) return code;
+  }
   if (args_.render) {
     RenderArgs render;
     render.run_dir = args_.out;
