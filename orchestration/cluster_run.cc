@@ -88,9 +88,10 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
     if (cam.source.FromFrames()) {
       const bool video = cam.source.kind == CameraSourceConfig::Kind::kVideo;
       edge.argv.insert(edge.argv.end(), {video ? "--video" : "--images", cam.source.frames, "--body-model",
-                                         c.detectors.body, "--body-layout", c.FrameLayout(), "--paced"});
-      if (cam.source.offset > 0) edge.argv.insert(edge.argv.end(), {"--offset", std::to_string(cam.source.offset)});
+                                         c.detectors.body, "--body-layout", c.FrameLayout()});
       if (!c.detectors.models.empty()) edge.argv.insert(edge.argv.end(), {"--models", c.detectors.models});
+      edge.argv.push_back("--paced");  // recorded: advance on fusion's acknowledgements
+      if (cam.source.offset > 0) edge.argv.insert(edge.argv.end(), {"--offset", std::to_string(cam.source.offset)});
       if (c.parts != "off") {
         edge.argv.insert(edge.argv.end(), {"--hand-model", c.detectors.hand, "--palm-model", c.detectors.palm_model,
                                            "--search-interval", std::to_string(c.detectors.search_interval)});

@@ -99,7 +99,8 @@ AssembledFrame FrameAssembler::Assemble(Pending&& p) {
 }
 
 FrameAssembler::Clock::time_point FrameAssembler::StallTime(const Pending& p, int c) const {
-  const Clock::time_point heard = last_heard_[c] ? std::max(*last_heard_[c], p.created) : p.created;
+  // Silent since its last sample, whatever it was; a camera never heard since the frame began.
+  const Clock::time_point heard = last_heard_[c] ? *last_heard_[c] : p.created;
   return heard + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(options_.stall_ms));
 }
 

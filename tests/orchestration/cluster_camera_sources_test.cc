@@ -9,6 +9,7 @@
 #include "common/io/io_error.h"
 #include "orchestration/cluster_config.h"
 #include "orchestration/cluster_run.h"
+#include "orchestration/node_commands.h"
 
 namespace tcap {
 namespace {
@@ -26,7 +27,7 @@ bool Has(const std::vector<std::string>& argv, const std::vector<std::string>& r
 TEST(ClusterCameraSources, VideoAndImageSourcesWithDetectorsReachTheCommandLines) {
   const std::string path = Write("ok",
                                  "name: cams\nrig: {calibration: calib.json}\n"
-                                 "cameras: [{id: a, source: {video: a.avi}}, {id: b, source: {images: frames/b}}]\n"
+                                 "cameras: [{id: a, source: {video: a.avi, offset: 3}}, {id: b, source: {images: frames/b}}]\n"
                                  "detectors: {body: 384x640, hand: lite, models: models}\n");
   const ClusterConfig c = LoadClusterConfig(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
@@ -47,6 +48,18 @@ TEST(ClusterCameraSources, VideoAndImageSourcesWithDetectorsReachTheCommandLines
                                   "--models", dir + "/models"}));
   EXPECT_FALSE(Has(specs[1].argv, {"--parts"}));
   EXPECT_TRUE(Has(specs[2].argv, {"--images", dir + "/frames/b"}));
+  // Recorded sources: fusion takes frames whole, edges advance on its acknowledgements,
+  // each from its own offset; fusion's "no person" exit is final, not a crash to restart.
+  EXPECT_TRUE(Has(specs[0].argv, {"--recorded"}));
+  EXPECT_FALSE(Has(specs[0].argv, {"--expect-parts"}));  // no fit with parts here
+  EXPECT_EQ(specs[0].final_exit_codes, std::vector<int>{kExitNoPeople});
+  EXPECT_TRUE(Has(specs[1].argv, {"--paced", "--offset", "3"}));
+  EXPECT_TRUE(Has(specs[2].argv, {"--paced"}));
+  EXPECT_FALSE(Has(specs[2].argv, {"--offset"}));
+  EXPECT_EQ(c.cameras[0].source.offset, 3);
+  EXPECT_THROW(LoadClusterConfig(Write("negative", "name: n\nrig: {calibration: c.json}\n"
+                                                   "cameras: [{id: a, source: {video: a.avi, offset: -1}}]\n")),
+               IoError);
   // Recorded detections stay BODY25: no layout flag for their fusion.
   const ClusterConfig replay = LoadClusterConfig(
       Write("replay", "name: r\nrig: {calibration: c.json}\ncameras: [{id: a, source: {replay: d}}]\n"));
@@ -66,7 +79,8 @@ TEST(ClusterCameraSources, PartsAndFitOnCameraFramesRunBody25) {
   const auto specs = ClusterProcesses(c, args, 1);
   ASSERT_EQ(specs.size(), 3u);
   EXPECT_TRUE(Has(specs[0].argv, {"--fit"}));
-  EXPECT_TRUE(Has(specs[0].argv, {"--layout", "BODY25"}));
+  EXPECT_TRUE(Has(specs[0].argv, {"--layout", "BODY25", "--recorded"}));
+  EXPECT_TRUE(Has(specs[0].argv, {"--expect-parts"}));  // fits wait for every view's parts
   for (int e = 1; e <= 2; ++e) {
     EXPECT_TRUE(Has(specs[e].argv, {"--body-layout", "BODY25"}));
     EXPECT_TRUE(Has(specs[e].argv, {"--hand-model", "lite", "--palm-model", "handdetect-128", "--search-interval", "2"}));

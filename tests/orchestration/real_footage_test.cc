@@ -11,6 +11,8 @@
 #include <map>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "common/io/keypoints3d_io.h"
 #include "common/io/run_manifest.h"
 #include "common/recording/recording_reader.h"
@@ -51,11 +53,16 @@ std::string Slurp(const fs::path& path) {
   return s.str();
 }
 
-TEST(RealFootage, ProcessFindsTheSubjectInEveryFrameUnderOneIdWithHandsFacesAndFits) {
+// One run (ctest runs every test in a process of its own: one run, one test) checked for
+// what it found and, through its quality report, for how consistent that is.
+TEST(RealFootage, ProcessFindsTheSubjectInEveryFrameConsistentInEveryCamera) {
   TCAP_SKIP_WITHOUT_FOOTAGE();
   testing_io::ScratchDir dir;
-  std::ostringstream out, err;
-  ASSERT_EQ(RunProcess(FootageArgs(dir.Path("run")), out, err), 0) << err.str();
+  ProcessArgs args = FootageArgs(dir.Path("run"));
+  args.report = true;
+  std::ostringstream out_stream, err_stream;
+  ASSERT_EQ(RunProcess(args, out_stream, err_stream), 0) << err_stream.str();
+  const std::string out = out_stream.str(), err = err_stream.str();
   // No camera dropped: the narrower ones are crops of the calibrated sensor, said on the log.
   const RunManifest manifest = ReadRunManifest(RunManifestPath(dir.Path("run")));
   ASSERT_EQ(manifest.cameras.size(), 4u);
@@ -65,7 +72,7 @@ TEST(RealFootage, ProcessFindsTheSubjectInEveryFrameUnderOneIdWithHandsFacesAndF
   EXPECT_EQ(manifest.cameras[2].size_rule, "exact");
   EXPECT_EQ(manifest.frames, kFrames);
   EXPECT_NEAR(manifest.fps, 60, 0.5);
-  EXPECT_THAT(err.str(), ::testing::HasSubstr("8 fewer columns"));
+  EXPECT_THAT(err, ::testing::HasSubstr("8 fewer columns"));
   // The subject: one id in at least 98 % of the frames.
   const auto frames = ReadKeypoints3DFolder(dir.Path("run/keypoints3d"), kFrames);
   std::map<int, int> frames_of_id;
@@ -85,7 +92,22 @@ TEST(RealFootage, ProcessFindsTheSubjectInEveryFrameUnderOneIdWithHandsFacesAndF
     const std::vector<FittedPerson> fitted = ReadSmplFrame(SmplFramePath(dir.Path("run"), f));
     EXPECT_EQ(fitted.size(), frames[f].size()) << "frame " << f;
   }
-  EXPECT_THAT(out.str(), ::testing::HasSubstr("frames/s"));
+  EXPECT_THAT(out, ::testing::HasSubstr("frames/s"));
+  // Its quality report, without ground truth: the skeletons reproject onto the 2D
+  // detections of every camera (MoveNet at 256 px on 1920-row frames: a cell of the
+  // network's heatmap is 30 px), limb lengths hold, hands and the face are observed.
+  const nlohmann::json report = nlohmann::json::parse(Slurp(dir.Path("run/report/quality.json")));
+  const nlohmann::json& summary = report.at("summary");
+  EXPECT_GE(summary.at("main_id_fraction").get<double>(), 0.98);
+  EXPECT_LT(summary.at("reprojection_median_px").get<double>(), 16.0);
+  EXPECT_GT(summary.at("reprojection_match_rate").get<double>(), 0.95);
+  for (const auto& camera : report.at("reprojection").at("cameras"))
+    EXPECT_LT(camera.at("all").at("median_px").get<double>(), 20.0) << camera.at("camera");
+  EXPECT_LT(summary.at("median_body_bone_cv").get<double>(), 0.08);
+  EXPECT_GT(summary.at("parts").at("face").at("rate").get<double>(), 0.9);
+  EXPECT_GT(summary.at("parts").at("left_hand").at("rate").get<double>(), 0.5);
+  EXPECT_GT(summary.at("parts").at("right_hand").at("rate").get<double>(), 0.5);
+  EXPECT_TRUE(fs::exists(dir.Path("run/report/reprojection.png")));
 }
 
 // The cluster at the videos' own 60 fps with default settings: recorded, so no view is

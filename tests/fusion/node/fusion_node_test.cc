@@ -92,7 +92,9 @@ TEST(FusionNodeDds, MostViewsLateIsCountedAndWarned) {
   ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
   for (int f = 0; f < 10; ++f) {
     dds::DetectionsMessage m;  // only camera 0 ever delivers: two views of three are missing
+    m.header.camera_id = 0;
     m.header.frame_id = static_cast<uint64_t>(f);
+    m.header.node_id = "test";
     m.view = world.Frame(f).detections[0];
     writer.WriteStamped(*dds::ToWire(m));
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
