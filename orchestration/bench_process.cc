@@ -44,10 +44,10 @@ bool RunProfile(const BenchProcessArgs& args, const std::string& parts, bool fit
     run.fit = fit;
     run.report = run.render = false;
     run.out = (fs::temp_directory_path() / fmt::format("tcap_bench_process_{}_{}", ::getpid(), r)).string();
-    std::ostringstream log;
-    const int code = RunProcess(run, log, std::cerr);
+    std::ostringstream log, warnings;  // shown when the run fails; the rules said once a run are noise here
+    const int code = RunProcess(run, log, warnings);
     if (code != 0) {
-      std::cerr << log.str();
+      std::cerr << log.str() << warnings.str();
       return false;
     }
     std::ifstream in(fs::path(run.out) / "summary.json");
