@@ -107,8 +107,8 @@ class BillboardRig : public ::testing::Test {
   // when `parts` is not off) and a fusion node (fitting with `fit`), over DDS on loopback.
   RigRun Run(const std::string& layout, PartMode parts, bool fit, double fps) {
     dds::ParticipantOptions po;
-    // The camera edge tests' domains (150..159); the two layouts' runs on different ones,
-    // so that the two tests of this file, run side by side, never hear each other.
+    // 150..159, the two layouts' runs on different ones, so that the two tests of this
+    // file, run side by side, never hear each other.
     po.domain_id = 150 + (getpid() % 5) * 2 + (layout == "BODY25" ? 1 : 0);
     po.config = dds::LoopbackConfigXml();
     RigRun run;

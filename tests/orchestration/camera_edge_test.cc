@@ -28,7 +28,9 @@ TEST(CameraEdge, PublishesCoco17DetectionsOfRealFramesAndSkipsTheBadOnes) {
   WriteImagesWithBadFrames(dir, photo);
 
   dds::ParticipantOptions po;
-  po.domain_id = 150 + getpid() % 10;  // the camera edge tests' domains (150..159)
+  // 140..149 (shared with the feedback cluster test, which never runs beside it): not the
+  // billboard tests' 150..159, which run next to these and would count their COCO17 samples.
+  po.domain_id = 140 + getpid() % 10;
   po.config = dds::LoopbackConfigXml();
   const Camera camera = Calibrated();
   // Association needs two views: a second camera of the rig that sends nothing.

@@ -15,7 +15,7 @@ TEST(FusionCommand, ARunThatProducedNoPersonExitsWithItsOwnStatusAndSaysWhy) {
   FusionArgs args;
   args.synthetic.cameras = 3;  // a rig, but no edge ever sends
   args.idle_timeout_s = 0.2;   // gives up after 6 x this without a first sample
-  args.dds.domain = 200 + getpid() % 20;
+  args.dds.domain = 170 + getpid() % 10;  // only health (the monitor tests) may share it
   std::ostringstream out, err;
   EXPECT_EQ(RunFusionCommand(args, out, err), kExitNoPeople);
   EXPECT_THAT(err.str(), ::testing::HasSubstr("no person was produced in 0 frames"));
