@@ -283,6 +283,7 @@ int ProcessRun::Run() {
   threads_ = args_.threads > 0 ? args_.threads : std::max(1u, std::thread::hardware_concurrency());
   FusionPipelineOptions fusion;
   fusion.association.frame_rate_hz = fps_;
+  fusion.association.smoothing = args_.smoothing;
   fusion.fit = args_.fit;
   fusion.feedback = args_.feedback;
   fusion.fitting.threads = 1;  // as the fusion node's: one person per thread is the same fit
@@ -400,6 +401,7 @@ void AddProcessCommand(CLI::App& app, CommandAction* action) {
   cmd->add_option("--frames", args->frames, "Rig frames to process (default: to the shortest input's end)");
   cmd->add_option("--threads", args->threads, "Cameras detected at once (0: one per core)")->capture_default_str();
   cmd->add_flag("!--no-report", args->report, "Skip the quality report");
+  cmd->add_flag("!--no-smoothing", args->smoothing, "No temporal smoothing of the tracked joints");
   cmd->add_flag("--render", args->render, "Also write overlay videos, a mosaic and a contact sheet");
   cmd->callback([action, args] { *action = [args] { return RunProcess(*args, std::cout, std::cerr); }; });
 }

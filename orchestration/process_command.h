@@ -36,6 +36,7 @@ struct ProcessArgs {
   int first_frame = 0;              ///< first rig frame
   int frames = -1;                  ///< rig frames to process (-1: up to the shortest input's end)
   int threads = 0;                  ///< cameras detected at once (0: the machine's cores)
+  bool smoothing = true;            ///< temporal smoothing of the tracked joints (AssociationOptions::smoothing)
   bool report = true;               ///< write the quality report at the end (tcap report)
   bool render = false;              ///< write overlay videos, the mosaic and a contact sheet (tcap render)
 };
