@@ -9,14 +9,15 @@ namespace tcap {
 CameraDetectionSource::CameraDetectionSource(std::unique_ptr<FrameSource> frames,
                                              std::unique_ptr<MoveNetBodyDetector> detector, const Camera& camera,
                                              std::ostream& log)
-    : frames_(std::move(frames)), detector_(std::move(detector)), log_(&log) {
+    : frames_(std::move(frames)), detector_(std::move(detector)), name_(camera.name()), log_(&log) {
   if (!frames_) throw std::invalid_argument("CameraDetectionSource: no frame source");
   if (!detector_) throw std::invalid_argument("CameraDetectionSource: no body detector");
   const cv::Size calibrated(camera.width(), camera.height());
   const cv::Size size = frames_->ImageSize();
   // A live device reports 0 x 0 until its first frame; its frames are checked one by one.
   fit_ = FitFramesToCalibration(camera.name(), frames_->Name(), size.area() > 0 ? size : calibrated, calibrated);
-  if (fit_.rule != FrameSizeRule::kExact) *log_ << "tcap-edge: " << fit_.explanation << "\n";
+  // The explanation names the camera; the log is the edge's or tcap process's.
+  if (fit_.rule != FrameSizeRule::kExact) *log_ << fit_.explanation << "\n";
 }
 
 std::optional<ViewDetections> CameraDetectionSource::Detect(int frame) {
@@ -35,7 +36,7 @@ std::optional<ViewDetections> CameraDetectionSource::Detect(int frame) {
     case FrameStatus::kWrongSize: ++skips_.wrong_size; break;
   }
   if (read.status != FrameStatus::kOk) {
-    *log_ << "tcap-edge: skipping frame " << frame << " (" << FrameStatusName(read.status) << "): " << read.reason
+    *log_ << "camera " << name_ << ": skipping frame " << frame << " (" << FrameStatusName(read.status) << "): " << read.reason
           << "\n";
     return std::nullopt;
   }

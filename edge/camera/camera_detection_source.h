@@ -54,6 +54,7 @@ class CameraDetectionSource : public DetectionSource {
   std::unique_ptr<FrameSource> frames_;
   std::unique_ptr<MoveNetBodyDetector> detector_;
   FrameFit fit_;
+  std::string name_;  ///< the camera's, for the log
   std::ostream* log_;
   DetectionSkips skips_;
   LatencyWindow detect_ms_{100000};
