@@ -65,7 +65,7 @@ double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 /// The node's DDS endpoints.
 struct EdgeEndpoints {
-  explicit EdgeEndpoints(const dds::ParticipantOptions& options)
+  EdgeEndpoints(const dds::ParticipantOptions& options, bool paced)
       : participant(options),
         calibration_topic(participant),
         detections_topic(participant),
@@ -84,6 +84,7 @@ struct EdgeEndpoints {
         waitset(participant) {
     waitset.Attach(feedback_ready, 1);
     waitset.Attach(masks_ready, 2);
+    if (paced) health_reader.emplace(participant, health_topic);
   }
   dds::Participant participant;
   dds::Topic<tcap_CameraCalibration> calibration_topic;
@@ -98,6 +99,8 @@ struct EdgeEndpoints {
   dds::Reader<tcap_Skeletons> skeletons_reader;
   dds::Reader<tcap_VisibilityMask> masks_reader;
   dds::Writer<tcap_PartObservations> parts_writer;
+  /// Paced only: where a restarted edge learns fusion's progress (SkipWhatFusionAssembled).
+  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
   dds::ReadCondition feedback_ready, masks_ready;
   dds::WaitSet waitset;
 };
@@ -106,11 +109,12 @@ struct EdgeEndpoints {
 class EdgeLoop {
  public:
   EdgeLoop(const EdgeNodeOptions& options, EdgePipeline& pipeline, const std::atomic<bool>& stop)
-      : options_(options), pipeline_(pipeline), stop_(stop), dds_(options.dds) {}
+      : options_(options), pipeline_(pipeline), stop_(stop), dds_(options.dds, options.paced) {}
   EdgeRunSummary Run();
 
  private:
   void Start();
+  void SkipWhatFusionAssembled();
   void TakeFeedback();
   /// Waits (bounded) until `ready` holds, taking feedback; false on timeout or stop.
   template <class Ready>
@@ -210,7 +214,29 @@ void EdgeLoop::Start() {
   // up, so publishing never lags the capture stamps by the sleep's own delay.
   start_ = Clock::now() + std::chrono::nanoseconds(start_ns_ - now_ns);
   std::this_thread::sleep_until(start_);
+  if (options_.paced) SkipWhatFusionAssembled();
   next_health_ = start_ + std::chrono::seconds(1);
+}
+
+// A paced edge that (re)starts while fusion is mid-run would otherwise read its input from
+// the first frame up to the one fusion waits for, all of them too late to use: fusion's
+// 1 Hz health report says which frame it assembled last.
+void EdgeLoop::SkipWhatFusionAssembled() {
+  std::optional<dds::HealthReport> fusion;
+  const auto until = Clock::now() + std::chrono::milliseconds(1500);
+  while (!fusion && Clock::now() < until && !stop_) {
+    dds_.health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
+      if (std::string(sample.role) == "fusion") fusion = dds::FromWire(sample);
+    });
+    if (!fusion) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (!fusion || fusion->frames == 0) return;  // a fresh run: nothing assembled yet
+  const int64_t next = static_cast<int64_t>(fusion->last_frame_id) + 1;
+  if (next <= first_) return;
+  summary_.frames_skipped += next - first_;
+  std::cerr << "tcap-edge " << pipeline_.camera().name() << ": fusion has assembled up to frame " << next - 1
+            << "; starting at frame " << next << "\n";
+  first_ = next;
 }
 
 bool EdgeLoop::WaitForAck(int frame) {
