@@ -56,6 +56,93 @@ std::vector<std::string> CommonFlags(const ClusterConfig& c, long long frames) {
   return flags;
 }
 
+/// A config that spreads the nodes over several hosts, run here: loopback carries the traffic.
+void RunLocally(ClusterConfig* config, std::ostream& out) {
+  bool remote_hosts = config->fusion_host != "localhost";
+  for (const CameraNodeConfig& cam : config->cameras) remote_hosts |= cam.host != "localhost";
+  if (remote_hosts && config->dds_config == "lan-unicast") {
+    // The config places nodes on several machines; this run puts them all here, where the
+    // LAN peers may not even resolve: loopback carries the same traffic.
+    out << "tcap cluster: note: the config spreads the nodes over several hosts; this local run starts "
+           "every node on this machine and uses the loopback DDS profile\n";
+    config->dds_config = "loopback";
+    config->dds_peers.clear();
+  }
+}
+
+/// Polls the nodes until fusion finishes or `stop`; on a terminal, redraws the live
+/// per-node table every second (the same health reports `tcap monitor` shows).
+void Supervise(const ClusterConfig& config, Supervisor& supervisor, const std::atomic<bool>& stop, std::ostream& out) {
+  const bool live_table = isatty(STDOUT_FILENO) != 0;
+  std::optional<dds::Participant> participant;
+  std::optional<dds::Topic<tcap_NodeHealth>> health_topic;
+  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
+  if (live_table) {
+    participant.emplace(ParticipantFrom(DdsArgs{config.dds_domain, config.dds_config, ""}));
+    health_topic.emplace(*participant);
+    health_reader.emplace(*participant, *health_topic);
+  }
+  HealthTable table;
+  auto next_draw = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  while (!stop && !supervisor.processes()[0].finished) {
+    supervisor.Poll();
+    if (live_table) {
+      health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
+        table.Update(dds::FromWire(sample), std::chrono::steady_clock::now());
+      });
+      if (std::chrono::steady_clock::now() >= next_draw) {
+        out << "\033[H\033[2J" << fmt::format("tcap cluster '{}'\n", config.name)
+            << table.Render(std::chrono::steady_clock::now()) << std::flush;
+        next_draw += std::chrono::seconds(1);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+/// summary.json: the fusion node's own summary plus each node's restarts and exit.
+nlohmann::json WriteClusterSummary(const ClusterConfig& config, const Supervisor& supervisor,
+                                   const std::string& out_dir) {
+  nlohmann::json summary;
+  summary["cluster"] = config.name;
+  if (std::ifstream in(std::filesystem::path(out_dir) / "fusion_summary.json"); in) summary["fusion"] = nlohmann::json::parse(in, nullptr, false);
+  for (const ProcessState& p : supervisor.processes()) {
+    nlohmann::json node = {{"name", p.spec.name}, {"restarts", p.restarts}, {"exit_code", p.last_exit_code}};
+    if (std::ifstream in(std::filesystem::path(out_dir) / (p.spec.name + "_summary.json")); in)
+      node["summary"] = nlohmann::json::parse(in, nullptr, false);
+    summary["nodes"].push_back(node);
+  }
+  std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << "\n";
+  return summary;
+}
+
+/// The nodes' exits, fusion's per-camera delivery and what the parts and the fit produced.
+void PrintClusterSummary(const ClusterConfig& config, const Supervisor& supervisor, const nlohmann::json& summary,
+                         std::ostream& out) {
+  out << fmt::format("{:<12} {:>9} {:>10}\n", "node", "restarts", "exit code");
+  for (const ProcessState& p : supervisor.processes())
+    out << fmt::format("{:<12} {:>9} {:>10}\n", p.spec.name, p.restarts, p.last_exit_code);
+  if (summary.contains("fusion") && summary["fusion"].is_object()) {
+    const auto& f = summary["fusion"];
+    out << fmt::format("frames {} ({} complete); capture-to-skeletons p50 {:.2f} ms p99 {:.2f} ms\n",
+                       f.value("frames", 0), f.value("complete_frames", 0), f.value("end_to_end_p50_ms", 0.0),
+                       f.value("end_to_end_p99_ms", 0.0));
+    out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", "camera", "received", "late", "missing");
+    for (const auto& cam : f.value("cameras", nlohmann::json::array()))
+      out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", cam.value("name", std::string("?")), cam.value("received", 0),
+                         cam.value("late", 0), cam.value("missing", 0));
+  }
+  if (config.fit || config.parts != "off") {  // what the part bootstrapping and the fit produced
+    long long parts = 0;
+    for (const auto& n : summary["nodes"])
+      if (n.contains("summary") && n["summary"].is_object()) parts += n["summary"].value("parts_published", 0LL);
+    const nlohmann::json f = summary.value("fusion", nlohmann::json::object());
+    out << fmt::format("parts {}: {} published by the edges, {} received by fusion; fit: {} smpl frames\n",
+                       config.parts, parts, f.is_object() ? f.value("parts_received", 0LL) : 0LL,
+                       f.is_object() ? f.value("smpl_frames", 0LL) : 0LL);
+  }
+}
+
 }  // namespace
 
 std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterRunArgs& args, long long start_wall_ns) {
@@ -67,7 +154,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   ProcessSpec fusion{"fusion", {bin + "/tcap-fusion", "--out", out.string(), "--record", (out / "run.tcaprec").string(),
                                 "--summary", (out / "fusion_summary.json").string(), "--deadline-ms",
                                 fmt::format("{}", c.deadline_ms)},
-                     (logs / "fusion.log").string(), true};
+                     (logs / "fusion.log").string(), true, {}};
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
@@ -81,7 +168,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
     ProcessSpec edge{"edge-" + cam.id,
                      {bin + "/tcap-edge", "--camera", cam.id, "--start-at-ns", std::to_string(start_wall_ns),
                       "--summary", (out / ("edge-" + cam.id + "_summary.json")).string()},
-                     (logs / ("edge-" + cam.id + ".log")).string(), true};
+                     (logs / ("edge-" + cam.id + ".log")).string(), true, {}};
     if (frames > 0) edge.argv.insert(edge.argv.end(), {"--last-frame", std::to_string(frames - 1)});
     if (cam.source.kind == CameraSourceConfig::Kind::kReplay)
       edge.argv.insert(edge.argv.end(), {"--detections", cam.source.detections});
@@ -117,16 +204,7 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
     return 2;
   }
   std::filesystem::create_directories(std::filesystem::path(args.out) / "logs");
-  bool remote_hosts = config.fusion_host != "localhost";
-  for (const CameraNodeConfig& cam : config.cameras) remote_hosts |= cam.host != "localhost";
-  if (remote_hosts && config.dds_config == "lan-unicast") {
-    // The config places nodes on several machines; this run puts them all here, where the
-    // LAN peers may not even resolve: loopback carries the same traffic.
-    out << "tcap cluster: note: the config spreads the nodes over several hosts; this local run starts "
-           "every node on this machine and uses the loopback DDS profile\n";
-    config.dds_config = "loopback";
-    config.dds_peers.clear();
-  }
+  RunLocally(&config, out);
 
   // Edges start their frame clocks together, a few seconds out, once everyone is up (an
   // edge loads OpenCV's video stack, ~0.7 s of dynamic linking, and its networks first).
@@ -145,68 +223,11 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
   }
   out << fmt::format("tcap cluster '{}': fusion + {} edges started, logs in {}/logs\n", config.name,
                      config.cameras.size(), args.out);
-  // The live per-node table, on a terminal: the same health reports `tcap monitor` shows.
-  const bool live_table = isatty(STDOUT_FILENO) != 0;
-  std::optional<dds::Participant> participant;
-  std::optional<dds::Topic<tcap_NodeHealth>> health_topic;
-  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
-  if (live_table) {
-    participant.emplace(ParticipantFrom(DdsArgs{config.dds_domain, config.dds_config, ""}));
-    health_topic.emplace(*participant);
-    health_reader.emplace(*participant, *health_topic);
-  }
-  HealthTable table;
-  auto next_draw = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-  while (!stop && !supervisor.processes()[0].finished) {
-    supervisor.Poll();
-    if (live_table) {
-      health_reader->Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
-        table.Update(dds::FromWire(sample), std::chrono::steady_clock::now());
-      });
-      if (std::chrono::steady_clock::now() >= next_draw) {
-        out << "\033[H\033[2J" << fmt::format("tcap cluster '{}'\n", config.name)
-            << table.Render(std::chrono::steady_clock::now()) << std::flush;
-        next_draw += std::chrono::seconds(1);
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  Supervise(config, supervisor, stop, out);
   supervisor.StopAll();
 
-  // summary.json: the fusion node's own summary plus each node's restarts and exit.
-  nlohmann::json summary;
-  summary["cluster"] = config.name;
-  if (std::ifstream in(std::filesystem::path(args.out) / "fusion_summary.json"); in) summary["fusion"] = nlohmann::json::parse(in, nullptr, false);
-  for (const ProcessState& p : supervisor.processes()) {
-    nlohmann::json node = {{"name", p.spec.name}, {"restarts", p.restarts}, {"exit_code", p.last_exit_code}};
-    if (std::ifstream in(std::filesystem::path(args.out) / (p.spec.name + "_summary.json")); in)
-      node["summary"] = nlohmann::json::parse(in, nullptr, false);
-    summary["nodes"].push_back(node);
-  }
-  std::ofstream(std::filesystem::path(args.out) / "summary.json") << summary.dump(2) << "\n";
-
-  out << fmt::format("{:<12} {:>9} {:>10}\n", "node", "restarts", "exit code");
-  for (const ProcessState& p : supervisor.processes())
-    out << fmt::format("{:<12} {:>9} {:>10}\n", p.spec.name, p.restarts, p.last_exit_code);
-  if (summary.contains("fusion") && summary["fusion"].is_object()) {
-    const auto& f = summary["fusion"];
-    out << fmt::format("frames {} ({} complete); capture-to-skeletons p50 {:.2f} ms p99 {:.2f} ms\n",
-                       f.value("frames", 0), f.value("complete_frames", 0), f.value("end_to_end_p50_ms", 0.0),
-                       f.value("end_to_end_p99_ms", 0.0));
-    out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", "camera", "received", "late", "missing");
-    for (const auto& cam : f.value("cameras", nlohmann::json::array()))
-      out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", cam.value("name", std::string("?")), cam.value("received", 0),
-                         cam.value("late", 0), cam.value("missing", 0));
-  }
-  if (config.fit || config.parts != "off") {  // what the part bootstrapping and the fit produced
-    long long parts = 0;
-    for (const auto& n : summary["nodes"])
-      if (n.contains("summary") && n["summary"].is_object()) parts += n["summary"].value("parts_published", 0LL);
-    const nlohmann::json f = summary.value("fusion", nlohmann::json::object());
-    out << fmt::format("parts {}: {} published by the edges, {} received by fusion; fit: {} smpl frames\n",
-                       config.parts, parts, f.is_object() ? f.value("parts_received", 0LL) : 0LL,
-                       f.is_object() ? f.value("smpl_frames", 0LL) : 0LL);
-  }
+  const nlohmann::json summary = WriteClusterSummary(config, supervisor, args.out);
+  PrintClusterSummary(config, supervisor, summary, out);
   out << "summary: " << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
   const int fusion_exit = supervisor.processes()[0].last_exit_code;
   if (fusion_exit == kExitNoPeople)
