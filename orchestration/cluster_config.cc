@@ -119,18 +119,8 @@ void ReadDetectors(const ConfigReader& r, const YAML::Node& d, ClusterConfig* c)
   k.models = r.Resolve(r.Get<std::string>(d, "models", "detectors.", k.models));
 }
 
-}  // namespace
-
-ClusterConfig LoadClusterConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw IoError(path + ": cannot open the cluster config");
-  } catch (const YAML::Exception& e) {
-    throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  const ConfigReader r(path);
+/// The top level is a mapping of known keys only.
+void CheckTopLevelKeys(const ConfigReader& r, const YAML::Node& root) {
   if (!root.IsMap()) r.Fail("(top level)", "expected a mapping with name, rig, cameras, fusion, dds");
   static const std::set<std::string> kKeys = {"name", "fps",   "frames", "rig",   "cameras",
                                               "fusion", "dds", "image",  "fit",   "parts",
@@ -139,15 +129,11 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     if (!kKeys.count(kv.first.as<std::string>()))
       r.Fail(kv.first.as<std::string>(), "unknown key (expected one of name, fps, frames, rig, cameras, fusion, dds, "
                                          "image, fit, parts, skeleton_deadline_ms, detectors)");
+}
 
-  ClusterConfig c;
-  c.name = r.Get<std::string>(root, "name", "", "");
-  if (c.name.empty()) r.Fail("name", "missing: give the cluster a name (used for containers and outputs)");
-  c.fps = r.Get<double>(root, "fps", "", c.fps);
-  if (!(c.fps > 0 && c.fps <= 1000)) r.Fail("fps", "must be in (0, 1000]");
-  c.frames = r.Get<int64_t>(root, "frames", "", c.frames);
-  c.image = r.Get<std::string>(root, "image", "", c.image);
-
+/// `rig:`: a calibration file, rig.synthetic or rig.synthetic_total.
+void ReadRig(const ConfigReader& r, const YAML::Node& root, ClusterConfig* config) {
+  ClusterConfig& c = *config;
   const YAML::Node rig = root["rig"];
   if (!rig || !rig.IsMap())
     r.Fail("rig", "missing: give rig.calibration (a file), rig.synthetic or rig.synthetic_total");
@@ -166,7 +152,35 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     c.calibration = r.Resolve(r.Get<std::string>(rig, "calibration", "rig.", ""));
     if (c.calibration.empty()) r.Fail("rig", "give rig.calibration (a file), rig.synthetic or rig.synthetic_total");
   }
+}
 
+/// A camera's `source:`: recorded detections, camera frames (video, images, offset) or synthetic.
+void ReadCameraSource(const ConfigReader& r, const YAML::Node& source, const std::string& where, bool synthetic_world,
+                      CameraSourceConfig* out) {
+  if (source && source["replay"]) {
+    out->kind = CameraSourceConfig::Kind::kReplay;
+    out->detections = r.Resolve(r.Get<std::string>(source, "replay", where + "source.", ""));
+  } else if (source && (source["video"] || source["images"])) {
+    const bool video = static_cast<bool>(source["video"]);
+    out->kind = video ? CameraSourceConfig::Kind::kVideo : CameraSourceConfig::Kind::kImages;
+    out->frames = r.Resolve(r.Get<std::string>(source, video ? "video" : "images", where + "source.", ""));
+    if (out->frames.empty())
+      r.Fail(where + "source." + (video ? "video" : "images"), video ? "expected a video file" : "expected a folder");
+    out->offset = r.Get<int>(source, "offset", where + "source.", 0);
+    if (out->offset < 0) r.Fail(where + "source.offset", "must be >= 0 (frames to skip at the input's start)");
+  } else if (source && source["synthetic"]) {
+    out->kind = CameraSourceConfig::Kind::kSynthetic;
+  } else if (source) {
+    r.Fail(where + "source", "expected {replay: FOLDER}, {video: FILE}, {images: FOLDER} or {synthetic: true}");
+  } else if (!synthetic_world) {
+    r.Fail(where + "source", "missing: a camera of a calibrated rig needs {replay: FOLDER}, {video: FILE} or "
+                             "{images: FOLDER}");
+  }
+}
+
+/// `cameras:` (or every camera of a synthetic world), checked against the rig.
+void ReadCameras(const ConfigReader& r, const YAML::Node& root, ClusterConfig* config) {
+  ClusterConfig& c = *config;
   const YAML::Node cameras = root["cameras"];
   if (cameras && !cameras.IsSequence()) r.Fail("cameras", "expected a list of {id, host, source}");
   std::set<std::string> ids;
@@ -178,26 +192,7 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     if (node.id.empty()) r.Fail(where + "id", "missing camera id");
     if (!ids.insert(node.id).second) r.Fail(where + "id", "camera '" + node.id + "' listed twice");
     node.host = r.Get<std::string>(cam, "host", where, node.host);
-    const YAML::Node source = cam["source"];
-    if (source && source["replay"]) {
-      node.source.kind = CameraSourceConfig::Kind::kReplay;
-      node.source.detections = r.Resolve(r.Get<std::string>(source, "replay", where + "source.", ""));
-    } else if (source && (source["video"] || source["images"])) {
-      const bool video = static_cast<bool>(source["video"]);
-      node.source.kind = video ? CameraSourceConfig::Kind::kVideo : CameraSourceConfig::Kind::kImages;
-      node.source.frames = r.Resolve(r.Get<std::string>(source, video ? "video" : "images", where + "source.", ""));
-      if (node.source.frames.empty())
-        r.Fail(where + "source." + (video ? "video" : "images"), video ? "expected a video file" : "expected a folder");
-      node.source.offset = r.Get<int>(source, "offset", where + "source.", 0);
-      if (node.source.offset < 0) r.Fail(where + "source.offset", "must be >= 0 (frames to skip at the input's start)");
-    } else if (source && source["synthetic"]) {
-      node.source.kind = CameraSourceConfig::Kind::kSynthetic;
-    } else if (source) {
-      r.Fail(where + "source", "expected {replay: FOLDER}, {video: FILE}, {images: FOLDER} or {synthetic: true}");
-    } else if (!c.SyntheticWorld()) {
-      r.Fail(where + "source", "missing: a camera of a calibrated rig needs {replay: FOLDER}, {video: FILE} or "
-                               "{images: FOLDER}");
-    }
+    ReadCameraSource(r, cam["source"], where, c.SyntheticWorld(), &node.source);
     if (c.SyntheticWorld() && node.source.kind != CameraSourceConfig::Kind::kSynthetic)
       r.Fail(where + "source", "a synthetic rig's cameras take synthetic sources");
     // Recorded detections and camera frames (through the body detector) in one fusion
@@ -220,7 +215,47 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
                               cam.id + "'");
     }
   }
+}
 
+/// `dds:`: domain, profile and unicast peers.
+void ReadDds(const ConfigReader& r, const YAML::Node& dds, ClusterConfig* config) {
+  ClusterConfig& c = *config;
+  c.dds_domain = r.Get<int>(dds, "domain", "dds.", c.dds_domain);
+  c.dds_config = r.Get<std::string>(dds, "config", "dds.", c.dds_config);
+  if (c.dds_config != "loopback" && c.dds_config != "lan-unicast") c.dds_config = r.Resolve(c.dds_config);
+  if (const YAML::Node peers = dds["peers"]) {
+    if (!peers.IsSequence()) r.Fail("dds.peers", "expected a list of host names or addresses");
+    for (const auto& p : peers) c.dds_peers.push_back(p.as<std::string>());
+  }
+  if (c.dds_domain < 0 || c.dds_domain > 232) r.Fail("dds.domain", "must be 0..232 (Cyclone's port mapping)");
+  if (c.dds_config == "lan-unicast" && c.dds_peers.empty())
+    r.Fail("dds.peers", "lan-unicast needs the peers (every host of the cluster)");
+}
+
+}  // namespace
+
+ClusterConfig LoadClusterConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw IoError(path + ": cannot open the cluster config");
+  } catch (const YAML::Exception& e) {
+    throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  const ConfigReader r(path);
+  CheckTopLevelKeys(r, root);
+
+  ClusterConfig c;
+  c.name = r.Get<std::string>(root, "name", "", "");
+  if (c.name.empty()) r.Fail("name", "missing: give the cluster a name (used for containers and outputs)");
+  c.fps = r.Get<double>(root, "fps", "", c.fps);
+  if (!(c.fps > 0 && c.fps <= 1000)) r.Fail("fps", "must be in (0, 1000]");
+  c.frames = r.Get<int64_t>(root, "frames", "", c.frames);
+  c.image = r.Get<std::string>(root, "image", "", c.image);
+
+  ReadRig(r, root, &c);
+  ReadCameras(r, root, &c);
   if (const YAML::Node fusion = root["fusion"]) {
     c.fusion_host = r.Get<std::string>(fusion, "host", "fusion.", c.fusion_host);
     c.deadline_ms = r.Get<double>(fusion, "deadline_ms", "fusion.", c.deadline_ms);
@@ -229,18 +264,7 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   }
   if (const YAML::Node detectors = root["detectors"]) ReadDetectors(r, detectors, &c);
   ReadPartsAndFit(r, root, &c);
-  if (const YAML::Node dds = root["dds"]) {
-    c.dds_domain = r.Get<int>(dds, "domain", "dds.", c.dds_domain);
-    c.dds_config = r.Get<std::string>(dds, "config", "dds.", c.dds_config);
-    if (c.dds_config != "loopback" && c.dds_config != "lan-unicast") c.dds_config = r.Resolve(c.dds_config);
-    if (const YAML::Node peers = dds["peers"]) {
-      if (!peers.IsSequence()) r.Fail("dds.peers", "expected a list of host names or addresses");
-      for (const auto& p : peers) c.dds_peers.push_back(p.as<std::string>());
-    }
-    if (c.dds_domain < 0 || c.dds_domain > 232) r.Fail("dds.domain", "must be 0..232 (Cyclone's port mapping)");
-    if (c.dds_config == "lan-unicast" && c.dds_peers.empty())
-      r.Fail("dds.peers", "lan-unicast needs the peers (every host of the cluster)");
-  }
+  if (const YAML::Node dds = root["dds"]) ReadDds(r, dds, &c);
   return c;
 }
 
