@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "common/math/sample_statistics.h"
 
 namespace tcap {
 namespace {
@@ -17,13 +18,8 @@ namespace fs = std::filesystem;
 // confident: all 4 hand RoIs run the palm detector and the hand network, 2 head RoIs dlib.
 const cv::Rect kTwoPeople(230, 420, 330, 738);
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double Mean(const std::vector<double>& v) {
+/// The mean, 0 for a stage that never ran (the rows print 0, not nan).
+double MeanOrZero(const std::vector<double>& v) {
   double sum = 0;
   for (const double x : v) sum += x;
   return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
@@ -69,7 +65,8 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
   }
   cv::setNumThreads(previous_threads);
   row.median = {Median(body), Median(palm), Median(landmarks), Median(fit), Median(face), Median(total)};
-  row.mean = {Mean(body), Mean(palm), Mean(landmarks), Mean(fit), Mean(face), Mean(total)};
+  row.mean = {MeanOrZero(body), MeanOrZero(palm), MeanOrZero(landmarks), MeanOrZero(fit), MeanOrZero(face),
+              MeanOrZero(total)};
   return row;
 }
 

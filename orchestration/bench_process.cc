@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/math/sample_statistics.h"
 #include "orchestration/process_command.h"
 
 namespace tcap {
@@ -24,12 +25,6 @@ struct BenchProcessArgs {
   ProcessArgs process;  ///< calibration, inputs, frames, threads, detectors
   int repeats = 3;
 };
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 /// One profile's figures over the repeats: frames/s and, per view, ms of detection and of
 /// the part stage (medians over cameras of each run's p50, then over runs).

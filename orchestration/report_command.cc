@@ -14,7 +14,7 @@
 #include "fusion/quality/quality_json.h"
 #include "fusion/quality/quality_plots.h"
 #include "fusion/quality/quality_table.h"
-#include "fusion/quality/sample_statistics.h"
+#include "common/math/sample_statistics.h"
 
 namespace tcap {
 namespace {
@@ -32,7 +32,7 @@ double FrameRateFromCaptureTimes(const RecordingReader& reader) {
     const auto next = std::next(it);
     frame_ns.push_back(static_cast<double>(next->second - it->second) / static_cast<double>(next->first - it->first));
   }
-  const double median = quality::Median(frame_ns);
+  const double median = Median(frame_ns);
   return median > 0 ? 1e9 / median : 0.0;
 }
 

@@ -7,20 +7,12 @@
 #include <string>
 
 #include "common/math/hungarian.h"
+#include "common/math/sample_statistics.h"
 
 namespace tcap {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  const double upper = v[mid];
-  if (v.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + mid));
-}
 
 // Per-actor accumulators while walking the frames.
 struct ActorAccum {

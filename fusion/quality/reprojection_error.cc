@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "fusion/quality/sample_statistics.h"
+#include "common/math/sample_statistics.h"
 
 namespace tcap::quality {
 namespace {

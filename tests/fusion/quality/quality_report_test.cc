@@ -8,7 +8,7 @@
 
 #include "common/skeleton/body25.h"
 #include "fusion/quality/bone_statistics.h"
-#include "fusion/quality/sample_statistics.h"
+#include "common/math/sample_statistics.h"
 #include "tests/fusion/quality/quality_test_util.h"
 
 namespace tcap::quality {
@@ -37,15 +37,6 @@ const TrackReport& Track(const QualityReport& r, int id) {
   for (const TrackReport& t : r.people)
     if (t.id == id) return t;
   throw std::runtime_error("no track " + std::to_string(id));
-}
-
-TEST(QualitySampleStatistics, QuantilesInterpolateAndMomentsArePopulation) {
-  EXPECT_DOUBLE_EQ(Median({3, 1, 2}), 2.0);
-  EXPECT_DOUBLE_EQ(Median({4, 1, 2, 3}), 2.5);
-  EXPECT_DOUBLE_EQ(Quantile({0, 10}, 0.9), 9.0);
-  EXPECT_TRUE(std::isnan(Median({})));
-  EXPECT_DOUBLE_EQ(StandardDeviation({1, 3}), 1.0);
-  EXPECT_THROW(Quantile({1}, 1.5), std::invalid_argument);
 }
 
 TEST(QualityBones, CvOfBonesScalingByPlusMinusAIsA) {

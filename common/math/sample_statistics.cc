@@ -1,11 +1,11 @@
-#include "fusion/quality/sample_statistics.h"
+#include "common/math/sample_statistics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace tcap::quality {
+namespace tcap {
 
 double Quantile(std::vector<double> values, double q) {
   if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("Quantile: q must be in [0, 1]");
@@ -33,4 +33,4 @@ double StandardDeviation(const std::vector<double>& values) {
   return std::sqrt(squares / static_cast<double>(values.size()));
 }
 
-}  // namespace tcap::quality
+}  // namespace tcap

@@ -1,9 +1,10 @@
 #pragma once
-/// @file Order statistics and moments of plain samples, for the quality report.
+/// @file Order statistics and moments of plain samples (the quality report, the benchmarks,
+/// the Shelf evaluation): one implementation of each.
 
 #include <vector>
 
-namespace tcap::quality {
+namespace tcap {
 
 /// The q-quantile (q in [0, 1]) of `values` with linear interpolation between order
 /// statistics (q = 0.5 is the median); NaN when `values` is empty.
@@ -21,4 +22,4 @@ double Mean(const std::vector<double>& values);
 /// of those frames, not an estimate for unseen ones.
 double StandardDeviation(const std::vector<double>& values);
 
-}  // namespace tcap::quality
+}  // namespace tcap
