@@ -60,8 +60,7 @@ EdgeRig LoadEdgeRig(const EdgeArgs& args) {
   rig.synthetic = args.synthetic;
   rig.synthetic.fps = args.fps;
   rig.total = CompleteTotalArgs(args.total, rig.synthetic, args.fps);
-  if (rig.total.enabled()) rig.cameras = SyntheticTotalCameras(rig.total);
-  else rig.cameras = rig.synthetic.enabled() ? SyntheticRigCameras(rig.synthetic) : LoadCalibration(args.calibration);
+  rig.cameras = NodeRigCameras(rig.total, rig.synthetic, args.calibration);
   for (size_t c = 0; c < rig.cameras.size(); ++c)
     if (rig.cameras[c].name() == args.camera) rig.index = static_cast<int>(c);
   if (rig.index < 0)

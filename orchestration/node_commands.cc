@@ -42,6 +42,12 @@ SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRi
   return total;
 }
 
+std::vector<Camera> NodeRigCameras(const SyntheticTotalArgs& total, const SyntheticRigArgs& synthetic,
+                                   const std::string& calibration) {
+  if (total.enabled()) return SyntheticTotalCameras(total);
+  return synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(calibration);
+}
+
 namespace {
 
 /// The exit status of a finished fusion run, with the warnings it deserves.
@@ -63,11 +69,7 @@ int FusionVerdict(const FusionRunSummary& s, double deadline_ms, std::ostream& e
 std::vector<Camera> FusionRig(const FusionArgs& args) {
   SyntheticRigArgs synthetic = args.synthetic;
   synthetic.fps = args.fps;
-  const SyntheticTotalArgs total = CompleteTotalArgs(args.total, synthetic, args.fps);
-  std::vector<Camera> cameras;
-  if (total.enabled()) cameras = SyntheticTotalCameras(total);
-  else cameras = synthetic.enabled() ? SyntheticRigCameras(synthetic) : LoadCalibration(args.calibration);
-  return cameras;
+  return NodeRigCameras(CompleteTotalArgs(args.total, synthetic, args.fps), synthetic, args.calibration);
 }
 
 FusionNodeOptions FusionOptions(const FusionArgs& args) {

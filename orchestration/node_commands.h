@@ -5,7 +5,9 @@
 #include <ostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "common/geometry/camera.h"
 #include "orchestration/dds_args.h"
 #include "orchestration/synthetic_rig.h"
 #include "orchestration/synthetic_total.h"
@@ -90,6 +92,12 @@ void AddSyntheticTotalFlag(CLI::App& app, SyntheticTotalArgs* args);
 /// The total world `total` names, completed from the rig flags: seed, frames, and
 /// `--synthetic-cameras` as a camera count override (0: the scenario's), at `fps`.
 SyntheticTotalArgs CompleteTotalArgs(SyntheticTotalArgs total, const SyntheticRigArgs& rig, double fps);
+
+/// A node's rig, as its flags give it: the synthetic total world's cameras, the synthetic
+/// world's, or the calibration file's (`total` and `synthetic` completed as above).
+/// @throws what the world or the calibration reader throws.
+std::vector<Camera> NodeRigCameras(const SyntheticTotalArgs& total, const SyntheticRigArgs& synthetic,
+                                   const std::string& calibration);
 
 /// Runs an edge node until its source ends or SIGINT/SIGTERM. Returns the exit code (2 on bad input).
 /// Writes a node's run summary as JSON to `path` when one was asked for (empty: nothing).
