@@ -36,10 +36,15 @@ set(TCAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Path to the shar
 
 enable_testing()
 
+# The folders are the map of the system (README "Layout"): each library folder has its
+# CMakeLists with explicit sources; dependencies point down this list.
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(edge)
 add_subdirectory(fusion)
+add_subdirectory(synthetic)
+add_subdirectory(eval)
+add_subdirectory(tools)
 add_subdirectory(orchestration)
 
 option(TCAP_BUILD_TESTS "Build the tests" ON)

@@ -4,12 +4,14 @@ name: tcap-synthetic-8
 services:
   fusion:
     image: tcap-fusion:latest
+    entrypoint: ["/opt/tcap/bin/tcap-fusion-sim"]
     command: ["--out", "/data/out", "--record", "/data/out/run.tcaprec", "--summary", "/data/out/fusion_summary.json", "--deadline-ms", "30", "--frames", "300", "--metrics", "0.0.0.0:9464", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
     restart: on-failure
   edge-0:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "0", "--start-at-ns", "0", "--summary", "/data/out/edge-0_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -17,6 +19,7 @@ services:
     restart: on-failure
   edge-1:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "1", "--start-at-ns", "0", "--summary", "/data/out/edge-1_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -24,6 +27,7 @@ services:
     restart: on-failure
   edge-2:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "2", "--start-at-ns", "0", "--summary", "/data/out/edge-2_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -31,6 +35,7 @@ services:
     restart: on-failure
   edge-3:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "3", "--start-at-ns", "0", "--summary", "/data/out/edge-3_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -38,6 +43,7 @@ services:
     restart: on-failure
   edge-4:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "4", "--start-at-ns", "0", "--summary", "/data/out/edge-4_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -45,6 +51,7 @@ services:
     restart: on-failure
   edge-5:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "5", "--start-at-ns", "0", "--summary", "/data/out/edge-5_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -52,6 +59,7 @@ services:
     restart: on-failure
   edge-6:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "6", "--start-at-ns", "0", "--summary", "/data/out/edge-6_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
@@ -59,6 +67,7 @@ services:
     restart: on-failure
   edge-7:
     image: tcap-edge:latest
+    entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
     command: ["--camera", "7", "--start-at-ns", "0", "--summary", "/data/out/edge-7_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out

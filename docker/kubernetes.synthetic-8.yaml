@@ -18,7 +18,7 @@ spec:
       containers:
         - name: fusion
           image: tcap-fusion:latest
-          command: ["/opt/tcap/bin/tcap-fusion", "--out", "/data/out", "--record", "/data/out/run.tcaprec", "--summary", "/data/out/fusion_summary.json", "--deadline-ms", "30", "--frames", "300", "--metrics", "0.0.0.0:9464", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-fusion-sim", "--out", "/data/out", "--record", "/data/out/run.tcaprec", "--summary", "/data/out/fusion_summary.json", "--deadline-ms", "30", "--frames", "300", "--metrics", "0.0.0.0:9464", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -39,7 +39,7 @@ spec:
       containers:
         - name: edge-0
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "0", "--start-at-ns", "0", "--summary", "/data/out/edge-0_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "0", "--start-at-ns", "0", "--summary", "/data/out/edge-0_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -60,7 +60,7 @@ spec:
       containers:
         - name: edge-1
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "1", "--start-at-ns", "0", "--summary", "/data/out/edge-1_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "1", "--start-at-ns", "0", "--summary", "/data/out/edge-1_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -81,7 +81,7 @@ spec:
       containers:
         - name: edge-2
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "2", "--start-at-ns", "0", "--summary", "/data/out/edge-2_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "2", "--start-at-ns", "0", "--summary", "/data/out/edge-2_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -102,7 +102,7 @@ spec:
       containers:
         - name: edge-3
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "3", "--start-at-ns", "0", "--summary", "/data/out/edge-3_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "3", "--start-at-ns", "0", "--summary", "/data/out/edge-3_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -123,7 +123,7 @@ spec:
       containers:
         - name: edge-4
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "4", "--start-at-ns", "0", "--summary", "/data/out/edge-4_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "4", "--start-at-ns", "0", "--summary", "/data/out/edge-4_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -144,7 +144,7 @@ spec:
       containers:
         - name: edge-5
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "5", "--start-at-ns", "0", "--summary", "/data/out/edge-5_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "5", "--start-at-ns", "0", "--summary", "/data/out/edge-5_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -165,7 +165,7 @@ spec:
       containers:
         - name: edge-6
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "6", "--start-at-ns", "0", "--summary", "/data/out/edge-6_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "6", "--start-at-ns", "0", "--summary", "/data/out/edge-6_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---
@@ -186,7 +186,7 @@ spec:
       containers:
         - name: edge-7
           image: tcap-edge:latest
-          command: ["/opt/tcap/bin/tcap-edge", "--camera", "7", "--start-at-ns", "0", "--summary", "/data/out/edge-7_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+          command: ["/opt/tcap/bin/tcap-edge-sim", "--camera", "7", "--start-at-ns", "0", "--summary", "/data/out/edge-7_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "capture-a,capture-b", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
           volumeMounts: [{name: out, mountPath: /data/out}]
       volumes: [{name: out, hostPath: {path: /var/lib/tcap/synthetic-8, type: DirectoryOrCreate}}]
 ---

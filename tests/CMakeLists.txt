@@ -1,29 +1,54 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary per module folder under tests/, mirroring the source tree.
-function(tcap_module_tests module)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
-  if(NOT sources)
-    return()
-  endif()
-  add_executable(tcap_${module}_tests ${sources})
-  target_link_libraries(tcap_${module}_tests PRIVATE ${ARGN} GTest::gtest_main nlohmann_json::nlohmann_json)
-  target_compile_definitions(tcap_${module}_tests PRIVATE
+# One test binary per library, over the test folders that mirror its source folders
+# (tests/<library folder>/<concept>/<file>_test.cc); tests/support holds shared fixtures,
+# tests/integration the end-to-end regression over the shared data.
+#   tcap_tests(NAME FOLDERS <folders under tests/> LIBS <libraries>)
+function(tcap_tests name)
+  cmake_parse_arguments(T "" "" "FOLDERS;LIBS" ${ARGN})
+  set(sources)
+  foreach(folder ${T_FOLDERS})
+    file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+    if(NOT found)
+      message(FATAL_ERROR "tests/${folder}: no *_test.cc (a test folder per source folder)")
+    endif()
+    list(APPEND sources ${found})
+  endforeach()
+  add_executable(tcap_${name}_tests ${sources})
+  target_link_libraries(tcap_${name}_tests PRIVATE ${T_LIBS} GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(tcap_${name}_tests PRIVATE
     TCAP_SHARED_DIR="${TCAP_SHARED_DIR}" TCAP_BIN_DIR="${CMAKE_BINARY_DIR}/bin" TCAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(tcap_${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(tcap_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-tcap_module_tests(common tcap_common)
-if(TARGET tcap_dds)
-  tcap_module_tests(dds tcap_dds)
-endif()
-if(TARGET tcap_recording)
-  tcap_module_tests(recording tcap_recording)
-endif()
-if(TARGET tcap_dnn)
-  tcap_module_tests(dnn tcap_dnn)
-endif()
-tcap_module_tests(edge tcap_edge)
-tcap_module_tests(fusion tcap_fusion tcap_fusion_node)
-tcap_module_tests(orchestration tcap_orchestration)
+tcap_tests(common
+  FOLDERS common/body_model common/geometry common/io common/metrics common/occupancy common/parts common/render
+          common/skeleton
+  LIBS tcap_common)
+tcap_tests(dds FOLDERS common/dds LIBS tcap_dds)
+tcap_tests(recording FOLDERS common/recording LIBS tcap_recording)
+tcap_tests(edge FOLDERS edge/bootstrap edge/camera edge/capture edge/detectors LIBS tcap_edge tcap_synthetic)
+tcap_tests(edge_node FOLDERS edge/node LIBS tcap_edge_node tcap_synthetic)
+tcap_tests(fusion
+  FOLDERS fusion/assembly fusion/association fusion/feedback fusion/fitting fusion/output fusion/pipeline
+          fusion/quality fusion/tracking
+  LIBS tcap_fusion tcap_synthetic tcap_eval)
+# Its own binary: the health exporter's civetweb threads must not share a process with
+# OpenCV videoio's libraries.
+tcap_tests(fusion_node FOLDERS fusion/node LIBS tcap_fusion_node tcap_synthetic)
+tcap_tests(synthetic FOLDERS synthetic LIBS tcap_synthetic)
+tcap_tests(eval FOLDERS eval LIBS tcap_eval)
+tcap_tests(model_import FOLDERS tools/model_import LIBS tcap_model_import)
+tcap_tests(orchestration
+  FOLDERS orchestration/bench orchestration/cli orchestration/cluster orchestration/nodes orchestration/process
+          orchestration/sim
+  LIBS tcap_orchestration)
+tcap_tests(integration FOLDERS integration LIBS tcap_orchestration)
+
+# The product nodes link no synthetic or evaluation code: no symbol the binaries define
+# comes from those libraries.
+add_test(NAME ProductNodes.LinkNoSyntheticOrEvaluationCode
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/orchestration/nodes/product_link_test.sh
+          $<TARGET_FILE:tcap-edge> $<TARGET_FILE:tcap-fusion> -- $<TARGET_FILE:tcap_synthetic> $<TARGET_FILE:tcap_eval>
+          $<TARGET_FILE:tcap_sim_nodes>)

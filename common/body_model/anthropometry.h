@@ -1,6 +1,6 @@
 #pragma once
 /// @file Published human body proportions, as fractions of stature H, shared by the
-/// synthetic BODY_25 body (common/synthetic/body.h) and the built-in body model
+/// synthetic BODY_25 body (synthetic/body.h) and the built-in body model
 /// (common/body_model/builtin_model.h).
 ///
 /// Sources: Drillis & Contini (1966), "Body segment parameters", as tabulated in Winter,

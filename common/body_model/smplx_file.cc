@@ -221,20 +221,19 @@ bool EndsWithPkl(const std::string& path) {
   return tail == ".pkl";
 }
 
-}  // namespace
-
-BodyModelData LoadSmplxModel(const std::string& npz_path, const SmplxFileOptions& options) {
-  if (EndsWithPkl(npz_path)) {
-    throw IoError(npz_path + ": .pkl model files are Python pickles (with chumpy and scipy objects) that tcap "
+/// Refuses the .pkl release, naming the conversion to .npz.
+void RejectPickle(const std::string& path) {
+  if (EndsWithPkl(path)) {
+    throw IoError(path + ": .pkl model files are Python pickles (with chumpy and scipy objects) that tcap "
                   "cannot read; use the .npz file of the same SMPL-X release, or convert the .pkl: load it in "
                   "Python (pickle, encoding='latin1'), make every value a dense numpy array (J_regressor via "
                   ".toarray()) and np.savez them under the same keys");
   }
-  const SmplxReader r(npz_path);
-  BodyModelData d;
-  d.name = options.name.empty() ? npz_path : options.name;
+}
 
-  // Topology: vertices, joint tree, triangles.
+/// The vertex count V, after checking that the file is an SMPL-X model (55 joints, SMPL-X's
+/// joint tree) and that `options` fit its vertices.
+int64_t CheckTopology(const SmplxReader& r, const SmplxFileOptions& options) {
   const std::vector<int64_t> vt_shape = r.Shape("v_template");
   if (vt_shape.size() != 2 || vt_shape[1] != 3) {
     r.Fail("v_template", "has shape " + NpyShapeString(vt_shape) + ", expected (V, 3); " + kReleaseHint);
@@ -252,94 +251,119 @@ BodyModelData LoadSmplxModel(const std::string& npz_path, const SmplxFileOptions
     if (!what.empty()) r.Fail("v_template", "has " + what + "; " + kReleaseHint);
   }
   CheckOptions(r, options, V);
+  return V;
+}
 
+/// The template vertices and the triangles.
+void ReadMesh(const SmplxReader& r, int64_t V, BodyModelData* d) {
   const NpyArray vt = r.Load("v_template", {V, 3}, "(V, 3)");
   // C-order (V, 3) is the memory layout of a column-major 3 x V matrix.
-  d.vertex_template = Eigen::Map<const Eigen::Matrix3Xd>(vt.values.data(), 3, V);
-  {
-    const NpyArray f = r.Load("f", {-1, 3}, "(F, 3): vertex indices of the triangles");
-    d.faces.resize(3, f.shape[0]);
-    for (int64_t t = 0; t < f.shape[0]; ++t) {
-      for (int a = 0; a < 3; ++a) d.faces(a, t) = r.Index(f, 3 * t + a, V, "f", "a vertex of v_template");
-    }
+  d->vertex_template = Eigen::Map<const Eigen::Matrix3Xd>(vt.values.data(), 3, V);
+  const NpyArray f = r.Load("f", {-1, 3}, "(F, 3): vertex indices of the triangles");
+  d->faces.resize(3, f.shape[0]);
+  for (int64_t t = 0; t < f.shape[0]; ++t) {
+    for (int a = 0; a < 3; ++a) d->faces(a, t) = r.Index(f, 3 * t + a, V, "f", "a vertex of v_template");
   }
+}
 
-  // Skinning weights: V x 55, only nonzero influences kept.
-  {
-    const NpyArray w = r.Load("weights", {V, kJoints}, "(V, 55) = (" + Dims(V) + ", 55): per-vertex skinning weights");
-    d.skin.resize(V);
-    for (int64_t v = 0; v < V; ++v) {
-      for (int j = 0; j < kJoints; ++j) {
-        const double weight = w.values[v * kJoints + j];
-        if (weight != 0.0) d.skin[v].push_back({j, weight});
-      }
-    }
-  }
-
-  // Shape and expression directions: shapedirs[v][a][c] -> row 3 v + a, column c.
-  {
-    const std::vector<int64_t> s_shape = r.Shape("shapedirs");
-    if (s_shape.size() != 3 || s_shape[0] != V || s_shape[1] != 3) {
-      r.Fail("shapedirs", "has shape " + NpyShapeString(s_shape) + ", expected (V, 3, N) = (" + Dims(V) + ", 3, N); " +
-                              kReleaseHint);
-    }
-    const int64_t N = s_shape[2];
-    if (N != 20 && N != 400) {
-      r.Fail("shapedirs", "has " + Dims(N) + " directions; SMPL-X v1.0 files have 20 (10 shape + 10 expression) and "
-                          "v1.1 files 400 (300 shape + 100 expression); other widths (e.g. 10 or 300 of SMPL / "
-                          "SMPL-H, which have no expression space) are not SMPL-X; " + kReleaseHint);
-    }
-    const int64_t expression_first = N == 20 ? 10 : 300;
-    const NpyArray s = r.Load("shapedirs", {V, 3, N}, "(V, 3, N)");
-    const Eigen::Map<const RowMajorMatrix> dirs(s.values.data(), 3 * V, N);
-    d.shape_dirs = dirs.leftCols(smplx::kShapeCount);
-    d.expression_dirs = dirs.middleCols(expression_first, smplx::kExpressionCount);
-  }
-
-  // Joint regression from the shaped mesh: J = J_regressor (T + S beta + E psi).
-  {
-    const std::vector<int64_t> j_shape = r.Shape("J_regressor");
-    if (j_shape.size() == 2 && j_shape[0] != kJoints) {
-      const std::string what = Identify(j_shape[0], V);
-      r.Fail("J_regressor", "has " + Dims(j_shape[0]) + " rows (joints), SMPL-X has 55" +
-                                (what.empty() ? "" : ": " + what) + "; " + kReleaseHint);
-    }
-    const NpyArray jr = r.Load("J_regressor", {kJoints, V}, "(55, V) = (55, " + Dims(V) + "), dense",
-                               "a sparse J_regressor must be saved dense (.toarray()); " + std::string(kReleaseHint));
-    d.joint_template.setZero(3, kJoints);
-    d.joint_shape_dirs.setZero(3 * kJoints, smplx::kShapeCount);
-    d.joint_expression_dirs.setZero(3 * kJoints, smplx::kExpressionCount);
+/// Skinning weights: V x 55, only nonzero influences kept.
+void ReadSkinning(const SmplxReader& r, int64_t V, BodyModelData* d) {
+  const NpyArray w = r.Load("weights", {V, kJoints}, "(V, 55) = (" + Dims(V) + ", 55): per-vertex skinning weights");
+  d->skin.resize(V);
+  for (int64_t v = 0; v < V; ++v) {
     for (int j = 0; j < kJoints; ++j) {
-      for (int64_t v = 0; v < V; ++v) {
-        const double w = jr.values[j * V + v];
-        if (w == 0.0) continue;
-        d.joint_template.col(j) += w * d.vertex_template.col(v);
-        d.joint_shape_dirs.middleRows<3>(3 * j) += w * d.shape_dirs.middleRows<3>(3 * v);
-        d.joint_expression_dirs.middleRows<3>(3 * j) += w * d.expression_dirs.middleRows<3>(3 * v);
-      }
+      const double weight = w.values[v * kJoints + j];
+      if (weight != 0.0) d->skin[v].push_back({j, weight});
     }
   }
+}
 
-  // Pose correctives: posedirs[v][a][k] -> row 3 v + a, column k (k = 9 (j - 1) + 3 r + c).
-  if (options.load_pose_correctives) {
-    const NpyArray p = r.Load("posedirs", {V, 3, kPoseBasis}, "(V, 3, 486) = (" + Dims(V) + ", 3, 486)",
-                              "SMPL has 207 correctives (23 joints) and SMPL-H 459 (51 joints), SMPL-X 486 (54 "
-                              "joints); " + std::string(kReleaseHint));
-    d.pose_dirs = Eigen::Map<const RowMajorMatrix>(p.values.data(), 3 * V, kPoseBasis);
+/// Shape and expression directions: shapedirs[v][a][c] -> row 3 v + a, column c; the
+/// expression columns start where the release (v1.0 or v1.1) puts them.
+void ReadShapeDirections(const SmplxReader& r, int64_t V, BodyModelData* d) {
+  const std::vector<int64_t> s_shape = r.Shape("shapedirs");
+  if (s_shape.size() != 3 || s_shape[0] != V || s_shape[1] != 3) {
+    r.Fail("shapedirs", "has shape " + NpyShapeString(s_shape) + ", expected (V, 3, N) = (" + Dims(V) + ", 3, N); " +
+                            kReleaseHint);
   }
+  const int64_t N = s_shape[2];
+  if (N != 20 && N != 400) {
+    r.Fail("shapedirs", "has " + Dims(N) + " directions; SMPL-X v1.0 files have 20 (10 shape + 10 expression) and "
+                        "v1.1 files 400 (300 shape + 100 expression); other widths (e.g. 10 or 300 of SMPL / "
+                        "SMPL-H, which have no expression space) are not SMPL-X; " + kReleaseHint);
+  }
+  const int64_t expression_first = N == 20 ? 10 : 300;
+  const NpyArray s = r.Load("shapedirs", {V, 3, N}, "(V, 3, N)");
+  const Eigen::Map<const RowMajorMatrix> dirs(s.values.data(), 3 * V, N);
+  d->shape_dirs = dirs.leftCols(smplx::kShapeCount);
+  d->expression_dirs = dirs.middleCols(expression_first, smplx::kExpressionCount);
+}
 
-  // Hand pose means (the PCA means of MANO's hand poses).
+/// Joint regression from the shaped mesh: J = J_regressor (T + S beta + E psi), so the
+/// joints' template and directions (needs the mesh and the shape directions read).
+void ReadJointRegressor(const SmplxReader& r, int64_t V, BodyModelData* d) {
+  const std::vector<int64_t> j_shape = r.Shape("J_regressor");
+  if (j_shape.size() == 2 && j_shape[0] != kJoints) {
+    const std::string what = Identify(j_shape[0], V);
+    r.Fail("J_regressor", "has " + Dims(j_shape[0]) + " rows (joints), SMPL-X has 55" +
+                              (what.empty() ? "" : ": " + what) + "; " + kReleaseHint);
+  }
+  const NpyArray jr = r.Load("J_regressor", {kJoints, V}, "(55, V) = (55, " + Dims(V) + "), dense",
+                             "a sparse J_regressor must be saved dense (.toarray()); " + std::string(kReleaseHint));
+  d->joint_template.setZero(3, kJoints);
+  d->joint_shape_dirs.setZero(3 * kJoints, smplx::kShapeCount);
+  d->joint_expression_dirs.setZero(3 * kJoints, smplx::kExpressionCount);
+  for (int j = 0; j < kJoints; ++j) {
+    for (int64_t v = 0; v < V; ++v) {
+      const double w = jr.values[j * V + v];
+      if (w == 0.0) continue;
+      d->joint_template.col(j) += w * d->vertex_template.col(v);
+      d->joint_shape_dirs.middleRows<3>(3 * j) += w * d->shape_dirs.middleRows<3>(3 * v);
+      d->joint_expression_dirs.middleRows<3>(3 * j) += w * d->expression_dirs.middleRows<3>(3 * v);
+    }
+  }
+}
+
+/// Pose correctives: posedirs[v][a][k] -> row 3 v + a, column k (k = 9 (j - 1) + 3 r + c).
+void ReadPoseCorrectives(const SmplxReader& r, int64_t V, BodyModelData* d) {
+  const NpyArray p = r.Load("posedirs", {V, 3, kPoseBasis}, "(V, 3, 486) = (" + Dims(V) + ", 3, 486)",
+                            "SMPL has 207 correctives (23 joints) and SMPL-H 459 (51 joints), SMPL-X 486 (54 "
+                            "joints); " + std::string(kReleaseHint));
+  d->pose_dirs = Eigen::Map<const RowMajorMatrix>(p.values.data(), 3 * V, kPoseBasis);
+}
+
+/// Hand pose means (the PCA means of MANO's hand poses).
+void ReadHandMeans(const SmplxReader& r, BodyModelData* d) {
   const NpyArray left_mean = r.Load("hands_meanl", {45}, "(45,): 15 left-hand joints x 3");
   const NpyArray right_mean = r.Load("hands_meanr", {45}, "(45,): 15 right-hand joints x 3");
-  d.left_hand_mean = Eigen::Map<const Eigen::Matrix<double, 45, 1>>(left_mean.values.data());
-  d.right_hand_mean = Eigen::Map<const Eigen::Matrix<double, 45, 1>>(right_mean.values.data());
+  d->left_hand_mean = Eigen::Map<const Eigen::Matrix<double, 45, 1>>(left_mean.values.data());
+  d->right_hand_mean = Eigen::Map<const Eigen::Matrix<double, 45, 1>>(right_mean.values.data());
+}
 
-  // Keypoints.
+/// The keypoint sets: BODY_25, both hands and Face68 (from the landmark embedding).
+void AddKeypoints(const SmplxReader& r, const SmplxFileOptions& options, BodyModelData* d) {
   const SmplxKeypointVertices& k = options.keypoint_vertices;
-  d.keypoints.body25 = Body25Keypoints(k);
-  d.keypoints.left_hand = HandKeypoints(smplx::kLeftWrist, smplx::kLeftHandFirstJoint, k.left_fingertips);
-  d.keypoints.right_hand = HandKeypoints(smplx::kRightWrist, smplx::kRightHandFirstJoint, k.right_fingertips);
-  d.keypoints.face68 = Face68Keypoints(r, d.faces, options.contour_yaw_bin);
+  d->keypoints.body25 = Body25Keypoints(k);
+  d->keypoints.left_hand = HandKeypoints(smplx::kLeftWrist, smplx::kLeftHandFirstJoint, k.left_fingertips);
+  d->keypoints.right_hand = HandKeypoints(smplx::kRightWrist, smplx::kRightHandFirstJoint, k.right_fingertips);
+  d->keypoints.face68 = Face68Keypoints(r, d->faces, options.contour_yaw_bin);
+}
+
+}  // namespace
+
+BodyModelData LoadSmplxModel(const std::string& npz_path, const SmplxFileOptions& options) {
+  RejectPickle(npz_path);
+  const SmplxReader r(npz_path);
+  BodyModelData d;
+  d.name = options.name.empty() ? npz_path : options.name;
+  const int64_t V = CheckTopology(r, options);
+  ReadMesh(r, V, &d);
+  ReadSkinning(r, V, &d);
+  ReadShapeDirections(r, V, &d);
+  ReadJointRegressor(r, V, &d);
+  if (options.load_pose_correctives) ReadPoseCorrectives(r, V, &d);
+  ReadHandMeans(r, &d);
+  AddKeypoints(r, options, &d);
   return d;
 }
 

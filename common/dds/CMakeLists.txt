@@ -1,5 +1,6 @@
 # common/dds: the C++ RAII layer over Cyclone DDS's C API (target tcap_dds). Only node code
-# links it; the algorithms stay transport-free (DESIGN.md section 3).
+# links it; the algorithms stay transport-free (DESIGN.md section 3). mask_message.cc
+# turns occupancy maps (common/occupancy) into the wire's visibility masks and back.
 
 if(NOT TARGET CycloneDDS::ddsc)  # normally made global by idl/dds, configured first
   find_package(CycloneDDS REQUIRED)
@@ -25,6 +26,7 @@ add_library(tcap_dds
   convert_parts.cc
   convert_masks.cc
   error.cc
+  mask_message.cc
   participant.cc
   qos.cc
   topic.cc

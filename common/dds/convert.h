@@ -105,7 +105,7 @@ PartObservationsMessage FromWire(const tcap_PartObservations& sample);
 /// One view's visibility mask (implemented in convert_masks.cc): the label map of the
 /// people fusion fitted at frame header.frame_id, rendered into view header.camera_id at a
 /// reduced resolution, with what an OccupancyMap (fusion/feedback) needs to rebuild its
-/// distance fields. Plain data: the OccupancyMap conversion lives in fusion/feedback/mask_message.h.
+/// distance fields. Plain data: the OccupancyMap conversion lives in common/dds/mask_message.h.
 ///
 /// Wire form (VisibilityMask): scale = width / full_width as a 32-bit float, so the full
 /// image size is recovered as round(width / scale) and round(height / scale) (ToWire refuses

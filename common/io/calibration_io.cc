@@ -9,7 +9,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "common/body_model/body_model.h"
+#include "common/geometry/rotation.h"
 #include "common/io/calibration_qualisys.h"
 #include "common/io/calibration_toml.h"
 #include "common/io/io_error.h"

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/body_model/body_model.h"
+#include "common/geometry/rotation.h"
 #include "common/io/io_error.h"
 
 namespace tcap {

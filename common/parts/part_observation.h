@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/geometry/pixel_box.h"
+
 namespace tcap {
 
 /// The parts bootstrapped on the edge.
@@ -17,24 +19,6 @@ enum class BodyPart { kLeftHand = 0, kRightHand = 1, kFace = 2 };
 std::string_view BodyPartName(BodyPart part);
 /// Keypoints a part's detector gives: 21 per hand (OpenPose hand order), 68 per face (iBUG).
 int BodyPartKeypointCount(BodyPart part);
-
-/// An axis-aligned image box (pixels): top-left corner and size.
-struct PixelBox {
-  double x = 0, y = 0, width = 0, height = 0;
-  /// sqrt(w^2 + h^2), the "diag" of Eqs. 2 and 3.
-  double Diagonal() const;
-  double Area() const { return width * height; }
-  Eigen::Vector2d Centre() const { return {x + 0.5 * width, y + 0.5 * height}; }
-  /// Whether `p` lies in the box, edges included.
-  bool Contains(const Eigen::Vector2d& p) const {
-    return p.x() >= x && p.x() <= x + width && p.y() >= y && p.y() <= y + height;
-  }
-};
-
-/// Area (px^2) of the intersection of two boxes (0 when they do not overlap).
-double IntersectionArea(const PixelBox& a, const PixelBox& b);
-/// Intersection over union of two boxes (0 when either is empty).
-double IntersectionOverUnion(const PixelBox& a, const PixelBox& b);
 
 /// What a hand pose regressor returns for one crop: the 45 hand parameters (SMPL-X hand
 /// joint order, absolute) and the hand's global orientation (axis-angle, camera frame).

@@ -203,6 +203,120 @@ void CheckMesh(const RenderMesh& mesh, size_t index) {
   }
 }
 
+/// Sizes `image` for `camera` at `scale` and clears it: no label, empty depth.
+void ClearImage(const Camera& camera, double scale, LabelImage* out) {
+  LabelImage& image = *out;
+  image.full_width = camera.width();
+  image.full_height = camera.height();
+  image.scale = scale;
+  image.width = std::max(1, static_cast<int>(std::lround(camera.width() * scale)));
+  image.height = std::max(1, static_cast<int>(std::lround(camera.height() * scale)));
+  const size_t pixels = static_cast<size_t>(image.width) * image.height;
+  image.labels.assign(pixels, -1);   // keeps the capacity of a reused image
+  image.depth.assign(pixels, 0.0f);  // inverse depth while drawing
+}
+
+/// How world points reach the grid: the camera, its depth (z = depth_row X + depth_offset),
+/// the near plane and the full-resolution pixel to grid scale.
+struct GridProjection {
+  const Camera& camera;
+  Eigen::RowVector3d depth_row;
+  double depth_offset;
+  double near;
+  double sx, sy;
+};
+
+/// Per vertex of the mesh being drawn: grid position, state and camera depth.
+struct VertexScratch {
+  std::vector<ScreenVertex> screen;
+  std::vector<uint8_t> state;
+  std::vector<double> camera_z;
+};
+
+/// Projects every vertex of `V` into `*scratch`; whether any lies behind the near plane.
+bool ProjectVertices(const GridProjection& grid, const Eigen::Matrix3Xd& V, VertexScratch* scratch) {
+  std::vector<ScreenVertex>& screen = scratch->screen;
+  std::vector<uint8_t>& state = scratch->state;
+  std::vector<double>& camera_z = scratch->camera_z;
+  const Eigen::Index n = V.cols();
+  bool any_behind = false;
+  screen.resize(n);
+  state.resize(n);
+  camera_z.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector3d X = V.col(i);
+    const double z = grid.depth_row.dot(X) + grid.depth_offset;
+    camera_z[i] = z;
+    if (!std::isfinite(z) || !X.allFinite()) {
+      state[i] = kUnusable;
+    } else if (z < grid.near) {
+      state[i] = kBehindNear;
+      any_behind = true;
+    } else {
+      Eigen::Vector2d pixel;
+      const bool ok = grid.camera.Project(X, &pixel) && ToFixed(pixel, grid.sx, grid.sy, &screen[i]);
+      screen[i].inv_z = 1.0 / z;
+      state[i] = ok ? kInFront : kUnusable;
+    }
+  }
+  return any_behind;
+}
+
+/// Draws the part of triangle a, b, c (vertices of `V`, some behind the near plane) in front
+/// of it: clipped against z = near (Sutherland-Hodgman, one plane), 3 or 4 vertices remain.
+/// Intersections are interpolated in the world frame, where camera z is affine.
+void DrawClipped(const GridProjection& grid, const Eigen::Matrix3Xd& V, const VertexScratch& scratch, int a, int b,
+                 int c, int16_t label, Rasterizer* raster) {
+  const std::vector<uint8_t>& state = scratch.state;
+  const std::vector<double>& camera_z = scratch.camera_z;
+  const int corner[3] = {a, b, c};
+  ScreenVertex polygon[4];
+  int count = 0;
+  bool usable = true;
+  for (int k = 0; k < 3 && usable; ++k) {
+    const int i = corner[k], j = corner[(k + 1) % 3];
+    const bool i_in = state[i] == kInFront, j_in = state[j] == kInFront;
+    if (i_in) polygon[count++] = scratch.screen[i];
+    if (i_in != j_in) {
+      const double s = (grid.near - camera_z[i]) / (camera_z[j] - camera_z[i]);
+      const Eigen::Vector3d X = V.col(i) + s * (V.col(j) - V.col(i));
+      Eigen::Vector2d pixel;
+      ScreenVertex& out = polygon[count++];
+      usable = grid.camera.Project(X, &pixel) && ToFixed(pixel, grid.sx, grid.sy, &out);
+      out.inv_z = 1.0 / grid.near;
+    }
+  }
+  if (!usable) return;
+  raster->Draw(&polygon[0], &polygon[1], &polygon[2], label, false);
+  if (count == 4) raster->Draw(&polygon[0], &polygon[2], &polygon[3], label, false);
+}
+
+/// Draws every triangle of `mesh`: those in front of the near plane whole, those it cuts
+/// clipped, none with an unusable vertex.
+void DrawMesh(const GridProjection& grid, const RenderMesh& mesh, VertexScratch* scratch, Rasterizer* raster) {
+  const Eigen::Matrix3Xd& V = *mesh.vertices;
+  const Eigen::Matrix3Xi& F = *mesh.faces;
+  const auto label = static_cast<int16_t>(mesh.label);
+  const bool any_behind = ProjectVertices(grid, V, scratch);
+  std::vector<ScreenVertex>& screen = scratch->screen;
+  const std::vector<uint8_t>& state = scratch->state;
+
+  // A closed mesh entirely in front of the camera shows only front faces; cut by the near
+  // plane its inside can show, so every face is drawn then.
+  const bool cull = mesh.closed && !any_behind;
+  for (Eigen::Index f = 0; f < F.cols(); ++f) {
+    const int a = F(0, f), b = F(1, f), c = F(2, f);
+    const int all = state[a] | state[b] | state[c];
+    if (all == kInFront) {
+      raster->Draw(&screen[a], &screen[b], &screen[c], label, cull);
+      continue;
+    }
+    if (state[a] == kUnusable || state[b] == kUnusable || state[c] == kUnusable) continue;
+    if (state[a] == kBehindNear && state[b] == kBehindNear && state[c] == kBehindNear) continue;
+    DrawClipped(grid, V, *scratch, a, b, c, label, raster);
+  }
+}
+
 }  // namespace
 
 void RenderOptions::Validate() const {
@@ -252,90 +366,15 @@ void RenderLabels(const Camera& camera, const std::vector<RenderMesh>& meshes, c
   if (out == nullptr) throw std::invalid_argument("RenderLabels: null output image");
 
   LabelImage& image = *out;
-  image.full_width = camera.width();
-  image.full_height = camera.height();
-  image.scale = options.scale;
-  image.width = std::max(1, static_cast<int>(std::lround(camera.width() * options.scale)));
-  image.height = std::max(1, static_cast<int>(std::lround(camera.height() * options.scale)));
-  const size_t pixels = static_cast<size_t>(image.width) * image.height;
-  image.labels.assign(pixels, -1);   // keeps the capacity of a reused image
-  image.depth.assign(pixels, 0.0f);  // inverse depth while drawing
+  ClearImage(camera, options.scale, &image);
   const double sx = static_cast<double>(image.width) / camera.width();
   const double sy = static_cast<double>(image.height) / camera.height();
-  const double near = options.near;
+  const GridProjection grid{camera, camera.R().row(2), camera.t().z(), options.near, sx, sy};
   Rasterizer raster(image.width, image.height, image.depth.data(), image.labels.data());
-
-  const Eigen::RowVector3d depth_row = camera.R().row(2);
-  const double depth_offset = camera.t().z();
   // Per-thread scratch, kept between calls: fresh buffers of a few hundred kB per call
   // would cost page faults comparable to the whole render.
-  thread_local std::vector<ScreenVertex> screen;
-  thread_local std::vector<uint8_t> state;
-  thread_local std::vector<double> camera_z;
-
-  for (const RenderMesh& mesh : meshes) {
-    const Eigen::Matrix3Xd& V = *mesh.vertices;
-    const Eigen::Matrix3Xi& F = *mesh.faces;
-    const auto label = static_cast<int16_t>(mesh.label);
-    const Eigen::Index n = V.cols();
-    bool any_behind = false;
-    screen.resize(n);
-    state.resize(n);
-    camera_z.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Vector3d X = V.col(i);
-      const double z = depth_row.dot(X) + depth_offset;
-      camera_z[i] = z;
-      if (!std::isfinite(z) || !X.allFinite()) {
-        state[i] = kUnusable;
-      } else if (z < near) {
-        state[i] = kBehindNear;
-        any_behind = true;
-      } else {
-        Eigen::Vector2d pixel;
-        const bool ok = camera.Project(X, &pixel) && ToFixed(pixel, sx, sy, &screen[i]);
-        screen[i].inv_z = 1.0 / z;
-        state[i] = ok ? kInFront : kUnusable;
-      }
-    }
-
-    // A closed mesh entirely in front of the camera shows only front faces; cut by the near
-    // plane its inside can show, so every face is drawn then.
-    const bool cull = mesh.closed && !any_behind;
-    for (Eigen::Index f = 0; f < F.cols(); ++f) {
-      const int a = F(0, f), b = F(1, f), c = F(2, f);
-      const int all = state[a] | state[b] | state[c];
-      if (all == kInFront) {
-        raster.Draw(&screen[a], &screen[b], &screen[c], label, cull);
-        continue;
-      }
-      if (state[a] == kUnusable || state[b] == kUnusable || state[c] == kUnusable) continue;
-      if (state[a] == kBehindNear && state[b] == kBehindNear && state[c] == kBehindNear) continue;
-
-      // Clip against z = near (Sutherland-Hodgman, one plane): 3 or 4 vertices remain.
-      // Intersections are interpolated in the world frame, where camera z is affine.
-      const int corner[3] = {a, b, c};
-      ScreenVertex polygon[4];
-      int count = 0;
-      bool usable = true;
-      for (int k = 0; k < 3 && usable; ++k) {
-        const int i = corner[k], j = corner[(k + 1) % 3];
-        const bool i_in = state[i] == kInFront, j_in = state[j] == kInFront;
-        if (i_in) polygon[count++] = screen[i];
-        if (i_in != j_in) {
-          const double s = (near - camera_z[i]) / (camera_z[j] - camera_z[i]);
-          const Eigen::Vector3d X = V.col(i) + s * (V.col(j) - V.col(i));
-          Eigen::Vector2d pixel;
-          ScreenVertex& out = polygon[count++];
-          usable = camera.Project(X, &pixel) && ToFixed(pixel, sx, sy, &out);
-          out.inv_z = 1.0 / near;
-        }
-      }
-      if (!usable) continue;
-      raster.Draw(&polygon[0], &polygon[1], &polygon[2], label, false);
-      if (count == 4) raster.Draw(&polygon[0], &polygon[2], &polygon[3], label, false);
-    }
-  }
+  thread_local VertexScratch scratch;
+  for (const RenderMesh& mesh : meshes) DrawMesh(grid, mesh, &scratch, &raster);
 
   // 1 / 0 = +inf marks the background (IEEE), so this loop needs no branch and vectorises.
   for (float& d : image.depth) d = 1.0f / d;

@@ -6,8 +6,8 @@
 #include <string>
 #include <tuple>
 
-#include "common/parts/part_scores.h"
-#include "common/parts/regressed_hand.h"
+#include "edge/bootstrap/part_scores.h"
+#include "edge/bootstrap/regressed_hand.h"
 #include "edge/bootstrap/double_check_nms.h"
 
 namespace tcap {
@@ -25,6 +25,163 @@ struct CropKey {
   int side;
   bool operator<(const CropKey& o) const { return std::tie(x, y, w, h, side) < std::tie(o.x, o.y, o.w, o.h, o.side); }
 };
+
+/// Sums the time spent inside the backends (the networks), apart from the bootstrapping's own.
+struct BackendTimer {
+  double ms = 0;
+  /// `call()`'s result; its duration is added to `ms`.
+  template <typename Call>
+  auto operator()(Call&& call) {
+    const auto t0 = Clock::now();
+    auto result = call();
+    ms += Ms(t0, Clock::now());
+    return result;
+  }
+};
+
+/// The proposals of one view: every RoI_alpha's face or scored hand boxes, with the hand
+/// backends' answers kept per crop (see CropKey) and their time summed.
+class ViewProposals {
+ public:
+  ViewProposals(const BodyModel& model, const BootstrapOptions& options, const Camera& camera, const ViewFrame& frame,
+                const PartBackends& backends)
+      : model_(model), options_(options), camera_(camera), frame_(frame), backends_(backends) {}
+
+  /// Adds the proposals of `roi`: its face, or its hand's boxes.
+  void Add(const RoiAlpha& roi) {
+    if (roi.part == BodyPart::kFace) {
+      AddFace(roi);
+    } else {
+      AddHand(roi);
+    }
+  }
+
+  /// The proposals added so far, in RoI order.
+  std::vector<PartObservation>& proposals() { return proposals_; }
+  /// The time spent inside the backends so far.
+  double backend_ms() const { return timed_.ms; }
+
+ private:
+  /// The face backend's landmarks in `roi`, scored against the skeleton's nose.
+  void AddFace(const RoiAlpha& roi) {
+    const std::optional<FaceDetection> face = timed_([&] { return backends_.faces->Detect(frame_, roi.box); });
+    if (!face) return;
+    if (face->landmarks.rows() != 3 || face->landmarks.cols() != 68) {
+      throw std::invalid_argument("PartBootstrapper: the face backend returned " +
+                                  std::to_string(face->landmarks.cols()) + " landmarks, expected 68");
+    }
+    PartObservation o;
+    o.view = frame_.view;
+    o.person_id = roi.person_id;
+    o.part = BodyPart::kFace;
+    o.box = face->box;
+    o.keypoints = face->landmarks;
+    o.zeta = 1.0;  // one modality
+    const double diag = std::max(1.0, o.box.Diagonal());
+    o.xi = o.keypoints(2, kNoseLandmark) > 0 && roi.body_anchor.x() > -1e8
+               ? CrossScaleScore(roi.body_anchor, o.keypoints.col(kNoseLandmark).head<2>(), diag)
+               : 0.0;
+    proposals_.push_back(std::move(o));
+  }
+
+  /// Every RoI_beta of `roi` with its keypoints and regression, scored (zeta, xi); a fallback
+  /// box (the RoI itself) only when it scores fallback_min_score.
+  void AddHand(const RoiAlpha& roi) {
+    bool fallback = false;
+    std::vector<DetectedBox> boxes = HandBoxes(roi, &fallback);
+    TurnAlongForearm(roi, &boxes);
+    for (const DetectedBox& box : boxes) {
+      if (!(box.box.width > 0 && box.box.height > 0)) continue;
+      const Eigen::Matrix3Xd& keypoints = Keypoints(box);
+      const HandRegression& regression = Regression(box, roi.part);
+      PartObservation o;
+      o.view = frame_.view;
+      o.person_id = roi.person_id;
+      o.part = roi.part;
+      o.box = box.box;
+      o.keypoints = keypoints;
+      o.regressed_pose = regression.pose;
+      o.regressed_orientation = regression.orientation;
+      ScoreHandObservation(model_, camera_, roi.wrist_world, roi.body_anchor, &o);
+      if (fallback && o.zeta + o.xi < options_.fallback_min_score) continue;
+      proposals_.push_back(std::move(o));
+    }
+  }
+
+  /// The hand boxes (RoI_beta) in `roi`: the RoI itself in the per-wrist baseline, else the
+  /// detector's, or the RoI as a fallback (`*fallback`) when the detector searched and found none.
+  std::vector<DetectedBox> HandBoxes(const RoiAlpha& roi, bool* fallback) {
+    if (options_.mode == BootstrapMode::kPerWristBaseline) return {{roi.box, 1.0}};
+    std::vector<DetectedBox> boxes = timed_([&] { return backends_.hands->Detect(frame_, roi.box); });
+    *fallback = boxes.empty() && options_.fallback_to_roi_alpha && backends_.hands->SearchedLastRoi();
+    if (*fallback) boxes = {{roi.box, 0.0}};
+    return boxes;
+  }
+
+  /// Boxes without a known turn (the RoI itself, a detector without keypoints) get the
+  /// forearm's: RoI_alpha's centre lies beyond the 3D wrist along it (Eq. 1).
+  void TurnAlongForearm(const RoiAlpha& roi, std::vector<DetectedBox>* boxes) const {
+    Eigen::Vector2d wrist;
+    if (camera_.Project(roi.wrist_world, &wrist)) {
+      for (DetectedBox& box : *boxes)
+        if (!box.angle) box.angle = AngleToUpright(roi.centre - wrist);
+    }
+  }
+
+  /// The hand keypoint backend's 21 keypoints in `box`, once per crop.
+  const Eigen::Matrix3Xd& Keypoints(const DetectedBox& box) {
+    const CropKey crop{box.box.x, box.box.y, box.box.width, box.box.height, -1};
+    auto kp = keypoint_cache_.find(crop);
+    if (kp == keypoint_cache_.end()) {
+      const auto detect = [&] { return backends_.hand_keypoints->DetectInBox(frame_, box); };
+      kp = keypoint_cache_.emplace(crop, timed_(detect)).first;
+    }
+    const Eigen::Matrix3Xd& keypoints = kp->second;
+    if (keypoints.rows() != 3 || keypoints.cols() != 21) {
+      throw std::invalid_argument("PartBootstrapper: the hand keypoint backend returned " +
+                                  std::to_string(keypoints.cols()) + " keypoints, expected 21");
+    }
+    return keypoints;
+  }
+
+  /// The `side` regressor's answer on `box`, once per crop and side.
+  const HandRegression& Regression(const DetectedBox& box, BodyPart side) {
+    const CropKey sided{box.box.x, box.box.y, box.box.width, box.box.height, static_cast<int>(side)};
+    auto rg = regression_cache_.find(sided);
+    if (rg == regression_cache_.end()) {
+      const auto regress = [&] { return backends_.hand_regressor->Regress(frame_, box.box, side); };
+      rg = regression_cache_.emplace(sided, timed_(regress)).first;
+    }
+    return rg->second;
+  }
+
+  const BodyModel& model_;
+  const BootstrapOptions& options_;
+  const Camera& camera_;
+  const ViewFrame& frame_;
+  const PartBackends& backends_;
+  BackendTimer timed_;
+  std::map<CropKey, Eigen::Matrix3Xd> keypoint_cache_;
+  std::map<CropKey, HandRegression> regression_cache_;
+  std::vector<PartObservation> proposals_;
+};
+
+/// The proposals the double-check NMS keeps among those scoring min_score (all of them in
+/// the per-wrist baseline).
+std::vector<PartObservation> KeepAfterNms(std::vector<PartObservation> proposals, const BootstrapOptions& options) {
+  if (options.mode == BootstrapMode::kPerWristBaseline) return proposals;
+  std::vector<PartProposal> candidates;
+  std::vector<int> index;
+  for (size_t i = 0; i < proposals.size(); ++i) {
+    const PartObservation& p = proposals[i];
+    if (p.zeta + p.xi < options.min_score) continue;
+    candidates.push_back({p.person_id, p.part, p.box, p.zeta + p.xi});
+    index.push_back(static_cast<int>(i));
+  }
+  std::vector<PartObservation> kept;
+  for (int k : DoubleCheckNms(candidates, options.nms_iou)) kept.push_back(std::move(proposals[index[k]]));
+  return kept;
+}
 
 }  // namespace
 
@@ -47,107 +204,17 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
   BootstrapStats& st = stats ? *stats : local;
   st = BootstrapStats{};
   const auto start = Clock::now();
-  double backend_ms = 0;
-  const auto timed = [&](auto&& call) {
-    const auto t0 = Clock::now();
-    auto result = call();
-    backend_ms += Ms(t0, Clock::now());
-    return result;
-  };
 
   const std::vector<RoiAlpha> rois = ComputeRoiAlpha(camera, people, options_);
   st.rois = static_cast<int>(rois.size());
-  std::vector<PartObservation> proposals;
-  std::map<CropKey, Eigen::Matrix3Xd> keypoint_cache;
-  std::map<CropKey, HandRegression> regression_cache;
-  for (const RoiAlpha& roi : rois) {
-    if (roi.part == BodyPart::kFace) {
-      const std::optional<FaceDetection> face = timed([&] { return backends.faces->Detect(frame, roi.box); });
-      if (!face) continue;
-      if (face->landmarks.rows() != 3 || face->landmarks.cols() != 68) {
-        throw std::invalid_argument("PartBootstrapper: the face backend returned " + std::to_string(face->landmarks.cols()) +
-                                    " landmarks, expected 68");
-      }
-      PartObservation o;
-      o.view = frame.view;
-      o.person_id = roi.person_id;
-      o.part = BodyPart::kFace;
-      o.box = face->box;
-      o.keypoints = face->landmarks;
-      o.zeta = 1.0;  // one modality
-      const double diag = std::max(1.0, o.box.Diagonal());
-      o.xi = o.keypoints(2, kNoseLandmark) > 0 && roi.body_anchor.x() > -1e8
-                 ? CrossScaleScore(roi.body_anchor, o.keypoints.col(kNoseLandmark).head<2>(), diag)
-                 : 0.0;
-      proposals.push_back(std::move(o));
-      continue;
-    }
-    std::vector<DetectedBox> boxes;
-    bool fallback = false;  // the RoI_alpha itself stands in for a detector that found nothing
-    if (options_.mode == BootstrapMode::kPerWristBaseline) {
-      boxes = {{roi.box, 1.0}};
-    } else {
-      boxes = timed([&] { return backends.hands->Detect(frame, roi.box); });
-      fallback = boxes.empty() && options_.fallback_to_roi_alpha && backends.hands->SearchedLastRoi();
-      if (fallback) boxes = {{roi.box, 0.0}};
-    }
-    // Boxes without a known turn (the RoI itself, a detector without keypoints) get the
-    // forearm's: RoI_alpha's centre lies beyond the 3D wrist along it (Eq. 1).
-    Eigen::Vector2d wrist;
-    if (camera.Project(roi.wrist_world, &wrist)) {
-      for (DetectedBox& box : boxes)
-        if (!box.angle) box.angle = AngleToUpright(roi.centre - wrist);
-    }
-    for (const DetectedBox& box : boxes) {
-      if (!(box.box.width > 0 && box.box.height > 0)) continue;
-      const CropKey crop{box.box.x, box.box.y, box.box.width, box.box.height, -1};
-      auto kp = keypoint_cache.find(crop);
-      if (kp == keypoint_cache.end()) {
-        kp = keypoint_cache.emplace(crop, timed([&] { return backends.hand_keypoints->DetectInBox(frame, box); })).first;
-      }
-      const Eigen::Matrix3Xd& keypoints = kp->second;
-      if (keypoints.rows() != 3 || keypoints.cols() != 21) {
-        throw std::invalid_argument("PartBootstrapper: the hand keypoint backend returned " +
-                                    std::to_string(keypoints.cols()) + " keypoints, expected 21");
-      }
-      const CropKey sided{crop.x, crop.y, crop.w, crop.h, static_cast<int>(roi.part)};
-      auto rg = regression_cache.find(sided);
-      if (rg == regression_cache.end()) {
-        rg = regression_cache.emplace(sided, timed([&] { return backends.hand_regressor->Regress(frame, box.box, roi.part); })).first;
-      }
-      const HandRegression& regression = rg->second;
-      PartObservation o;
-      o.view = frame.view;
-      o.person_id = roi.person_id;
-      o.part = roi.part;
-      o.box = box.box;
-      o.keypoints = keypoints;
-      o.regressed_pose = regression.pose;
-      o.regressed_orientation = regression.orientation;
-      ScoreHandObservation(model_, camera, roi.wrist_world, roi.body_anchor, &o);
-      if (fallback && o.zeta + o.xi < options_.fallback_min_score) continue;
-      proposals.push_back(std::move(o));
-    }
-  }
-  st.proposals = static_cast<int>(proposals.size());
+  ViewProposals view(model_, options_, camera, frame, backends);
+  for (const RoiAlpha& roi : rois) view.Add(roi);
+  st.proposals = static_cast<int>(view.proposals().size());
 
-  std::vector<PartObservation> kept;
-  if (options_.mode == BootstrapMode::kPerWristBaseline) {
-    kept = std::move(proposals);
-  } else {
-    std::vector<PartProposal> candidates;
-    std::vector<int> index;
-    for (size_t i = 0; i < proposals.size(); ++i) {
-      const PartObservation& p = proposals[i];
-      if (p.zeta + p.xi < options_.min_score) continue;
-      candidates.push_back({p.person_id, p.part, p.box, p.zeta + p.xi});
-      index.push_back(static_cast<int>(i));
-    }
-    for (int k : DoubleCheckNms(candidates, options_.nms_iou)) kept.push_back(std::move(proposals[index[k]]));
-  }
+  std::vector<PartObservation> kept = KeepAfterNms(std::move(view.proposals()), options_);
   st.kept = static_cast<int>(kept.size());
   st.total_ms = Ms(start, Clock::now());
-  st.backend_ms = backend_ms;
+  st.backend_ms = view.backend_ms();
   return kept;
 }
 

@@ -56,6 +56,91 @@ std::shared_ptr<const dlib::shape_predictor> SharedPredictor(const std::string& 
   return predictor;
 }
 
+/// A frame that Detect can read: 8-bit BGR or grayscale.
+void CheckImage(const ViewFrame& frame) {
+  const cv::Mat* image = frame.image;
+  if (!image || image->empty() || image->depth() != CV_8U || (image->channels() != 1 && image->channels() != 3)) {
+    throw std::invalid_argument("DlibFaceLandmarkDetector: view " + std::to_string(frame.view) + " frame " +
+                                std::to_string(frame.frame) + " has no 8-bit BGR or grayscale image");
+  }
+}
+
+/// What HOG and the predictor look at: the RoI with its margin, clipped to the image, in gray,
+/// resized so that the RoI's longer side is hog_roi_px; and the RoI in it.
+struct RoiCrop {
+  cv::Rect crop;   // image pixels
+  double scale = 0;
+  cv::Mat scaled;  // the crop, gray and resized
+  double rx = 0, ry = 0, rw = 0, rh = 0;  // the RoI in `scaled`
+  dlib::dpoint roi_centre;
+
+  /// Image pixel -> scaled crop: pixel centres map as cv::resize maps them.
+  Eigen::Vector2d ToScaled(const Eigen::Vector2d& xy) const {
+    return Eigen::Vector2d((xy.x() + 0.5 - crop.x) * scale - 0.5, (xy.y() + 0.5 - crop.y) * scale - 0.5);
+  }
+  /// Scaled crop -> image pixel, the inverse of ToScaled.
+  Eigen::Vector2d ToImage(double sx, double sy) const {
+    return Eigen::Vector2d(crop.x + (sx + 0.5) / scale - 0.5, crop.y + (sy + 0.5) / scale - 0.5);
+  }
+};
+
+/// The crop of `roi` in `image`; nothing when it lies off the image.
+std::optional<RoiCrop> CropRoi(const cv::Mat& image, const PixelBox& roi, const DlibFaceOptions& options) {
+  RoiCrop c;
+  const double mx = options.roi_margin * roi.width, my = options.roi_margin * roi.height;
+  const cv::Rect wanted(cv::Point(static_cast<int>(std::floor(roi.x - mx)), static_cast<int>(std::floor(roi.y - my))),
+                        cv::Point(static_cast<int>(std::ceil(roi.x + roi.width + mx)),
+                                  static_cast<int>(std::ceil(roi.y + roi.height + my))));
+  c.crop = wanted & cv::Rect(0, 0, image.cols, image.rows);
+  if (c.crop.area() == 0) return std::nullopt;
+  c.scale = options.hog_roi_px / std::max(roi.width, roi.height);
+  cv::Mat gray;
+  if (image.channels() == 3) {
+    cv::cvtColor(image(c.crop), gray, cv::COLOR_BGR2GRAY);
+  } else {
+    gray = image(c.crop);
+  }
+  cv::resize(gray, c.scaled, cv::Size(), c.scale, c.scale, c.scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  c.rx = (roi.x - c.crop.x) * c.scale, c.ry = (roi.y - c.crop.y) * c.scale;
+  c.rw = roi.width * c.scale, c.rh = roi.height * c.scale;
+  c.roi_centre = dlib::dpoint(c.rx + c.rw / 2, c.ry + c.rh / 2);
+  return c;
+}
+
+/// Of HOG's faces, the one centred in the RoI nearest its centre; nothing when none is.
+std::optional<dlib::rectangle> NearestCentred(const std::vector<dlib::rect_detection>& found, const RoiCrop& c) {
+  std::optional<dlib::rectangle> face;
+  double best = std::numeric_limits<double>::infinity();
+  for (const dlib::rect_detection& d : found) {
+    const dlib::dpoint centre = dlib::dcenter(d.rect);
+    if (centre.x() < c.rx || centre.x() > c.rx + c.rw || centre.y() < c.ry || centre.y() > c.ry + c.rh) continue;
+    const double distance = dlib::length(centre - c.roi_centre);
+    if (distance < best) best = distance, face = d.rect;
+  }
+  return face;
+}
+
+/// The predicted landmarks in image pixels (confidence 0 off the image) and the extent,
+/// low to high, of those on it.
+struct ImageLandmarks {
+  Eigen::Matrix3Xd landmarks;
+  Eigen::Vector2d low, high;
+
+  ImageLandmarks(const dlib::full_object_detection& shape, const RoiCrop& c, const cv::Mat& image, double confidence)
+      : landmarks(3, kFaceLandmarks) {
+    low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), high = -low;
+    for (int k = 0; k < kFaceLandmarks; ++k) {
+      const dlib::point p = shape.part(k);
+      const Eigen::Vector2d xy = c.ToImage(p.x(), p.y());
+      const bool inside = xy.x() >= 0 && xy.y() >= 0 && xy.x() <= image.cols - 1 && xy.y() <= image.rows - 1;
+      landmarks.col(k) << xy, inside ? confidence : 0.0;
+      if (inside) low = low.cwiseMin(xy), high = high.cwiseMax(xy);
+    }
+  }
+  /// Whether every landmark fell off the image.
+  bool Empty() const { return !(low.array() <= high.array()).all(); }
+};
+
 }  // namespace
 
 void DlibFaceOptions::Validate() const {
@@ -83,6 +168,42 @@ struct DlibFaceLandmarkDetector::Impl {
   SearchSchedule schedule;
   explicit Impl(const DlibFaceOptions& o)
       : schedule(o.track ? o.hog_search_interval : 1, 0.3, "DlibFaceOptions.hog_search_interval") {}
+
+  /// The face of the last frame whose centre lies in `roi`, nearest its centre; null when none does.
+  const TrackedFace* NearestTrack(const ViewFrame& frame, const PixelBox& roi) const {
+    const TrackedFace* track = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    for (const TrackedFace& t : tracked.Previous(frame)) {
+      const double d = (t.centre - roi.Centre()).norm();
+      if (roi.Contains(t.centre) && d < best) best = d, track = &t;
+    }
+    return track;
+  }
+
+  /// Where HOG would find `track`'s face (scaled crop), from its landmarks' extent.
+  static dlib::rectangle TrackedBox(const TrackedFace& track, const RoiCrop& crop) {
+    const Eigen::Vector2d c = crop.ToScaled(track.centre + track.extent * track.box_offset);
+    const double side = track.box_scale * track.extent * crop.scale;
+    return dlib::rectangle(std::lround(c.x() - side / 2), std::lround(c.y() - side / 2), std::lround(c.x() + side / 2),
+                           std::lround(c.y() + side / 2));
+  }
+
+  /// The face to track from `marks`: HOG's box relative to them, kept from `track` where the
+  /// face was tracked, else from `face` (HOG's, scaled crop).
+  static TrackedFace ToTrack(const ImageLandmarks& marks, const TrackedFace* track, const dlib::rectangle& face,
+                             const RoiCrop& crop) {
+    TrackedFace t;
+    t.centre = 0.5 * (marks.low + marks.high);
+    t.extent = std::max(1.0, (marks.high - marks.low).maxCoeff());
+    if (track) {
+      t.box_offset = track->box_offset, t.box_scale = track->box_scale;
+    } else {  // HOG's box (scaled crop) in image pixels, relative to this extent
+      const dlib::dpoint c = dlib::dcenter(face);
+      t.box_offset = (crop.ToImage(c.x(), c.y()) - t.centre) / t.extent;
+      t.box_scale = face.width() / crop.scale / t.extent;
+    }
+    return t;
+  }
 };
 
 DlibFaceLandmarkDetector::DlibFaceLandmarkDetector(DlibFaceOptions options) : options_(std::move(options)) {
@@ -94,104 +215,40 @@ DlibFaceLandmarkDetector::DlibFaceLandmarkDetector(DlibFaceOptions options) : op
 DlibFaceLandmarkDetector::~DlibFaceLandmarkDetector() = default;
 
 std::optional<FaceDetection> DlibFaceLandmarkDetector::Detect(const ViewFrame& frame, const PixelBox& roi) {
-  const cv::Mat* image = frame.image;
-  if (!image || image->empty() || image->depth() != CV_8U || (image->channels() != 1 && image->channels() != 3)) {
-    throw std::invalid_argument("DlibFaceLandmarkDetector: view " + std::to_string(frame.view) + " frame " +
-                                std::to_string(frame.frame) + " has no 8-bit BGR or grayscale image");
-  }
+  CheckImage(frame);
   if (!(roi.width > 0 && roi.height > 0)) return std::nullopt;
+  const std::optional<RoiCrop> crop = CropRoi(*frame.image, roi, options_);
+  if (!crop) return std::nullopt;
+  const dlib::cv_image<unsigned char> pixels(crop->scaled);
 
-  // The RoI with its margin, clipped to the image, resized so that the RoI's longer side is hog_roi_px.
-  const double mx = options_.roi_margin * roi.width, my = options_.roi_margin * roi.height;
-  const cv::Rect wanted(cv::Point(static_cast<int>(std::floor(roi.x - mx)), static_cast<int>(std::floor(roi.y - my))),
-                        cv::Point(static_cast<int>(std::ceil(roi.x + roi.width + mx)),
-                                  static_cast<int>(std::ceil(roi.y + roi.height + my))));
-  const cv::Rect crop = wanted & cv::Rect(0, 0, image->cols, image->rows);
-  if (crop.area() == 0) return std::nullopt;
-  const double scale = options_.hog_roi_px / std::max(roi.width, roi.height);
-  cv::Mat gray, scaled;
-  if (image->channels() == 3) {
-    cv::cvtColor((*image)(crop), gray, cv::COLOR_BGR2GRAY);
-  } else {
-    gray = (*image)(crop);
-  }
-  cv::resize(gray, scaled, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  const dlib::cv_image<unsigned char> pixels(scaled);
-
-  // The RoI in the scaled crop; of HOG's faces, the one centred in the RoI nearest its centre.
-  const double rx = (roi.x - crop.x) * scale, ry = (roi.y - crop.y) * scale;
-  const double rw = roi.width * scale, rh = roi.height * scale;
-  const dlib::dpoint roi_centre(rx + rw / 2, ry + rh / 2);
-  // Image pixel <-> scaled crop: pixel centres map as cv::resize maps them.
-  const auto to_scaled = [&](const Eigen::Vector2d& xy) {
-    return Eigen::Vector2d((xy.x() + 0.5 - crop.x) * scale - 0.5, (xy.y() + 0.5 - crop.y) * scale - 0.5);
-  };
-  const auto to_image = [&](double sx, double sy) {
-    return Eigen::Vector2d(crop.x + (sx + 0.5) / scale - 0.5, crop.y + (sy + 0.5) / scale - 0.5);
-  };
+  // The face box: the tracked face's, else HOG's (when its search is due), else the RoI's centre.
   std::optional<dlib::rectangle> face;
-  const Impl::TrackedFace* track = nullptr;
-  if (options_.track) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const Impl::TrackedFace& t : impl_->tracked.Previous(frame)) {
-      const double d = (t.centre - roi.Centre()).norm();
-      if (roi.Contains(t.centre) && d < best) best = d, track = &t;
-    }
-  }
+  const Impl::TrackedFace* track = options_.track ? impl_->NearestTrack(frame, roi) : nullptr;
   if (track) {
-    const Eigen::Vector2d c = to_scaled(track->centre + track->extent * track->box_offset);
-    const double side = track->box_scale * track->extent * scale;
-    face = dlib::rectangle(std::lround(c.x() - side / 2), std::lround(c.y() - side / 2), std::lround(c.x() + side / 2),
-                           std::lround(c.y() + side / 2));
+    face = Impl::TrackedBox(*track, *crop);
     ++tracked_faces_;
   } else if (impl_->schedule.Due(frame, roi)) {
-    // Of HOG's faces, the one centred in the RoI nearest its centre.
     impl_->schedule.Searched(frame, roi);
     std::vector<dlib::rect_detection> found;
     impl_->hog(pixels, found, options_.hog_threshold);
     ++hog_runs_;
-    double best = std::numeric_limits<double>::infinity();
-    for (const dlib::rect_detection& d : found) {
-      const dlib::dpoint c = dlib::dcenter(d.rect);
-      if (c.x() < rx || c.x() > rx + rw || c.y() < ry || c.y() > ry + rh) continue;
-      const double distance = dlib::length(c - roi_centre);
-      if (distance < best) best = distance, face = d.rect;
-    }
+    face = NearestCentred(found, *crop);
   }
   const bool from_hog = face.has_value();  // found by HOG now, or tracked from a face HOG found
   if (!from_hog) {
     if (!options_.fallback_to_roi) return std::nullopt;
-    const auto side = static_cast<unsigned long>(std::lround(options_.fallback_box_scale * std::min(rw, rh)));
-    face = dlib::centered_rect(dlib::point(roi_centre), side, side);
+    const double fallback_side = options_.fallback_box_scale * std::min(crop->rw, crop->rh);
+    const auto side = static_cast<unsigned long>(std::lround(fallback_side));
+    face = dlib::centered_rect(dlib::point(crop->roi_centre), side, side);
   }
 
-  const dlib::full_object_detection shape = (*impl_->predictor)(pixels, *face);
-  const double confidence = from_hog ? options_.hog_confidence : options_.fallback_confidence;
+  const ImageLandmarks marks((*impl_->predictor)(pixels, *face), *crop, *frame.image,
+                             from_hog ? options_.hog_confidence : options_.fallback_confidence);
+  if (marks.Empty()) return std::nullopt;  // every landmark fell off the image
   FaceDetection out;
-  out.landmarks.resize(3, kFaceLandmarks);
-  Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), high = -low;
-  for (int k = 0; k < kFaceLandmarks; ++k) {
-    const dlib::point p = shape.part(k);
-    const Eigen::Vector2d xy = to_image(p.x(), p.y());
-    const bool inside = xy.x() >= 0 && xy.y() >= 0 && xy.x() <= image->cols - 1 && xy.y() <= image->rows - 1;
-    out.landmarks.col(k) << xy, inside ? confidence : 0.0;
-    if (inside) low = low.cwiseMin(xy), high = high.cwiseMax(xy);
-  }
-  if (!(low.array() <= high.array()).all()) return std::nullopt;  // every landmark fell off the image
-  out.box = PixelBox{low.x(), low.y(), high.x() - low.x(), high.y() - low.y()};
-  if (options_.track && from_hog) {
-    Impl::TrackedFace t;
-    t.centre = 0.5 * (low + high);
-    t.extent = std::max(1.0, (high - low).maxCoeff());
-    if (track) {
-      t.box_offset = track->box_offset, t.box_scale = track->box_scale;
-    } else {  // HOG's box (scaled crop) in image pixels, relative to this extent
-      const dlib::dpoint c = dlib::dcenter(*face);
-      t.box_offset = (to_image(c.x(), c.y()) - t.centre) / t.extent;
-      t.box_scale = face->width() / scale / t.extent;
-    }
-    impl_->tracked.Record(frame, t);
-  }
+  out.landmarks = marks.landmarks;
+  out.box = PixelBox{marks.low.x(), marks.low.y(), marks.high.x() - marks.low.x(), marks.high.y() - marks.low.y()};
+  if (options_.track && from_hog) impl_->tracked.Record(frame, Impl::ToTrack(marks, track, *face, *crop));
   return out;
 }
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/skeleton/layout_conversion.h"
+#include "edge/detectors/layout_conversion.h"
 
 #include "edge/detectors/crop_transform.h"
 #include "edge/detectors/hand_landmark_network.h"

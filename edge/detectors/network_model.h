@@ -1,7 +1,7 @@
 #pragma once
 /// @file One imported network on OpenCV DNN (CPU, DNN_BACKEND_OPENCV): `<dir>/<name>.onnx`
 /// as `tcap models import` writes it, and its JSON sidecar `<dir>/<name>.json`
-/// (common/dnn/model_import.h), which says how to feed the network (input name, NCHW shape,
+/// (tools/model_import/model_import.h), which says how to feed the network (input name, NCHW shape,
 /// RGB value = pixel * pixel_scale + pixel_offset) and what it returns (output names and
 /// shapes; 4-D outputs are NHWC, as TF.js gives them).
 

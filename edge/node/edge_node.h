@@ -28,7 +28,7 @@ namespace tcap {
 /// Applies a received visibility mask to outgoing detections (sets every candidate's tau
 /// and the view's tau_person_ids). The edge libraries know no occupancy maps (they are
 /// fusion/feedback's): the caller supplies this, e.g. OccupancyFromMask + AttachOccupancy
-/// (orchestration/node_commands.cc). Called on the edge's thread, once per published frame
+/// (orchestration/nodes/node_commands.cc). Called on the edge's thread, once per published frame
 /// that has a fresh enough mask; it may cache the rebuilt map by the mask's frame id.
 using MaskApplier = std::function<void(const dds::MaskMessage& mask, ViewDetections* view)>;
 

@@ -2,7 +2,7 @@
 /// @file What an edge node's hand and face bootstrapping looks at, frame by frame: the
 /// part backends (the networks) ready for one frame of this camera. Real cameras give
 /// backends over the frame's image; the synthetic world gives backends over its parts
-/// (orchestration/synthetic_total.h). The node knows nothing else about the source.
+/// (synthetic/total_rig_args.h). The node knows nothing else about the source.
 
 #include <optional>
 

@@ -8,7 +8,7 @@
 
 #include "common/body_model/body_model.h"
 #include "common/geometry/camera.h"
-#include "fusion/feedback/occupancy_map.h"
+#include "common/occupancy/occupancy_map.h"
 #include "fusion/fitting/total_fitter.h"
 
 namespace tcap {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 
+#include "common/geometry/rotation.h"
 #include "common/skeleton/body25.h"
 
 namespace tcap {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/geometry/rotation.h"
 #include "fusion/fitting/body_initializer.h"
 #include "fusion/fitting/fitting_costs.h"
 #include "fusion/fitting/joint_limits.h"

@@ -12,7 +12,7 @@
 #include "common/geometry/camera.h"
 #include "fusion/assembly/frame_assembler.h"
 #include "fusion/association/association_options.h"
-#include "fusion/feedback/occupancy_map.h"
+#include "common/occupancy/occupancy_map.h"
 #include "fusion/fitting/fitting_options.h"
 
 namespace tcap {

@@ -21,7 +21,7 @@
 #include "common/skeleton/layout.h"
 #include "fusion/association/association_options.h"
 #include "fusion/association/four_d_associator.h"
-#include "fusion/feedback/occupancy_map.h"
+#include "common/occupancy/occupancy_map.h"
 #include "fusion/fitting/fitting_options.h"
 #include "fusion/fitting/total_fitter.h"
 #include "fusion/output/smpl_writer.h"

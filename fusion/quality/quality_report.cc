@@ -10,7 +10,7 @@
 #include "fusion/quality/motion_statistics.h"
 #include "fusion/quality/part_rates.h"
 #include "fusion/quality/reprojection_error.h"
-#include "common/math/sample_statistics.h"
+#include "fusion/quality/sample_statistics.h"
 #include "fusion/quality/track_samples.h"
 
 namespace tcap::quality {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/math/sample_statistics.h"
+#include "fusion/quality/sample_statistics.h"
 
 namespace tcap::quality {
 namespace {

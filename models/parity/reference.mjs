@@ -1,6 +1,6 @@
 // Writes the parity references models/parity/<name>.json: the outputs of each recipe's
 // TF.js graph model (models/recipes.json), run by the pure-JS @tensorflow/tfjs CPU backend on
-// a fixed input that tests/dnn/parity_test.cc rebuilds exactly in C++.
+// a fixed input that tests/tools/model_import/parity_test.cc rebuilds exactly in C++.
 //
 // Not part of the build or CI (no Node there). To regenerate, once:
 //   npm install --prefix /tmp/tfjs @tensorflow/tfjs@4.22.0

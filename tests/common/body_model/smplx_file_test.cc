@@ -5,7 +5,7 @@
 #include <map>
 
 #include "tests/common/body_model/npz_test_writer.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/io_test_util.h"
 
 namespace tcap {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/common/front_camera.h"
+#include "tests/support/front_camera.h"
 
 #include <stdexcept>
 

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "common/body_model/builtin_model.h"
-#include "common/synthetic/total_world.h"
+#include "synthetic/total_world.h"
 #include "common/skeleton/body25.h"
-#include "edge/bootstrap/synthetic_part_backends.h"
+#include "synthetic/synthetic_part_backends.h"
 
 namespace tcap {
 namespace {

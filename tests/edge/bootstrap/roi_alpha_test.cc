@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/common/front_camera.h"
+#include "tests/support/front_camera.h"
 
 namespace tcap {
 namespace {

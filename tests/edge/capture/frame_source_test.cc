@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "edge/capture/camera_device_source.h"
-#include "tests/common/error_message.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/error_message.h"
+#include "tests/support/io_test_util.h"
 #include "tests/edge/capture/coded_frames.h"
 
 namespace tcap {

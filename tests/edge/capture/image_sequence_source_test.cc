@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/common/error_message.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/error_message.h"
+#include "tests/support/io_test_util.h"
 #include "tests/edge/capture/coded_frames.h"
 
 namespace tcap {

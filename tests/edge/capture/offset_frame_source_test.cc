@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/common/io_test_util.h"
+#include "tests/support/io_test_util.h"
 #include "tests/edge/capture/coded_frames.h"
 
 namespace tcap {

@@ -7,8 +7,8 @@
 
 #include "edge/capture/image_sequence_source.h"
 #include "edge/capture/video_file_source.h"
-#include "tests/common/error_message.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/error_message.h"
+#include "tests/support/io_test_util.h"
 #include "tests/edge/capture/coded_frames.h"
 
 namespace tcap {

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "tests/common/error_message.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/error_message.h"
+#include "tests/support/io_test_util.h"
 #include "tests/edge/capture/coded_frames.h"
 
 namespace tcap {

@@ -10,8 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
-#include "tests/common/error_message.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/error_message.h"
+#include "tests/support/io_test_util.h"
 
 namespace tcap {
 namespace {

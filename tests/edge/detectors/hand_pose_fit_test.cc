@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "common/body_model/builtin_model.h"
+#include "common/geometry/rotation.h"
 
 namespace tcap {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "tests/common/error_message.h"
+#include "tests/support/error_message.h"
 #include "tests/edge/detectors/real_assets.h"
 
 namespace tcap {

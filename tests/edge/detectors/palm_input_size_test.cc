@@ -9,7 +9,7 @@
 #include "edge/detectors/hand_backends.h"
 #include "edge/detectors/movenet_body_detector.h"
 #include "edge/detectors/person_rois.h"
-#include "tests/common/error_message.h"
+#include "tests/support/error_message.h"
 #include "tests/edge/detectors/real_assets.h"
 
 namespace tcap {

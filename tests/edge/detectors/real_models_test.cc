@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/body_model/builtin_model.h"
-#include "common/parts/part_scores.h"
+#include "edge/bootstrap/part_scores.h"
 #include "edge/detectors/hand_landmark_keypoints.h"
 #include "edge/detectors/hand_landmark_regressor.h"
 #include "edge/detectors/movenet_body_detector.h"

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "tests/common/error_message.h"
+#include "tests/support/error_message.h"
 
 namespace tcap {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/geometry/ray.h"
-#include "tests/fusion/unit_test_util.h"
+#include "tests/support/unit_test_util.h"
 
 namespace tcap {
 namespace {

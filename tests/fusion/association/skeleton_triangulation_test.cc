@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "tests/fusion/unit_test_util.h"
+#include "tests/support/unit_test_util.h"
 
 namespace tcap {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/geometry/ray.h"
-#include "tests/fusion/unit_test_util.h"
+#include "tests/support/unit_test_util.h"
 
 namespace tcap {
 namespace {

@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "common/body_model/builtin_model.h"
-#include "common/synthetic/random.h"
-#include "common/synthetic/total_world.h"
+#include "common/geometry/rotation.h"
+#include "synthetic/random.h"
+#include "synthetic/total_world.h"
 #include "fusion/fitting/total_fitter.h"
 
 namespace tcap {

@@ -10,7 +10,7 @@
 #include "common/dds/config.h"
 #include "common/dds/convert.h"
 #include "common/dds/topics.h"
-#include "common/synthetic/world.h"
+#include "synthetic/world.h"
 
 namespace tcap {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "common/body_model/builtin_model.h"
 #include "common/skeleton/body25.h"
-#include "tests/common/front_camera.h"
+#include "tests/support/front_camera.h"
 
 namespace tcap {
 namespace {

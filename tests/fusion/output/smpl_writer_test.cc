@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "common/io/io_error.h"
-#include "tests/common/io_test_util.h"
+#include "tests/support/io_test_util.h"
 
 namespace tcap {
 namespace {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/body_model/builtin_model.h"
-#include "common/synthetic/world.h"
+#include "synthetic/world.h"
 
 namespace tcap {
 namespace {

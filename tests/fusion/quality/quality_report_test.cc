@@ -8,7 +8,7 @@
 
 #include "common/skeleton/body25.h"
 #include "fusion/quality/bone_statistics.h"
-#include "common/math/sample_statistics.h"
+#include "fusion/quality/sample_statistics.h"
 #include "tests/fusion/quality/quality_test_util.h"
 
 namespace tcap::quality {

@@ -9,8 +9,8 @@
 #include "common/geometry/camera.h"
 #include "common/skeleton/detections.h"
 #include "common/skeleton/layout.h"
-#include "common/synthetic/body.h"
-#include "common/synthetic/rig.h"
+#include "synthetic/body.h"
+#include "synthetic/rig.h"
 
 namespace tcap::quality::testing {
 

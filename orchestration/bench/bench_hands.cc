@@ -1,0 +1,159 @@
+#include "orchestration/bench/bench_hands.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <optional>
+#include <stdexcept>
+
+#include "common/body_model/builtin_model.h"
+#include "common/metrics/latency.h"
+#include "edge/bootstrap/part_bootstrapper.h"
+#include "synthetic/synthetic_part_backends.h"
+#include "fusion/association/four_d_associator.h"
+#include "fusion/fitting/total_fitter.h"
+#include "orchestration/bench/bench_total.h"
+#include "orchestration/process/progress.h"
+
+namespace tcap {
+namespace {
+
+double MeanMm(double sum, long count) { return count > 0 ? 1000.0 * sum / count : 0.0; }
+
+}  // namespace
+
+HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrapRun& run) {
+  const TotalWorld world(model, run.world);
+  FourDAssociator associator(world.cameras(), Body25Layout());
+  TotalFitter fitter(model, world.cameras(), run.fitting);
+  const PartBootstrapper bootstrapper(model, run.bootstrap);
+  SyntheticPartBackends backends(run.world.part_errors, SyntheticHandDetectorErrors{}, run.world.seed);
+  const int views = static_cast<int>(world.cameras().size());
+  LatencyWindow own(static_cast<size_t>(world.frame_count()) * views);
+  HandBootstrapResult result;
+  double hand_sum = 0, face_sum = 0;
+  long hand_count = 0, face_count = 0;
+  std::vector<std::vector<PersonInView>> last_by_view(views), before_by_view(views);
+  std::optional<ProgressBar> bar;
+  if (!run.progress.empty()) bar.emplace(run.progress, world.frame_count());
+  for (int t = 0; t < world.frame_count(); ++t) {
+    if (bar) bar->Update(t);
+    const TotalFrame frame = world.Frame(t);
+    std::vector<AssociatedDetections> associated;
+    const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections, nullptr, &associated);
+    const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);
+    std::vector<PartObservation> parts;
+    const bool scored = t >= run.warmup_frames;
+    for (int v = 0; v < views; ++v) {
+      std::vector<PersonInView> current;
+      for (size_t s = 0; s < skeletons.size(); ++s) {
+        current.push_back({skeletons[s].id, skeletons[s].joints, associated[s].views[v]});
+      }
+      const std::vector<PersonInView> people =
+          run.rois == RoiSource::kSynchronous ? current : PredictPeople(last_by_view[v], before_by_view[v]);
+      before_by_view[v] = std::move(last_by_view[v]);
+      last_by_view[v] = current;
+      backends.scene.SetView(t, v, &frame.view_parts[v]);
+      BootstrapStats stats;
+      const std::vector<PartObservation> observations =
+          bootstrapper.Run(world.cameras()[v], ViewFrame{t, v, nullptr}, people, backends.Backends(), &stats);
+      own.Add(stats.OwnMs());
+      parts.insert(parts.end(), observations.begin(), observations.end());
+      if (!scored) continue;
+      // Accuracy: does each retained box show the hand (face) of the right person and side?
+      for (const PartObservation& o : observations) {
+        const bool face = o.part == BodyPart::kFace;
+        const int dominant = backends.scene.Dominant(o.box, face);
+        int truth = -1;
+        for (size_t s = 0; s < skeletons.size(); ++s) {
+          if (skeletons[s].id == o.person_id) truth = match[s];
+        }
+        const bool correct = dominant >= 0 && truth >= 0 && frame.view_parts[v][dominant].person == truth &&
+                             frame.view_parts[v][dominant].part == o.part;
+        (face ? result.faces_retained : result.hands_retained) += 1;
+        (face ? result.faces_correct : result.hands_correct) += correct;
+      }
+      for (const PartInView& p : frame.view_parts[v]) {
+        if (!p.detectable) continue;
+        bool tracked = false;
+        for (int m : match) tracked = tracked || m == p.person;
+        if (tracked) (p.part == BodyPart::kFace ? result.faces_detectable : result.hands_detectable) += 1;
+      }
+    }
+    const std::vector<FittedBody> fitted = fitter.Fit(skeletons, parts);
+    if (!scored) continue;
+    for (size_t s = 0; s < fitted.size(); ++s) {
+      if (match[s] < 0) continue;
+      const TotalTruth& truth = frame.truth[match[s]];
+      const ModelKeypoints& k = model.keypoints();
+      hand_sum += (model.Points(fitted[s].params, k.left_hand) - truth.left_hand).colwise().norm().sum();
+      hand_sum += (model.Points(fitted[s].params, k.right_hand) - truth.right_hand).colwise().norm().sum();
+      hand_count += 42;
+      face_sum += (model.Points(fitted[s].params, k.face68) - truth.face68).colwise().norm().sum();
+      face_count += 68;
+    }
+  }
+  if (bar) bar->Finish();
+  result.hand_mm = MeanMm(hand_sum, hand_count);
+  result.face_mm = MeanMm(face_sum, face_count);
+  const LatencySummary s = own.Summary();
+  result.own_ms_median = s.p50;
+  result.own_ms_p90 = s.p90;
+  return result;
+}
+
+int RunBenchHands(const BenchHandsArgs& args, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> scenarios = HandScenarioNames();
+  if (args.scenario != "all") scenarios = {args.scenario};
+  const BodyModel& model = BuiltinBodyModel();
+  out << fmt::format("bench hands: seed {}, {} frames per scenario at 25 fps, model {}\n", args.seed, args.frames,
+                     model.name());
+  out << fmt::format("{:<10} {:<22} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11}\n", "scenario", "method", "hand acc",
+                     "recall", "hand mm", "face acc", "recall", "face mm", "edge ms/view");
+  try {
+    for (const std::string& scenario : scenarios) {
+      struct Method {
+        const char* name;
+        BootstrapMode mode;
+        RoiSource rois;
+      };
+      for (const Method& m : {Method{"per-wrist baseline", BootstrapMode::kPerWristBaseline, RoiSource::kSynchronous},
+                              Method{"double-check, sync", BootstrapMode::kDoubleCheck, RoiSource::kSynchronous},
+                              Method{"double-check, pipelined", BootstrapMode::kDoubleCheck, RoiSource::kPipelined}}) {
+        HandBootstrapRun run;
+        run.world.scenario = scenario;
+        run.world.seed = args.seed;
+        run.world.frame_count = args.frames;
+        run.bootstrap.mode = m.mode;
+        run.rois = m.rois;
+        run.fitting.threads = 1;
+        run.progress = fmt::format("bench hands {} {}", scenario, m.name);
+        const HandBootstrapResult r = RunHandBootstrap(model, run);
+        out << fmt::format("{:<10} {:<22} {:>8.1f}% {:>8.1f}% {:>9.1f} {:>8.1f}% {:>8.1f}% {:>9.1f} {:>5.3f} (p90 {:.3f})\n",
+                           scenario, m.name, 100 * r.HandAccuracy(), 100 * r.HandRecall(), r.hand_mm,
+                           100 * r.FaceAccuracy(), 100 * r.FaceRecall(), r.face_mm, r.own_ms_median, r.own_ms_p90);
+      }
+    }
+  } catch (const std::exception& e) {
+    err << "tcap bench hands: " << e.what() << "\n";
+    return 2;
+  }
+  out << "acc: retained hands (faces) showing the right person's right part; recall: of the detectable ones; "
+         "mm: 3D error after the two-stage fit; edge ms: RoIs + scores + NMS per view, networks excluded\n";
+  return 0;
+}
+
+void AddBenchHandsCommand(CLI::App& bench, CommandAction* action) {
+  auto args = std::make_shared<BenchHandsArgs>();
+  CLI::App* cmd = bench.add_subcommand(
+      "hands", "Hand and face bootstrapping (RoIs, double-check NMS) vs a per-wrist baseline on hard synthetic scenes");
+  cmd->add_option("--scenario", args->scenario, "all, handshake, clap, cross or small")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of shapes and detector noise")->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Frames per scenario at 25 fps")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->callback([action, args] { *action = [args] { return RunBenchHands(*args, std::cout, std::cerr); }; });
+}
+
+}  // namespace tcap

@@ -1,0 +1,65 @@
+#include "orchestration/cli/cli.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "orchestration/bench/bench_association.h"
+#include "orchestration/bench/bench_detectors.h"
+#include "orchestration/bench/bench_feedback.h"
+#include "orchestration/bench/bench_hands.h"
+#include "orchestration/bench/bench_interaction.h"
+#include "orchestration/bench/bench_process.h"
+#include "orchestration/bench/bench_total.h"
+#include "orchestration/bench/bench_transport.h"
+#include "orchestration/cli/calibration_command.h"
+#include "orchestration/cli/detect_command.h"
+#include "orchestration/cli/eval_shelf.h"
+#include "orchestration/cluster/cluster_run.h"
+#include "orchestration/cli/command.h"
+#include "orchestration/cli/models_command.h"
+#include "orchestration/cli/render_command.h"
+#include "orchestration/cluster/monitor.h"
+#include "orchestration/process/process_command.h"
+#include "orchestration/process/replay.h"
+#include "orchestration/cli/report_command.h"
+
+namespace tcap {
+namespace {
+
+/// `tcap bench ...`: the benchmarks that print figures.
+void AddBenchCommands(CLI::App& app, CommandAction* action) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print timings");
+  bench->require_subcommand(1);
+  AddBenchHandsCommand(*bench, action);
+  AddBenchInteractionCommand(*bench, action);
+  AddBenchTotalCommand(*bench, action);
+  AddBenchFeedbackCommand(*bench, action);
+  AddBenchAssociationCommand(*bench, action);
+  AddBenchTransportCommand(*bench, action);
+  AddBenchDetectorsCommand(*bench, action);
+  AddBenchProcessCommand(*bench, action);
+}
+
+}  // namespace
+
+int RunCli(int argc, char** argv) {
+  CLI::App app{"tcap: multi-person total motion capture from sparse calibrated cameras"};
+  app.require_subcommand(1);
+  // Every subcommand registers itself (command.h) and sets this when parsed.
+  CommandAction action;
+  AddProcessCommand(app, &action);
+  AddReplayCommand(app, &action);
+  AddRenderCommand(app, &action);
+  AddReportCommand(app, &action);
+  AddEvalCommand(app, &action);
+  AddCalibrationCommand(app, &action);
+  AddDetectCommand(app, &action);
+  AddModelsCommand(app, &action);
+  AddClusterCommand(app, &action);
+  AddMonitorCommand(app, &action);
+  AddBenchCommands(app, &action);
+  CLI11_PARSE(app, argc, argv);
+  return action ? action() : 0;
+}
+
+}  // namespace tcap

@@ -1,4 +1,0 @@
-// The tcap command-line tool: a thin entry point over orchestration/cli.h.
-#include "orchestration/cli.h"
-
-int main(int argc, char** argv) { return tcap::RunCli(argc, argv); }

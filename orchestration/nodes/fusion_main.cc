@@ -1,0 +1,17 @@
+// tcap-fusion: the fusion node (thin main over orchestration/nodes/node_commands.h).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "orchestration/nodes/node_commands.h"
+
+int main(int argc, char** argv) {
+  tcap::FusionArgs args;
+  CLI::App app{"tcap-fusion: assembles frames from every camera over DDS and tracks people in 3D"};
+  tcap::AddFusionFlags(app, &args);
+  CLI11_PARSE(app, argc, argv);
+  if (args.calibration.empty()) {
+    std::cerr << "tcap-fusion: give --calibration (synthetic rigs run on tcap-fusion-sim)\n";
+    return 2;
+  }
+  return tcap::RunFusionCommand(args, std::cout, std::cerr);
+}

@@ -1,0 +1,130 @@
+#include "orchestration/nodes/node_commands.h"
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/io/calibration_io.h"
+#include "common/io/detection_io.h"
+#include "fusion/node/fusion_node.h"
+#include "orchestration/nodes/summary_table.h"
+
+namespace tcap {
+/// Writes `summary` to `path` when one was asked for.
+void WriteNodeSummary(const std::string& path, const nlohmann::json& summary) {
+  if (path.empty()) return;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write the summary to " + path);
+  out << summary.dump(2) << "\n";
+}
+
+namespace {
+
+/// The exit status of a finished fusion run, with the warnings it deserves.
+int FusionVerdict(const FusionRunSummary& s, double deadline_ms, std::ostream& err) {
+  if (s.views_expected > 0 && 2 * s.views_missing > s.views_expected)
+    err << fmt::format("tcap-fusion: warning: {} of {} views ({:.0f} %) were missing from their frames (deadline {:.0f} "
+                       "ms): the results are built from few views. Recorded sources (video files, image folders) "
+                       "are taken whole with --recorded (tcap process, or the cluster's video sources)\n",
+                       s.views_missing, s.views_expected, 100.0 * s.views_missing / s.views_expected, deadline_ms);
+  if (s.frames_with_people > 0) return 0;
+  err << fmt::format("tcap-fusion: error: no person was produced in {} frames{}\n", s.frames,
+                     s.frames == 0 ? " (no detections arrived: are the edges on the same --domain and --dds-config?)"
+                                   : " (check the calibration against the videos, and the edges' logs)");
+  return kExitNoPeople;
+}
+
+
+/// The rig fusion runs for: the simulated rig's cameras or the calibration's.
+std::vector<Camera> FusionRig(const FusionArgs& args, const SimulatedRig* rig) {
+  return rig ? rig->cameras : LoadCalibration(args.calibration);
+}
+
+FusionNodeOptions FusionOptions(const FusionArgs& args) {
+  FusionNodeOptions options;
+  options.layout = args.layout;
+  options.fit = args.fit;
+  options.feedback = args.feedback;
+  options.dump_masks = args.dump_masks;
+  options.out = args.out;
+  options.record = args.record;
+  options.metrics_address = args.metrics;
+  options.expected_frames = args.frames;
+  options.idle_timeout_s = args.idle_timeout_s;
+  options.assembly.deadline_ms = args.deadline_ms;
+  options.recorded = args.recorded;
+  options.expect_parts = args.expect_parts;
+  if (args.stall_s > 0) options.assembly.stall_ms = args.stall_s * 1000;
+  options.association.frame_rate_hz = args.fps;
+  options.dds = ParticipantFrom(args.dds);
+  return options;
+}
+
+/// The run's figures, line by line (the printed lines and --summary's JSON).
+SummaryTable FusionSummary(const FusionArgs& args, const FusionRunSummary& s) {
+  return {
+      {"frames", true,
+       {{"frames", s.frames}, {"complete_frames", s.complete_frames}, {"frames_with_people", s.frames_with_people},
+        {"views_missing", s.views_missing}, {"views_expected", s.views_expected},
+        {"late_warnings", s.late_warnings}, {"recorded", args.recorded}, {"malformed", s.malformed}}},
+      {"latency", true,
+       {{"processing_p50_ms", s.processing_p50_ms}, {"processing_max_ms", s.processing_max_ms},
+        {"end_to_end_p50_ms", s.end_to_end_p50_ms}, {"end_to_end_p99_ms", s.end_to_end_p99_ms}}},
+      {"parts", true,
+       {{"part_samples", s.part_samples}, {"parts_received", s.parts_received},
+        {"parts_malformed", s.parts_malformed}, {"parts_after_fit", s.parts_after_fit}}},
+      {"fit", args.fit,
+       {{"smpl_frames", s.smpl_frames}, {"fitted_bodies", s.fitted_bodies}, {"fit_hand_views", s.fit_hand_views},
+        {"fit_face_views", s.fit_face_views}, {"fit_failures", s.fit_failures}, {"fit_p50_ms", s.fit_p50_ms, 1},
+        {"fit_max_ms", s.fit_max_ms, 1}}},
+      {"feedback", args.feedback,
+       {{"masks_published", s.masks_published}, {"masks_dumped", s.masks_dumped}, {"mask_p50_ms", s.mask_p50_ms, 1},
+        {"mask_max_ms", s.mask_max_ms, 1}, {"views_with_tau", s.views_with_tau},
+        {"joints_refined", s.joints_refined}}},
+  };
+}
+
+/// Each camera's deliveries, one row per camera.
+SummaryRows CameraDeliveries(const std::vector<Camera>& cameras, const FusionRunSummary& s) {
+  SummaryRows rows;
+  for (size_t c = 0; c < s.cameras.size(); ++c)
+    rows.push_back({{"name", cameras[c].name()},
+                    {"received", s.cameras[c].received},
+                    {"late", s.cameras[c].late},
+                    {"missing", s.cameras[c].missing},
+                    {"rejected", s.cameras[c].rejected}});
+  return rows;
+}
+
+/// The lines and per-camera table tcap-fusion prints at the end, and its summary JSON (with --summary).
+void ReportFusionRun(const FusionArgs& args, const std::vector<Camera>& cameras, const FusionRunSummary& s,
+                     std::ostream& out) {
+  const SummaryTable table = FusionSummary(args, s);
+  const SummaryRows deliveries = CameraDeliveries(cameras, s);
+  PrintSummary(table, "tcap-fusion", out);
+  PrintSummaryRows(deliveries, out);
+  nlohmann::json summary = SummaryJson(table);
+  summary["cameras"] = SummaryRowsJson(deliveries);
+  WriteNodeSummary(args.summary, summary);
+}
+
+}  // namespace
+
+int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& err, const SimulatedRig* rig) {
+  try {
+    const std::vector<Camera> cameras = FusionRig(args, rig);
+    FusionNode node(FusionOptions(args), cameras);
+    const FusionRunSummary s = node.Run(StopOnSignals());
+    ReportFusionRun(args, cameras, s, out);
+    return FusionVerdict(s, args.deadline_ms, err);
+  } catch (const std::exception& e) {
+    err << "tcap-fusion: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace tcap

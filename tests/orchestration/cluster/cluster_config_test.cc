@@ -1,0 +1,192 @@
+// The cluster configs: the shipped ones load, bad ones name the file and the key.
+#include "orchestration/cluster/cluster_config.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "common/io/io_error.h"
+#include "orchestration/cluster/cluster_run.h"
+
+namespace tcap {
+namespace {
+
+const std::string kConfigs = std::string(TCAP_SOURCE_DIR) + "/orchestration/configs";
+
+std::string Write(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("tcap_cfg_" + name + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(ClusterConfig, ShelfReplayResolvesPathsAgainstTheConfigFolder) {
+  const ClusterConfig c = LoadClusterConfig(kConfigs + "/shelf-replay.yaml");
+  EXPECT_EQ(c.name, "shelf-replay");
+  EXPECT_FALSE(c.synthetic);
+  ASSERT_EQ(c.cameras.size(), 5u);
+  EXPECT_TRUE(std::filesystem::exists(c.calibration)) << c.calibration;
+  EXPECT_TRUE(std::filesystem::exists(c.cameras[3].source.detections + "/3.txt")) << c.cameras[3].source.detections;
+  EXPECT_EQ(c.frames, 301);
+}
+
+TEST(ClusterConfig, SyntheticRigsListTheirCameras) {
+  const ClusterConfig eight = LoadClusterConfig(kConfigs + "/synthetic-8.yaml");
+  EXPECT_TRUE(eight.synthetic);
+  EXPECT_EQ(eight.cameras.size(), 8u);
+  EXPECT_EQ(eight.cameras[5].host, "capture-b");
+  EXPECT_EQ(eight.dds_config, "lan-unicast");
+  EXPECT_EQ(eight.dds_peers.size(), 2u);
+  const ClusterConfig twelve = LoadClusterConfig(kConfigs + "/synthetic-12.yaml");
+  EXPECT_EQ(twelve.cameras.size(), 12u);  // all cameras of the rig by default
+  EXPECT_EQ(twelve.synthetic_rig.people, 6);
+}
+
+TEST(ClusterConfig, SyntheticRigsRunTheSimulationNodesAndRealRigsTheProductNodes) {
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  args.bin_dir = "/opt/tcap/bin";
+  const auto synthetic = ClusterProcesses(LoadClusterConfig(kConfigs + "/synthetic-8.yaml"), args, 0);
+  ASSERT_EQ(synthetic.size(), 9u);
+  EXPECT_EQ(synthetic[0].argv[0], "/opt/tcap/bin/tcap-fusion-sim");
+  for (size_t i = 1; i < synthetic.size(); ++i) EXPECT_EQ(synthetic[i].argv[0], "/opt/tcap/bin/tcap-edge-sim") << i;
+  const auto shelf = ClusterProcesses(LoadClusterConfig(kConfigs + "/shelf-replay.yaml"), args, 0);
+  for (size_t i = 1; i < shelf.size(); ++i) EXPECT_EQ(shelf[i].argv[0], "/opt/tcap/bin/tcap-edge") << i;
+}
+
+TEST(ClusterConfig, ProcessesAreFusionThenOneEdgePerCamera) {
+  const ClusterConfig c = LoadClusterConfig(kConfigs + "/shelf-replay.yaml");
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  args.bin_dir = "/opt/tcap/bin";
+  const auto specs = ClusterProcesses(c, args, 123);
+  ASSERT_EQ(specs.size(), 6u);
+  EXPECT_EQ(specs[0].argv[0], "/opt/tcap/bin/tcap-fusion");
+  EXPECT_EQ(specs[3].name, "edge-2");
+  const auto& e = specs[3].argv;
+  EXPECT_NE(std::find(e.begin(), e.end(), "123"), e.end());  // the common start time
+  EXPECT_NE(std::find(e.begin(), e.end(), c.cameras[2].source.detections), e.end());
+}
+
+TEST(ClusterConfig, ErrorsNameTheFileAndTheKey) {
+  auto expect_error = [](const std::string& text, const std::string& needle) {
+    const std::string path = Write("bad", text);
+    try {
+      LoadClusterConfig(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect_error("rig: {synthetic: {cameras: 4}}\n", "name");
+  expect_error("name: x\nfps: fast\nrig: {synthetic: {}}\n", "fps");
+  expect_error("name: x\nrig: {synthetic: {cameras: 1}}\n", "rig.synthetic.cameras");
+  expect_error("name: x\nrig: {calibration: c.json}\ncameras: [{id: a}]\n", "cameras[0].source");
+  expect_error("name: x\nrig: {synthetic: {}}\ncameras: [{id: '0'}, {id: '0'}]\n", "listed twice");
+  expect_error("name: x\nrig: {synthetic: {}}\ndds: {config: lan-unicast}\n", "dds.peers");
+  expect_error("name: x\nrig: {synthetic: {}}\nwhatever: 1\n", "unknown key");
+  expect_error("name: [unclosed\n", "not valid YAML");
+}
+
+
+TEST(ClusterConfig, SyntheticTotalRigWithPartsAndFit) {
+  const ClusterConfig c = LoadClusterConfig(kConfigs + "/synthetic-total-6.yaml");
+  EXPECT_TRUE(c.synthetic_total);
+  EXPECT_FALSE(c.synthetic);
+  EXPECT_TRUE(c.SyntheticWorld());
+  EXPECT_EQ(c.synthetic_total_rig.scenario, "gestures");
+  EXPECT_EQ(c.synthetic_total_rig.cameras, 6);  // the scenario's own count
+  EXPECT_FALSE(c.synthetic_total_rig.cameras_given);
+  EXPECT_EQ(c.cameras.size(), 6u);
+  EXPECT_EQ(c.parts, "sync");
+  EXPECT_TRUE(c.fit);
+  EXPECT_EQ(c.dds_config, "loopback");
+  for (const auto& cam : c.cameras) EXPECT_EQ(cam.host, "localhost");
+
+  // Defaults: no fit, no parts; fusion.fit is the other spelling; a camera override.
+  const ClusterConfig d = LoadClusterConfig(
+      Write("total", "name: t\nrig: {synthetic_total: {scenario: interaction, seed: 4, cameras: 5}}\n"
+                     "fusion: {fit: true}\nparts: pipelined\nskeleton_deadline_ms: 12.5\n"));
+  EXPECT_EQ(d.synthetic_total_rig.cameras, 5);
+  EXPECT_TRUE(d.synthetic_total_rig.cameras_given);
+  EXPECT_EQ(d.synthetic_total_rig.seed, 4u);
+  EXPECT_EQ(d.cameras.size(), 5u);
+  EXPECT_TRUE(d.fit);
+  EXPECT_EQ(d.parts, "pipelined");
+  EXPECT_DOUBLE_EQ(d.skeleton_deadline_ms, 12.5);
+  const ClusterConfig plain = LoadClusterConfig(kConfigs + "/synthetic-8.yaml");
+  EXPECT_FALSE(plain.fit);
+  EXPECT_EQ(plain.parts, "off");
+  EXPECT_FALSE(plain.synthetic_total);
+  const ClusterConfig off = LoadClusterConfig(Write("off", "name: t\nrig: {synthetic: {}}\nparts: off\nfit: false\n"));
+  EXPECT_EQ(off.parts, "off");
+}
+
+TEST(ClusterConfig, PartsAndFitReachTheNodeCommands) {
+  const ClusterConfig c = LoadClusterConfig(kConfigs + "/synthetic-total-6.yaml");
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  args.bin_dir = "/opt/tcap/bin";
+  args.frames = 20;
+  const auto specs = ClusterProcesses(c, args, 123);
+  ASSERT_EQ(specs.size(), 7u);
+  auto has = [](const std::vector<std::string>& argv, const std::string& flag, const std::string& value) {
+    const auto it = std::find(argv.begin(), argv.end(), flag);
+    return it != argv.end() && (value.empty() || (it + 1 != argv.end() && *(it + 1) == value));
+  };
+  const auto& fusion = specs[0].argv;
+  EXPECT_TRUE(has(fusion, "--fit", ""));
+  EXPECT_TRUE(has(fusion, "--synthetic-total", "gestures"));
+  EXPECT_TRUE(has(fusion, "--synthetic-frames", "20"));
+  EXPECT_FALSE(has(fusion, "--parts", ""));
+  EXPECT_FALSE(has(fusion, "--synthetic-cameras", ""));  // the scenario's own count
+  for (size_t i = 1; i < specs.size(); ++i) {
+    EXPECT_TRUE(has(specs[i].argv, "--parts", "sync")) << specs[i].name;
+    EXPECT_TRUE(has(specs[i].argv, "--skeleton-deadline-ms", "40")) << specs[i].name;
+    EXPECT_TRUE(has(specs[i].argv, "--synthetic-total", "gestures")) << specs[i].name;
+    EXPECT_FALSE(has(specs[i].argv, "--fit", "")) << specs[i].name;
+  }
+  // Parts off and no fit: none of the flags.
+  for (const auto& spec : ClusterProcesses(LoadClusterConfig(kConfigs + "/synthetic-8.yaml"), args, 123)) {
+    EXPECT_FALSE(has(spec.argv, "--fit", "")) << spec.name;
+    EXPECT_FALSE(has(spec.argv, "--parts", "")) << spec.name;
+    EXPECT_FALSE(has(spec.argv, "--synthetic-total", "")) << spec.name;
+  }
+}
+
+TEST(ClusterConfig, PartsAndFitErrorsNameTheField) {
+  auto expect_error = [](const std::string& text, const std::string& needle, const std::string& also = "") {
+    const std::string path = Write("bad_parts", text);
+    try {
+      LoadClusterConfig(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(also), std::string::npos) << e.what();
+    }
+  };
+  const std::string total = "name: x\nrig: {synthetic_total: {scenario: gestures}}\n";
+  expect_error(total + "parts: always\n", "parts", "off, sync or pipelined");
+  expect_error("name: x\nrig: {synthetic: {}}\nparts: sync\n", "parts", "synthetic_total");
+  expect_error("name: x\nrig: {calibration: c.json}\ncameras: [{id: a, source: {replay: d}}]\nparts: pipelined\n",
+               "parts", "synthetic_total");
+  expect_error(total + "fit: maybe\n", "fit", "true or false");
+  expect_error(total + "fusion: {fit: 3}\n", "fusion.fit", "true or false");
+  expect_error(total + "fit: true\nfusion: {fit: false}\n", "fusion.fit", "give fit once");
+  expect_error(total + "skeleton_deadline_ms: -1\n", "skeleton_deadline_ms", "must be");
+  expect_error(total + "skeleton_deadline_ms: soon\n", "skeleton_deadline_ms", "a number");
+  expect_error("name: x\nrig: {synthetic_total: {scenario: tango}}\n", "rig.synthetic_total.scenario", "gestures");
+  expect_error("name: x\nrig: {synthetic_total: {seed: 2}}\n", "rig.synthetic_total.scenario", "missing");
+  expect_error("name: x\nrig: {synthetic_total: {scenario: gestures, cameras: 1}}\n", "rig.synthetic_total.cameras",
+               "2..64");
+  expect_error("name: x\nrig: {synthetic_total: {scenario: gestures, people: 3}}\n", "rig.synthetic_total.people",
+               "unknown key");
+  expect_error("name: x\nrig: {synthetic_total: {scenario: gestures, seed: -3}}\n", "rig.synthetic_total.seed");
+  expect_error("name: x\nrig: {synthetic_total: {scenario: gestures}, synthetic: {}}\n", "rig", "not both");
+  expect_error(total + "cameras: [{id: '6'}]\n", "cameras", "0..5");
+}
+
+}  // namespace
+}  // namespace tcap

@@ -1,0 +1,98 @@
+// Deployment files come from the cluster config: the checked-in ones must be current, and
+// what is rendered must describe the rig (a service or Deployment per node).
+#include "orchestration/cluster/cluster_render.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/orchestration/process/process_test_util.h"
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace tcap {
+namespace {
+
+const std::string kRoot = TCAP_SOURCE_DIR;
+
+using testing_process::Slurp;
+
+TEST(ClusterRender, CheckedInComposeAndKubernetesFilesAreCurrent) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  EXPECT_EQ(Slurp(kRoot + "/docker/compose.synthetic-8.yaml"), RenderCompose(c))
+      << "docker/compose.synthetic-8.yaml is stale: run build/bin/tcap cluster --config "
+         "orchestration/configs/synthetic-8.yaml render --compose > docker/compose.synthetic-8.yaml";
+  EXPECT_EQ(Slurp(kRoot + "/docker/kubernetes.synthetic-8.yaml"), RenderKubernetes(c))
+      << "docker/kubernetes.synthetic-8.yaml is stale: render it again with --kubernetes";
+}
+
+TEST(ClusterRender, ComposeHasFusionEveryEdgeAndPrometheusTalkingUnicast) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  const YAML::Node compose = YAML::Load(RenderCompose(c));
+  const YAML::Node services = compose["services"];
+  ASSERT_TRUE(services["fusion"]);
+  ASSERT_TRUE(services["prometheus"]);
+  for (int i = 0; i < 8; ++i) {
+    const YAML::Node edge = services["edge-" + std::to_string(i)];
+    ASSERT_TRUE(edge) << i;
+    EXPECT_EQ(edge["image"].as<std::string>(), "tcap-edge:latest");
+    // A synthetic rig runs the image's simulation node.
+    EXPECT_EQ(edge["entrypoint"].as<std::vector<std::string>>(), std::vector<std::string>{"/opt/tcap/bin/tcap-edge-sim"});
+    std::vector<std::string> args = edge["command"].as<std::vector<std::string>>();
+    const auto peers = std::find(args.begin(), args.end(), "--peers");
+    ASSERT_NE(peers, args.end());
+    EXPECT_NE((peers + 1)->find("fusion,edge-0"), std::string::npos);  // every service is a peer
+    EXPECT_NE(std::find(args.begin(), args.end(), "lan-unicast"), args.end());
+  }
+}
+
+TEST(ClusterRender, KubernetesPinsEachNodeToItsHost) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  const std::vector<YAML::Node> docs = YAML::LoadAll(RenderKubernetes(c));
+  ASSERT_EQ(docs.size(), 10u);  // fusion, 8 edges, the metrics Service
+  int on_b = 0;
+  for (const YAML::Node& d : docs) {
+    if (d["kind"].as<std::string>() != "Deployment") continue;
+    const std::string host = d["spec"]["template"]["spec"]["nodeSelector"]["kubernetes.io/hostname"].as<std::string>();
+    on_b += host == "capture-b";
+    EXPECT_TRUE(d["spec"]["template"]["spec"]["hostNetwork"].as<bool>());
+  }
+  EXPECT_EQ(on_b, 4);
+}
+
+
+TEST(ClusterRender, PartsAndFitAreInTheContainerCommands) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-total-6.yaml");
+  auto has = [](const std::vector<std::string>& args, const std::string& flag, const std::string& value) {
+    const auto it = std::find(args.begin(), args.end(), flag);
+    return it != args.end() && (value.empty() || (it + 1 != args.end() && *(it + 1) == value));
+  };
+  const YAML::Node services = YAML::Load(RenderCompose(c))["services"];
+  const auto fusion = services["fusion"]["command"].as<std::vector<std::string>>();
+  EXPECT_TRUE(has(fusion, "--fit", ""));
+  EXPECT_TRUE(has(fusion, "--synthetic-total", "gestures"));
+  for (int i = 0; i < 6; ++i) {
+    const YAML::Node edge = services["edge-" + std::to_string(i)];
+    ASSERT_TRUE(edge) << i;
+    EXPECT_FALSE(edge["volumes"].size() > 1) << "a synthetic rig mounts no data";
+    const auto args = edge["command"].as<std::vector<std::string>>();
+    EXPECT_TRUE(has(args, "--parts", "sync")) << i;
+    EXPECT_TRUE(has(args, "--skeleton-deadline-ms", "40")) << i;
+    EXPECT_TRUE(has(args, "--synthetic-total", "gestures")) << i;
+  }
+  const std::vector<YAML::Node> docs = YAML::LoadAll(RenderKubernetes(c));
+  int edges = 0;
+  for (const YAML::Node& d : docs) {
+    if (d["kind"].as<std::string>() != "Deployment") continue;
+    const auto command = d["spec"]["template"]["spec"]["containers"][0]["command"].as<std::vector<std::string>>();
+    const bool is_fusion = command[0].find("tcap-fusion") != std::string::npos;
+    EXPECT_EQ(has(command, "--fit", ""), is_fusion);
+    EXPECT_EQ(has(command, "--parts", "sync"), !is_fusion);
+    edges += !is_fusion;
+  }
+  EXPECT_EQ(edges, 6);
+}
+
+}  // namespace
+}  // namespace tcap
