@@ -8,7 +8,7 @@ add_library(tcap_node_commands
   camera_edge_setup.cc
   dds_args.cc
   edge_command.cc
-  node_commands.cc
+  fusion_command.cc
   node_flags.cc
   summary_table.cc)
 target_include_directories(tcap_node_commands PUBLIC ${CMAKE_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include "common/skeleton/detections.h"
 #include "edge/node/part_source.h"
 #include "orchestration/nodes/dds_args.h"
+#include "orchestration/nodes/summary_table.h"
 
 namespace tcap {
 
@@ -104,10 +105,6 @@ struct SimulatedRig {
 void AddEdgeFlags(CLI::App& app, EdgeArgs* args);
 /// Adds tcap-fusion's flags (calibration, output, assembly, fitting, feedback, DDS) to `app`.
 void AddFusionFlags(CLI::App& app, FusionArgs* args);
-
-/// Writes a node's run summary as JSON to `path` when one was asked for (empty: nothing).
-/// @throws std::runtime_error when the file cannot be written.
-void WriteNodeSummary(const std::string& path, const nlohmann::json& summary);
 
 /// Runs an edge node until its source ends or SIGINT/SIGTERM, on `rig` when given (then
 /// its cameras and detections replace --calibration and --detections). Returns the exit

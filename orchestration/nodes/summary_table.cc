@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
+#include <stdexcept>
 #include <type_traits>
 
 namespace tcap {
@@ -62,6 +64,13 @@ void PrintSummaryRows(const SummaryRows& rows, std::ostream& out) {
     for (size_t c = 0; c < row.size() && c < widths.size(); ++c) out << cell(c, Printed(row[c]));
     out << "\n";
   }
+}
+
+void WriteNodeSummary(const std::string& path, const nlohmann::json& summary) {
+  if (path.empty()) return;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write the summary to " + path);
+  out << summary.dump(2) << "\n";
 }
 
 }  // namespace tcap

@@ -54,4 +54,8 @@ nlohmann::json SummaryRowsJson(const SummaryRows& rows);
 /// Prints the rows under a header of the first row's keys (nothing when there is no row).
 void PrintSummaryRows(const SummaryRows& rows, std::ostream& out);
 
+/// Writes a node's run summary as JSON to `path` when one was asked for (empty: nothing).
+/// @throws std::runtime_error when the file cannot be written.
+void WriteNodeSummary(const std::string& path, const nlohmann::json& summary);
+
 }  // namespace tcap

@@ -1,27 +1,15 @@
 #include "orchestration/nodes/node_commands.h"
 
-#include <atomic>
-#include <filesystem>
-#include <memory>
-#include <optional>
+// tcap-fusion's command (RunFusionCommand), apart from the edge's (edge_command.cc) so that
+// neither node links the other.
 #include <fmt/format.h>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "common/io/calibration_io.h"
-#include "common/io/detection_io.h"
 #include "fusion/node/fusion_node.h"
 #include "orchestration/nodes/summary_table.h"
 
 namespace tcap {
-/// Writes `summary` to `path` when one was asked for.
-void WriteNodeSummary(const std::string& path, const nlohmann::json& summary) {
-  if (path.empty()) return;
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write the summary to " + path);
-  out << summary.dump(2) << "\n";
-}
-
 namespace {
 
 /// The exit status of a finished fusion run, with the warnings it deserves.
