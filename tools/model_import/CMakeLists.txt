@@ -7,14 +7,15 @@ find_package(Protobuf REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
 add_library(tcap_model_import
   constant_folding.cc
-  convert_nn_ops.cc
-  convert_tensor_ops.cc
   model_import.cc
   model_recipe.cc
+  nn_ops.cc
   onnx_graph_builder.cc
+  op_rules.cc
   sha256.cc
   static_info.cc
   tensor.cc
+  tensor_ops.cc
   tf_padding.cc
   tfjs_graph_model.cc
   tfjs_to_onnx.cc

@@ -1,8 +1,7 @@
 #pragma once
 /// @file Internal to the importer: the state of one TF.js -> ONNX conversion that the op
-/// converters (convert_nn_ops.cc, convert_tensor_ops.cc) share.
+/// converters (nn_ops.cc, tensor_ops.cc; looked up in op_rules.h) share.
 
-#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -29,15 +28,6 @@ struct Value {
   /// from, so that a chain that comes back to that shape collapses to it.
   std::string reshape_base;
 };
-
-/// Emits the ONNX value of one TF node (output 0).
-class Converter;
-using OpConverter = std::function<Value(Converter&, const TfjsNode&)>;
-
-/// The converters of convolutions, pooling, activations, MatMul, Mean, Resize, DepthToSpace.
-void RegisterNnOps(std::map<std::string, OpConverter>& ops);
-/// The converters of the input, identities, elementwise arithmetic, reshapes, Concat, Pad.
-void RegisterTensorOps(std::map<std::string, OpConverter>& ops);
 
 /// One conversion: static infos and emitted values are computed on demand, walking back
 /// from the requested outputs, so only the cut subgraph is touched and no dead node is written.
@@ -92,7 +82,6 @@ class Converter {
   const TfjsGraphModel& model_;
   const ConversionOptions& options_;
   OnnxGraphBuilder builder_;
-  std::map<std::string, OpConverter> ops_;
   std::map<std::string, StaticInfo> infos_;
   std::set<std::string> in_progress_;
   std::map<std::string, Value> values_;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "tools/model_import/converter.h"
+#include "tools/model_import/op_rules.h"
 #include "common/io/io_error.h"
 
 namespace tcap::dnn {
@@ -24,10 +25,7 @@ void ConversionOptions::Validate() const {
 namespace detail {
 
 Converter::Converter(const TfjsGraphModel& model, const ConversionOptions& options)
-    : model_(model), options_(options), builder_("tcap_import") {
-  RegisterNnOps(ops_);
-  RegisterTensorOps(ops_);
-}
+    : model_(model), options_(options), builder_("tcap_import") {}
 
 const StaticInfo& Converter::Info(const TensorName& t) {
   const std::string key = t.Key();
@@ -64,11 +62,7 @@ const Value& Converter::Emit(const TensorName& t) {
     v = Value{key, Constant(*info.value, node.name), Layout::kTf, info.shape, ""};
   } else {
     if (t.index != 0) throw IoError(node.Where() + ": output " + std::to_string(t.index) + " is not supported");
-    const auto op = ops_.find(node.op);
-    if (op == ops_.end())
-      throw IoError(node.Where() + ": op not supported by the importer; cut the graph before it (the recipe's "
-                    "outputs in models/recipes.json)");
-    v = op->second(*this, node);
+    v = ConverterOf(node)(*this, node);
   }
   return values_[key] = std::move(v);
 }
