@@ -316,31 +316,31 @@ int ProcessRun::Run() {
 }
 
 int ProcessRun::Finish(int frames, double seconds) {
-  nlohmann::json cameras = nlohmann::json::array();
+  SummaryRows cameras;
   for (size_t c = 0; c < rig_.size(); ++c) {
     const ProcessCamera& camera = rig_[c];
     const DetectionSkips skips = camera.edge->skips();
-    const LatencySummary d = camera.detect_ms.Summary(), b = camera.bootstrap_ms.Summary();
-    out_ << fmt::format("  {:<10} detect p50 {:6.1f} ms  parts p50 {:6.1f} ms  {:5} parts in {} frames  {} frames "
-                        "failed, {} of the wrong size  ({})\n",
-                        cameras_[c].name(), d.p50, b.p50, camera.parts, camera.frames_bootstrapped, skips.failed,
-                        skips.wrong_size, FrameSizeRuleName(camera.source->frame_fit().rule));
-    cameras.push_back({{"name", cameras_[c].name()}, {"input", camera.input.path}, {"detect_p50_ms", d.p50},
-                       {"bootstrap_p50_ms", b.p50}, {"parts", camera.parts},
-                       {"frames_bootstrapped", camera.frames_bootstrapped}, {"frames_failed", skips.failed},
-                       {"frames_wrong_size", skips.wrong_size},
-                       {"size_rule", FrameSizeRuleName(camera.source->frame_fit().rule)}});
+    cameras.push_back({{"name", cameras_[c].name()},
+                       {"detect_p50_ms", camera.detect_ms.Summary().p50, 1},
+                       {"bootstrap_p50_ms", camera.bootstrap_ms.Summary().p50, 1},
+                       {"parts", int64_t{camera.parts}},
+                       {"frames_bootstrapped", int64_t{camera.frames_bootstrapped}},
+                       {"frames_failed", int64_t{skips.failed}},
+                       {"frames_wrong_size", int64_t{skips.wrong_size}},
+                       {"size_rule", FrameSizeRuleName(camera.source->frame_fit().rule)},
+                       {"input", camera.input.path}});
   }
-  const double rate = seconds > 0 ? frames / seconds : 0;
-  out_ << fmt::format("tcap process: {} frames in {:.1f} s ({:.2f} frames/s), {} with people, {} ids; "
-                      "association p50 {:.1f} ms, fit p50 {:.1f} ms; {} smpl frames with {} hand and {} face views\n",
-                      frames, seconds, rate, frames_with_people_, ids_.size(), associate_ms_.Summary().p50,
-                      fit_ms_.Summary().p50, smpl_frames_, hand_views_, face_views_);
-  const nlohmann::json summary = {
-      {"frames", frames}, {"seconds", seconds}, {"frames_per_second", rate}, {"frames_with_people", frames_with_people_},
-      {"ids", ids_.size()}, {"smpl_frames", smpl_frames_}, {"fit_hand_views", hand_views_},
-      {"fit_face_views", face_views_}, {"association_p50_ms", associate_ms_.Summary().p50},
-      {"fit_p50_ms", fit_ms_.Summary().p50}, {"parts", args_.parts}, {"cameras", cameras}};
+  const SummaryTable run = {
+      {"run", true,
+       {{"frames", frames}, {"seconds", seconds, 1}, {"frames_per_second", seconds > 0 ? frames / seconds : 0.0, 2},
+        {"frames_with_people", int64_t{frames_with_people_}}, {"ids", static_cast<int64_t>(ids_.size())},
+        {"parts", args_.parts}, {"association_p50_ms", associate_ms_.Summary().p50, 1},
+        {"fit_p50_ms", fit_ms_.Summary().p50, 1}, {"smpl_frames", int64_t{smpl_frames_}},
+        {"fit_hand_views", int64_t{hand_views_}}, {"fit_face_views", int64_t{face_views_}}}}};
+  PrintSummaryRows(cameras, out_);
+  PrintSummary(run, "tcap process", out_);
+  nlohmann::json summary = SummaryJson(run);
+  summary["cameras"] = SummaryRowsJson(cameras);
   WriteNodeSummary((fs::path(args_.out) / "summary.json").string(), summary);
   if (frames_with_people_ == 0) {
     err_ << "tcap process: error: no person was found in " << frames

@@ -92,7 +92,8 @@ TEST(RealFootage, ProcessFindsTheSubjectInEveryFrameConsistentInEveryCamera) {
     const std::vector<FittedPerson> fitted = ReadSmplFrame(SmplFramePath(dir.Path("run"), f));
     EXPECT_EQ(fitted.size(), frames[f].size()) << "frame " << f;
   }
-  EXPECT_THAT(out, ::testing::HasSubstr("frames/s"));
+  EXPECT_THAT(out, ::testing::HasSubstr("tcap process: run: frames 24,"));
+  EXPECT_THAT(out, ::testing::HasSubstr("frames_per_second"));
   // Its quality report, without ground truth: the skeletons reproject onto the 2D
   // detections of every camera (MoveNet at 256 px on 1920-row frames: a cell of the
   // network's heatmap is 30 px), limb lengths hold, hands and the face are observed.
