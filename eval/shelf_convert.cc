@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +52,82 @@ std::optional<Eigen::Vector3d> TorsoFaceDir(const Skeleton3D& s, bool require_pr
   return Unit((P(s, kNeck) - P(s, kMidHip)).cross(P(s, kRShoulder) - P(s, kLShoulder)));
 }
 
+/// Which of the joints the head frame is built from a skeleton has.
+struct HeadJoints {
+  bool ears, eyes, nose, neck, torso;
+  explicit HeadJoints(const Skeleton3D& s)
+      : ears(Has(s, kREar) && Has(s, kLEar)),
+        eyes(Has(s, kREye) && Has(s, kLEye)),
+        nose(Has(s, kNose)),
+        neck(Has(s, kNeck)),
+        torso(neck && Has(s, kMidHip)) {}
+};
+
+/// The torso's up (MidHip to Neck), or world z without a usable torso.
+Eigen::Vector3d TorsoUp(const Skeleton3D& s, const HeadJoints& has) {
+  return has.torso ? Unit(P(s, kNeck) - P(s, kMidHip)).value_or(Eigen::Vector3d::UnitZ()) : Eigen::Vector3d::UnitZ();
+}
+
+/// Lateral axis towards the person's left; ears first since that is the head's own axis,
+/// then eyes, then shoulders.
+std::optional<Eigen::Vector3d> LateralAxis(const Skeleton3D& s, const HeadJoints& has) {
+  std::optional<Eigen::Vector3d> left;
+  if (has.ears) left = Unit(P(s, kLEar) - P(s, kREar));
+  if (!left && has.eyes) left = Unit(P(s, kLEye) - P(s, kREye));
+  if (!left && Has(s, kRShoulder) && Has(s, kLShoulder)) left = Unit(P(s, kLShoulder) - P(s, kRShoulder));
+  return left;
+}
+
+/// The provisional head origin from the best joints there are (`*source` says which), or
+/// nullopt when there is nothing to build a head from. Eye and nose origins still sit in
+/// front of the ear centre.
+std::optional<Eigen::Vector3d> ProvisionalOrigin(const Skeleton3D& s, const HeadJoints& has,
+                                                 const std::optional<Eigen::Vector3d>& left,
+                                                 const Eigen::Vector3d& torso_up, HeadOriginSource* source) {
+  Eigen::Vector3d origin;
+  if (has.ears) {
+    *source = HeadOriginSource::kEars, origin = 0.5 * (P(s, kREar) + P(s, kLEar));
+  } else if (has.eyes) {
+    *source = HeadOriginSource::kEyes, origin = 0.5 * (P(s, kREye) + P(s, kLEye));
+  } else if (has.nose) {
+    *source = HeadOriginSource::kNose, origin = P(s, kNose);
+  } else if (Has(s, kREar) || Has(s, kLEar)) {
+    *source = HeadOriginSource::kOneEar;
+    const bool right = Has(s, kREar);
+    origin = P(s, right ? kREar : kLEar);
+    if (left) origin += (right ? kHalfEarSpan : -kHalfEarSpan) * *left;
+  } else if (has.neck) {
+    *source = HeadOriginSource::kNeck, origin = P(s, kNeck) + kEarsAboveNeck * torso_up;
+  } else {
+    return std::nullopt;
+  }
+  return origin;
+}
+
+/// Forward: where the face points from `o`, from the face joints relative to the back of the
+/// head (those that did not give the origin), else from the lateral axis or the torso;
+/// always orthogonalised to `up`.
+Eigen::Vector3d FaceForward(const Skeleton3D& s, const HeadJoints& has, HeadOriginSource source,
+                            const std::optional<Eigen::Vector3d>& left, const Eigen::Vector3d& o,
+                            const Eigen::Vector3d& up) {
+  std::optional<Eigen::Vector3d> fwd;
+  if (has.nose && source != HeadOriginSource::kNose) fwd = Orthogonal(P(s, kNose) - o, up);
+  if (!fwd && has.eyes && source != HeadOriginSource::kEyes) fwd = Orthogonal(0.5 * (P(s, kREye) + P(s, kLEye)) - o, up);
+  if (!fwd && left) fwd = Orthogonal(left->cross(up), up);  // left x up = forward
+  if (!fwd) if (auto t = TorsoFaceDir(s, true)) fwd = Orthogonal(*t, up);
+  return fwd.value_or(up.unitOrthogonal());
+}
+
+/// The head's own up: perpendicular to the lateral axis, away from the neck; the torso up
+/// when the neck is missing or gave the origin.
+Eigen::Vector3d HeadUp(const Skeleton3D& s, const HeadJoints& has, HeadOriginSource source,
+                       const std::optional<Eigen::Vector3d>& left, const Eigen::Vector3d& origin,
+                       const Eigen::Vector3d& torso_up) {
+  if (!has.neck || source == HeadOriginSource::kNeck) return torso_up;
+  const Eigen::Vector3d away = origin - P(s, kNeck);
+  return (left ? Orthogonal(away, *left) : Unit(away)).value_or(torso_up);
+}
+
 }  // namespace
 
 const char* HeadModelKindName(HeadModelKind kind) { return kind == HeadModelKind::kReference ? "reference" : "frame"; }
@@ -64,64 +141,25 @@ std::optional<HeadModelKind> ParseHeadModelKind(std::string_view name) {
 HeadFrame ComputeHeadFrame(const Skeleton3D& s, double up_blend) {
   CheckJoints(s);
   HeadFrame f;
-  const bool ears = Has(s, kREar) && Has(s, kLEar);
-  const bool eyes = Has(s, kREye) && Has(s, kLEye);
-  const bool nose = Has(s, kNose), neck = Has(s, kNeck);
-  const bool torso = neck && Has(s, kMidHip);
-  const Eigen::Vector3d torso_up = torso ? Unit(P(s, kNeck) - P(s, kMidHip)).value_or(Eigen::Vector3d::UnitZ())
-                                         : Eigen::Vector3d::UnitZ();
-
-  // Lateral axis towards the person's left; ears first since that is the head's own axis.
-  std::optional<Eigen::Vector3d> left;
-  if (ears) left = Unit(P(s, kLEar) - P(s, kREar));
-  if (!left && eyes) left = Unit(P(s, kLEye) - P(s, kREye));
-  if (!left && Has(s, kRShoulder) && Has(s, kLShoulder)) left = Unit(P(s, kLShoulder) - P(s, kRShoulder));
-
-  // Provisional origin; eye/nose origins are pushed back once forward is known.
-  Eigen::Vector3d origin;
-  if (ears) {
-    f.source = HeadOriginSource::kEars, origin = 0.5 * (P(s, kREar) + P(s, kLEar));
-  } else if (eyes) {
-    f.source = HeadOriginSource::kEyes, origin = 0.5 * (P(s, kREye) + P(s, kLEye));
-  } else if (nose) {
-    f.source = HeadOriginSource::kNose, origin = P(s, kNose);
-  } else if (Has(s, kREar) || Has(s, kLEar)) {
-    f.source = HeadOriginSource::kOneEar;
-    const bool right = Has(s, kREar);
-    origin = P(s, right ? kREar : kLEar);
-    if (left) origin += (right ? kHalfEarSpan : -kHalfEarSpan) * *left;
-  } else if (neck) {
-    f.source = HeadOriginSource::kNeck, origin = P(s, kNeck) + kEarsAboveNeck * torso_up;
-  } else {
-    return f;  // nothing to build a head from: kNone, origin at 0, scored as wrong
-  }
-
-  // Forward: where the face points, from the face joints relative to the back of the head,
-  // else from the lateral axis or the torso; always orthogonalised to the given up.
-  auto face_forward = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& up) {
-    std::optional<Eigen::Vector3d> fwd;
-    if (nose && f.source != HeadOriginSource::kNose) fwd = Orthogonal(P(s, kNose) - o, up);
-    if (!fwd && eyes && f.source != HeadOriginSource::kEyes) fwd = Orthogonal(0.5 * (P(s, kREye) + P(s, kLEye)) - o, up);
-    if (!fwd && left) fwd = Orthogonal(left->cross(up), up);  // left x up = forward
-    if (!fwd) if (auto t = TorsoFaceDir(s, true)) fwd = Orthogonal(*t, up);
-    return fwd.value_or(up.unitOrthogonal());
+  const HeadJoints has(s);
+  const Eigen::Vector3d torso_up = TorsoUp(s, has);
+  const std::optional<Eigen::Vector3d> left = LateralAxis(s, has);
+  std::optional<Eigen::Vector3d> origin = ProvisionalOrigin(s, has, left, torso_up, &f.source);
+  if (!origin) return f;  // nothing to build a head from: kNone, origin at 0, scored as wrong
+  const auto forward = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& up) {
+    return FaceForward(s, has, f.source, left, o, up);
   };
   // Eye and nose origins sit in front of the ear centre: push them back first, so that the
   // head up axis below is not tilted forward by the offset.
-  if (f.source == HeadOriginSource::kEyes) origin -= kEyesInFrontOfEars * face_forward(origin, torso_up);
-  if (f.source == HeadOriginSource::kNose) origin -= kNoseInFrontOfEars * face_forward(origin, torso_up);
-
-  // Up: the head's own up (perpendicular to the lateral axis, away from the neck) blended
-  // with the torso up; the head axis alone is noisy when the ears are poorly triangulated.
-  Eigen::Vector3d head_up = torso_up;
-  if (neck && f.source != HeadOriginSource::kNeck) {
-    const Eigen::Vector3d away = origin - P(s, kNeck);
-    head_up = (left ? Orthogonal(away, *left) : Unit(away)).value_or(torso_up);
-  }
+  if (f.source == HeadOriginSource::kEyes) *origin -= kEyesInFrontOfEars * forward(*origin, torso_up);
+  if (f.source == HeadOriginSource::kNose) *origin -= kNoseInFrontOfEars * forward(*origin, torso_up);
+  // Up: the head's own up blended with the torso up; the head axis alone is noisy when the
+  // ears are poorly triangulated.
+  const Eigen::Vector3d head_up = HeadUp(s, has, f.source, left, *origin, torso_up);
   f.up = Unit(up_blend * head_up + (1.0 - up_blend) * torso_up).value_or(torso_up);
-  f.forward = face_forward(origin, f.up);
-  f.origin = origin;
-  f.complete = ears && nose && torso;
+  f.forward = forward(*origin, f.up);
+  f.origin = *origin;
+  f.complete = has.ears && has.nose && has.torso;
   return f;
 }
 

@@ -86,6 +86,73 @@ std::vector<int> MatchShelfFrame(const std::vector<Shelf15Pose>& pred, const std
   return SolveAssignment(cost);
 }
 
+namespace {
+
+/// Scores frame f: matches its predictions to the GT people and adds every GT person's
+/// limbs, identity and joint errors to its actor's accumulator.
+void AccumulateFrame(int f, const ShelfGroundTruth& gt, const std::vector<std::vector<Skeleton3D>>& pred,
+                     const ShelfEvalOptions& options, std::map<int, ActorAccum>* acc) {
+  const std::vector<Shelf15Pose> poses = ConvertFrame(pred[f], options);
+  const std::vector<int> match = MatchShelfFrame(poses, gt[f]);
+  for (size_t g = 0; g < gt[f].size(); ++g) {
+    ActorAccum& a = (*acc)[gt[f][g].id];
+    ++a.annotated;
+    if (match[g] < 0) continue;  // unmatched: skipped by kLenient/kStrict, all wrong in kMissedCounts
+    ++a.matched;
+    const Shelf15Pose& p = poses[match[g]];
+    const Shelf15Pose& t = gt[f][g].joints;
+    for (int l = 0; l < kShelfLimbCount; ++l) {
+      const bool lenient = ShelfLimbCorrect(p, t, l, false);
+      a.correct[static_cast<int>(PcpRule::kLenient)][l] += lenient;
+      a.correct[static_cast<int>(PcpRule::kMissedCounts)][l] += lenient;
+      a.correct[static_cast<int>(PcpRule::kStrict)][l] += ShelfLimbCorrect(p, t, l, true);
+    }
+    a.ids.emplace_back(f, pred[f][match[g]].id);
+    for (int j = 0; j < 15; ++j) a.errors[j].push_back((p.col(j) - t.col(j)).norm());
+  }
+}
+
+/// The PCP table of rule r: a row per actor, and the mean over A1-A3 of those with scored
+/// frames (the others listed as left out).
+PcpTable ScorePcpTable(int r, const std::map<int, ActorAccum>& acc) {
+  PcpTable table;
+  table.rule = static_cast<PcpRule>(r);
+  double sum = 0;
+  int used = 0;
+  for (const auto& [id, a] : acc) {
+    ActorPcp row;
+    row.actor_id = id;
+    row.count = table.rule == PcpRule::kMissedCounts ? a.annotated : a.matched;
+    row.correct = a.correct[r];
+    double avg = 0;
+    for (int l = 0; l < kShelfLimbCount; ++l) avg += row.rate[l] = Rate(row.correct[l], row.count);
+    row.average = row.count > 0 ? avg / kShelfLimbCount : kNaN;
+    if (id >= 0 && id <= 2 && row.count > 0) sum += row.average, ++used;
+    table.actors.push_back(row);
+  }
+  for (int id = 0; id <= 2; ++id) {
+    const auto it = acc.find(id);
+    const int count = it == acc.end() ? 0 : (table.rule == PcpRule::kMissedCounts ? it->second.annotated : it->second.matched);
+    if (count == 0) table.a123_left_out.push_back(id);
+  }
+  table.a123_mean = used > 0 ? sum / used : kNaN;
+  return table;
+}
+
+/// Actor `id`'s identity switches and median joint errors; takes its ids and errors.
+ActorDiagnostics Diagnose(int id, ActorAccum* a) {
+  ActorDiagnostics d;
+  d.actor_id = id;
+  d.gt_frames = a->annotated;
+  d.matched_frames = a->matched;
+  d.matched_ids = std::move(a->ids);
+  for (size_t k = 1; k < d.matched_ids.size(); ++k) d.id_switches += d.matched_ids[k].second != d.matched_ids[k - 1].second;
+  for (int j = 0; j < 15; ++j) d.median_joint_error[j] = Median(std::move(a->errors[j]));
+  return d;
+}
+
+}  // namespace
+
 ShelfReport EvaluateShelf(const ShelfGroundTruth& gt, const std::vector<std::vector<Skeleton3D>>& pred,
                           const ShelfEvalOptions& options) {
   ShelfReport report;
@@ -98,64 +165,14 @@ ShelfReport EvaluateShelf(const ShelfGroundTruth& gt, const std::vector<std::vec
   report.frames_scored = std::max(0, last - first + 1);
 
   std::map<int, ActorAccum> acc;
-  for (int f = first; f <= last; ++f) {
-    const std::vector<Shelf15Pose> poses = ConvertFrame(pred[f], options);
-    const std::vector<int> match = MatchShelfFrame(poses, gt[f]);
-    for (size_t g = 0; g < gt[f].size(); ++g) {
-      ActorAccum& a = acc[gt[f][g].id];
-      ++a.annotated;
-      if (match[g] < 0) continue;  // unmatched: skipped by kLenient/kStrict, all wrong in kMissedCounts
-      ++a.matched;
-      const Shelf15Pose& p = poses[match[g]];
-      const Shelf15Pose& t = gt[f][g].joints;
-      for (int l = 0; l < kShelfLimbCount; ++l) {
-        const bool lenient = ShelfLimbCorrect(p, t, l, false);
-        a.correct[static_cast<int>(PcpRule::kLenient)][l] += lenient;
-        a.correct[static_cast<int>(PcpRule::kMissedCounts)][l] += lenient;
-        a.correct[static_cast<int>(PcpRule::kStrict)][l] += ShelfLimbCorrect(p, t, l, true);
-      }
-      a.ids.emplace_back(f, pred[f][match[g]].id);
-      for (int j = 0; j < 15; ++j) a.errors[j].push_back((p.col(j) - t.col(j)).norm());
-    }
-  }
-
-  for (int r = 0; r < kPcpRuleCount; ++r) {
-    PcpTable& table = report.tables[r];
-    table.rule = static_cast<PcpRule>(r);
-    double sum = 0;
-    int used = 0;
-    for (const auto& [id, a] : acc) {
-      ActorPcp row;
-      row.actor_id = id;
-      row.count = table.rule == PcpRule::kMissedCounts ? a.annotated : a.matched;
-      row.correct = a.correct[r];
-      double avg = 0;
-      for (int l = 0; l < kShelfLimbCount; ++l) avg += row.rate[l] = Rate(row.correct[l], row.count);
-      row.average = row.count > 0 ? avg / kShelfLimbCount : kNaN;
-      if (id >= 0 && id <= 2 && row.count > 0) sum += row.average, ++used;
-      table.actors.push_back(row);
-    }
-    for (int id = 0; id <= 2; ++id) {
-      const auto it = acc.find(id);
-      const int count = it == acc.end() ? 0 : (table.rule == PcpRule::kMissedCounts ? it->second.annotated : it->second.matched);
-      if (count == 0) table.a123_left_out.push_back(id);
-    }
-    table.a123_mean = used > 0 ? sum / used : kNaN;
-  }
+  for (int f = first; f <= last; ++f) AccumulateFrame(f, gt, pred, options, &acc);
+  for (int r = 0; r < kPcpRuleCount; ++r) report.tables[r] = ScorePcpTable(r, acc);
   for (int id : report.tables[0].a123_left_out)
     report.notes.push_back("actor " + std::to_string(id) + " (A" + std::to_string(id + 1) +
                            ") has no matched frame and is left out of the A1-A3 mean");
-
   for (auto& [id, a] : acc) {
-    ActorDiagnostics d;
-    d.actor_id = id;
-    d.gt_frames = a.annotated;
-    d.matched_frames = a.matched;
-    d.matched_ids = std::move(a.ids);
-    for (size_t k = 1; k < d.matched_ids.size(); ++k) d.id_switches += d.matched_ids[k].second != d.matched_ids[k - 1].second;
-    for (int j = 0; j < 15; ++j) d.median_joint_error[j] = Median(std::move(a.errors[j]));
-    report.total_id_switches += d.id_switches;
-    report.actors.push_back(std::move(d));
+    report.actors.push_back(Diagnose(id, &a));
+    report.total_id_switches += report.actors.back().id_switches;
   }
   return report;
 }

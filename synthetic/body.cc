@@ -85,13 +85,9 @@ Leg PoseLeg(double H, const Eigen::Vector3d& hip, double phase, double amplitude
   return leg;
 }
 
-}  // namespace
-
-Eigen::Matrix3Xd PoseBody25(double H, const BodyState& s, const ReachTarget* reach) {
-  const double amp = std::max(0.0, s.gait_amplitude);
-  const double phase = s.gait_phase;
-  Eigen::Matrix3Xd J(3, 25);
-
+/// Both legs, posed by PoseLeg from the yawing pelvis and lifted so that the lowest sole
+/// keypoint rests on the floor, into J; returns the lift, which is MidHip.
+Eigen::Vector3d PutLegs(double H, double phase, double amp, Eigen::Matrix3Xd* J) {
   // Pelvis: yaws with the swinging leg (right hip forward with the right leg).
   const Eigen::Matrix3d pelvis = Yaw(0.08 * amp * std::sin(phase));
   const double half_hips = 0.5 * P::kHipKeypointSpacing * H;
@@ -103,72 +99,111 @@ Eigen::Matrix3Xd PoseBody25(double H, const BodyState& s, const ReachTarget* rea
   for (const Leg* leg : {&right, &left})
     for (const Eigen::Vector3d* p : {&leg->heel, &leg->big_toe, &leg->small_toe}) lowest = std::min(lowest, p->z());
   const Eigen::Vector3d lift(0, 0, P::kSoleClearance * H - lowest);
-
-  const Eigen::Vector3d mid_hip = lift;
-  J.col(kMidHip) = mid_hip;
   auto put_leg = [&](const Leg& leg, int hip, int knee, int ankle, int big, int small, int heel) {
-    J.col(hip) = leg.hip + lift;
-    J.col(knee) = leg.knee + lift;
-    J.col(ankle) = leg.ankle + lift;
-    J.col(big) = leg.big_toe + lift;
-    J.col(small) = leg.small_toe + lift;
-    J.col(heel) = leg.heel + lift;
+    J->col(hip) = leg.hip + lift;
+    J->col(knee) = leg.knee + lift;
+    J->col(ankle) = leg.ankle + lift;
+    J->col(big) = leg.big_toe + lift;
+    J->col(small) = leg.small_toe + lift;
+    J->col(heel) = leg.heel + lift;
   };
   put_leg(right, kRHip, kRKnee, kRAnkle, kRBigToe, kRSmallToe, kRHeel);
   put_leg(left, kLHip, kLKnee, kLAnkle, kLBigToe, kLSmallToe, kLHeel);
+  return lift;
+}
 
-  // Trunk leans forward with speed; shoulders counter-rotate against the pelvis.
+/// The neck and the shoulder girdle's turn.
+struct Trunk {
+  Eigen::Vector3d neck;
+  double shoulder_yaw;
+  Eigen::Matrix3d shoulders;  // Yaw(shoulder_yaw)
+};
+
+/// Neck and shoulders into J: the trunk leans forward with speed; the shoulders
+/// counter-rotate against the pelvis.
+Trunk PutTrunk(double H, double phase, double amp, const Eigen::Vector3d& mid_hip, Eigen::Matrix3Xd* J) {
   const double lean = 0.06 * amp;
   const Eigen::Vector3d neck = mid_hip + P::kTrunk * H * Eigen::Vector3d(std::sin(lean), 0, std::cos(lean));
-  J.col(kNeck) = neck;
+  J->col(kNeck) = neck;
   const double shoulder_yaw = -0.06 * amp * std::sin(phase);
   const Eigen::Matrix3d shoulders = Yaw(shoulder_yaw);
   const double half_shoulders = 0.5 * P::kShoulderWidth * H;
-  J.col(kRShoulder) = neck + shoulders * Eigen::Vector3d(0, -half_shoulders, -P::kShoulderDrop * H);
-  J.col(kLShoulder) = neck + shoulders * Eigen::Vector3d(0, half_shoulders, -P::kShoulderDrop * H);
+  J->col(kRShoulder) = neck + shoulders * Eigen::Vector3d(0, -half_shoulders, -P::kShoulderDrop * H);
+  J->col(kLShoulder) = neck + shoulders * Eigen::Vector3d(0, half_shoulders, -P::kShoulderDrop * H);
+  return {neck, shoulder_yaw, shoulders};
+}
 
-  // Arms swing opposite to the leg of their side; the elbow bends more on the forward swing.
+/// Unit directions of the upper arms and forearms.
+struct ArmDirections {
+  Eigen::Vector3d r_upper, r_lower, l_upper, l_lower;
+};
+
+/// Arms swing opposite to the leg of their side; the elbow bends more on the forward swing.
+ArmDirections SwingArms(double phase, double amp, const Eigen::Matrix3d& shoulders) {
   auto swing_arm = [&](double arm_phase, double outward, Eigen::Vector3d* upper, Eigen::Vector3d* lower) {
     const double flex = -amp * 0.30 * std::sin(arm_phase);
     const double elbow = 0.12 + 0.25 * amp + 1.2 * std::max(0.0, flex);
     *upper = shoulders * LimbDirection(flex, 0.10 * outward);
     *lower = shoulders * LimbDirection(flex + elbow, 0.10 * outward);
   };
-  Eigen::Vector3d r_upper, r_lower, l_upper, l_lower;
-  swing_arm(phase, -1.0, &r_upper, &r_lower);
-  swing_arm(phase + kPi, 1.0, &l_upper, &l_lower);
+  ArmDirections arms;
+  swing_arm(phase, -1.0, &arms.r_upper, &arms.r_lower);
+  swing_arm(phase + kPi, 1.0, &arms.l_upper, &arms.l_lower);
+  return arms;
+}
 
+/// Blends the right arm towards reaching `target` (body frame) by `weight` (clamped to 1).
+void ReachRightArm(double H, const Eigen::Vector3d& shoulder, const Eigen::Vector3d& target, double weight,
+                   ArmDirections* arms) {
+  Eigen::Vector3d upper, lower;
+  // The elbow bends down and out, as in a handshake.
+  SolveTwoBone(shoulder, target, P::kUpperArm * H, P::kForearm * H, Eigen::Vector3d(0, -0.6, -1.0), &upper, &lower);
+  const double w = std::min(1.0, weight);
+  arms->r_upper = Blend(arms->r_upper, upper, w);
+  arms->r_lower = Blend(arms->r_lower, lower, w);
+}
+
+/// Elbows and wrists into J, along the arm directions from the shoulders already there.
+void PutArms(double H, const ArmDirections& arms, Eigen::Matrix3Xd* J) {
+  J->col(kRElbow) = J->col(kRShoulder) + P::kUpperArm * H * arms.r_upper;
+  J->col(kRWrist) = J->col(kRElbow) + P::kForearm * H * arms.r_lower;
+  J->col(kLElbow) = J->col(kLShoulder) + P::kUpperArm * H * arms.l_upper;
+  J->col(kLWrist) = J->col(kLElbow) + P::kForearm * H * arms.l_lower;
+}
+
+/// Head keypoints into J: a rigid set above the neck, turned by `head`. Offsets (fraction
+/// of H: forward, left, up from the neck) put the nose at about 0.90 H, eyes at 0.936 H
+/// and ears at 0.925 H standing height.
+void PutHead(double H, const Eigen::Vector3d& neck, const Eigen::Matrix3d& head, Eigen::Matrix3Xd* J) {
+  auto head_point = [&](double forward, double side, double up) {
+    return Eigen::Vector3d(neck + H * (head * Eigen::Vector3d(forward, side, up)));
+  };
+  J->col(kNose) = head_point(0.055, 0.0, 0.073);
+  J->col(kREye) = head_point(0.045, -0.018, 0.106);
+  J->col(kLEye) = head_point(0.045, 0.018, 0.106);
+  J->col(kREar) = head_point(-0.005, -0.045, 0.095);
+  J->col(kLEar) = head_point(-0.005, 0.045, 0.095);
+}
+
+}  // namespace
+
+Eigen::Matrix3Xd PoseBody25(double H, const BodyState& s, const ReachTarget* reach) {
+  const double amp = std::max(0.0, s.gait_amplitude);
+  const double phase = s.gait_phase;
+  Eigen::Matrix3Xd J(3, 25);
+  const Eigen::Vector3d mid_hip = PutLegs(H, phase, amp, &J);
+  J.col(kMidHip) = mid_hip;
+  const Trunk trunk = PutTrunk(H, phase, amp, mid_hip, &J);
+  ArmDirections arms = SwingArms(phase, amp, trunk.shoulders);
   // World transform of the body frame (applied to the reach target in reverse).
   const Eigen::Matrix3d world_from_body = Yaw(s.heading);
   const Eigen::Vector3d origin(s.position.x(), s.position.y(), 0.0);
   if (reach != nullptr && reach->weight > 0.0) {
-    const Eigen::Vector3d target = world_from_body.transpose() * (reach->point - origin);
-    Eigen::Vector3d upper, lower;
-    // The elbow bends down and out, as in a handshake.
-    SolveTwoBone(J.col(kRShoulder), target, P::kUpperArm * H, P::kForearm * H, Eigen::Vector3d(0, -0.6, -1.0),
-                 &upper, &lower);
-    const double w = std::min(1.0, reach->weight);
-    r_upper = Blend(r_upper, upper, w);
-    r_lower = Blend(r_lower, lower, w);
+    ReachRightArm(H, J.col(kRShoulder), world_from_body.transpose() * (reach->point - origin), reach->weight, &arms);
   }
-  J.col(kRElbow) = J.col(kRShoulder) + P::kUpperArm * H * r_upper;
-  J.col(kRWrist) = J.col(kRElbow) + P::kForearm * H * r_lower;
-  J.col(kLElbow) = J.col(kLShoulder) + P::kUpperArm * H * l_upper;
-  J.col(kLWrist) = J.col(kLElbow) + P::kForearm * H * l_lower;
-
-  // Head: a rigid set of keypoints above the neck, turned with the shoulders plus the
-  // head's own yaw. Offsets (fraction of H: forward, left, up from the neck) put the nose
-  // at about 0.90 H, eyes at 0.936 H and ears at 0.925 H standing height.
-  const Eigen::Matrix3d head = Yaw(shoulder_yaw + s.head_yaw);
-  auto head_point = [&](double forward, double side, double up) {
-    return Eigen::Vector3d(neck + H * (head * Eigen::Vector3d(forward, side, up)));
-  };
-  J.col(kNose) = head_point(0.055, 0.0, 0.073);
-  J.col(kREye) = head_point(0.045, -0.018, 0.106);
-  J.col(kLEye) = head_point(0.045, 0.018, 0.106);
-  J.col(kREar) = head_point(-0.005, -0.045, 0.095);
-  J.col(kLEar) = head_point(-0.005, 0.045, 0.095);
-
+  PutArms(H, arms, &J);
+  // The head turns with the shoulders plus its own yaw.
+  PutHead(H, trunk.neck, Yaw(trunk.shoulder_yaw + s.head_yaw), &J);
   return (world_from_body * J).colwise() + origin;
 }
 

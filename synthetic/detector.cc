@@ -34,7 +34,9 @@ std::vector<int> MirrorMap(const SkeletonLayout& layout) {
     const std::string& name = layout.joint_names[j];
     if (name.size() < 2 || (name[0] != 'L' && name[0] != 'R') || !std::isupper(static_cast<unsigned char>(name[1])))
       continue;
-    const int other = layout.JointIndex((name[0] == 'L' ? "R" : "L") + name.substr(1));
+    std::string mirrored = name;
+    mirrored[0] = name[0] == 'L' ? 'R' : 'L';
+    const int other = layout.JointIndex(mirrored);
     if (other >= 0) mirror[j] = other;
   }
   return mirror;
@@ -135,6 +137,117 @@ bool Occluded(const std::vector<ViewOfPerson>& views, int p, int j, const Occlud
   return false;
 }
 
+/// One camera's view of the scene: every person's projected joints, and the true joint that
+/// person p's detection labelled `label` shows (`source[p][label]`; a left/right flip swaps sides).
+struct ViewScene {
+  std::vector<ViewOfPerson> views;
+  std::vector<std::vector<int>> source;
+
+  /// 2D distance between the joints two people's detections label `label` (true
+  /// positions, so confusion does not depend on whether the joint was detected).
+  double LabelledDistance(int p, int q, int label) const {
+    const int jp = source[p][label], jq = source[q][label];
+    if (!views[p].projected[jp] || !views[q].projected[jq]) return std::numeric_limits<double>::infinity();
+    return (views[p].pixel.col(jp) - views[q].pixel.col(jq)).norm();
+  }
+};
+
+/// Projects everybody into `camera` and draws each person's left/right flip.
+ViewScene LookAtScene(const Camera& camera, const std::vector<Eigen::Matrix3Xd>& people, const std::vector<int>& mirror,
+                      const DetectorErrorModel& model, SyntheticRng& rng) {
+  const int P = static_cast<int>(people.size()), J = static_cast<int>(mirror.size());
+  ViewScene scene;
+  scene.views.reserve(P);
+  for (const Eigen::Matrix3Xd& joints : people) scene.views.push_back(Look(camera, joints));
+  scene.source.assign(P, std::vector<int>(J));
+  for (int p = 0; p < P; ++p) {
+    const bool flip = model.left_right_flip_rate > 0 && rng.Bernoulli(model.left_right_flip_rate);
+    for (int j = 0; j < J; ++j) scene.source[p][j] = flip ? mirror[j] : j;
+  }
+  return scene;
+}
+
+/// Appends a candidate labelled `label` for every person whose labelled joint is visible,
+/// unless missed (hidden by another person, or by chance); pixels get noise and scores.
+void AddTrueCandidates(const ViewScene& scene, const Camera& cam, int label, const Occluders& occluders,
+                       const DetectorErrorModel& model, SyntheticRng& rng, std::vector<JointCandidate>* cands,
+                       std::vector<int>* owner) {
+  for (int p = 0; p < static_cast<int>(scene.views.size()); ++p) {
+    const int j = scene.source[p][label];
+    if (!scene.views[p].visible[j]) continue;
+    if (model.occlusion_miss_rate > 0 && Occluded(scene.views, p, j, occluders, model) &&
+        rng.Bernoulli(model.occlusion_miss_rate))
+      continue;
+    if (rng.Bernoulli(model.miss_rate)) continue;
+    JointCandidate cand;
+    cand.pixel = scene.views[p].pixel.col(j);
+    if (model.pixel_noise_sigma > 0) {
+      cand.pixel.x() += model.pixel_noise_sigma * rng.Gaussian();
+      cand.pixel.y() += model.pixel_noise_sigma * rng.Gaussian();
+      cand.pixel.x() = std::clamp(cand.pixel.x(), 0.0, cam.width() - 1.0);
+      cand.pixel.y() = std::clamp(cand.pixel.y(), 0.0, cam.height() - 1.0);
+    }
+    cand.score = rng.Uniform(kTrueScoreMin, kTrueScoreMax);
+    cands->push_back(cand);
+    owner->push_back(p);
+  }
+}
+
+/// Appends a Poisson number of false positives (owner -1), uniform over the image.
+void AddFalsePositives(const Camera& cam, const DetectorErrorModel& model, SyntheticRng& rng,
+                       std::vector<JointCandidate>* cands, std::vector<int>* owner) {
+  for (int k = rng.Poisson(model.false_positive_rate); k > 0; --k) {
+    JointCandidate cand;
+    cand.pixel = Eigen::Vector2d(rng.Uniform(0.0, cam.width() - 1.0), rng.Uniform(0.0, cam.height() - 1.0));
+    cand.score = rng.Uniform(kFalseScoreMin, kFalseScoreMax);
+    cands->push_back(cand);
+    owner->push_back(-1);
+  }
+}
+
+/// Fisher-Yates over the candidates and their owners together: candidate order must carry
+/// no information about identity.
+void Shuffle(SyntheticRng& rng, std::vector<JointCandidate>* cands, std::vector<int>* owner) {
+  for (int i = static_cast<int>(cands->size()) - 1; i > 0; --i) {
+    const int k = rng.Below(i + 1);
+    std::swap((*cands)[i], (*cands)[k]);
+    std::swap((*owner)[i], (*owner)[k]);
+  }
+}
+
+/// The PAF scores of every limb: high between one person's candidates, medium between two
+/// people's whose joints lie closer than the confusion distance, 0 otherwise.
+void ScorePafs(const ViewScene& scene, const SkeletonLayout& layout, const std::vector<std::vector<int>>& owner,
+               const DetectorErrorModel& model, SyntheticRng& rng, std::vector<Eigen::MatrixXd>* pafs) {
+  for (int k = 0; k < layout.limb_count(); ++k) {
+    const auto [A, B] = layout.limbs[k];
+    const std::vector<int>& rows = owner[A];
+    const std::vector<int>& cols = owner[B];
+    Eigen::MatrixXd& paf = (*pafs)[k];
+    paf = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+    for (size_t a = 0; a < rows.size(); ++a) {
+      for (size_t b = 0; b < cols.size(); ++b) {
+        const int pa = rows[a], pb = cols[b];
+        if (pa < 0 || pb < 0) continue;
+        if (pa == pb) {
+          paf(a, b) = rng.Uniform(kPafTrueMin, kPafTrueMax);
+        } else if (scene.LabelledDistance(pa, pb, A) < model.paf_confusion_distance_px ||
+                   scene.LabelledDistance(pa, pb, B) < model.paf_confusion_distance_px) {
+          paf(a, b) = rng.Uniform(kPafConfusedMin, kPafConfusedMax);
+        }
+      }
+    }
+  }
+}
+
+/// @throws std::invalid_argument unless every person has J finite joints.
+void CheckPeople(const std::vector<Eigen::Matrix3Xd>& people, int J) {
+  for (size_t p = 0; p < people.size(); ++p)
+    if (people[p].cols() != J || !people[p].allFinite())
+      throw std::invalid_argument("SimulateDetections: person " + std::to_string(p) + " must have " +
+                                  std::to_string(J) + " finite joints");
+}
+
 }  // namespace
 
 void DetectorErrorModel::Validate() const {
@@ -155,14 +268,10 @@ LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const 
                                       const std::vector<Eigen::Matrix3Xd>& people, const DetectorErrorModel& model,
                                       uint64_t seed) {
   model.Validate();
-  const int J = layout.joint_count(), L = layout.limb_count(), P = static_cast<int>(people.size());
-  for (int p = 0; p < P; ++p)
-    if (people[p].cols() != J || !people[p].allFinite())
-      throw std::invalid_argument("SimulateDetections: person " + std::to_string(p) + " must have " +
-                                  std::to_string(J) + " finite joints");
+  const int J = layout.joint_count(), L = layout.limb_count();
+  CheckPeople(people, J);
   const std::vector<int> mirror = MirrorMap(layout);
   const Occluders occluders = MakeOccluders(layout);
-  constexpr double kFar = std::numeric_limits<double>::infinity();
 
   LabelledDetections out;
   out.detections.resize(cameras.size());
@@ -170,83 +279,17 @@ LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const 
   for (size_t c = 0; c < cameras.size(); ++c) {
     const Camera& cam = cameras[c];
     SyntheticRng rng(MixSeed(seed, c));
-    std::vector<ViewOfPerson> views;
-    views.reserve(P);
-    for (const Eigen::Matrix3Xd& joints : people) views.push_back(Look(cam, joints));
-
-    // source[p][label]: the true joint that person p's detection labelled `label` shows.
-    std::vector<std::vector<int>> source(P, std::vector<int>(J));
-    for (int p = 0; p < P; ++p) {
-      const bool flip = model.left_right_flip_rate > 0 && rng.Bernoulli(model.left_right_flip_rate);
-      for (int j = 0; j < J; ++j) source[p][j] = flip ? mirror[j] : j;
-    }
-
+    const ViewScene scene = LookAtScene(cam, people, mirror, model, rng);
     ViewDetections& view = out.detections[c];
     view = ViewDetections::Empty(J, L);
     std::vector<std::vector<int>>& owner = out.owner[c];
     owner.assign(J, {});
     for (int label = 0; label < J; ++label) {
-      std::vector<JointCandidate>& cands = view.candidates[label];
-      for (int p = 0; p < P; ++p) {
-        const int j = source[p][label];
-        if (!views[p].visible[j]) continue;
-        if (model.occlusion_miss_rate > 0 && Occluded(views, p, j, occluders, model) &&
-            rng.Bernoulli(model.occlusion_miss_rate))
-          continue;
-        if (rng.Bernoulli(model.miss_rate)) continue;
-        JointCandidate cand;
-        cand.pixel = views[p].pixel.col(j);
-        if (model.pixel_noise_sigma > 0) {
-          cand.pixel.x() += model.pixel_noise_sigma * rng.Gaussian();
-          cand.pixel.y() += model.pixel_noise_sigma * rng.Gaussian();
-          cand.pixel.x() = std::clamp(cand.pixel.x(), 0.0, cam.width() - 1.0);
-          cand.pixel.y() = std::clamp(cand.pixel.y(), 0.0, cam.height() - 1.0);
-        }
-        cand.score = rng.Uniform(kTrueScoreMin, kTrueScoreMax);
-        cands.push_back(cand);
-        owner[label].push_back(p);
-      }
-      for (int k = rng.Poisson(model.false_positive_rate); k > 0; --k) {
-        JointCandidate cand;
-        cand.pixel = Eigen::Vector2d(rng.Uniform(0.0, cam.width() - 1.0), rng.Uniform(0.0, cam.height() - 1.0));
-        cand.score = rng.Uniform(kFalseScoreMin, kFalseScoreMax);
-        cands.push_back(cand);
-        owner[label].push_back(-1);
-      }
-      // Fisher-Yates: candidate order must carry no information about identity.
-      for (int i = static_cast<int>(cands.size()) - 1; i > 0; --i) {
-        const int k = rng.Below(i + 1);
-        std::swap(cands[i], cands[k]);
-        std::swap(owner[label][i], owner[label][k]);
-      }
+      AddTrueCandidates(scene, cam, label, occluders, model, rng, &view.candidates[label], &owner[label]);
+      AddFalsePositives(cam, model, rng, &view.candidates[label], &owner[label]);
+      Shuffle(rng, &view.candidates[label], &owner[label]);
     }
-
-    // 2D distance between the joints two people's detections label `label` (true
-    // positions, so confusion does not depend on whether the joint was detected).
-    auto labelled_distance = [&](int p, int q, int label) {
-      const int jp = source[p][label], jq = source[q][label];
-      if (!views[p].projected[jp] || !views[q].projected[jq]) return kFar;
-      return (views[p].pixel.col(jp) - views[q].pixel.col(jq)).norm();
-    };
-    for (int k = 0; k < L; ++k) {
-      const auto [A, B] = layout.limbs[k];
-      const std::vector<int>& rows = owner[A];
-      const std::vector<int>& cols = owner[B];
-      Eigen::MatrixXd& paf = view.pafs[k];
-      paf = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
-      for (size_t a = 0; a < rows.size(); ++a) {
-        for (size_t b = 0; b < cols.size(); ++b) {
-          const int pa = rows[a], pb = cols[b];
-          if (pa < 0 || pb < 0) continue;
-          if (pa == pb) {
-            paf(a, b) = rng.Uniform(kPafTrueMin, kPafTrueMax);
-          } else if (labelled_distance(pa, pb, A) < model.paf_confusion_distance_px ||
-                     labelled_distance(pa, pb, B) < model.paf_confusion_distance_px) {
-            paf(a, b) = rng.Uniform(kPafConfusedMin, kPafConfusedMax);
-          }
-        }
-      }
-    }
+    ScorePafs(scene, layout, owner, model, rng, &view.pafs);
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "synthetic/total_world.h"
 
+#include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +32,60 @@ std::vector<Camera> RigFor(const TotalWorldOptions& o, const TotalScenario& s) {
 
 using body25::kLWrist;
 using body25::kRWrist;
+
+/// The BODY_25 detector on every view of the true bodies.
+LabelledDetections DetectBodies(const std::vector<Camera>& cameras, const std::vector<TotalTruth>& truth,
+                                const DetectorErrorModel& errors, uint64_t seed) {
+  std::vector<Eigen::Matrix3Xd> body25(truth.size());
+  for (size_t p = 0; p < truth.size(); ++p) body25[p] = truth[p].body25;
+  return SimulateDetections(cameras, Body25Layout(), body25, errors, seed);
+}
+
+/// Person p's truth as the part detectors read it: pointers into `truth`, `posed` and `bias`.
+PartTruth PartTruthOf(int p, const TotalTruth& truth, const PosedBody& posed,
+                      const std::array<Eigen::Matrix<double, 45, 1>, 2>& bias) {
+  PartTruth part_truth;
+  part_truth.label = p;
+  part_truth.params = &truth.params;
+  part_truth.posed = &posed;
+  part_truth.hand[0] = &truth.left_hand;
+  part_truth.hand[1] = &truth.right_hand;
+  part_truth.face = &truth.face68;
+  part_truth.regression_bias[0] = &bias[0];
+  part_truth.regression_bias[1] = &bias[1];
+  return part_truth;
+}
+
+/// The body detector's wrist of person p on the side of `hand` in view v, if it found one (for xi).
+std::optional<Eigen::Vector2d> DetectedWrist(const TotalFrame& frame, int v, int p, BodyPart hand) {
+  const int joint = hand == BodyPart::kLeftHand ? kLWrist : kRWrist;
+  std::optional<Eigen::Vector2d> wrist;
+  const auto& owners = frame.candidate_person[v][joint];
+  for (size_t c = 0; c < owners.size(); ++c) {
+    if (owners[c] == p) wrist = frame.detections[v].candidates[joint][c].pixel;
+  }
+  return wrist;
+}
+
+/// Person p's hands and face as view v sees them (appended to the frame's view_parts[v]),
+/// and what the part detectors report of them (appended to its parts).
+void ObserveParts(const BodyModel& model, const Camera& camera, int v, const LabelImage& image, int p,
+                  const PartTruth& truth, const PartDetectorErrorModel& errors, SyntheticRng& rng, TotalFrame* frame) {
+  for (const BodyPart part : {BodyPart::kLeftHand, BodyPart::kRightHand, BodyPart::kFace}) {
+    frame->view_parts[v].push_back(ObservePart(camera, image, truth, part, errors));
+    const PartInView& seen = frame->view_parts[v].back();
+    std::optional<PartObservation> observation;
+    if (part == BodyPart::kFace) {
+      observation = DetectFace(v, seen, errors, rng);
+    } else {
+      observation = DetectHand(model, camera, v, seen, DetectedWrist(*frame, v, p, part), errors, rng);
+    }
+    if (observation) {
+      observation->person_id = p;
+      frame->parts.push_back(std::move(*observation));
+    }
+  }
+}
 
 }  // namespace
 
@@ -93,11 +149,8 @@ TotalFrame TotalWorld::Frame(int t) const {
   frame.time = t / options_.fps;
   frame.truth = Truth(t);
   const int people = person_count();
-
-  std::vector<Eigen::Matrix3Xd> body25(people);
-  for (int p = 0; p < people; ++p) body25[p] = frame.truth[p].body25;
-  LabelledDetections body = SimulateDetections(cameras_, Body25Layout(), body25, options_.body_errors,
-                                               MixSeed(options_.seed, 0x10000 + static_cast<uint64_t>(t)));
+  LabelledDetections body = DetectBodies(cameras_, frame.truth, options_.body_errors,
+                                         MixSeed(options_.seed, 0x10000 + static_cast<uint64_t>(t)));
   frame.detections = std::move(body.detections);
   frame.candidate_person = std::move(body.owner);
 
@@ -115,37 +168,9 @@ TotalFrame TotalWorld::Frame(int t) const {
     const Camera& camera = cameras_[v];
     RenderLabels(camera, meshes, render, &image);
     for (int p = 0; p < people; ++p) {
-      PartTruth truth;
-      truth.label = p;
-      truth.params = &frame.truth[p].params;
-      truth.posed = &posed[p];
-      truth.hand[0] = &frame.truth[p].left_hand;
-      truth.hand[1] = &frame.truth[p].right_hand;
-      truth.face = &frame.truth[p].face68;
-      truth.regression_bias[0] = &regression_bias_[p][0];
-      truth.regression_bias[1] = &regression_bias_[p][1];
+      const PartTruth truth = PartTruthOf(p, frame.truth[p], posed[p], regression_bias_[p]);
       SyntheticRng rng(MixSeed(MixSeed(options_.seed, 0x20000 + static_cast<uint64_t>(t)), 97 * v + p));
-      for (const BodyPart part : {BodyPart::kLeftHand, BodyPart::kRightHand, BodyPart::kFace}) {
-        frame.view_parts[v].push_back(ObservePart(camera, image, truth, part, options_.part_errors));
-        const PartInView& seen = frame.view_parts[v].back();
-        std::optional<PartObservation> observation;
-        if (part == BodyPart::kFace) {
-          observation = DetectFace(v, seen, options_.part_errors, rng);
-        } else {
-          // The body detector's wrist of this person in this view, if it found one (for xi).
-          const int joint = part == BodyPart::kLeftHand ? kLWrist : kRWrist;
-          std::optional<Eigen::Vector2d> wrist;
-          const auto& owners = frame.candidate_person[v][joint];
-          for (size_t c = 0; c < owners.size(); ++c) {
-            if (owners[c] == p) wrist = frame.detections[v].candidates[joint][c].pixel;
-          }
-          observation = DetectHand(model_, camera, v, seen, wrist, options_.part_errors, rng);
-        }
-        if (observation) {
-          observation->person_id = p;
-          frame.parts.push_back(std::move(*observation));
-        }
-      }
+      ObserveParts(model_, camera, v, image, p, truth, options_.part_errors, rng, &frame);
     }
   }
   return frame;

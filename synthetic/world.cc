@@ -112,6 +112,119 @@ std::vector<Skeleton3D> ToSkeletons(const std::vector<Eigen::Matrix3Xd>& poses) 
   return truth;
 }
 
+/// The circular rig the options describe.
+CircularRigOptions RigOptions(const SyntheticWorldOptions& o) {
+  CircularRigOptions rig;
+  rig.camera_count = o.camera_count;
+  rig.radius = o.rig_radius;
+  rig.height = o.camera_height;
+  rig.look_at = Eigen::Vector3d(0, 0, o.look_at_height);
+  rig.image_width = o.image_width;
+  rig.image_height = o.image_height;
+  rig.focal_px = o.focal_px;
+  rig.k1 = o.lens_k1;
+  return rig;
+}
+
+/// K people with ids and statures drawn from `rng`.
+std::vector<SyntheticPerson> DrawPeople(int K, SyntheticRng& rng) {
+  std::vector<SyntheticPerson> people(K);
+  for (int p = 0; p < K; ++p) {
+    people[p].id = p;
+    people[p].stature = rng.Uniform(1.6, 1.9);
+  }
+  // Similar statures keep the crossing pair superimposed at pelvis height in both views.
+  if (K >= 2) people[1].stature = std::clamp(people[0].stature + rng.Uniform(-0.02, 0.02), 1.6, 1.9);
+  return people;
+}
+
+/// The floor paths of persons 0 and 1 (only 0 when K < 2), each of period 2 kHalfScript.
+std::vector<FloorPath> PairPaths(const PairGeometry& g, bool crossing, int K) {
+  std::vector<FloorPath> paths;
+  // Person 0 walks the chord through X; person 1 crosses it `ahead` further on, at the
+  // same moment, so both stand on the chord then. Afterwards they meet face to face.
+  const Eigen::Vector2d end0 = g.X + kSpeed0 * (kTurnTime - kCrossTime) * g.c;
+  const Eigen::Vector2d cross1 = g.X + g.ahead * g.c;
+  const double t1_start = kCrossTime - 0.9 / kSpeed1, t1_end = kCrossTime + 1.0 / kSpeed1;
+  const Eigen::Vector2d end1 = cross1 - 1.0 * g.n;
+  const Eigen::Vector2d meet = 0.5 * (end0 + end1), u = (end0 - end1).normalized();
+  const Eigen::Vector2d stand0 = meet + 0.5 * kMeetDistance * u, stand1 = meet - 0.5 * kMeetDistance * u;
+  paths.emplace_back(Mirrored({{0.0, g.X - kSpeed0 * kCrossTime * g.c},
+                               {kTurnTime, end0},
+                               {kMeetTime, stand0},
+                               {kHalfScript, stand0}},
+                              kHalfScript),
+                     2.0 * kHalfScript);
+  if (K >= 2) {
+    // Without crossing, person 1 walks parallel to person 0, 1 m to the inside.
+    const Eigen::Vector2d start1 = crossing ? Eigen::Vector2d(cross1 + 0.9 * g.n)
+                                            : Eigen::Vector2d(g.X - kSpeed0 * kCrossTime * g.c - 1.0 * g.n);
+    paths.emplace_back(Mirrored({{t1_start, start1}, {t1_end, end1}, {kMeetTime, stand1}, {kHalfScript, stand1}},
+                                kHalfScript),
+                       2.0 * kHalfScript);
+  }
+  return paths;
+}
+
+/// Appends the circles of everybody after the pair (K - 2 people) to `paths`.
+void AddRingPaths(const PairGeometry& g, int K, SyntheticRng& rng, std::vector<FloorPath>* paths) {
+  // Everybody else circles on the far side of the centre: rings of 0.45 m and 0.9 m radius,
+  // walked in opposite directions at one speed per ring so people on a ring keep their
+  // spacing.
+  const Eigen::Vector2d ring_centre = -1.35 * g.away;
+  const double ring_speed[2] = {rng.Uniform(0.9, 1.2), rng.Uniform(0.9, 1.2)};
+  const int walkers = std::max(0, K - 2);
+  for (int k = 0; k < walkers; ++k) {
+    const int ring = k % 2, slot = k / 2, on_ring = (walkers - ring + 1) / 2;
+    const double radius = ring == 0 ? 0.45 : 0.9, direction = ring == 0 ? 1.0 : -1.0;
+    const double period = 2.0 * kPi * radius / ring_speed[ring];
+    const double phase0 = 2.0 * kPi * slot / on_ring + 0.5 * ring + rng.Uniform(-0.25, 0.25);
+    constexpr int kSides = 24;
+    std::vector<PathWaypoint> circle;
+    for (int i = 0; i < kSides; ++i) {
+      const double a = phase0 + direction * 2.0 * kPi * i / kSides;
+      circle.push_back({period * i / kSides, ring_centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a))});
+    }
+    paths->emplace_back(std::move(circle), period);
+  }
+}
+
+/// A walk of the crossing pair with its gait shifted so that the person is in mid-stance
+/// (phase 0.5 mod pi: pelvis near its highest) at the crossing, whatever its speed: both
+/// pelvises then stand at nearly the same height and the superposition in the end views holds.
+std::vector<BodyState> WalkInStepAtCrossing(const FloorPath& path, const WalkStyle& style, const FloorPath* partner,
+                                            const SyntheticWorldOptions& o) {
+  const int crossing_frame = static_cast<int>(std::lround(kCrossTime * o.fps));
+  std::vector<BodyState> states = IntegrateWalk(path, style, std::max(o.frame_count, crossing_frame + 1), o.fps, partner);
+  const double phase = states[crossing_frame].gait_phase;
+  const double shift = 0.5 - phase + kPi * std::round((phase - 0.5) / kPi);
+  for (BodyState& s : states) s.gait_phase += shift;
+  states.resize(o.frame_count);
+  return states;
+}
+
+/// Every person's walk along its path, gait and head phases drawn from `rng`; the pair
+/// faces each other when standing.
+std::vector<std::vector<BodyState>> IntegrateWalks(const std::vector<FloorPath>& paths,
+                                                   const std::vector<SyntheticPerson>& people,
+                                                   const SyntheticWorldOptions& o, SyntheticRng& rng) {
+  const int K = static_cast<int>(people.size());
+  std::vector<std::vector<BodyState>> states(K);
+  for (int p = 0; p < K; ++p) {
+    WalkStyle style;
+    style.stature = people[p].stature;
+    style.initial_gait_phase = rng.Uniform(0.0, 2.0 * kPi);
+    style.head_phase = rng.Uniform(0.0, 2.0 * kPi);
+    const FloorPath* partner = p < 2 && K >= 2 ? &paths[1 - p] : nullptr;
+    if (p < 2 && K >= 2 && o.crossing) {
+      states[p] = WalkInStepAtCrossing(paths[p], style, partner, o);
+    } else {
+      states[p] = IntegrateWalk(paths[p], style, o.frame_count, o.fps, partner);
+    }
+  }
+  return states;
+}
+
 }  // namespace
 
 void SyntheticWorldOptions::Validate() const {
@@ -152,95 +265,17 @@ DetectorErrorModel SyntheticWorldOptions::ErrorModel() const {
 SyntheticWorld::SyntheticWorld(const SyntheticWorldOptions& options) : options_(options) {
   options_.Validate();
   const SyntheticWorldOptions& o = options_;
-  CircularRigOptions rig;
-  rig.camera_count = o.camera_count;
-  rig.radius = o.rig_radius;
-  rig.height = o.camera_height;
-  rig.look_at = Eigen::Vector3d(0, 0, o.look_at_height);
-  rig.image_width = o.image_width;
-  rig.image_height = o.image_height;
-  rig.focal_px = o.focal_px;
-  rig.k1 = o.lens_k1;
-  cameras_ = MakeCircularRig(rig);
-
+  cameras_ = MakeCircularRig(RigOptions(o));
   SyntheticRng rng(MixSeed(o.seed, 0x5ce7e));
   const PairGeometry g = CrossingGeometry(cameras_, o);
   crossing_views_ = g.views;
   const int K = o.person_count;
-  people_.resize(K);
-  for (int p = 0; p < K; ++p) {
-    people_[p].id = p;
-    people_[p].stature = rng.Uniform(1.6, 1.9);
-  }
-  // Similar statures keep the crossing pair superimposed at pelvis height in both views.
-  if (K >= 2) people_[1].stature = std::clamp(people_[0].stature + rng.Uniform(-0.02, 0.02), 1.6, 1.9);
-
-  std::vector<FloorPath> paths;
-  // Person 0 walks the chord through X; person 1 crosses it `ahead` further on, at the
-  // same moment, so both stand on the chord then. Afterwards they meet face to face.
-  const Eigen::Vector2d end0 = g.X + kSpeed0 * (kTurnTime - kCrossTime) * g.c;
-  const Eigen::Vector2d cross1 = g.X + g.ahead * g.c;
-  const double t1_start = kCrossTime - 0.9 / kSpeed1, t1_end = kCrossTime + 1.0 / kSpeed1;
-  const Eigen::Vector2d end1 = cross1 - 1.0 * g.n;
-  const Eigen::Vector2d meet = 0.5 * (end0 + end1), u = (end0 - end1).normalized();
-  const Eigen::Vector2d stand0 = meet + 0.5 * kMeetDistance * u, stand1 = meet - 0.5 * kMeetDistance * u;
-  paths.emplace_back(Mirrored({{0.0, g.X - kSpeed0 * kCrossTime * g.c},
-                               {kTurnTime, end0},
-                               {kMeetTime, stand0},
-                               {kHalfScript, stand0}},
-                              kHalfScript),
-                     2.0 * kHalfScript);
+  people_ = DrawPeople(K, rng);
+  std::vector<FloorPath> paths = PairPaths(g, o.crossing, K);
   pair_period_ = 2.0 * kHalfScript;
-  if (K >= 2) {
-    // Without crossing, person 1 walks parallel to person 0, 1 m to the inside.
-    const Eigen::Vector2d start1 = o.crossing ? Eigen::Vector2d(cross1 + 0.9 * g.n)
-                                              : Eigen::Vector2d(g.X - kSpeed0 * kCrossTime * g.c - 1.0 * g.n);
-    paths.emplace_back(Mirrored({{t1_start, start1}, {t1_end, end1}, {kMeetTime, stand1}, {kHalfScript, stand1}},
-                                kHalfScript),
-                       2.0 * kHalfScript);
-  }
-  // Everybody else circles on the far side of the centre: rings of 0.45 m and 0.9 m radius,
-  // walked in opposite directions at one speed per ring so people on a ring keep their
-  // spacing.
-  const Eigen::Vector2d ring_centre = -1.35 * g.away;
-  const double ring_speed[2] = {rng.Uniform(0.9, 1.2), rng.Uniform(0.9, 1.2)};
-  const int walkers = std::max(0, K - 2);
-  for (int k = 0; k < walkers; ++k) {
-    const int ring = k % 2, slot = k / 2, on_ring = (walkers - ring + 1) / 2;
-    const double radius = ring == 0 ? 0.45 : 0.9, direction = ring == 0 ? 1.0 : -1.0;
-    const double period = 2.0 * kPi * radius / ring_speed[ring];
-    const double phase0 = 2.0 * kPi * slot / on_ring + 0.5 * ring + rng.Uniform(-0.25, 0.25);
-    constexpr int kSides = 24;
-    std::vector<PathWaypoint> circle;
-    for (int i = 0; i < kSides; ++i) {
-      const double a = phase0 + direction * 2.0 * kPi * i / kSides;
-      circle.push_back({period * i / kSides, ring_centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a))});
-    }
-    paths.emplace_back(std::move(circle), period);
-  }
-
-  states_.resize(K);
+  AddRingPaths(g, K, rng, &paths);
+  states_ = IntegrateWalks(paths, people_, o, rng);
   reach_start_.assign(K, -1.0);
-  for (int p = 0; p < K; ++p) {
-    WalkStyle style;
-    style.stature = people_[p].stature;
-    style.initial_gait_phase = rng.Uniform(0.0, 2.0 * kPi);
-    style.head_phase = rng.Uniform(0.0, 2.0 * kPi);
-    const FloorPath* partner = p < 2 && K >= 2 ? &paths[1 - p] : nullptr;
-    if (p < 2 && K >= 2 && o.crossing) {
-      // Both of the pair in mid-stance (phase 0.5 mod pi: pelvis near its highest) at
-      // the crossing, whatever their speeds: their pelvises then stand at nearly the
-      // same height and the superposition in the end views holds.
-      const int crossing_frame = static_cast<int>(std::lround(kCrossTime * o.fps));
-      states_[p] = IntegrateWalk(paths[p], style, std::max(o.frame_count, crossing_frame + 1), o.fps, partner);
-      const double phase = states_[p][crossing_frame].gait_phase;
-      const double shift = 0.5 - phase + kPi * std::round((phase - 0.5) / kPi);
-      for (BodyState& s : states_[p]) s.gait_phase += shift;
-      states_[p].resize(o.frame_count);
-    } else {
-      states_[p] = IntegrateWalk(paths[p], style, o.frame_count, o.fps, partner);
-    }
-  }
   if (K >= 2 && o.interaction) {
     reach_start_[0] = 2.75;  // person 0 offers its hand, person 1 answers a moment later
     reach_start_[1] = 2.85;

@@ -74,59 +74,81 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
   return row;
 }
 
+namespace {
+
+/// The bench's image: the built-in two-person crop, or --image.
+cv::Mat LoadBenchImage(const BenchDetectorsArgs& args) {
+  if (args.image.empty()) return TwoPersonCrop(args.assets);
+  cv::Mat image = cv::imread(args.image);
+  if (image.empty()) throw std::runtime_error("image " + args.image + " not found or not readable");
+  return image;
+}
+
+/// The image line and the column titles.
+void PrintDetectorHeader(const BenchDetectorsArgs& args, const cv::Mat& image, std::ostream& out) {
+  out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
+      << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-7s %3s %6s %5s %5s %5s %5s %7s %7s %7s %7s %7s %7s\n", "mode",
+                "body", "hands", "boxes", "thr", "people", "hands", "faces", "palm#", "hand#", "body", "palm", "hand_nn",
+                "fit", "face", "total");
+  out << line;
+}
+
+/// Times one configuration of the detectors on `image` and prints its row: medians of first
+/// frames, or means per frame of a video (`video`: hands and faces tracked).
+void PrintDetectorRow(const cv::Mat& image, const BenchDetectorsArgs& args, std::ostream& out, bool video,
+                      const char* body, const char* hands, bool palm, bool rotation, int threads,
+                      const char* palm_model = "handdetect-128") {
+  ImageDetectorOptions options;
+  options.model_dir = args.models;
+  options.body = body;
+  options.hand.hands = hands;
+  options.hand.palm_detector = palm;
+  options.hand.palm_model = palm_model;
+  options.hand.rotation_pass = rotation;
+  options.hand.track = video;
+  options.hand.tracking.search_interval = args.search_interval;
+  options.face.hog_search_interval = args.search_interval;
+  options.face.track = video;
+  const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
+  const DetectorTimings& m = video ? r.mean : r.median;
+  const char* boxes = !palm ? (rotation ? "roi" : "roi/1") : std::string(palm_model) == "handdetect" ? "palm256" : "palm";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%-5s %-8s %-5s %-7s %3d %6d %5d %5d %5.1f %5.1f %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
+                video ? "video" : "first", body, hands, boxes, threads, r.people, r.hands_found, r.faces_found,
+                r.palm_passes, r.hand_passes, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms, m.face_ms,
+                m.total_ms);
+  out << line << std::flush;
+}
+
+/// Every configuration's row: first frames and video, each hand network, with and without
+/// the palm pass, on 2 and 1 threads; then the larger body input and the 256 palm model.
+void PrintDetectorRows(const cv::Mat& image, const BenchDetectorsArgs& args, std::ostream& out) {
+  for (const bool video : {false, true}) {
+    for (const char* hands : {"lite", "full"}) {
+      for (const int threads : {2, 1}) PrintDetectorRow(image, args, out, video, "256", hands, true, true, threads);
+    }
+    // The fast profile: no palm pass (the wrist RoI is the hand box); roi/1: one hand-network pass.
+    for (const char* hands : {"lite", "full"}) {
+      PrintDetectorRow(image, args, out, video, "256", hands, false, true, 2);
+      if (!video) PrintDetectorRow(image, args, out, video, "256", hands, false, false, 2);
+    }
+  }
+  for (const char* hands : {"lite", "full"}) PrintDetectorRow(image, args, out, false, "384x640", hands, true, true, 2);
+  PrintDetectorRow(image, args, out, false, "256", "lite", true, true, 2, "handdetect");
+}
+
+}  // namespace
+
 int RunBenchDetectors(const BenchDetectorsArgs& args, std::ostream& out, std::ostream& err) {
   try {
     if (args.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
     if (args.search_interval < 1) throw std::invalid_argument("--search-interval must be >= 1");
-    cv::Mat image;
-    if (args.image.empty()) {
-      image = TwoPersonCrop(args.assets);
-    } else {
-      image = cv::imread(args.image);
-      if (image.empty()) throw std::runtime_error("image " + args.image + " not found or not readable");
-    }
-    out << "tcap bench detectors: " << (args.image.empty() ? "two people of samples.jpg" : args.image) << ", "
-        << image.cols << " x " << image.rows << " px, median of " << args.repeats << " runs (ms)\n";
-    char line[256];
-    std::snprintf(line, sizeof line, "%-5s %-8s %-5s %-7s %3s %6s %5s %5s %5s %5s %7s %7s %7s %7s %7s %7s\n", "mode",
-                  "body", "hands", "boxes", "thr", "people", "hands", "faces", "palm#", "hand#", "body", "palm", "hand_nn",
-                  "fit", "face", "total");
-    out << line;
-    const auto row = [&](bool video, const char* body, const char* hands, bool palm, bool rotation, int threads,
-                         const char* palm_model = "handdetect-128") {
-      ImageDetectorOptions options;
-      options.model_dir = args.models;
-      options.body = body;
-      options.hand.hands = hands;
-      options.hand.palm_detector = palm;
-      options.hand.palm_model = palm_model;
-      options.hand.rotation_pass = rotation;
-      options.hand.track = video;
-      options.hand.tracking.search_interval = args.search_interval;
-      options.face.hog_search_interval = args.search_interval;
-      options.face.track = video;
-      const DetectorBenchRow r = BenchDetectorConfig(image, options, threads, args.repeats);
-      const DetectorTimings& m = video ? r.mean : r.median;
-      const char* boxes = !palm ? (rotation ? "roi" : "roi/1") : std::string(palm_model) == "handdetect" ? "palm256" : "palm";
-      std::snprintf(line, sizeof line,
-                    "%-5s %-8s %-5s %-7s %3d %6d %5d %5d %5.1f %5.1f %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f\n",
-                    video ? "video" : "first", body, hands, boxes, threads, r.people, r.hands_found, r.faces_found,
-                    r.palm_passes, r.hand_passes, m.body_ms, m.palm_ms, m.hand_landmark_ms, m.hand_fit_ms, m.face_ms,
-                    m.total_ms);
-      out << line << std::flush;
-    };
-    for (const bool video : {false, true}) {
-      for (const char* hands : {"lite", "full"}) {
-        for (const int threads : {2, 1}) row(video, "256", hands, true, true, threads);
-      }
-      // The fast profile: no palm pass (the wrist RoI is the hand box); roi/1: one hand-network pass.
-      for (const char* hands : {"lite", "full"}) {
-        row(video, "256", hands, false, true, 2);
-        if (!video) row(video, "256", hands, false, false, 2);
-      }
-    }
-    for (const char* hands : {"lite", "full"}) row(false, "384x640", hands, true, true, 2);
-    row(false, "256", "lite", true, true, 2, "handdetect");
+    const cv::Mat image = LoadBenchImage(args);
+    PrintDetectorHeader(args, image, out);
+    PrintDetectorRows(image, args, out);
     out << "mode: first = every run a first frame (median), video = consecutive frames, hands and faces tracked "
            "(mean per frame; an empty hand RoI is searched every "
         << args.search_interval

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "common/body_model/builtin_model.h"
@@ -25,6 +26,60 @@ double Quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const size_t i = static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
   return values[std::min(i, values.size() - 1)];
+}
+
+/// The per-frame times of the feedback's steps (ms), and what the masks weigh on the wire.
+struct FeedbackTimes {
+  std::vector<double> frame_ms, render_ms, encode_ms;
+  size_t wire_bytes = 0, masks = 0;
+};
+
+/// The first `people` true bodies of frame t, as if fitted exactly.
+std::vector<FittedBody> TruthAsFitted(const TotalWorld& world, int t, int people) {
+  std::vector<FittedBody> bodies;
+  for (const TotalTruth& truth : world.Truth(t)) {
+    if (static_cast<int>(bodies.size()) == people) break;
+    FittedBody body;
+    body.id = truth.id;
+    body.params = truth.params;  // fitted = truth
+    bodies.push_back(body);
+  }
+  return bodies;
+}
+
+/// Renders frame t's masks of `bodies` in every view and encodes them, timing both.
+void TimeFeedbackFrame(const BodyModel& model, const TotalWorld& world, const std::vector<FittedBody>& bodies, int t,
+                       const OccupancyOptions& occupancy, FeedbackTimes* times) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<OccupancyMap> maps = RenderOccupancy(model, world.cameras(), bodies, occupancy);
+  const auto t1 = std::chrono::steady_clock::now();
+  for (size_t c = 0; c < maps.size(); ++c) {
+    dds::Header header;
+    header.camera_id = static_cast<int>(c);
+    header.frame_id = static_cast<uint64_t>(t);
+    auto wire = dds::ToWire(MaskFromOccupancy(maps[c], world.cameras()[c], header));
+    times->wire_bytes += wire->labels._length;
+    ++times->masks;
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  times->render_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  times->encode_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+  times->frame_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
+}
+
+/// The medians and 90th percentiles of the steps, and the mean mask size.
+void PrintFeedbackReport(const BenchFeedbackArgs& args, const std::string& scenario, const Camera& camera,
+                         const OccupancyOptions& occupancy, const FeedbackTimes& times, std::ostream& out) {
+  out << fmt::format("bench feedback: {} views x {} people ({} scenario, {} x {} images, mask scale {}), {} frames, one core\n",
+                     args.views, args.people, scenario, camera.width(), camera.height(), occupancy.scale, args.repeats);
+  out << fmt::format("  pose + render + distance transforms: median {:.2f} ms, p90 {:.2f} ms\n",
+                     Quantile(times.render_ms, 0.5), Quantile(times.render_ms, 0.9));
+  out << fmt::format("  mask encoding (RLE ToWire):          median {:.2f} ms, p90 {:.2f} ms\n",
+                     Quantile(times.encode_ms, 0.5), Quantile(times.encode_ms, 0.9));
+  out << fmt::format("  per frame, all views:                median {:.2f} ms, p90 {:.2f} ms\n",
+                     Quantile(times.frame_ms, 0.5), Quantile(times.frame_ms, 0.9));
+  out << fmt::format("  encoded labels: {:.0f} bytes per mask on average\n",
+                     static_cast<double>(times.wire_bytes) / static_cast<double>(std::max<size_t>(times.masks, 1)));
 }
 
 }  // namespace
@@ -48,45 +103,11 @@ int RunBenchFeedback(const BenchFeedbackArgs& args, std::ostream& out, std::ostr
       return 2;
     }
     const OccupancyOptions occupancy;  // the fusion node's defaults
-    std::vector<double> frame_ms, render_ms, encode_ms;
-    size_t wire_bytes = 0, masks = 0;
+    FeedbackTimes times;
     for (int t = 0; t < args.repeats; ++t) {
-      std::vector<FittedBody> bodies;
-      for (const TotalTruth& truth : world.Truth(t)) {
-        if (static_cast<int>(bodies.size()) == args.people) break;
-        FittedBody body;
-        body.id = truth.id;
-        body.params = truth.params;  // fitted = truth
-        bodies.push_back(body);
-      }
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::vector<OccupancyMap> maps = RenderOccupancy(model, world.cameras(), bodies, occupancy);
-      const auto t1 = std::chrono::steady_clock::now();
-      for (size_t c = 0; c < maps.size(); ++c) {
-        dds::Header header;
-        header.camera_id = static_cast<int>(c);
-        header.frame_id = static_cast<uint64_t>(t);
-        auto wire = dds::ToWire(MaskFromOccupancy(maps[c], world.cameras()[c], header));
-        wire_bytes += wire->labels._length;
-        ++masks;
-      }
-      const auto t2 = std::chrono::steady_clock::now();
-      render_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      encode_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-      frame_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
+      TimeFeedbackFrame(model, world, TruthAsFitted(world, t, args.people), t, occupancy, &times);
     }
-    const Camera& camera = world.cameras().front();
-    out << fmt::format("bench feedback: {} views x {} people ({} scenario, {} x {} images, mask scale {}), {} frames, one core\n",
-                       args.views, args.people, world_options.scenario, camera.width(), camera.height(),
-                       occupancy.scale, args.repeats);
-    out << fmt::format("  pose + render + distance transforms: median {:.2f} ms, p90 {:.2f} ms\n",
-                       Quantile(render_ms, 0.5), Quantile(render_ms, 0.9));
-    out << fmt::format("  mask encoding (RLE ToWire):          median {:.2f} ms, p90 {:.2f} ms\n",
-                       Quantile(encode_ms, 0.5), Quantile(encode_ms, 0.9));
-    out << fmt::format("  per frame, all views:                median {:.2f} ms, p90 {:.2f} ms\n",
-                       Quantile(frame_ms, 0.5), Quantile(frame_ms, 0.9));
-    out << fmt::format("  encoded labels: {:.0f} bytes per mask on average\n",
-                       static_cast<double>(wire_bytes) / static_cast<double>(std::max<size_t>(masks, 1)));
+    PrintFeedbackReport(args, world_options.scenario, world.cameras().front(), occupancy, times, out);
     return 0;
   } catch (const std::exception& e) {
     err << "tcap bench feedback: " << e.what() << "\n";

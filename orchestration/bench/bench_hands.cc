@@ -23,6 +23,84 @@ namespace {
 
 double MeanMm(double sum, long count) { return count > 0 ? 1000.0 * sum / count : 0.0; }
 
+/// The tracked people as view v sees them: their skeletons and the detections associated there.
+std::vector<PersonInView> PeopleInView(const std::vector<Skeleton3D>& skeletons,
+                                       const std::vector<AssociatedDetections>& associated, int v) {
+  std::vector<PersonInView> current;
+  for (size_t s = 0; s < skeletons.size(); ++s) {
+    current.push_back({skeletons[s].id, skeletons[s].joints, associated[s].views[v]});
+  }
+  return current;
+}
+
+/// Each view's tracked people of the last two frames, from which the pipelined edge predicts
+/// this frame's (its RoIs cannot wait for this frame's tracks).
+class RoiHistory {
+ public:
+  explicit RoiHistory(int views) : last_(views), before_(views) {}
+
+  /// The people whose RoIs view v searches this frame, given its tracks `current`; remembers them.
+  std::vector<PersonInView> People(int v, RoiSource rois, const std::vector<PersonInView>& current) {
+    const std::vector<PersonInView> people = rois == RoiSource::kSynchronous ? current : PredictPeople(last_[v], before_[v]);
+    before_[v] = std::move(last_[v]);
+    last_[v] = current;
+    return people;
+  }
+
+ private:
+  std::vector<std::vector<PersonInView>> last_, before_;
+};
+
+/// Accuracy: does each retained box of view v show the hand (face) of the right person and side?
+void ScoreRetained(const std::vector<PartObservation>& observations, const std::vector<PartInView>& view_parts,
+                   const std::vector<Skeleton3D>& skeletons, const std::vector<int>& match,
+                   const SyntheticPartScene& scene, HandBootstrapResult* result) {
+  for (const PartObservation& o : observations) {
+    const bool face = o.part == BodyPart::kFace;
+    const int dominant = scene.Dominant(o.box, face);
+    int truth = -1;
+    for (size_t s = 0; s < skeletons.size(); ++s) {
+      if (skeletons[s].id == o.person_id) truth = match[s];
+    }
+    const bool correct = dominant >= 0 && truth >= 0 && view_parts[dominant].person == truth &&
+                         view_parts[dominant].part == o.part;
+    (face ? result->faces_retained : result->hands_retained) += 1;
+    (face ? result->faces_correct : result->hands_correct) += correct;
+  }
+}
+
+/// Counts the detectable hands and faces of tracked people in one view (recall's denominator).
+void CountDetectable(const std::vector<PartInView>& view_parts, const std::vector<int>& match,
+                     HandBootstrapResult* result) {
+  for (const PartInView& p : view_parts) {
+    if (!p.detectable) continue;
+    bool tracked = false;
+    for (int m : match) tracked = tracked || m == p.person;
+    if (tracked) (p.part == BodyPart::kFace ? result->faces_detectable : result->hands_detectable) += 1;
+  }
+}
+
+/// 3D errors of the fitted hands and faces, summed over the scored person-frames.
+struct PartErrorSums {
+  double hand_sum = 0, face_sum = 0;
+  long hand_count = 0, face_count = 0;
+
+  /// Every fitted person matched to a true one.
+  void Add(const BodyModel& model, const std::vector<FittedBody>& fitted, const std::vector<int>& match,
+           const std::vector<TotalTruth>& truths) {
+    const ModelKeypoints& k = model.keypoints();
+    for (size_t s = 0; s < fitted.size(); ++s) {
+      if (match[s] < 0) continue;
+      const TotalTruth& truth = truths[match[s]];
+      hand_sum += (model.Points(fitted[s].params, k.left_hand) - truth.left_hand).colwise().norm().sum();
+      hand_sum += (model.Points(fitted[s].params, k.right_hand) - truth.right_hand).colwise().norm().sum();
+      hand_count += 42;
+      face_sum += (model.Points(fitted[s].params, k.face68) - truth.face68).colwise().norm().sum();
+      face_count += 68;
+    }
+  }
+};
+
 }  // namespace
 
 HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrapRun& run) {
@@ -34,9 +112,8 @@ HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrap
   const int views = static_cast<int>(world.cameras().size());
   LatencyWindow own(static_cast<size_t>(world.frame_count()) * views);
   HandBootstrapResult result;
-  double hand_sum = 0, face_sum = 0;
-  long hand_count = 0, face_count = 0;
-  std::vector<std::vector<PersonInView>> last_by_view(views), before_by_view(views);
+  PartErrorSums errors;
+  RoiHistory history(views);
   std::optional<ProgressBar> bar;
   if (!run.progress.empty()) bar.emplace(run.progress, world.frame_count());
   for (int t = 0; t < world.frame_count(); ++t) {
@@ -48,14 +125,7 @@ HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrap
     std::vector<PartObservation> parts;
     const bool scored = t >= run.warmup_frames;
     for (int v = 0; v < views; ++v) {
-      std::vector<PersonInView> current;
-      for (size_t s = 0; s < skeletons.size(); ++s) {
-        current.push_back({skeletons[s].id, skeletons[s].joints, associated[s].views[v]});
-      }
-      const std::vector<PersonInView> people =
-          run.rois == RoiSource::kSynchronous ? current : PredictPeople(last_by_view[v], before_by_view[v]);
-      before_by_view[v] = std::move(last_by_view[v]);
-      last_by_view[v] = current;
+      const std::vector<PersonInView> people = history.People(v, run.rois, PeopleInView(skeletons, associated, v));
       backends.scene.SetView(t, v, &frame.view_parts[v]);
       BootstrapStats stats;
       const std::vector<PartObservation> observations =
@@ -63,42 +133,15 @@ HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrap
       own.Add(stats.OwnMs());
       parts.insert(parts.end(), observations.begin(), observations.end());
       if (!scored) continue;
-      // Accuracy: does each retained box show the hand (face) of the right person and side?
-      for (const PartObservation& o : observations) {
-        const bool face = o.part == BodyPart::kFace;
-        const int dominant = backends.scene.Dominant(o.box, face);
-        int truth = -1;
-        for (size_t s = 0; s < skeletons.size(); ++s) {
-          if (skeletons[s].id == o.person_id) truth = match[s];
-        }
-        const bool correct = dominant >= 0 && truth >= 0 && frame.view_parts[v][dominant].person == truth &&
-                             frame.view_parts[v][dominant].part == o.part;
-        (face ? result.faces_retained : result.hands_retained) += 1;
-        (face ? result.faces_correct : result.hands_correct) += correct;
-      }
-      for (const PartInView& p : frame.view_parts[v]) {
-        if (!p.detectable) continue;
-        bool tracked = false;
-        for (int m : match) tracked = tracked || m == p.person;
-        if (tracked) (p.part == BodyPart::kFace ? result.faces_detectable : result.hands_detectable) += 1;
-      }
+      ScoreRetained(observations, frame.view_parts[v], skeletons, match, backends.scene, &result);
+      CountDetectable(frame.view_parts[v], match, &result);
     }
     const std::vector<FittedBody> fitted = fitter.Fit(skeletons, parts);
-    if (!scored) continue;
-    for (size_t s = 0; s < fitted.size(); ++s) {
-      if (match[s] < 0) continue;
-      const TotalTruth& truth = frame.truth[match[s]];
-      const ModelKeypoints& k = model.keypoints();
-      hand_sum += (model.Points(fitted[s].params, k.left_hand) - truth.left_hand).colwise().norm().sum();
-      hand_sum += (model.Points(fitted[s].params, k.right_hand) - truth.right_hand).colwise().norm().sum();
-      hand_count += 42;
-      face_sum += (model.Points(fitted[s].params, k.face68) - truth.face68).colwise().norm().sum();
-      face_count += 68;
-    }
+    if (scored) errors.Add(model, fitted, match, frame.truth);
   }
   if (bar) bar->Finish();
-  result.hand_mm = MeanMm(hand_sum, hand_count);
-  result.face_mm = MeanMm(face_sum, face_count);
+  result.hand_mm = MeanMm(errors.hand_sum, errors.hand_count);
+  result.face_mm = MeanMm(errors.face_sum, errors.face_count);
   const LatencySummary s = own.Summary();
   result.own_ms_median = s.p50;
   result.own_ms_p90 = s.p90;

@@ -46,7 +46,118 @@ std::vector<int> MatchTracksToTruth(const std::vector<Skeleton3D>& skeletons, co
 
 namespace {
 
-double Median(LatencyWindow& w) { return w.Summary().p50; }
+double Median(const LatencyWindow& w) { return w.Summary().p50; }
+
+/// The track of every true person in this frame (-1: none), from the skeletons' match.
+std::vector<int> TrackOfPerson(const std::vector<int>& match, const std::vector<Skeleton3D>& skeletons, size_t people) {
+  std::vector<int> track_of_person(people, -1);
+  for (size_t s = 0; s < match.size(); ++s) {
+    if (match[s] >= 0) track_of_person[match[s]] = skeletons[s].id;
+  }
+  return track_of_person;
+}
+
+/// Routes each part to the track of its true person (the edge's bootstrapping does this
+/// live); parts of untracked people are dropped.
+std::vector<PartObservation> RouteParts(const std::vector<PartObservation>& observed,
+                                        const std::vector<int>& track_of_person) {
+  std::vector<PartObservation> parts;
+  for (const PartObservation& part : observed) {
+    const int track = track_of_person[part.person_id];
+    if (track < 0) continue;
+    parts.push_back(part);
+    parts.back().person_id = track;
+  }
+  return parts;
+}
+
+/// Feeds the fitted wrists and head back into the tracked skeletons.
+void RefineTracks(const BodyModel& model, const std::vector<FittedBody>& fitted, FourDAssociator* associator) {
+  for (const FittedBody& f : fitted) {
+    const auto [joints, refine] = RefinedExtremities(model, f);
+    associator->RefineJoints(f.id, joints, refine);
+  }
+}
+
+/// Writes frame t's fitted bodies as <folder>/smpl/NNNNNN.json.
+void WriteFitted(const BodyModel& model, const std::vector<FittedBody>& fitted, const std::string& folder, int t) {
+  std::vector<FittedPerson> people;
+  for (const FittedBody& f : fitted) people.push_back({f.id, f.params, model.Pose(f.params, false).joints, {}});
+  WriteSmplFrame(folder, t, people);
+}
+
+/// Errors and timings summed over the scored person-frames.
+struct CaptureAccumulator {
+  ErrorSum body, head, left, right, face, skeleton_body, skeleton_wrist, skeleton_head;
+  LatencyWindow stage1, stage2, total, association;
+  double total_sum = 0.0;
+  long total_count = 0;
+
+  CaptureAccumulator(size_t samples, size_t frames) : stage1(samples), stage2(samples), total(samples), association(frames) {}
+
+  /// The fitted BODY_25 joints and the association's skeleton against the truth, split into head and body.
+  void AddBody25(const Eigen::Matrix3Xd& body25, const Skeleton3D& skeleton, const TotalTruth& truth) {
+    for (int j = 0; j < 25; ++j) {
+      Eigen::Matrix3Xd e = body25.col(j), g = truth.body25.col(j);
+      (body25::IsHeadJoint(j) ? head : body).Add(e, g);
+      if (skeleton.joints(3, j) > 0) {
+        const Eigen::Matrix3Xd x = skeleton.joints.col(j).head<3>();
+        if (!body25::IsHeadJoint(j)) skeleton_body.Add(x, g);
+        if (body25::IsHeadJoint(j)) skeleton_head.Add(x, g);
+        if (j == body25::kRWrist || j == body25::kLWrist) skeleton_wrist.Add(x, g);
+      }
+    }
+  }
+
+  /// One fitted person matched to `truth`: its errors, fitting times and observation counts.
+  void AddFitted(const BodyModel& model, const FittedBody& fitted, const Skeleton3D& skeleton,
+                 const TotalTruth& truth, TotalCaptureErrors* out) {
+    const ModelKeypoints& k = model.keypoints();
+    const BodyModelParams& params = fitted.params;
+    AddBody25(model.Points(params, k.body25), skeleton, truth);
+    left.Add(model.Points(params, k.left_hand), truth.left_hand);
+    right.Add(model.Points(params, k.right_hand), truth.right_hand);
+    face.Add(model.Points(params, k.face68), truth.face68);
+    stage1.Add(fitted.stage1_ms);
+    stage2.Add(fitted.stage2_ms);
+    total.Add(fitted.stage1_ms + fitted.stage2_ms);
+    total_sum += fitted.stage1_ms + fitted.stage2_ms;
+    ++total_count;
+    out->hand_observations += fitted.hand_views;
+    out->face_observations += fitted.face_views;
+  }
+
+  /// One scored frame: every fitted person matched to a true one, and the people missed.
+  void AddFrame(const BodyModel& model, const TotalFrame& frame, const std::vector<int>& match,
+                const std::vector<Skeleton3D>& skeletons, const std::vector<FittedBody>& fitted,
+                TotalCaptureErrors* out) {
+    int matched = 0;
+    for (size_t s = 0; s < fitted.size(); ++s) {
+      if (match[s] < 0) continue;
+      ++matched;
+      AddFitted(model, fitted[s], skeletons[s], frame.truth[match[s]], out);
+    }
+    out->person_frames += matched;
+    out->missed_person_frames += static_cast<long>(frame.truth.size()) - matched;
+  }
+
+  /// The mean errors and the timing medians into `out`.
+  void Summarize(TotalCaptureErrors* out) const {
+    out->body_mm = body.MeanMm();
+    out->head_mm = head.MeanMm();
+    out->left_hand_mm = left.MeanMm();
+    out->right_hand_mm = right.MeanMm();
+    out->face_mm = face.MeanMm();
+    out->skeleton_body_mm = skeleton_body.MeanMm();
+    out->skeleton_wrist_mm = skeleton_wrist.MeanMm();
+    out->skeleton_head_mm = skeleton_head.MeanMm();
+    out->stage1_ms_median = Median(stage1);
+    out->stage2_ms_median = Median(stage2);
+    out->total_ms_median = Median(total);
+    out->total_ms_mean = total_count > 0 ? total_sum / total_count : 0.0;
+    out->association_ms_median = Median(association);
+  }
+};
 
 }  // namespace
 
@@ -69,13 +180,8 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
   const TotalWorld world(model, run.world);
   FourDAssociator associator(world.cameras(), Body25Layout());
   TotalFitter fitter(model, world.cameras(), OptionsFor(run.mode, run.fitting));
-  const ModelKeypoints& k = model.keypoints();
-  ErrorSum body, head, left, right, face, skeleton_body, skeleton_wrist, skeleton_head;
-  const size_t samples = static_cast<size_t>(world.frame_count()) * world.person_count();
-  LatencyWindow stage1(samples), stage2(samples), total(samples), association(world.frame_count());
+  CaptureAccumulator acc(static_cast<size_t>(world.frame_count()) * world.person_count(), world.frame_count());
   TotalCaptureErrors out;
-  double total_sum = 0.0;
-  long total_count = 0;
   std::optional<ProgressBar> bar;
   if (!run.progress.empty()) bar.emplace(run.progress, world.frame_count());
   for (int t = 0; t < world.frame_count(); ++t) {
@@ -83,125 +189,63 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
     const TotalFrame frame = world.Frame(t);
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections);
-    association.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    acc.association.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);
-    std::vector<int> track_of_person(frame.truth.size(), -1);
-    for (size_t s = 0; s < match.size(); ++s) {
-      if (match[s] >= 0) track_of_person[match[s]] = skeletons[s].id;
-    }
-    // Route each part to the track of its true person (the edge's bootstrapping does this live).
-    std::vector<PartObservation> parts;
-    for (const PartObservation& part : frame.parts) {
-      const int track = track_of_person[part.person_id];
-      if (track < 0) continue;
-      parts.push_back(part);
-      parts.back().person_id = track;
-    }
+    const std::vector<PartObservation> parts =
+        RouteParts(frame.parts, TrackOfPerson(match, skeletons, frame.truth.size()));
     const std::vector<FittedBody> fitted = fitter.Fit(skeletons, parts);
-    if (run.refine_extremities) {
-      for (const FittedBody& f : fitted) {
-        const auto [joints, refine] = RefinedExtremities(model, f);
-        associator.RefineJoints(f.id, joints, refine);
-      }
-    }
-    if (!run.smpl_out.empty()) {
-      std::vector<FittedPerson> people;
-      for (const FittedBody& f : fitted) people.push_back({f.id, f.params, model.Pose(f.params, false).joints, {}});
-      WriteSmplFrame(run.smpl_out, t, people);
-    }
+    if (run.refine_extremities) RefineTracks(model, fitted, &associator);
+    if (!run.smpl_out.empty()) WriteFitted(model, fitted, run.smpl_out, t);
     if (t < run.warmup_frames) continue;
-    int matched = 0;
-    for (size_t s = 0; s < fitted.size(); ++s) {
-      if (match[s] < 0) continue;
-      ++matched;
-      const TotalTruth& truth = frame.truth[match[s]];
-      const BodyModelParams& params = fitted[s].params;
-      const Eigen::Matrix3Xd body25 = model.Points(params, k.body25);
-      for (int j = 0; j < 25; ++j) {
-        Eigen::Matrix3Xd e = body25.col(j), g = truth.body25.col(j);
-        (body25::IsHeadJoint(j) ? head : body).Add(e, g);
-        if (skeletons[s].joints(3, j) > 0) {
-          const Eigen::Matrix3Xd x = skeletons[s].joints.col(j).head<3>();
-          if (!body25::IsHeadJoint(j)) skeleton_body.Add(x, g);
-          if (body25::IsHeadJoint(j)) skeleton_head.Add(x, g);
-          if (j == body25::kRWrist || j == body25::kLWrist) skeleton_wrist.Add(x, g);
-        }
-      }
-      left.Add(model.Points(params, k.left_hand), truth.left_hand);
-      right.Add(model.Points(params, k.right_hand), truth.right_hand);
-      face.Add(model.Points(params, k.face68), truth.face68);
-      stage1.Add(fitted[s].stage1_ms);
-      stage2.Add(fitted[s].stage2_ms);
-      total.Add(fitted[s].stage1_ms + fitted[s].stage2_ms);
-      total_sum += fitted[s].stage1_ms + fitted[s].stage2_ms;
-      ++total_count;
-      out.hand_observations += fitted[s].hand_views;
-      out.face_observations += fitted[s].face_views;
-    }
-    out.person_frames += matched;
-    out.missed_person_frames += static_cast<long>(frame.truth.size()) - matched;
+    acc.AddFrame(model, frame, match, skeletons, fitted, &out);
   }
   if (bar) bar->Finish();
-  out.body_mm = body.MeanMm();
-  out.head_mm = head.MeanMm();
-  out.left_hand_mm = left.MeanMm();
-  out.right_hand_mm = right.MeanMm();
-  out.face_mm = face.MeanMm();
-  out.skeleton_body_mm = skeleton_body.MeanMm();
-  out.skeleton_wrist_mm = skeleton_wrist.MeanMm();
-  out.skeleton_head_mm = skeleton_head.MeanMm();
-  out.stage1_ms_median = Median(stage1);
-  out.stage2_ms_median = Median(stage2);
-  out.total_ms_median = Median(total);
-  out.total_ms_mean = total_count > 0 ? total_sum / total_count : 0.0;
-  out.association_ms_median = Median(association);
+  acc.Summarize(&out);
   return out;
 }
 
-int RunBenchTotal(const BenchTotalArgs& args, std::ostream& out, std::ostream& err) {
+namespace {
+
+/// The hand-fitting modes `name` asks for ("all": the three-way ablation), or empty for an unknown name.
+std::vector<HandFitMode> ParseModes(const std::string& name) {
+  if (name == "all") return {HandFitMode::kRegressionOnly, HandFitMode::kKeypointsOnly, HandFitMode::kTwoStage};
   std::vector<HandFitMode> modes;
-  if (args.mode == "all") {
-    modes = {HandFitMode::kRegressionOnly, HandFitMode::kKeypointsOnly, HandFitMode::kTwoStage};
-  } else {
-    for (HandFitMode m : {HandFitMode::kTwoStage, HandFitMode::kRegressionOnly, HandFitMode::kKeypointsOnly}) {
-      if (args.mode == HandFitModeName(m)) modes = {m};
-    }
-    if (modes.empty()) {
-      err << "tcap bench total: unknown --mode '" << args.mode << "' (all, two-stage, regression, keypoints)\n";
-      return 2;
-    }
+  for (HandFitMode m : {HandFitMode::kTwoStage, HandFitMode::kRegressionOnly, HandFitMode::kKeypointsOnly}) {
+    if (name == HandFitModeName(m)) modes = {m};
   }
-  std::unique_ptr<BodyModel> loaded;
-  try {
-    if (!args.smplx_model.empty()) loaded = std::make_unique<BodyModel>(LoadSmplxBodyModel(args.smplx_model));
-  } catch (const std::exception& e) {
-    err << "tcap bench total: " << e.what() << "\n";
-    return 2;
-  }
-  const BodyModel& model = loaded ? *loaded : BuiltinBodyModel();
+  return modes;
+}
+
+/// Runs the capture once per mode, after a line describing the world (the two-stage run
+/// writes the SMPL output).
+/// @throws what TotalWorld and RunTotalCapture throw.
+std::vector<std::pair<HandFitMode, TotalCaptureErrors>> RunModes(const BodyModel& model, const BenchTotalArgs& args,
+                                                                 const std::vector<HandFitMode>& modes,
+                                                                 std::ostream& out) {
   TotalCaptureRun run;
   run.world.scenario = args.scenario;
   run.world.seed = args.seed;
   run.world.frame_count = args.frames;
   run.fitting.threads = args.threads;
   std::vector<std::pair<HandFitMode, TotalCaptureErrors>> results;
-  try {
-    const TotalWorld probe(model, run.world);  // validates the scenario and options before the long runs
-    out << fmt::format("bench total: scenario {} (seed {}), {} people, {} cameras, {} frames at {} fps, model {}, "
-                       "{} fitting thread(s)\n",
-                       args.scenario, args.seed, probe.person_count(), probe.cameras().size(), args.frames,
-                       run.world.fps, model.name(), args.threads);
-    run.refine_extremities = args.refine_extremities;
-    for (HandFitMode mode : modes) {
-      run.mode = mode;
-      run.smpl_out = mode == HandFitMode::kTwoStage ? args.out : std::string();
-      run.progress = std::string("bench total ") + HandFitModeName(mode);
-      results.emplace_back(mode, RunTotalCapture(model, run));
-    }
-  } catch (const std::exception& e) {
-    err << "tcap bench total: " << e.what() << "\n";
-    return 2;
+  const TotalWorld probe(model, run.world);  // validates the scenario and options before the long runs
+  out << fmt::format("bench total: scenario {} (seed {}), {} people, {} cameras, {} frames at {} fps, model {}, "
+                     "{} fitting thread(s)\n",
+                     args.scenario, args.seed, probe.person_count(), probe.cameras().size(), args.frames,
+                     run.world.fps, model.name(), args.threads);
+  run.refine_extremities = args.refine_extremities;
+  for (HandFitMode mode : modes) {
+    run.mode = mode;
+    run.smpl_out = mode == HandFitMode::kTwoStage ? args.out : std::string();
+    run.progress = std::string("bench total ") + HandFitModeName(mode);
+    results.emplace_back(mode, RunTotalCapture(model, run));
   }
+  return results;
+}
+
+/// The MPJPE table, one row per mode, and the last run's skeleton errors and counts.
+void PrintTotalResults(const BenchTotalArgs& args, const std::vector<std::pair<HandFitMode, TotalCaptureErrors>>& results,
+                       std::ostream& out) {
   out << fmt::format("MPJPE (mm)  {:<11} {:>7} {:>7} {:>9} {:>10} {:>7} | {:>9} {:>9} {:>9}\n", "hands", "body",
                      "head", "left hand", "right hand", "face", "stage1 ms", "stage2 ms", "total ms");
   for (const auto& [mode, e] : results) {
@@ -217,6 +261,32 @@ int RunBenchTotal(const BenchTotalArgs& args, std::ostream& out, std::ostream& e
                      args.refine_extremities ? "yes" : "no", last.person_frames, last.missed_person_frames, last.hand_observations,
                      last.face_observations, last.association_ms_median, last.total_ms_mean);
   out << "timings: median ms per person per frame, one thread; the paper: 150 + 350 ms per frame for 2 people\n";
+}
+
+}  // namespace
+
+int RunBenchTotal(const BenchTotalArgs& args, std::ostream& out, std::ostream& err) {
+  const std::vector<HandFitMode> modes = ParseModes(args.mode);
+  if (modes.empty()) {
+    err << "tcap bench total: unknown --mode '" << args.mode << "' (all, two-stage, regression, keypoints)\n";
+    return 2;
+  }
+  std::unique_ptr<BodyModel> loaded;
+  try {
+    if (!args.smplx_model.empty()) loaded = std::make_unique<BodyModel>(LoadSmplxBodyModel(args.smplx_model));
+  } catch (const std::exception& e) {
+    err << "tcap bench total: " << e.what() << "\n";
+    return 2;
+  }
+  const BodyModel& model = loaded ? *loaded : BuiltinBodyModel();
+  std::vector<std::pair<HandFitMode, TotalCaptureErrors>> results;
+  try {
+    results = RunModes(model, args, modes, out);
+  } catch (const std::exception& e) {
+    err << "tcap bench total: " << e.what() << "\n";
+    return 2;
+  }
+  PrintTotalResults(args, results, out);
   return 0;
 }
 

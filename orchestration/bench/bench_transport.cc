@@ -235,6 +235,128 @@ void RunDdsperf(const BenchTransportArgs& args, int domain, std::ostream& out) {
   out << "  (one-way latency is about half a round trip)\n";
 }
 
+// ---- the bench ---------------------------------------------------------------------------
+
+/// Whether the arguments describe a run (frame_count: the frames of one run).
+bool TransportArgsValid(const BenchTransportArgs& args, int frame_count) {
+  return args.fps > 0 && args.seconds > 0 && frame_count >= 1 && args.repeats >= 1 && args.domain >= -1 &&
+         args.domain <= 231 && !(args.ddsperf_seconds < 0) && !(args.start_delay_s < 0);
+}
+
+/// The synthetic rig and people of the bench, or nullopt (reported to `err`) for invalid options.
+std::optional<SyntheticWorld> MakeTransportWorld(const BenchTransportArgs& args, int frame_count, std::ostream& err) {
+  std::optional<SyntheticWorld> world;
+  try {
+    SyntheticWorldOptions options;
+    options.camera_count = args.cameras;
+    options.person_count = args.people;
+    options.fps = args.fps;
+    options.frame_count = frame_count;
+    world.emplace(options);
+  } catch (const std::invalid_argument& e) {
+    err << "tcap bench transport: " << e.what() << "\n";
+  }
+  return world;
+}
+
+/// Every camera's detections over the frames: what its edge publishes.
+std::vector<std::vector<ViewDetections>> ViewsByCamera(const std::vector<SyntheticFrame>& frames, int cameras) {
+  std::vector<std::vector<ViewDetections>> views(cameras);
+  for (const SyntheticFrame& frame : frames)
+    for (int c = 0; c < cameras; ++c) views[c].push_back(frame.detections[c]);
+  return views;
+}
+
+/// Every repeat: the DDS run, then the in-process baseline; false (reported to `err`) when one fails.
+bool RunRepeats(const SyntheticWorld& world, const std::vector<SyntheticFrame>& frames,
+                const std::vector<std::vector<ViewDetections>>& views, const BenchTransportArgs& args, int domain,
+                std::vector<Repeat>* repeats, std::ostream& err) {
+  for (int r = 0; r < args.repeats; ++r) {
+    try {
+      Repeat repeat = RunOverDds(world, views, args, domain);
+      // The baseline runs alone on the machine, after the DDS run, on the same frames.
+      repeat.in_process = RunInProcess(world, frames, args.fps);
+      repeat.added_p50_ms = repeat.fusion.end_to_end_p50_ms - repeat.in_process.p50;
+      repeat.added_p99_ms = repeat.fusion.end_to_end_p99_ms - repeat.in_process.p99;
+      repeats->push_back(std::move(repeat));
+    } catch (const std::exception& e) {
+      err << "tcap bench transport: repeat " << r + 1 << ": " << e.what() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+using Figure = std::function<double(const Repeat&)>;
+
+/// The result table: a row per figure, with a column per repeat and their median.
+struct RepeatTable {
+  const std::vector<Repeat>& repeats;
+  std::ostream& out;
+
+  /// The column titles.
+  void Header() const {
+    std::string header = fmt::format("{:<36}", "");
+    for (size_t r = 1; r <= repeats.size(); ++r) header += fmt::format("{:>10}", fmt::format("repeat {}", r));
+    out << header << fmt::format("{:>10}\n", "median");
+  }
+
+  /// One figure's row; `median` replaces the median of the repeats when given.
+  void Row(const std::string& label, const Figure& figure, int decimals, std::optional<double> median = {}) const {
+    std::string line = fmt::format("{:<36}", label);
+    for (const Repeat& r : repeats) line += fmt::format("{:>10.{}f}", figure(r), decimals);
+    out << line << fmt::format("{:>10.{}f}\n", median ? *median : Median(repeats, figure), decimals);
+  }
+};
+
+/// The latency rows (ms); returns the added latency's p50 and p99 over the repeats.
+std::pair<double, double> PrintLatencyRows(const RepeatTable& table) {
+  const Figure e2e_p50 = [](const Repeat& r) { return r.fusion.end_to_end_p50_ms; };
+  const Figure e2e_p99 = [](const Repeat& r) { return r.fusion.end_to_end_p99_ms; };
+  const Figure local_p50 = [](const Repeat& r) { return r.in_process.p50; };
+  const Figure local_p99 = [](const Repeat& r) { return r.in_process.p99; };
+  table.Row("DDS capture->published p50 (ms)", e2e_p50, 3);
+  table.Row("DDS capture->published p90 (ms)", [](const Repeat& r) { return r.fusion.end_to_end_p90_ms; }, 3);
+  table.Row("DDS capture->published p99 (ms)", e2e_p99, 3);
+  table.Row("DDS capture->published max (ms)", [](const Repeat& r) { return r.fusion.end_to_end_max_ms; }, 3);
+  table.Row("in-process processing p50 (ms)", local_p50, 3);
+  table.Row("in-process processing p99 (ms)", local_p99, 3);
+  // A difference can be negative, which LatencyWindow would drop: the median column of
+  // the added latency is the difference of the medians instead.
+  const double added_p50 = Median(table.repeats, e2e_p50) - Median(table.repeats, local_p50);
+  const double added_p99 = Median(table.repeats, e2e_p99) - Median(table.repeats, local_p99);
+  table.Row("added latency p50 (ms)", [](const Repeat& r) { return r.added_p50_ms; }, 3, added_p50);
+  table.Row("added latency p99 (ms)", [](const Repeat& r) { return r.added_p99_ms; }, 3, added_p99);
+  table.Row("edge publish p50, slowest (ms)", [](const Repeat& r) { return r.edge_publish_p50_ms; }, 3);
+  table.Row("edge publish max (ms)", [](const Repeat& r) { return r.edge_publish_max_ms; }, 3);
+  table.Row("fusion processing p50 (ms)", [](const Repeat& r) { return r.fusion.processing_p50_ms; }, 3);
+  table.Row("fusion processing p99 (ms)", [](const Repeat& r) { return r.fusion.processing_p99_ms; }, 3);
+  table.Row("fusion processing max (ms)", [](const Repeat& r) { return r.fusion.processing_max_ms; }, 3);
+  return {added_p50, added_p99};
+}
+
+/// The rows that count frames and samples.
+void PrintCountRows(const RepeatTable& table, int frame_count) {
+  table.Row(fmt::format("frames produced (of {})", frame_count), [](const Repeat& r) { return double(r.fusion.frames); }, 0);
+  table.Row("incomplete frames",
+            [](const Repeat& r) { return double(r.fusion.frames - r.fusion.complete_frames); }, 0);
+  table.Row("max pending frames in fusion", [](const Repeat& r) { return double(r.fusion.max_pending_frames); }, 0);
+  table.Row("edge samples dropped", [](const Repeat& r) { return double(r.edge_dropped); }, 0);
+}
+
+/// Whether the added latency and fusion's backlog met the targets.
+void PrintTargets(const std::vector<Repeat>& repeats, int frame_count, double added_p50, double added_p99,
+                  std::ostream& out) {
+  const bool keeping_up = std::all_of(repeats.begin(), repeats.end(), [&](const Repeat& r) {
+    return r.fusion.frames == frame_count && r.fusion.max_pending_frames <= kKeepingUpPending;
+  });
+  out << fmt::format("target: added p50 < {:g} ms {} ({:.3f}), added p99 < {:g} ms {} ({:.3f}), fusion keeping up "
+                     "(every frame, <= {} pending) {}\n",
+                     kTargetP50Ms, added_p50 < kTargetP50Ms ? "met" : "MISSED", added_p50, kTargetP99Ms,
+                     added_p99 < kTargetP99Ms ? "met" : "MISSED", added_p99, kKeepingUpPending,
+                     keeping_up ? "yes" : "NO");
+}
+
 }  // namespace
 
 std::optional<DdsperfLatency> ParseDdsperfPing(std::string_view output) {
@@ -274,94 +396,29 @@ std::optional<DdsperfLatency> ParseDdsperfPing(std::string_view output) {
 
 int RunBenchTransport(const BenchTransportArgs& args, std::ostream& out, std::ostream& err) {
   const int frame_count = static_cast<int>(std::lround(args.fps * args.seconds));
-  if (!(args.fps > 0) || !(args.seconds > 0) || frame_count < 1 || args.repeats < 1 || args.domain < -1 ||
-      args.domain > 231 || args.ddsperf_seconds < 0 || args.start_delay_s < 0) {
+  if (!TransportArgsValid(args, frame_count)) {
     err << "tcap bench transport: need --fps > 0, --seconds > 0 (at least one frame), --repeats >= 1, "
            "--domain -1 or 0..231, --ddsperf-seconds >= 0\n";
     return 2;
   }
   const int domain = args.domain >= 0 ? args.domain : 100 + static_cast<int>(getpid() % 100);
-  std::optional<SyntheticWorld> world;
-  try {
-    SyntheticWorldOptions options;
-    options.camera_count = args.cameras;
-    options.person_count = args.people;
-    options.fps = args.fps;
-    options.frame_count = frame_count;
-    world.emplace(options);
-  } catch (const std::invalid_argument& e) {
-    err << "tcap bench transport: " << e.what() << "\n";
-    return 2;
-  }
+  const std::optional<SyntheticWorld> world = MakeTransportWorld(args, frame_count, err);
+  if (!world) return 2;
   // Frames are generated up front: the edges only publish, as a camera's detector would.
   const std::vector<SyntheticFrame> frames = world->Generate();
-  std::vector<std::vector<ViewDetections>> views(args.cameras);
-  for (const SyntheticFrame& frame : frames)
-    for (int c = 0; c < args.cameras; ++c) views[c].push_back(frame.detections[c]);
-
   std::vector<Repeat> repeats;
-  for (int r = 0; r < args.repeats; ++r) {
-    try {
-      Repeat repeat = RunOverDds(*world, views, args, domain);
-      // The baseline runs alone on the machine, after the DDS run, on the same frames.
-      repeat.in_process = RunInProcess(*world, frames, args.fps);
-      repeat.added_p50_ms = repeat.fusion.end_to_end_p50_ms - repeat.in_process.p50;
-      repeat.added_p99_ms = repeat.fusion.end_to_end_p99_ms - repeat.in_process.p99;
-      repeats.push_back(std::move(repeat));
-    } catch (const std::exception& e) {
-      err << "tcap bench transport: repeat " << r + 1 << ": " << e.what() << "\n";
-      return 1;
-    }
-  }
+  if (!RunRepeats(*world, frames, ViewsByCamera(frames, args.cameras), args, domain, &repeats, err)) return 1;
 
   out << fmt::format("bench transport: {} cameras x {:g} fps, {} people, {} frames ({:g} s) per run, {} repeats, "
                      "DDS domain {}\n",
                      args.cameras, args.fps, args.people, frame_count, args.seconds, args.repeats, domain);
   out << "DDS path: fusion + one edge per camera, threads of this process, loopback config (Cyclone delivers "
          "between them inside the process); in-process: FourDAssociator alone\n";
-  std::string header = fmt::format("{:<36}", "");
-  for (int r = 1; r <= args.repeats; ++r) header += fmt::format("{:>10}", fmt::format("repeat {}", r));
-  out << header << fmt::format("{:>10}\n", "median");
-  using Figure = std::function<double(const Repeat&)>;
-  auto row = [&](const std::string& label, const Figure& figure, int decimals, std::optional<double> median = {}) {
-    std::string line = fmt::format("{:<36}", label);
-    for (const Repeat& r : repeats) line += fmt::format("{:>10.{}f}", figure(r), decimals);
-    out << line << fmt::format("{:>10.{}f}\n", median ? *median : Median(repeats, figure), decimals);
-  };
-  const Figure e2e_p50 = [](const Repeat& r) { return r.fusion.end_to_end_p50_ms; };
-  const Figure e2e_p99 = [](const Repeat& r) { return r.fusion.end_to_end_p99_ms; };
-  const Figure local_p50 = [](const Repeat& r) { return r.in_process.p50; };
-  const Figure local_p99 = [](const Repeat& r) { return r.in_process.p99; };
-  row("DDS capture->published p50 (ms)", e2e_p50, 3);
-  row("DDS capture->published p90 (ms)", [](const Repeat& r) { return r.fusion.end_to_end_p90_ms; }, 3);
-  row("DDS capture->published p99 (ms)", e2e_p99, 3);
-  row("DDS capture->published max (ms)", [](const Repeat& r) { return r.fusion.end_to_end_max_ms; }, 3);
-  row("in-process processing p50 (ms)", local_p50, 3);
-  row("in-process processing p99 (ms)", local_p99, 3);
-  // A difference can be negative, which LatencyWindow would drop: the median column of
-  // the added latency is the difference of the medians instead.
-  const double added_p50 = Median(repeats, e2e_p50) - Median(repeats, local_p50);
-  const double added_p99 = Median(repeats, e2e_p99) - Median(repeats, local_p99);
-  row("added latency p50 (ms)", [](const Repeat& r) { return r.added_p50_ms; }, 3, added_p50);
-  row("added latency p99 (ms)", [](const Repeat& r) { return r.added_p99_ms; }, 3, added_p99);
-  row("edge publish p50, slowest (ms)", [](const Repeat& r) { return r.edge_publish_p50_ms; }, 3);
-  row("edge publish max (ms)", [](const Repeat& r) { return r.edge_publish_max_ms; }, 3);
-  row("fusion processing p50 (ms)", [](const Repeat& r) { return r.fusion.processing_p50_ms; }, 3);
-  row("fusion processing p99 (ms)", [](const Repeat& r) { return r.fusion.processing_p99_ms; }, 3);
-  row("fusion processing max (ms)", [](const Repeat& r) { return r.fusion.processing_max_ms; }, 3);
-  row(fmt::format("frames produced (of {})", frame_count), [](const Repeat& r) { return double(r.fusion.frames); }, 0);
-  row("incomplete frames",
-      [](const Repeat& r) { return double(r.fusion.frames - r.fusion.complete_frames); }, 0);
-  row("max pending frames in fusion", [](const Repeat& r) { return double(r.fusion.max_pending_frames); }, 0);
-  row("edge samples dropped", [](const Repeat& r) { return double(r.edge_dropped); }, 0);
-  const bool keeping_up = std::all_of(repeats.begin(), repeats.end(), [&](const Repeat& r) {
-    return r.fusion.frames == frame_count && r.fusion.max_pending_frames <= kKeepingUpPending;
-  });
-  out << fmt::format("target: added p50 < {:g} ms {} ({:.3f}), added p99 < {:g} ms {} ({:.3f}), fusion keeping up "
-                     "(every frame, <= {} pending) {}\n",
-                     kTargetP50Ms, added_p50 < kTargetP50Ms ? "met" : "MISSED", added_p50, kTargetP99Ms,
-                     added_p99 < kTargetP99Ms ? "met" : "MISSED", added_p99, kKeepingUpPending,
-                     keeping_up ? "yes" : "NO");
+  const RepeatTable table{repeats, out};
+  table.Header();
+  const auto [added_p50, added_p99] = PrintLatencyRows(table);
+  PrintCountRows(table, frame_count);
+  PrintTargets(repeats, frame_count, added_p50, added_p99, out);
   RunDdsperf(args, domain, out);
   return 0;
 }

@@ -103,9 +103,79 @@ std::string HealthTable::Render(Clock::time_point now) const {
 
 namespace {
 
+using Clock = HealthTable::Clock;
 
 /// One report period of the nodes (they publish health once a second).
 constexpr std::chrono::seconds kReportPeriod{1};
+
+/// A reader of the nodes' health reports on the domain the DDS flags name.
+class HealthListener {
+ public:
+  explicit HealthListener(const DdsArgs& dds)
+      : participant_(ParticipantFrom(dds)), topic_(participant_), reader_(participant_, topic_), data_(reader_),
+        waitset_(participant_) {
+    waitset_.Attach(data_, 1);
+  }
+
+  /// Waits for data until `until` (at most 100 ms, so a stop request is seen promptly), then
+  /// takes every report into `table`.
+  void WaitAndTake(Clock::time_point until, HealthTable* table) {
+    waitset_.Wait(std::clamp<Clock::duration>(until - Clock::now(), Clock::duration::zero(),
+                                              std::chrono::milliseconds(100)));
+    reader_.Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
+      table->Update(dds::FromWire(sample), Clock::now());
+    });
+  }
+
+ private:
+  dds::Participant participant_;
+  dds::Topic<tcap_NodeHealth> topic_;
+  dds::Reader<tcap_NodeHealth> reader_;
+  dds::ReadCondition data_;
+  dds::WaitSet waitset_;
+};
+
+/// --once: collects reports for up to args.wait_s and prints the table once (1: no node reported).
+int PrintOnce(const MonitorArgs& args, HealthListener* listener, const std::atomic<bool>& stop, std::ostream& out,
+              std::ostream& err) {
+  HealthTable table;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(args.wait_s));
+  // Nodes report once a period and are discovered one by one: after the first report,
+  // a period and a margin more lets every live node's next report arrive.
+  std::optional<Clock::time_point> settled;
+  while (!stop && Clock::now() < std::min(deadline, settled.value_or(deadline))) {
+    listener->WaitAndTake(std::min(deadline, settled.value_or(deadline)), &table);
+    if (!table.empty() && !settled) settled = Clock::now() + kReportPeriod + std::chrono::milliseconds(500);
+  }
+  if (table.empty()) {
+    err << fmt::format("tcap monitor: no node reported on domain {} within {} s\n", args.dds.domain, args.wait_s);
+    return 1;
+  }
+  out << table.Render(Clock::now()) << std::flush;
+  return 0;
+}
+
+/// Live: redraws the table once a report period until `stop`.
+int DrawLive(const MonitorArgs& args, HealthListener* listener, const std::atomic<bool>& stop, std::ostream& out) {
+  HealthTable table;
+  // Clearing the screen only makes sense on a terminal; piped, each table is appended.
+  const bool tty = &out == &std::cout && isatty(STDOUT_FILENO) == 1;
+  auto next_draw = Clock::now();
+  while (!stop) {
+    listener->WaitAndTake(next_draw, &table);
+    const auto now = Clock::now();
+    if (now < next_draw) continue;
+    if (tty) out << "\x1b[H\x1b[2J";
+    out << fmt::format("tcap monitor: domain {}, {} nodes, {} stale\n", args.dds.domain, table.size(),
+                       table.StaleCount(now));
+    out << (table.empty() ? std::string("(waiting for health reports)\n") : table.Render(now));
+    if (!tty) out << "\n";
+    out << std::flush;
+    next_draw = now + kReportPeriod;  // after a stall, no burst of catch-up redraws
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -114,65 +184,13 @@ int RunMonitor(const MonitorArgs& args, std::ostream& out, std::ostream& err) {
 }
 
 int RunMonitor(const MonitorArgs& args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop) {
-  using Clock = HealthTable::Clock;
   if (!(args.wait_s >= 0) || args.wait_s > 3600) {
     err << "tcap monitor: --wait must be between 0 and 3600 s\n";
     return 2;
   }
   try {
-    dds::Participant participant(ParticipantFrom(args.dds));
-    dds::Topic<tcap_NodeHealth> topic(participant);
-    dds::Reader<tcap_NodeHealth> reader(participant, topic);
-    dds::ReadCondition data(reader);
-    dds::WaitSet waitset(participant);
-    waitset.Attach(data, 1);
-    HealthTable table;
-    auto take = [&] {
-      reader.Take([&](const tcap_NodeHealth& sample, const dds_sample_info_t&) {
-        table.Update(dds::FromWire(sample), Clock::now());
-      });
-    };
-    // Waits for data until `until` (at most 100 ms, so `stop` is seen promptly), then takes it.
-    auto wait_and_take = [&](Clock::time_point until) {
-      waitset.Wait(std::clamp<Clock::duration>(until - Clock::now(), Clock::duration::zero(),
-                                               std::chrono::milliseconds(100)));
-      take();
-    };
-
-    if (args.once) {
-      const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                               std::chrono::duration<double>(args.wait_s));
-      // Nodes report once a period and are discovered one by one: after the first report,
-      // a period and a margin more lets every live node's next report arrive.
-      std::optional<Clock::time_point> settled;
-      while (!stop && Clock::now() < std::min(deadline, settled.value_or(deadline))) {
-        wait_and_take(std::min(deadline, settled.value_or(deadline)));
-        if (!table.empty() && !settled) settled = Clock::now() + kReportPeriod + std::chrono::milliseconds(500);
-      }
-      if (table.empty()) {
-        err << fmt::format("tcap monitor: no node reported on domain {} within {} s\n", args.dds.domain, args.wait_s);
-        return 1;
-      }
-      out << table.Render(Clock::now()) << std::flush;
-      return 0;
-    }
-
-    // Clearing the screen only makes sense on a terminal; piped, each table is appended.
-    const bool tty = &out == &std::cout && isatty(STDOUT_FILENO) == 1;
-    auto next_draw = Clock::now();
-    while (!stop) {
-      wait_and_take(next_draw);
-      const auto now = Clock::now();
-      if (now < next_draw) continue;
-      if (tty) out << "\x1b[H\x1b[2J";
-      out << fmt::format("tcap monitor: domain {}, {} nodes, {} stale\n", args.dds.domain, table.size(),
-                         table.StaleCount(now));
-      out << (table.empty() ? std::string("(waiting for health reports)\n") : table.Render(now));
-      if (!tty) out << "\n";
-      out << std::flush;
-      next_draw = now + kReportPeriod;  // after a stall, no burst of catch-up redraws
-    }
-    return 0;
+    HealthListener listener(args.dds);
+    return args.once ? PrintOnce(args, &listener, stop, out, err) : DrawLive(args, &listener, stop, out);
   } catch (const std::exception& e) {
     err << "tcap monitor: " << e.what() << "\n";
     return 2;
