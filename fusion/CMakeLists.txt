@@ -7,6 +7,7 @@ add_library(tcap_fusion
   association/bone_check.cc
   association/candidate_graph.cc
   association/four_d_associator.cc
+  association/motion_check.cc
   association/person_proposals.cc
   association/skeleton_triangulation.cc
   association/track_assignment.cc

@@ -77,6 +77,11 @@ struct AssociationOptions {
   /// A tracked joint seen in only one view is placed on that view's ray at the point
   /// nearest its prediction (keeps wrists and elbows through occlusion by another person).
   bool single_view_update = true;
+  /// A tracked joint that jumps farther than track_distance from its prediction on the word
+  /// of some views is re-solved from the views that agree with the prediction when those
+  /// carry more detector evidence (PreferTrackConsistentViews): weak candidates of two
+  /// views must not carry a wrist onto the person next to it.
+  bool prefer_track_views = true;
 
   // --- Bone-length consistency of tracked people.
   /// Check each triangulated joint against the person's learnt bone length (joint to

@@ -1,6 +1,7 @@
 #include "fusion/association/four_d_associator.h"
 
 #include "fusion/association/bone_check.h"
+#include "fusion/association/motion_check.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,9 +14,6 @@ namespace {
 double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
-
-/// Confidence scale of a joint placed from one view and the track's prediction.
-constexpr double kSingleViewQuality = 0.3;
 
 }  // namespace
 
@@ -105,6 +103,9 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
     observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
     PersonTrack& track = tracks_[a];
     if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], track, &observed);
+    if (options_.prefer_track_views)
+      PreferTrackConsistentViews(cameras_, graph, choice, kinematic_order_, layout_.parents, predictions[a], track,
+                                 options_, &observed);
     if (options_.enforce_bone_lengths)
       EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);
     if (observed.valid_count < options_.min_tracked_joints) {
@@ -185,14 +186,8 @@ void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std
     // One ray and a prediction: the joint is where the ray passes closest to the prediction
     // (depth from the track, direction from the detection).
     const CandidateNode& node = graph.Candidates(view, j)[choice[view][j]];
-    const Eigen::Vector3d& x = prediction.joints.col(j);
-    const Eigen::Vector3d on_ray = node.ray.origin + (x - node.ray.origin).dot(node.ray.direction) * node.ray.direction;
-    if ((on_ray - x).norm() > options_.track_distance) continue;
-    observed->position.col(j) = on_ray;
-    observed->quality[j] = kSingleViewQuality * node.score;
-    observed->valid[j] = true;
-    observed->inlier[view][j] = true;
-    ++observed->valid_count;
+    if (PointRayDistance(prediction.joints.col(j), node.ray) > options_.track_distance) continue;
+    PlaceOnRay(node, view, j, prediction.joints.col(j), observed);
   }
 }
 

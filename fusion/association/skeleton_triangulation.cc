@@ -38,6 +38,15 @@ void TriangulateJoint(const std::vector<Camera>& cameras, const CandidateGraph& 
     if (point.inlier[i]) s->inlier[observation_view[i]][joint] = true;
 }
 
+void PlaceOnRay(const CandidateNode& node, int view, int joint, const Eigen::Vector3d& near, TriangulatedSkeleton* s) {
+  if (!s->valid[joint]) ++s->valid_count;
+  s->position.col(joint) = node.ray.origin + (near - node.ray.origin).dot(node.ray.direction) * node.ray.direction;
+  s->quality[joint] = kSingleViewQuality * node.score;
+  s->valid[joint] = true;
+  for (auto& row : s->inlier) row[joint] = false;
+  s->inlier[view][joint] = true;
+}
+
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                                          const std::vector<std::vector<int>>& choice,
                                          const TriangulationOptions& options) {

@@ -18,6 +18,10 @@ struct TriangulatedSkeleton {
   std::vector<std::vector<bool>> inlier;  ///< [view][joint]: the view's candidate was used
 };
 
+/// Quality of a joint placed on a single view's ray: it counts as seen, with less weight
+/// than a triangulation.
+inline constexpr double kSingleViewQuality = 0.3;
+
 /// A skeleton with no valid joint, shaped for `view_count` views and `joint_count` joints.
 TriangulatedSkeleton EmptyTriangulatedSkeleton(int view_count, int joint_count);
 
@@ -26,6 +30,11 @@ TriangulatedSkeleton EmptyTriangulatedSkeleton(int view_count, int joint_count);
 void TriangulateJoint(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                       const std::vector<std::vector<int>>& choice, int joint, const std::vector<bool>& use_view,
                       const TriangulationOptions& options, TriangulatedSkeleton* s);
+
+/// Places `joint` of `s` on the ray of `node` (view `view`'s candidate) where the ray passes
+/// closest to `near`: depth from `near`, direction from the detection. That view becomes the
+/// joint's only inlier; quality kSingleViewQuality x the detector score.
+void PlaceOnRay(const CandidateNode& node, int view, int joint, const Eigen::Vector3d& near, TriangulatedSkeleton* s);
 
 /// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
 /// -1) with the robust multi-view triangulation; the detector scores weight the views.
