@@ -122,4 +122,22 @@ std::string InvalidArgumentMessage(F&& f) {
   return "";
 }
 
+/// One person seen by a four-camera rig: the truth, the layout's kinematic order, and a
+/// candidate choice of candidate 0 for every joint in every view (the fixture of the
+/// per-person checks of tracked joints).
+struct OnePersonScene {
+  static constexpr int kViews = 4;
+  std::vector<Camera> cameras = Rig(kViews);
+  const SkeletonLayout& layout = Body25Layout();
+  Eigen::Matrix3Xd X = Person(0.2, 0.1, 0.4);  ///< the truth
+  std::vector<int> order = KinematicOrder(layout);
+  std::vector<std::vector<int>> choice =
+      std::vector<std::vector<int>>(kViews, std::vector<int>(layout.joint_count(), 0));
+
+  /// Detections at the exact projections of `detected` (one candidate per joint and view).
+  FrameDetections Project(const Eigen::Matrix3Xd& detected) const {
+    return ProjectPeople(cameras, layout, {detected}, OwnerPaf(1.0, 0.0)).frame;
+  }
+};
+
 }  // namespace tcap::unit

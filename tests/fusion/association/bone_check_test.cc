@@ -12,21 +12,10 @@ namespace {
 using unit::kRElbow;
 using unit::kRShoulder;
 using unit::kRWrist;
-constexpr int kViews = 4;
+constexpr int kViews = unit::OnePersonScene::kViews;
 constexpr int kJoints = 25;
 
-struct Scene {
-  std::vector<Camera> cameras = unit::Rig(kViews);
-  const SkeletonLayout& layout = Body25Layout();
-  Eigen::Matrix3Xd X = unit::Person(0.2, 0.1, 0.4);  // the truth
-  std::vector<int> order = KinematicOrder(layout);
-  std::vector<std::vector<int>> choice = std::vector<std::vector<int>>(kViews, std::vector<int>(kJoints, 0));
-
-  /// Detections at the exact projections of `detected` (one candidate per joint and view).
-  FrameDetections Project(const Eigen::Matrix3Xd& detected) const {
-    return unit::ProjectPeople(cameras, layout, {detected}, unit::OwnerPaf(1.0, 0.0)).frame;
-  }
-
+struct Scene : unit::OnePersonScene {
   /// A track that saw the truth once in all views and learnt every bone from it.
   PersonTrack LearntTrack(const AssociationOptions& o) const {
     PersonTrack track(0, layout, o);

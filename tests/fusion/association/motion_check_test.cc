@@ -10,16 +10,10 @@ namespace tcap {
 namespace {
 
 using unit::kRWrist;
-constexpr int kViews = 4;
-constexpr int kJoints = 25;
+constexpr int kViews = unit::OnePersonScene::kViews;
 
 /// A person tracked at the truth, and this frame's right-wrist candidates per view.
-struct Scene {
-  std::vector<Camera> cameras = unit::Rig(kViews);
-  const SkeletonLayout& layout = Body25Layout();
-  Eigen::Matrix3Xd X = unit::Person(0.2, 0.1, 0.4);  // the truth
-  std::vector<int> order = KinematicOrder(layout);
-  std::vector<std::vector<int>> choice = std::vector<std::vector<int>>(kViews, std::vector<int>(kJoints, 0));
+struct Scene : unit::OnePersonScene {
   AssociationOptions options = Options();
 
   static AssociationOptions Options() {
@@ -30,7 +24,7 @@ struct Scene {
 
   /// Detections at the exact projections of `detected`, every candidate with score 0.9.
   FrameDetections Project(const Eigen::Matrix3Xd& detected) const {
-    FrameDetections frame = unit::ProjectPeople(cameras, layout, {detected}, unit::OwnerPaf(1.0, 0.0)).frame;
+    FrameDetections frame = OnePersonScene::Project(detected);
     for (ViewDetections& view : frame)
       for (auto& joint : view.candidates)
         for (JointCandidate& c : joint) c.score = 0.9;
