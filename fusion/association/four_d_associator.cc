@@ -15,6 +15,30 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// A person a newborn may be: its index and margin (reach minus distance, > 0 to count).
+struct Candidate {
+  int index = -1;
+  double margin = 0;
+};
+
+/// The unseen person nearest `born` within reach: reid_distance plus reid_speed times the
+/// time unseen (frames lost plus frames missed), capped at reid_max_distance.
+/// `track_of(person)` is the person's track (nullptr: not a candidate).
+template <typename Person, typename TrackOf, typename FramesLostOf>
+Candidate NearestUnseen(const std::vector<Person>& people, const PersonTrack& born, TrackOf track_of,
+                        FramesLostOf frames_lost_of, const AssociationOptions& options) {
+  Candidate best;
+  for (size_t i = 0; i < people.size(); ++i) {
+    const PersonTrack* track = track_of(people[i]);
+    if (!track) continue;
+    const double unseen_s = (frames_lost_of(people[i]) + track->missed_frames()) / options.frame_rate_hz;
+    const double reach = std::min(options.reid_max_distance, options.reid_distance + options.reid_speed * unseen_s);
+    const double margin = reach - (track->Centroid() - born.Centroid()).norm();
+    if (margin > best.margin) best = {static_cast<int>(i), margin};
+  }
+  return best;
+}
+
 }  // namespace
 
 FourDAssociator::FourDAssociator(std::vector<Camera> cameras, const SkeletonLayout& layout,
@@ -225,19 +249,22 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
-    // Re-identification: the nearest person lost recently enough, close to where they left.
-    int best = -1;
-    double best_margin = 0;
-    for (size_t i = 0; i < lost_.size(); ++i) {
-      const double unseen_s = (lost_[i].frames_lost + lost_[i].track.missed_frames()) / options_.frame_rate_hz;
-      const double reach =
-          std::min(options_.reid_max_distance, options_.reid_distance + options_.reid_speed * unseen_s);
-      const double margin = reach - (lost_[i].track.Centroid() - born.Centroid()).norm();
-      if (margin > best_margin) best = static_cast<int>(i), best_margin = margin;
-    }
-    if (best >= 0) {
-      born.TakeIdentity(lost_[best].track);
-      lost_.erase(lost_.begin() + best);
+    // Re-identification: the nearest person missed or lost recently enough, close to where
+    // they were last seen. A track missed for a frame or two is still the person: a newborn
+    // next to it (it moved fast, or its views changed) continues it instead of a new id.
+    const Candidate lost = NearestUnseen(
+        lost_, born, [](const LostPerson& l) { return &l.track; }, [](const LostPerson& l) { return l.frames_lost; },
+        options_);
+    const Candidate missed = NearestUnseen(
+        tracks_, born, [](const PersonTrack& t) { return t.missed_frames() > 0 ? &t : nullptr; },
+        [](const PersonTrack&) { return 0; }, options_);
+    if (missed.index >= 0 && missed.margin >= lost.margin) {
+      born.TakeIdentity(tracks_[missed.index]);
+      tracks_.erase(tracks_.begin() + missed.index);
+      ++stats->reidentified;
+    } else if (lost.index >= 0) {
+      born.TakeIdentity(lost_[lost.index].track);
+      lost_.erase(lost_.begin() + lost.index);
       ++stats->reidentified;
     } else {
       ++next_id_;
