@@ -15,28 +15,14 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// A person a newborn may be: its index and margin (reach minus distance, > 0 to count).
-struct Candidate {
-  int index = -1;
-  double margin = 0;
-};
-
-/// The unseen person nearest `born` within reach: reid_distance plus reid_speed times the
-/// time unseen (frames lost plus frames missed), capped at reid_max_distance.
-/// `track_of(person)` is the person's track (nullptr: not a candidate).
-template <typename Person, typename TrackOf, typename FramesLostOf>
-Candidate NearestUnseen(const std::vector<Person>& people, const PersonTrack& born, TrackOf track_of,
-                        FramesLostOf frames_lost_of, const AssociationOptions& options) {
-  Candidate best;
-  for (size_t i = 0; i < people.size(); ++i) {
-    const PersonTrack* track = track_of(people[i]);
-    if (!track) continue;
-    const double unseen_s = (frames_lost_of(people[i]) + track->missed_frames()) / options.frame_rate_hz;
-    const double reach = std::min(options.reid_max_distance, options.reid_distance + options.reid_speed * unseen_s);
-    const double margin = reach - (track->Centroid() - born.Centroid()).norm();
-    if (margin > best.margin) best = {static_cast<int>(i), margin};
-  }
-  return best;
+/// How far inside re-identification reach `born` is of an unseen person's track (> 0: it
+/// may be them). The reach is reid_distance plus reid_speed times the time unseen (frames
+/// lost plus frames missed), capped at reid_max_distance.
+double ReidMargin(const PersonTrack& unseen, int frames_lost, const PersonTrack& born,
+                  const AssociationOptions& options) {
+  const double unseen_s = (frames_lost + unseen.missed_frames()) / options.frame_rate_hz;
+  const double reach = std::min(options.reid_max_distance, options.reid_distance + options.reid_speed * unseen_s);
+  return reach - (unseen.Centroid() - born.Centroid()).norm();
 }
 
 }  // namespace
@@ -215,6 +201,34 @@ void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std
   }
 }
 
+void FourDAssociator::AssignIdentity(PersonTrack* born, AssociationStats* stats) {
+  // Re-identification: the nearest person missed or lost recently enough, close to where
+  // they were last seen. A track missed for a frame or two is still the person: a newborn
+  // next to it (it moved fast, or its views changed) continues it instead of a new id.
+  int missed = -1, lost = -1;
+  double missed_margin = 0, lost_margin = 0;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    const double margin = tracks_[i].missed_frames() > 0 ? ReidMargin(tracks_[i], 0, *born, options_) : 0;
+    if (margin > missed_margin) missed = static_cast<int>(i), missed_margin = margin;
+  }
+  for (size_t i = 0; i < lost_.size(); ++i) {
+    const double margin = ReidMargin(lost_[i].track, lost_[i].frames_lost, *born, options_);
+    if (margin > lost_margin) lost = static_cast<int>(i), lost_margin = margin;
+  }
+  if (missed >= 0 && missed_margin >= lost_margin) {
+    born->TakeIdentity(tracks_[missed]);
+    tracks_.erase(tracks_.begin() + missed);
+    ++stats->reidentified;
+  } else if (lost >= 0) {
+    born->TakeIdentity(lost_[lost].track);
+    lost_.erase(lost_.begin() + lost);
+    ++stats->reidentified;
+  } else {
+    ++next_id_;
+    ++stats->born;
+  }
+}
+
 void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats) {
   auto start = std::chrono::steady_clock::now();
   std::vector<ParsedPerson> parsed;
@@ -249,27 +263,7 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
-    // Re-identification: the nearest person missed or lost recently enough, close to where
-    // they were last seen. A track missed for a frame or two is still the person: a newborn
-    // next to it (it moved fast, or its views changed) continues it instead of a new id.
-    const Candidate lost = NearestUnseen(
-        lost_, born, [](const LostPerson& l) { return &l.track; }, [](const LostPerson& l) { return l.frames_lost; },
-        options_);
-    const Candidate missed = NearestUnseen(
-        tracks_, born, [](const PersonTrack& t) { return t.missed_frames() > 0 ? &t : nullptr; },
-        [](const PersonTrack&) { return 0; }, options_);
-    if (missed.index >= 0 && missed.margin >= lost.margin) {
-      born.TakeIdentity(tracks_[missed.index]);
-      tracks_.erase(tracks_.begin() + missed.index);
-      ++stats->reidentified;
-    } else if (lost.index >= 0) {
-      born.TakeIdentity(lost_[lost.index].track);
-      lost_.erase(lost_.begin() + lost.index);
-      ++stats->reidentified;
-    } else {
-      ++next_id_;
-      ++stats->born;
-    }
+    AssignIdentity(&born, stats);
     RecordUsedCandidates(born.id(), proposal.candidate, skeleton);
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);

@@ -75,6 +75,9 @@ class FourDAssociator {
                            TriangulatedSkeleton* observed) const;
   /// Proposes, checks and births (or re-identifies) people from the free candidates.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
+  /// Gives a newborn the id of the unseen person it most likely is (a track missed for a
+  /// few frames, or a person lost recently, within re-identification reach), else a new id.
+  void AssignIdentity(PersonTrack* born, AssociationStats* stats);
   /// Retires people whose evidence ran out and forgets those lost too long ago.
   void RetireLostPeople(AssociationStats* stats);
 

@@ -21,16 +21,17 @@ std::string Printed(const SummaryFigure& figure) {
       figure.value);
 }
 
-nlohmann::json Json(const SummaryFigure& figure) {
-  return std::visit([](const auto& v) { return nlohmann::json(v); }, figure.value);
+/// Adds `figures` to the JSON object `json` (key -> value).
+void AddFigures(const std::vector<SummaryFigure>& figures, nlohmann::json* json) {
+  for (const SummaryFigure& figure : figures)
+    (*json)[figure.key] = std::visit([](const auto& v) { return nlohmann::json(v); }, figure.value);
 }
 
 }  // namespace
 
 nlohmann::json SummaryJson(const SummaryTable& table) {
   nlohmann::json json = nlohmann::json::object();
-  for (const SummaryLine& line : table)
-    for (const SummaryFigure& figure : line.figures) json[figure.key] = Json(figure);
+  for (const SummaryLine& line : table) AddFigures(line.figures, &json);
   return json;
 }
 
@@ -46,7 +47,11 @@ void PrintSummary(const SummaryTable& table, const std::string& prefix, std::ost
 
 nlohmann::json SummaryRowsJson(const SummaryRows& rows) {
   nlohmann::json json = nlohmann::json::array();
-  for (const auto& row : rows) json.push_back(SummaryJson({{"", true, row}}));
+  for (const auto& row : rows) {
+    nlohmann::json object = nlohmann::json::object();
+    AddFigures(row, &object);
+    json.push_back(std::move(object));
+  }
   return json;
 }
 
