@@ -8,6 +8,10 @@ int main(int argc, char** argv) {
   tcap::EdgeArgs args;
   CLI::App app{"tcap-edge: publishes one camera's body detections (and hand/face observations) over DDS"};
   tcap::AddEdgeFlags(app, &args);
+  if (tcap::AsksForSimulation(argc, argv)) {
+    std::cerr << "tcap-edge: synthetic worlds run on tcap-edge-sim, which takes these flags and the --synthetic-* ones\n";
+    return 2;
+  }
   CLI11_PARSE(app, argc, argv);
   const bool camera_input = !args.video.empty() || !args.images.empty() || args.device >= 0;
   if (args.calibration.empty() || (args.detections.empty() && !camera_input)) {

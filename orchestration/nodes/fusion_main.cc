@@ -8,6 +8,10 @@ int main(int argc, char** argv) {
   tcap::FusionArgs args;
   CLI::App app{"tcap-fusion: assembles frames from every camera over DDS and tracks people in 3D"};
   tcap::AddFusionFlags(app, &args);
+  if (tcap::AsksForSimulation(argc, argv)) {
+    std::cerr << "tcap-fusion: synthetic worlds run on tcap-fusion-sim, which takes these flags and the --synthetic-* ones\n";
+    return 2;
+  }
   CLI11_PARSE(app, argc, argv);
   if (args.calibration.empty()) {
     std::cerr << "tcap-fusion: give --calibration (synthetic rigs run on tcap-fusion-sim)\n";

@@ -101,6 +101,11 @@ struct SimulatedRig {
   std::function<SimulatedCamera(int index, bool parts)> open;
 };
 
+/// True when a command line asks a product node for a synthetic world (`--synthetic-*`),
+/// which only the simulation nodes have: the main then says where to go instead of
+/// CLI11's "arguments were not expected".
+bool AsksForSimulation(int argc, char** argv);
+
 /// Adds tcap-edge's flags (the camera, its input, parts, masks, pacing, DDS) to `app`.
 void AddEdgeFlags(CLI::App& app, EdgeArgs* args);
 /// Adds tcap-fusion's flags (calibration, output, assembly, fitting, feedback, DDS) to `app`.

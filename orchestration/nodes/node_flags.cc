@@ -1,6 +1,7 @@
 #include "orchestration/nodes/node_commands.h"
 
 #include <string>
+#include <string_view>
 
 #include "fusion/node/health_exporter.h"
 
@@ -127,6 +128,12 @@ void AddFusionFitFlags(CLI::App& app, FusionArgs* args) {
 }
 
 }  // namespace
+
+bool AsksForSimulation(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string_view(argv[i]).starts_with("--synthetic")) return true;
+  return false;
+}
 
 void AddEdgeFlags(CLI::App& app, EdgeArgs* args) {
   AddEdgeInputFlags(app, args);
