@@ -3,7 +3,6 @@
 #include <chrono>
 #include <exception>
 
-#include "common/metrics/latency.h"
 #include "fusion/output/smpl_writer.h"
 
 namespace tcap {
@@ -22,7 +21,6 @@ FitWorker::FitWorker(FusionPipeline& pipeline, std::string out_dir, FitListener 
 }
 
 void FitWorker::Work() {
-  LatencyWindow latency(100000);
   for (;;) {
     Job job;
     {
@@ -43,8 +41,8 @@ void FitWorker::Work() {
       delta.failures = 1;
       delta.last_error = e.what();
     }
-    latency.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    const LatencySummary s = latency.Summary();
+    // Only the worker touches the window; Finish() summarises it once the thread is joined.
+    latency_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     std::lock_guard lock(mutex_);
     stats_.frames += delta.frames;
     stats_.bodies += delta.bodies;
@@ -52,8 +50,6 @@ void FitWorker::Work() {
     stats_.face_views += delta.face_views;
     stats_.failures += delta.failures;
     if (delta.failures) stats_.last_error = delta.last_error;
-    stats_.fit_p50_ms = s.p50;
-    stats_.fit_max_ms = s.max;
   }
 }
 
@@ -79,7 +75,10 @@ FitStats FitWorker::Finish() {
   }
   wake_.notify_one();
   if (thread_.joinable()) thread_.join();
+  const LatencySummary s = latency_.Summary();
   std::lock_guard lock(mutex_);
+  stats_.fit_p50_ms = s.p50;
+  stats_.fit_max_ms = s.max;
   return stats_;
 }
 

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/metrics/latency.h"
 #include "common/parts/part_observation.h"
 #include "common/skeleton/detections.h"
 #include "fusion/pipeline/fusion_pipeline.h"
@@ -72,7 +73,8 @@ class FitWorker {
   std::condition_variable wake_;
   std::deque<Job> queue_;
   bool closing_ = false;
-  FitStats stats_;
+  FitStats stats_;  ///< counts; fit_p50_ms and fit_max_ms are filled in by Finish()
+  LatencyWindow latency_{100000};  ///< per frame, fit + write; the worker's own
   std::thread thread_;
 };
 
