@@ -17,16 +17,10 @@
 #include "synthetic/total_world.h"
 #include "common/dds/mask_message.h"
 #include "fusion/feedback/render_occupancy.h"
+#include "fusion/quality/sample_statistics.h"
 
 namespace tcap {
 namespace {
-
-/// The q-quantile (0..1) of `values` (nearest rank).
-double Quantile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  const size_t i = static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(i, values.size() - 1)];
-}
 
 /// The per-frame times of the feedback's steps (ms), and what the masks weigh on the wire.
 struct FeedbackTimes {
