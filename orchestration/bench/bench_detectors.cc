@@ -22,13 +22,6 @@ namespace fs = std::filesystem;
 // confident: all 4 hand RoIs run the palm detector and the hand network, 2 head RoIs dlib.
 const cv::Rect kTwoPeople(230, 420, 330, 738);
 
-/// The mean, 0 for a stage that never ran (the rows print 0, not nan).
-double MeanOrZero(const std::vector<double>& v) {
-  double sum = 0;
-  for (const double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
-}
-
 }  // namespace
 
 cv::Mat TwoPersonCrop(const std::string& assets) {
@@ -69,8 +62,8 @@ DetectorBenchRow BenchDetectorConfig(const cv::Mat& image, const ImageDetectorOp
   }
   cv::setNumThreads(previous_threads);
   row.median = {Median(body), Median(palm), Median(landmarks), Median(fit), Median(face), Median(total)};
-  row.mean = {MeanOrZero(body), MeanOrZero(palm), MeanOrZero(landmarks), MeanOrZero(fit), MeanOrZero(face),
-              MeanOrZero(total)};
+  // Every vector holds `repeats` (>= 1) timings, a stage that never ran timing 0: no NaN.
+  row.mean = {Mean(body), Mean(palm), Mean(landmarks), Mean(fit), Mean(face), Mean(total)};
   return row;
 }
 
