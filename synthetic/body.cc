@@ -4,14 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/skeleton/body25.h"
+
 namespace tcap {
 namespace {
 
-// BODY_25 joint indices (Body25Layout() order).
-enum : int {
-  kNose = 0, kNeck, kRShoulder, kRElbow, kRWrist, kLShoulder, kLElbow, kLWrist, kMidHip, kRHip, kRKnee, kRAnkle,
-  kLHip, kLKnee, kLAnkle, kREye, kLEye, kREar, kLEar, kLBigToe, kLSmallToe, kLHeel, kRBigToe, kRSmallToe, kRHeel
-};
+using namespace body25;  // the joint indices
 
 using P = BodyProportions;
 constexpr double kPi = 3.14159265358979323846;
