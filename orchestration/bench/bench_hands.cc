@@ -21,8 +21,6 @@
 namespace tcap {
 namespace {
 
-double MeanMm(double sum, long count) { return count > 0 ? 1000.0 * sum / count : 0.0; }
-
 /// The tracked people as view v sees them: their skeletons and the detections associated there.
 std::vector<PersonInView> PeopleInView(const std::vector<Skeleton3D>& skeletons,
                                        const std::vector<AssociatedDetections>& associated, int v) {
@@ -82,8 +80,7 @@ void CountDetectable(const std::vector<PartInView>& view_parts, const std::vecto
 
 /// 3D errors of the fitted hands and faces, summed over the scored person-frames.
 struct PartErrorSums {
-  double hand_sum = 0, face_sum = 0;
-  long hand_count = 0, face_count = 0;
+  ErrorSum hands, face;
 
   /// Every fitted person matched to a true one.
   void Add(const BodyModel& model, const std::vector<FittedBody>& fitted, const std::vector<int>& match,
@@ -92,11 +89,9 @@ struct PartErrorSums {
     for (size_t s = 0; s < fitted.size(); ++s) {
       if (match[s] < 0) continue;
       const TotalTruth& truth = truths[match[s]];
-      hand_sum += (model.Points(fitted[s].params, k.left_hand) - truth.left_hand).colwise().norm().sum();
-      hand_sum += (model.Points(fitted[s].params, k.right_hand) - truth.right_hand).colwise().norm().sum();
-      hand_count += 42;
-      face_sum += (model.Points(fitted[s].params, k.face68) - truth.face68).colwise().norm().sum();
-      face_count += 68;
+      hands.Add(model.Points(fitted[s].params, k.left_hand), truth.left_hand);
+      hands.Add(model.Points(fitted[s].params, k.right_hand), truth.right_hand);
+      face.Add(model.Points(fitted[s].params, k.face68), truth.face68);
     }
   }
 };
@@ -140,8 +135,8 @@ HandBootstrapResult RunHandBootstrap(const BodyModel& model, const HandBootstrap
     if (scored) errors.Add(model, fitted, match, frame.truth);
   }
   if (bar) bar->Finish();
-  result.hand_mm = MeanMm(errors.hand_sum, errors.hand_count);
-  result.face_mm = MeanMm(errors.face_sum, errors.face_count);
+  result.hand_mm = errors.hands.MeanMm();
+  result.face_mm = errors.face.MeanMm();
   const LatencySummary s = own.Summary();
   result.own_ms_median = s.p50;
   result.own_ms_p90 = s.p90;

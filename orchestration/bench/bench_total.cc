@@ -25,16 +25,6 @@ namespace {
 
 constexpr double kMatchDistance = 0.5;  // m between pelvises to call a track that person
 
-
-struct ErrorSum {
-  double sum = 0.0;
-  long count = 0;
-  void Add(const Eigen::Matrix3Xd& estimate, const Eigen::Matrix3Xd& truth) {
-    for (int k = 0; k < truth.cols(); ++k) sum += (estimate.col(k) - truth.col(k)).norm(), ++count;
-  }
-  double MeanMm() const { return count > 0 ? 1000.0 * sum / count : 0.0; }
-};
-
 }  // namespace
 
 std::vector<int> MatchTracksToTruth(const std::vector<Skeleton3D>& skeletons, const std::vector<TotalTruth>& truth) {

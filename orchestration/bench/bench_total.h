@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "common/body_model/body_model.h"
 #include "synthetic/total_world.h"
 #include "fusion/fitting/fitting_options.h"
@@ -24,6 +26,18 @@ enum class HandFitMode {
 const char* HandFitModeName(HandFitMode mode);
 /// The fitting options of a mode, from `base`.
 FittingOptions OptionsFor(HandFitMode mode, FittingOptions base);
+
+/// The summed 3D distance (m) between estimated and true points, and how many were summed.
+struct ErrorSum {
+  double sum = 0.0;
+  long count = 0;
+  /// Adds the distance of every column of `estimate` to the same column of `truth`.
+  void Add(const Eigen::Matrix3Xd& estimate, const Eigen::Matrix3Xd& truth) {
+    for (int k = 0; k < truth.cols(); ++k) sum += (estimate.col(k) - truth.col(k)).norm(), ++count;
+  }
+  /// The mean in mm; 0 when nothing was added.
+  double MeanMm() const { return count > 0 ? 1000.0 * sum / count : 0.0; }
+};
 
 /// Mean errors (mm) of one run, and how much was measured.
 struct TotalCaptureErrors {
