@@ -101,15 +101,18 @@ void OpenView(View* view, double scale) {
 
 /// Run frame `run_frame` of `view`, resized to its overlay size; black where there is none.
 cv::Mat ReadView(View* view, int run_frame) {
-  cv::Mat image(view->size, CV_8UC3, cv::Scalar(0, 0, 0));
-  if (!view->source) return image;
+  const auto black = [view] { return cv::Mat(view->size, CV_8UC3, cv::Scalar(0, 0, 0)); };
+  if (!view->source) return black();
   const FrameRead read = view->source->Read(run_frame + view->input.offset);
   if (read.status != FrameStatus::kOk) {
     if (view->missing++ == 0) view->first_missing = read.reason;
-    return image;
+    return black();
   }
   cv::Mat resized;
   cv::resize(read.image, resized, cv::Size(), view->fx, view->fy, cv::INTER_AREA);
+  // Usually the overlay size already (even frame sizes): no second image to fill and copy.
+  if (resized.size() == view->size) return resized;
+  cv::Mat image = black();
   const cv::Rect common = cv::Rect({0, 0}, resized.size()) & cv::Rect({0, 0}, view->size);
   resized(common).copyTo(image(common));
   return image;
