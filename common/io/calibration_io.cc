@@ -13,6 +13,7 @@
 #include "common/io/calibration_qualisys.h"
 #include "common/io/calibration_toml.h"
 #include "common/io/io_error.h"
+#include "common/io/io_util.h"
 #include "common/io/json_util.h"
 
 namespace tcap {
@@ -20,11 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Matrix34d = Eigen::Matrix<double, 3, 4>;
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 // Builds the camera, turning the constructor's std::invalid_argument (which already names
 // the camera and the field) into an IoError that also names the file.
@@ -35,10 +31,6 @@ Camera MakeCamera(const std::string& path, const std::string& name, const Eigen:
   } catch (const std::invalid_argument& e) {
     throw IoError(path + ": " + e.what());
   }
-}
-
-void SortByName(std::vector<Camera>* cameras) {
-  std::sort(cameras->begin(), cameras->end(), [](const Camera& a, const Camera& b) { return a.name() < b.name(); });
 }
 
 int ReadImageDimension(const nlohmann::json& v, const std::string& path, const std::string& where) {
@@ -87,7 +79,7 @@ Camera ParseCamera4DA(const std::string& path, const std::string& name, const nl
 // The intri/extri partner of an EasyMocap file, or empty when the name is neither.
 fs::path PartnerFile(const fs::path& p) {
   const std::string name = p.filename().string();
-  const std::string lower = Lower(name);
+  const std::string lower = detail::Lowercase(name);
   std::string partner;
   if (lower.rfind("intri", 0) == 0) partner = "extri" + name.substr(5);
   else if (lower.rfind("extri", 0) == 0) partner = "intri" + name.substr(5);
@@ -239,13 +231,6 @@ bool UsableKeyName(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
 }
 
-void CreateParentFolder(const std::string& path) {
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) throw IoError(path + ": cannot create the folder " + parent.string() + ": " + ec.message());
-}
-
 cv::Mat ToMat(const Eigen::MatrixXd& m) {
   cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);
   for (int i = 0; i < out.rows; ++i)
@@ -256,8 +241,8 @@ cv::Mat ToMat(const Eigen::MatrixXd& m) {
 }  // namespace
 
 CalibrationFormat CalibrationFormatOf(const std::string& path) {
-  const std::string name = Lower(fs::path(path).filename().string());
-  const std::string ext = Lower(fs::path(path).extension().string());
+  const std::string name = detail::Lowercase(fs::path(path).filename().string());
+  const std::string ext = detail::Lowercase(fs::path(path).extension().string());
   if (name.size() > 8 && name.substr(name.size() - 8) == ".qca.txt") return CalibrationFormat::kQualisys;
   if (ext == ".json") return CalibrationFormat::k4DA;
   if (ext == ".yml" || ext == ".yaml" || ext == ".xml") return CalibrationFormat::kOpenCv;
@@ -303,7 +288,7 @@ std::vector<Camera> LoadCalibration4DA(const std::string& path) {
   if (doc.empty()) throw IoError(path + ": no cameras (the JSON object is empty)");
   std::vector<Camera> cameras;
   for (const auto& [name, cam] : doc.items()) cameras.push_back(ParseCamera4DA(path, name, cam));
-  SortByName(&cameras);
+  detail::SortByName(&cameras);
   return cameras;
 }
 
@@ -311,7 +296,7 @@ std::vector<Camera> LoadCalibrationOpenCv(const std::string& path) {
   const OpenCvSource src(path);
   std::vector<Camera> cameras;
   for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
-  SortByName(&cameras);
+  detail::SortByName(&cameras);
   return cameras;
 }
 
@@ -321,7 +306,7 @@ void SaveCalibrationOpenCv(const std::string& path, const std::vector<Camera>& c
       throw IoError(path + ": camera name \"" + c.name() + "\" cannot be used in OpenCV keys (use letters, digits, '_', '-')");
     }
   }
-  CreateParentFolder(path);
+  detail::CreateParentFolder(path);
   cv::FileStorage out;
   try {
     if (!out.open(path, cv::FileStorage::WRITE)) throw IoError(path + ": cannot open the file for writing");
@@ -358,7 +343,7 @@ void SaveCalibration4DA(const std::string& path, const std::vector<Camera>& came
     cam["imgSize"] = {c.width(), c.height()};
     if (!c.distortion().empty()) cam["distCoeff"] = c.distortion();
   }
-  CreateParentFolder(path);
+  detail::CreateParentFolder(path);
   std::ofstream out(path, std::ios::binary);
   out << doc.dump(2) << "\n";
   out.close();

@@ -10,17 +10,13 @@
 #include <stdexcept>
 
 #include "common/io/io_error.h"
+#include "common/io/io_util.h"
 
 namespace tcap {
 namespace {
 
 // Qualisys stores pixel quantities in sub-pixels of 1/64 px.
 constexpr double kSubPixelsPerPixel = 64.0;
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 // One <camera> element with the words that name it in error messages.
 class CameraElement {
@@ -68,7 +64,7 @@ class CameraElement {
 bool IsVideoCamera(const pugi::xml_node& camera) {
   const pugi::xml_attribute model = camera.attribute("model");
   if (!model) return true;
-  const std::string m = Lower(model.value());
+  const std::string m = detail::Lowercase(model.value());
   return m == "none" || m.find("video") != std::string::npos;
 }
 
@@ -170,7 +166,7 @@ std::vector<Camera> LoadCalibrationQualisys(const std::string& path, std::vector
   if (cameras.empty()) {
     throw IoError(path + ": no video camera (kept: model absent, \"none\" or containing \"video\"; found " + models + ")");
   }
-  std::sort(cameras.begin(), cameras.end(), [](const Camera& a, const Camera& b) { return a.name() < b.name(); });
+  detail::SortByName(&cameras);
   return cameras;
 }
 

@@ -16,6 +16,7 @@
 
 #include "common/geometry/rotation.h"
 #include "common/io/io_error.h"
+#include "common/io/io_util.h"
 
 namespace tcap {
 namespace {
@@ -191,7 +192,7 @@ std::vector<Camera> LoadCalibrationToml(const std::string& path) {
     }
   }
   if (cameras.empty()) throw IoError(path + ": no camera tables (expected one [table] per camera besides [metadata])");
-  std::sort(cameras.begin(), cameras.end(), [](const Camera& a, const Camera& b) { return a.name() < b.name(); });
+  detail::SortByName(&cameras);
   return cameras;
 }
 
@@ -204,10 +205,7 @@ void SaveCalibrationToml(const std::string& path, const std::vector<Camera>& cam
     }
   }
   doc.insert("metadata", toml::table{{"adjusted", false}, {"error", 0.0}});
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) throw IoError(path + ": cannot create the folder " + parent.string() + ": " + ec.message());
+  detail::CreateParentFolder(path);
   std::ofstream out(path, std::ios::binary);
   out << doc << "\n";
   out.close();

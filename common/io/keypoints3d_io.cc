@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/io/io_error.h"
+#include "common/io/io_util.h"
 #include "common/io/json_util.h"
 
 namespace tcap {
@@ -32,10 +33,7 @@ void WriteKeypoints3D(const std::string& path, const std::vector<Skeleton3D>& sk
     text += "\n  ]}";
   }
   text += "\n]\n";
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) throw IoError(path + ": cannot create the folder " + parent.string() + ": " + ec.message());
+  detail::CreateParentFolder(path);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw IoError(path + ": cannot open the file for writing");
   out << text;
