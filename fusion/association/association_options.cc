@@ -31,6 +31,7 @@ void AssociationOptions::Validate() const {
   require(reid_max_distance >= reid_distance, "reid_max_distance must be >= reid_distance");
   require(bone_tolerance_fraction >= 0 && bone_tolerance_min >= 0, "bone tolerances must be >= 0");
   require(bone_min_samples >= 1 && bone_window >= bone_min_samples, "need 1 <= bone_min_samples <= bone_window");
+  require(bone_relearn_frames >= 1, "bone_relearn_frames must be >= 1");
   require(joint_hold_frames >= 0, "joint_hold_frames must be >= 0");
   require(frame_rate_hz > 0, "frame_rate_hz must be > 0");
   smoothing_filter.Validate();

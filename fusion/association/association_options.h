@@ -94,6 +94,11 @@ struct AssociationOptions {
   /// Measurements before a bone length is trusted, and how many recent ones are kept.
   int bone_min_samples = 5;
   int bone_window = 50;
+  /// Multi-view measurements in a row, agreeing with each other within the tolerance, that
+  /// replace a learnt length they all contradict: that length was learnt from a wrong
+  /// association (the person's first frames parsed with someone else's joints), and it
+  /// would otherwise reject every right measurement for good. 10 frames = 0.4 s at 25 Hz.
+  int bone_relearn_frames = 10;
 
   // --- Joints a tracked person keeps when a frame has no evidence for them.
   /// Frames a joint's last estimate is carried forward (output with halved confidence).

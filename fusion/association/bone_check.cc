@@ -4,50 +4,71 @@
 #include <limits>
 
 namespace tcap {
+namespace {
+
+int InlierViews(const TriangulatedSkeleton& s, int joint) {
+  int views = 0;
+  for (const auto& row : s.inlier) views += row[joint];
+  return views;
+}
+
+/// How far the bone from `parent` to `joint` is from `expected` (metres).
+double BoneDeviation(const TriangulatedSkeleton& s, int joint, const Eigen::Vector3d& parent, double expected) {
+  return std::abs((s.position.col(joint) - parent).norm() - expected);
+}
+
+/// Re-triangulates `joint` leaving out each of its views in turn; the result whose bone
+/// deviates least (and within `tolerance`) replaces *observed. False when none does.
+bool RepairByDroppingAView(const std::vector<Camera>& cameras, const CandidateGraph& graph,
+                           const std::vector<std::vector<int>>& choice, int joint, const Eigen::Vector3d& parent,
+                           double expected, double tolerance, const AssociationOptions& options,
+                           TriangulatedSkeleton* observed) {
+  const int views = graph.view_count();
+  std::vector<bool> used(views);
+  for (int v = 0; v < views; ++v) used[v] = observed->inlier[v][joint];
+  TriangulatedSkeleton best;
+  double best_deviation = std::numeric_limits<double>::infinity();
+  for (int drop = 0; drop < views; ++drop) {
+    if (!used[drop]) continue;
+    std::vector<bool> use = used;
+    use[drop] = false;
+    TriangulatedSkeleton trial = *observed;
+    TriangulateJoint(cameras, graph, choice, joint, use, options.triangulation, &trial);
+    if (!trial.valid[joint]) continue;
+    const double d = BoneDeviation(trial, joint, parent, expected);
+    if (d <= tolerance && d < best_deviation) best = std::move(trial), best_deviation = d;
+  }
+  if (!std::isfinite(best_deviation)) return false;
+  *observed = std::move(best);
+  return true;
+}
+
+}  // namespace
 
 void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                         const std::vector<std::vector<int>>& choice, const std::vector<int>& kinematic_order,
-                        const std::vector<int>& parents, const PersonTrack& track, const AssociationOptions& options,
+                        const std::vector<int>& parents, PersonTrack* track, const AssociationOptions& options,
                         TriangulatedSkeleton* observed) {
-  const int views = graph.view_count();
   for (int j : kinematic_order) {
     const int p = parents[j];
     if (p < 0 || !observed->valid[j]) continue;
     Eigen::Vector3d parent;
     if (observed->valid[p]) parent = observed->position.col(p);
-    else if (track.Knows(p)) parent = track.Position(p);
+    else if (track->Knows(p)) parent = track->Position(p);
     else continue;
     // Before the person's own length is learnt, only the longest plausible limb bounds it.
-    const std::optional<double> learnt = track.bones().Expected(j);
+    const std::optional<double> learnt = track->bones().Expected(j);
     const double expected = learnt ? *learnt : 0.0;
     const double tolerance = learnt ? std::max(options.bone_tolerance_min, options.bone_tolerance_fraction * expected)
                                     : options.max_limb_length;
-    auto deviation = [&](const TriangulatedSkeleton& s) {
-      return std::abs((s.position.col(j) - parent).norm() - expected);
-    };
-    if (deviation(*observed) <= tolerance) continue;
-
-    std::vector<bool> used(views);
-    for (int v = 0; v < views; ++v) used[v] = observed->inlier[v][j];
-    TriangulatedSkeleton best;
-    double best_deviation = std::numeric_limits<double>::infinity();
-    for (int drop = 0; drop < views; ++drop) {
-      if (!used[drop]) continue;
-      std::vector<bool> use = used;
-      use[drop] = false;
-      TriangulatedSkeleton trial = *observed;
-      TriangulateJoint(cameras, graph, choice, j, use, options.triangulation, &trial);
-      if (!trial.valid[j]) continue;
-      const double d = deviation(trial);
-      if (d <= tolerance && d < best_deviation) best = std::move(trial), best_deviation = d;
-    }
-    if (std::isfinite(best_deviation)) {
-      *observed = std::move(best);
-    } else {
-      observed->valid[j] = false;
-      observed->quality[j] = 0;
-      --observed->valid_count;
-    }
+    if (BoneDeviation(*observed, j, parent, expected) <= tolerance) continue;
+    if (RepairByDroppingAView(cameras, graph, choice, j, parent, expected, tolerance, options, observed)) continue;
+    const bool multi_view = observed->valid[p] && InlierViews(*observed, j) >= 2 && InlierViews(*observed, p) >= 2;
+    if (learnt && multi_view && track->ContradictBone(j, (observed->position.col(j) - parent).norm(), tolerance))
+      continue;
+    observed->valid[j] = false;
+    observed->quality[j] = 0;
+    --observed->valid_count;
   }
 }
 

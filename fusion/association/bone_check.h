@@ -17,13 +17,17 @@ namespace tcap {
 /// each of its views in turn; the consistent result closest to the learnt length is kept,
 /// and when there is none the joint is dropped for this frame (the track holds it).
 /// Until a bone's length is learnt, it only has to be shorter than max_limb_length.
+/// A joint that no such repair saves, measured from two or more views against a parent seen
+/// in two or more views this frame, is reported to the track (PersonTrack::ContradictBone):
+/// when such contradictions persist and agree, the learnt length was the error, the track
+/// relearns it and the joint is kept.
 /// A dropped joint keeps its `inlier` flags on purpose: its candidates stay claimed by this
 /// person for the frame, so they cannot seed a spurious new person (a stray wrist is never
 /// a birth: births need min_birth_joints joints).
 /// `choice[v][j]` is the candidate of joint j used in view v, as for TriangulateSkeleton.
 void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                         const std::vector<std::vector<int>>& choice, const std::vector<int>& kinematic_order,
-                        const std::vector<int>& parents, const PersonTrack& track, const AssociationOptions& options,
+                        const std::vector<int>& parents, PersonTrack* track, const AssociationOptions& options,
                         TriangulatedSkeleton* observed);
 
 }  // namespace tcap

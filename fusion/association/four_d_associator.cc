@@ -117,7 +117,7 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
       PreferTrackConsistentViews(cameras_, graph, choice, kinematic_order_, layout_.parents, predictions[a], track,
                                  options_, &observed);
     if (options_.enforce_bone_lengths)
-      EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);
+      EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, &track, options_, &observed);
     if (observed.valid_count < options_.min_tracked_joints) {
       track.MarkMissed();
       continue;

@@ -18,7 +18,7 @@ PersonTrack::PersonTrack(int id, const SkeletonLayout& layout, const Association
       multi_view_age_(layout.joint_count(), kUnknownAge),
       filters_(layout.joint_count()),
       hold_frames_(options.joint_hold_frames),
-      bones_(layout.joint_count(), options.bone_min_samples, options.bone_window) {}
+      bones_(layout.joint_count(), options.bone_min_samples, options.bone_window, options.bone_relearn_frames) {}
 
 bool PersonTrack::Knows(int joint) const { return joint_age_[joint] <= hold_frames_; }
 

@@ -38,6 +38,9 @@ class PersonTrack {
   const BoneLengths& bones() const { return bones_; }
   /// Learns bone lengths from this frame's joints seen in two or more views.
   void RecordBones(const TriangulatedSkeleton& observed);
+  /// Reports a multi-view measurement of the bone ending at `joint` that its learnt length
+  /// rejects by more than `tolerance` (BoneLengths::Contradict); true when it relearnt.
+  bool ContradictBone(int joint, double length, double tolerance) { return bones_.Contradict(joint, length, tolerance); }
   /// Replaces this frame's estimate of `joint` by a better one of the same instant (the
   /// fitted body's wrist or head, from the hands and face; Zhang et al., ICCV 2021,
   /// Section 6): the next prediction and smoothing start from it. Only for a joint seen

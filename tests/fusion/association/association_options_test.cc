@@ -58,6 +58,7 @@ TEST(UnitAssociationOptions, ValidateNamesTheOffendingField) {
       {"bone tolerances", [](AssociationOptions& o) { o.bone_tolerance_min = -0.1; }},
       {"bone_min_samples", [](AssociationOptions& o) { o.bone_min_samples = 0; }},
       {"bone_window", [](AssociationOptions& o) { o.bone_window = o.bone_min_samples - 1; }},
+      {"bone_relearn_frames", [](AssociationOptions& o) { o.bone_relearn_frames = 0; }},
       {"joint_hold_frames", [](AssociationOptions& o) { o.joint_hold_frames = -1; }},
       {"frame_rate_hz", [](AssociationOptions& o) { o.frame_rate_hz = 0; }},
       // Nested options are validated too.

@@ -42,13 +42,13 @@ AssociationOptions Options() {
 TEST(UnitBoneCheck, ConsistentBonesAreLeftAlone) {
   const Scene scene;
   const AssociationOptions o = Options();
-  const PersonTrack track = scene.LearntTrack(o);
+  PersonTrack track = scene.LearntTrack(o);
   ASSERT_TRUE(track.bones().Expected(kRWrist).has_value());
   const FrameDetections frame = scene.Project(scene.X);
   const CandidateGraph graph(scene.cameras, scene.layout, frame);
   TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
   const TriangulatedSkeleton before = s;
-  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, track, o, &s);
+  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, &track, o, &s);
   EXPECT_EQ(s.valid_count, kJoints);
   EXPECT_EQ(s.position, before.position);
   EXPECT_EQ(s.inlier, before.inlier);
@@ -59,7 +59,7 @@ TEST(UnitBoneCheck, OneMisleadingViewIsDropped) {
   AssociationOptions o = Options();
   o.bone_tolerance_fraction = 0.05;  // about 13 mm on a 0.26 m forearm
   o.bone_tolerance_min = 0.005;
-  const PersonTrack track = scene.LearntTrack(o);
+  PersonTrack track = scene.LearntTrack(o);
   const double forearm = (scene.X.col(kRWrist) - scene.X.col(kRElbow)).norm();
   ASSERT_NEAR(*track.bones().Expected(kRWrist), forearm, 1e-6);
   const double tolerance = std::max(o.bone_tolerance_min, o.bone_tolerance_fraction * forearm);
@@ -77,7 +77,7 @@ TEST(UnitBoneCheck, OneMisleadingViewIsDropped) {
   ASSERT_GT(std::abs(scene.Forearm(s) - forearm), tolerance) << "the displaced view must stretch the bone";
 
   const Eigen::Vector3d elbow = s.position.col(kRElbow);
-  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, track, o, &s);
+  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, &track, o, &s);
   ASSERT_TRUE(s.valid[kRWrist]);
   EXPECT_LT((s.position.col(kRWrist) - scene.X.col(kRWrist)).norm(), 1e-6);
   EXPECT_FALSE(s.inlier[0][kRWrist]);
@@ -90,7 +90,7 @@ TEST(UnitBoneCheck, OneMisleadingViewIsDropped) {
 TEST(UnitBoneCheck, AJointNoViewSubsetCanFixIsDropped) {
   const Scene scene;
   const AssociationOptions o = Options();  // default tolerances: max(0.08 m, 30 %)
-  const PersonTrack track = scene.LearntTrack(o);
+  PersonTrack track = scene.LearntTrack(o);
   // Every view sees the wrist at one wrong place, the forearm 50 % too long.
   Eigen::Matrix3Xd detected = scene.X;
   detected.col(kRWrist) = scene.X.col(kRElbow) + 1.5 * (scene.X.col(kRWrist) - scene.X.col(kRElbow));
@@ -98,7 +98,7 @@ TEST(UnitBoneCheck, AJointNoViewSubsetCanFixIsDropped) {
   const CandidateGraph graph(scene.cameras, scene.layout, frame);
   TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
   ASSERT_TRUE(s.valid[kRWrist]);
-  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, track, o, &s);
+  EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, &track, o, &s);
   EXPECT_FALSE(s.valid[kRWrist]);
   EXPECT_EQ(s.quality[kRWrist], 0.0);
   EXPECT_EQ(s.valid_count, kJoints - 1);
@@ -120,14 +120,15 @@ TEST(UnitBoneCheck, TheTracksParentStandsInForAnUnseenOne) {
   TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, choice, o.triangulation);
   ASSERT_FALSE(s.valid[kRElbow]);
   ASSERT_TRUE(s.valid[kRWrist]);
-  EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, scene.LearntTrack(o), o, &s);
+  PersonTrack learnt = scene.LearntTrack(o);
+  EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, &learnt, o, &s);
   EXPECT_FALSE(s.valid[kRWrist]);
   EXPECT_EQ(s.valid_count, kJoints - 2);
 
   // A track that never saw the elbow cannot judge the wrist: it stays.
   TriangulatedSkeleton t = TriangulateSkeleton(scene.cameras, graph, choice, o.triangulation);
-  EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, PersonTrack(1, scene.layout, o), o,
-                     &t);
+  PersonTrack unlearnt(1, scene.layout, o);
+  EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, &unlearnt, o, &t);
   EXPECT_TRUE(t.valid[kRWrist]);
   EXPECT_EQ(t.valid_count, kJoints - 1);
 }
@@ -135,12 +136,12 @@ TEST(UnitBoneCheck, TheTracksParentStandsInForAnUnseenOne) {
 TEST(UnitBoneCheck, AnUnlearntBoneOnlyHasToBeShorterThanMaxLimbLength) {
   const Scene scene;
   const AssociationOptions o = Options();  // max_limb_length = 0.7
-  const PersonTrack fresh(0, scene.layout, o);
+  PersonTrack fresh(0, scene.layout, o);
   {  // The real skeleton passes.
     const FrameDetections frame = scene.Project(scene.X);
     const CandidateGraph graph(scene.cameras, scene.layout, frame);
     TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
-    EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, fresh, o, &s);
+    EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, &fresh, o, &s);
     EXPECT_EQ(s.valid_count, kJoints);
   }
   // A wrist 0.6 m from the elbow passes, one 1.0 m away is dropped.
@@ -152,7 +153,7 @@ TEST(UnitBoneCheck, AnUnlearntBoneOnlyHasToBeShorterThanMaxLimbLength) {
     const CandidateGraph graph(scene.cameras, scene.layout, frame);
     TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation);
     ASSERT_TRUE(s.valid[kRWrist]) << length;
-    EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, fresh, o, &s);
+    EnforceBoneLengths(scene.cameras, graph, scene.choice, scene.order, scene.layout.parents, &fresh, o, &s);
     EXPECT_EQ(s.valid[kRWrist], length < o.max_limb_length) << length;
     EXPECT_EQ(s.valid_count, length < o.max_limb_length ? kJoints : kJoints - 1) << length;
   }

@@ -1,9 +1,11 @@
-// FourDAssociator's identities on hand-made frames: a person the tracker missed for a few
-// frames keeps their id when they reappear away from where the track expected them.
+// FourDAssociator on hand-made frames: a person the tracker missed for a few frames keeps
+// their id when they reappear away from where the track expected them; a bone length learnt
+// from a wrong start is relearnt instead of rejecting the right joint for good.
 #include "fusion/association/four_d_associator.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "tests/support/unit_test_util.h"
@@ -55,6 +57,38 @@ TEST(UnitFourDAssociator, SomebodyNewFarFromAMissedPersonGetsANewId) {
   const std::vector<Skeleton3D> other = associator.Process(Seen(cameras, 1.5, 1.0));
   ASSERT_EQ(other.size(), 1u);
   EXPECT_NE(other[0].id, id);
+}
+
+/// The neck the tracker outputs for the one person of `people` (NaN when it has none).
+double NeckHeight(const std::vector<Skeleton3D>& people) {
+  if (people.size() != 1 || people[0].joints(3, unit::kNeck) <= 0) return std::nan("");
+  return people[0].joints(2, unit::kNeck);
+}
+
+// What Shelf's feedback run showed (frames 73-81, then 100-300): a person's first frames
+// had the neck from the wrong candidates, the torso was learnt 0.2 m short, and every right
+// neck after that stretched the bone past its tolerance and was dropped, for good.
+TEST(UnitFourDAssociator, ATorsoLearntFromAWrongStartIsRelearntAndTheNeckComesBack) {
+  const std::vector<Camera> cameras = unit::Rig(4);
+  const Eigen::Matrix3Xd truth = unit::Person(0.0, 0.0);
+  Eigen::Matrix3Xd wrong_start = truth;
+  wrong_start(2, unit::kNeck) -= 0.2;
+  const auto run = [&](int relearn_frames) {
+    AssociationOptions options;
+    options.smoothing = false;
+    options.bone_relearn_frames = relearn_frames;
+    FourDAssociator associator(cameras, Body25Layout(), options);
+    const auto frame = [&](const Eigen::Matrix3Xd& X) {
+      return unit::ProjectPeople(cameras, Body25Layout(), {X}, unit::OwnerPaf(0.9, 0.05)).frame;
+    };
+    for (int t = 0; t < 8; ++t) associator.Process(frame(wrong_start));
+    double neck = std::nan("");
+    for (int t = 0; t < 20; ++t) neck = NeckHeight(associator.Process(frame(truth)));
+    return neck;
+  };
+  const AssociationOptions defaults;
+  EXPECT_NEAR(run(defaults.bone_relearn_frames), truth(2, unit::kNeck), 1e-6);
+  EXPECT_TRUE(std::isnan(run(1000))) << "without relearning the neck stays dropped";
 }
 
 }  // namespace
