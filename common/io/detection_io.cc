@@ -198,7 +198,8 @@ ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& l
   return view;
 }
 
-std::vector<FrameDetections> LoadDetectionSequence(const std::string& dir, const std::vector<Camera>& cameras) {
+std::vector<std::vector<ViewDetections>> LoadDetectionStreams(const std::string& dir,
+                                                              const std::vector<Camera>& cameras) {
   if (cameras.empty()) throw IoError(dir + ": no cameras given, so no detection files to look for");
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw IoError(dir + ": detection folder not found");
@@ -233,6 +234,11 @@ std::vector<FrameDetections> LoadDetectionSequence(const std::string& dir, const
   for (const Camera& c : cameras) {
     per_view.push_back(use_text ? LoadDetections4DA(text_file(c).string(), c) : LoadOpenPoseFolder(json_folder(c)));
   }
+  return per_view;
+}
+
+std::vector<FrameDetections> LoadDetectionSequence(const std::string& dir, const std::vector<Camera>& cameras) {
+  std::vector<std::vector<ViewDetections>> per_view = LoadDetectionStreams(dir, cameras);
   for (size_t v = 1; v < cameras.size(); ++v) {
     if (per_view[v].size() != per_view[0].size()) {
       throw IoError(dir + ": cameras disagree on the frame count: camera \"" + cameras[0].name() + "\" has " +

@@ -38,12 +38,19 @@ std::vector<ViewDetections> LoadDetections4DA(const std::string& path, const Cam
 /// outside [0, 1].
 ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& layout);
 
-/// Loads the detections of a whole rig from `dir`; the result is indexed [frame][view] with
-/// views in the order of `cameras`. Either `dir/<camera name>.txt` exists for every camera
+/// Loads every camera's detections from `dir`, each camera's stream on its own: indexed
+/// [camera][frame], cameras in the order of `cameras`, frame counts as the files have them
+/// (unsynchronised recordings differ). Either `dir/<camera name>.txt` exists for every camera
 /// (4D-association text, see LoadDetections4DA) or `dir/<camera name>/` folders of OpenPose
 /// `*_keypoints.json` files (sorted by file name, one per frame, BODY25).
-/// @throws IoError naming the expected file or folder for a missing camera, and naming the
-/// frame counts when cameras disagree on them; plus any error of the per-file readers.
+/// @throws IoError naming the expected file or folder for a missing camera; plus any error
+/// of the per-file readers.
+std::vector<std::vector<ViewDetections>> LoadDetectionStreams(const std::string& dir,
+                                                              const std::vector<Camera>& cameras);
+
+/// The detections of a synchronised rig (LoadDetectionStreams) indexed [frame][view].
+/// @throws IoError as LoadDetectionStreams, and naming the frame counts when cameras
+/// disagree on them.
 std::vector<FrameDetections> LoadDetectionSequence(const std::string& dir, const std::vector<Camera>& cameras);
 
 }  // namespace tcap

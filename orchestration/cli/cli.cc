@@ -11,6 +11,7 @@
 #include "orchestration/bench/bench_process.h"
 #include "orchestration/bench/bench_total.h"
 #include "orchestration/bench/bench_transport.h"
+#include "orchestration/cli/calibrate_command.h"
 #include "orchestration/cli/calibration_command.h"
 #include "orchestration/cli/detect_command.h"
 #include "orchestration/cli/eval_shelf.h"
@@ -52,6 +53,7 @@ int RunCli(int argc, char** argv) {
   AddRenderCommand(app, &action);
   AddReportCommand(app, &action);
   AddEvalCommand(app, &action);
+  AddCalibrateCommand(app, &action);
   AddCalibrationCommand(app, &action);
   AddDetectCommand(app, &action);
   AddModelsCommand(app, &action);

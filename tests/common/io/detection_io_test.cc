@@ -200,6 +200,11 @@ TEST(IoDetectionTest, SequenceFromOpenPoseFoldersAndErrors) {
   dir.Write("op/B/000002_keypoints.json", OpenPoseJson());
   EXPECT_IO_ERROR(LoadDetectionSequence(dir.Path("op"), cams),
                   AllOf(HasSubstr("camera \"A\" has 2 frames"), HasSubstr("camera \"B\" has 3")));
+  // Unsynchronised streams load as they are, each camera with its own count.
+  const std::vector<std::vector<ViewDetections>> streams = LoadDetectionStreams(dir.Path("op"), cams);
+  ASSERT_EQ(streams.size(), 2u);
+  EXPECT_EQ(streams[0].size(), 2u);
+  EXPECT_EQ(streams[1].size(), 3u);
   // A missing camera names the expected file.
   dir.Write("txt/A.txt", File(1));
   EXPECT_IO_ERROR(LoadDetectionSequence(dir.Path("txt"), cams), AllOf(HasSubstr("B.txt"), HasSubstr("not found")));

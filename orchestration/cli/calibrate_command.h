@@ -1,0 +1,38 @@
+#pragma once
+/// @file `tcap calibrate ...`: making a rig's calibration from what it filmed (calibration/).
+/// Today `tcap calibrate sync`: the frame offsets between the cameras from the detected
+/// people (calibration/sync/frame_offsets.h).
+
+#include <ostream>
+#include <string>
+
+#include "orchestration/cli/command.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace tcap {
+
+/// Arguments of RunCalibrateSync.
+struct CalibrateSyncArgs {
+  std::string calibration;  ///< the rig (any format LoadCalibration reads)
+  std::string detections;   ///< folder of <camera>.txt or <camera>/*_keypoints.json (LoadDetectionStreams)
+  int max_offset = 10;      ///< FrameOffsetOptions::max_offset
+  double min_score = 0.5;   ///< FrameOffsetOptions::min_score
+  std::string out;          ///< JSON file of the offsets (empty: none)
+};
+
+/// Estimates the cameras' frame offsets and prints one line per camera (offset, confidence,
+/// agreement cost, overlapping cameras), a warning for each camera whose offset is not
+/// trustworthy and why, and the offsets as `tcap process --offsets` and as a cluster
+/// config's `offset:` take them; writes them as JSON to args.out when given:
+/// {"offsets": {camera: frames}, "confidence": {camera: [0, 1]}}.
+/// Returns 0, or 2 with the reason on `err` for bad input (unreadable calibration or
+/// detections, invalid options, fewer than 2 cameras, unwritable output).
+int RunCalibrateSync(const CalibrateSyncArgs& args, std::ostream& out, std::ostream& err);
+
+/// Adds `calibrate sync` to `app` (command.h).
+void AddCalibrateCommand(CLI::App& app, CommandAction* action);
+
+}  // namespace tcap
