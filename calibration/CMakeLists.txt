@@ -1,7 +1,10 @@
 # calibration/: making a rig's calibration from what it films (target tcap_calibration):
-# sync/ the frame offsets between cameras from the people's motion. Plain algorithms (data
-# in, data out); the `tcap calibrate` commands are in orchestration/cli.
+# intrinsics/ K and distortion from checkerboard views (OpenCV calib3d), sync/ the frame
+# offsets between cameras from the people's motion. Plain algorithms (data in, data out);
+# the `tcap calibrate` commands are in orchestration/cli.
 add_library(tcap_calibration
+  intrinsics/board.cc
+  intrinsics/intrinsic_calibration.cc
   sync/frame_offsets.cc)
 target_include_directories(tcap_calibration PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_calibration PUBLIC tcap_common)
+target_link_libraries(tcap_calibration PUBLIC tcap_common opencv_core PRIVATE opencv_imgproc opencv_calib3d fmt::fmt)

@@ -88,9 +88,30 @@ int RunCalibrateSync(const CalibrateSyncArgs& args, std::ostream& out, std::ostr
   }
 }
 
+namespace {
+
+void AddIntrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
+  auto args = std::make_shared<CalibrateIntrinsicsArgs>();
+  CLI::App* cmd = calibrate.add_subcommand("intrinsics", "One camera's K and lens distortion from checkerboard photos or a video");
+  auto* images = cmd->add_option("--images", args->images, "Folder of photos of the board")->check(CLI::ExistingDirectory);
+  auto* video = cmd->add_option("--video", args->video, "Or a video of the board")->check(CLI::ExistingFile);
+  images->excludes(video);
+  cmd->add_option("--every", args->every, "Video: use every Nth frame (default: about 40 frames over the video)");
+  cmd->add_option("--board", args->board,
+                  "checkerboard:COLSxROWS:SQUARE, inner corners and square side in metres (or 60mm)")
+      ->required();
+  cmd->add_option("--camera", args->camera, "The camera's name in the written calibration")->capture_default_str();
+  cmd->add_option("--out", args->out, "Calibration file to write (.json, .yml/.yaml/.xml or .toml)");
+  cmd->add_option("--coverage", args->coverage, "PNG of where the board's corners fell in the image");
+  cmd->callback([args, action] { *action = [args] { return RunCalibrateIntrinsics(*args, std::cout, std::cerr); }; });
+}
+
+}  // namespace
+
 void AddCalibrateCommand(CLI::App& app, CommandAction* action) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "Calibrate a rig from what it filmed");
   calibrate->require_subcommand(1);
+  AddIntrinsicsCommand(*calibrate, action);
   auto args = std::make_shared<CalibrateSyncArgs>();
   CLI::App* sync = calibrate->add_subcommand(
       "sync", "Frame offsets between the cameras from the detected people's motion (rig frame f = camera frame f + offset)");

@@ -1,7 +1,8 @@
 #pragma once
-/// @file `tcap calibrate ...`: making a rig's calibration from what it filmed (calibration/).
-/// Today `tcap calibrate sync`: the frame offsets between the cameras from the detected
-/// people (calibration/sync/frame_offsets.h).
+/// @file `tcap calibrate ...`: making a rig's calibration from what it filmed (calibration/):
+/// `intrinsics`, one camera's K and distortion from checkerboard photos or a video
+/// (calibration/intrinsics), and `sync`, the frame offsets between the cameras from the
+/// detected people (calibration/sync/frame_offsets.h).
 
 #include <ostream>
 #include <string>
@@ -32,7 +33,25 @@ struct CalibrateSyncArgs {
 /// detections, invalid options, fewer than 2 cameras, unwritable output).
 int RunCalibrateSync(const CalibrateSyncArgs& args, std::ostream& out, std::ostream& err);
 
-/// Adds `calibrate sync` to `app` (command.h).
+/// Arguments of RunCalibrateIntrinsics.
+struct CalibrateIntrinsicsArgs {
+  std::string images;    ///< folder of photos (.jpg, .jpeg, .png, .bmp, .tif), sorted by name
+  std::string video;     ///< or a video file
+  int every = 0;         ///< video: every Nth frame (0: about 40 frames spread over the video)
+  std::string board;     ///< ParseBoardSpec text
+  std::string camera = "camera";  ///< the camera's name in the written calibration
+  std::string out;       ///< calibration file to write (.json, .yml/.yaml/.xml, .toml; empty: none)
+  std::string coverage;  ///< PNG of where the corners fell (empty: none)
+};
+
+/// Finds the board in every photo or sampled frame, calibrates (CalibrateIntrinsics) and
+/// prints K, the distortion, the RMS and one line per view (used with its RMS, or why it
+/// was left out); writes the camera (identity pose) to args.out and the coverage picture.
+/// Returns 0, or 2 with the reason on `err` (unreadable input, bad board text, too few
+/// usable views, unwritable output).
+int RunCalibrateIntrinsics(const CalibrateIntrinsicsArgs& args, std::ostream& out, std::ostream& err);
+
+/// Adds `calibrate intrinsics` and `calibrate sync` to `app` (command.h).
 void AddCalibrateCommand(CLI::App& app, CommandAction* action);
 
 }  // namespace tcap

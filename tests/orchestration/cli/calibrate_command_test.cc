@@ -10,6 +10,10 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
+#include "common/io/calibration_io.h"
+
 namespace tcap {
 namespace {
 
@@ -60,6 +64,45 @@ TEST(CalibrateSync, AMissingCameraOrBadOptionEndsWithTheReason) {
   err.str("");
   EXPECT_EQ(RunCalibrateSync(args, out, err), 2);
   EXPECT_THAT(err.str(), HasSubstr("max_offset"));
+  std::filesystem::remove_all(dir);
+}
+
+// One phone of the shared footage: the calibration written is one LoadCalibration reads back
+// with the printed K, and the coverage picture is written.
+TEST(CalibrateIntrinsics, PhotosGiveACalibrationFileAndACoveragePicture) {
+  const auto dir = Scratch("intrinsics");
+  CalibrateIntrinsicsArgs args;
+  args.images = std::string(TCAP_SHARED_DIR) + "/data/pose2sim-single/calibration/intrinsics/int_cam02_img";
+  args.board = "checkerboard:4x7:60mm";
+  args.camera = "cam02";
+  args.out = (dir / "cam02.toml").string();
+  args.coverage = (dir / "coverage.png").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(RunCalibrateIntrinsics(args, out, err), 0) << err.str();
+  EXPECT_THAT(out.str(), AllOf(HasSubstr("cam02_06_int.jpg             left out: board not found"),
+                               HasSubstr("over 6 of 7 views")));
+  const std::vector<Camera> cameras = LoadCalibration(args.out);
+  ASSERT_EQ(cameras.size(), 1u);
+  EXPECT_EQ(cameras[0].name(), "cam02");
+  EXPECT_EQ(cameras[0].width(), 1088);
+  EXPECT_NEAR(cameras[0].K()(0, 0), 1674, 10);
+  EXPECT_THAT(out.str(), HasSubstr(fmt::format("fx {:.2f}", cameras[0].K()(0, 0))));
+  EXPECT_TRUE(std::filesystem::file_size(args.coverage) > 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CalibrateIntrinsics, BadBoardTextOrAFolderWithoutPhotosEndsWithTheReason) {
+  const auto dir = Scratch("intrinsics_bad");
+  CalibrateIntrinsicsArgs args;
+  args.images = dir.string();
+  args.board = "checkerboard:4x7:60mm";
+  std::ostringstream out, err;
+  EXPECT_EQ(RunCalibrateIntrinsics(args, out, err), 2);
+  EXPECT_THAT(err.str(), HasSubstr("no photos"));
+  args.board = "chess:4x7";
+  err.str("");
+  EXPECT_EQ(RunCalibrateIntrinsics(args, out, err), 2);
+  EXPECT_THAT(err.str(), HasSubstr("checkerboard:COLSxROWS:SQUARE"));
   std::filesystem::remove_all(dir);
 }
 
