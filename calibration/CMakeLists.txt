@@ -1,10 +1,16 @@
 # calibration/: making a rig's calibration from what it films (target tcap_calibration):
-# intrinsics/ K and distortion from checkerboard views (OpenCV calib3d), sync/ the frame
+# extrinsics/ camera poses from the filmed people (OpenCV calib3d, Ceres), intrinsics/ K
+# and distortion from checkerboard views (OpenCV calib3d), sync/ the frame
 # offsets between cameras from the people's motion. Plain algorithms (data in, data out);
 # the `tcap calibrate` commands are in orchestration/cli.
 add_library(tcap_calibration
+  extrinsics/extrinsics_from_people.cc
+  extrinsics/keypoint_tracks.cc
+  extrinsics/rig_bundle_adjustment.cc
+  extrinsics/rig_comparison.cc
+  extrinsics/world_frame.cc
   intrinsics/board.cc
   intrinsics/intrinsic_calibration.cc
   sync/frame_offsets.cc)
 target_include_directories(tcap_calibration PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_calibration PUBLIC tcap_common opencv_core PRIVATE opencv_imgproc opencv_calib3d fmt::fmt)
+target_link_libraries(tcap_calibration PUBLIC tcap_common opencv_core PRIVATE opencv_imgproc opencv_calib3d Ceres::ceres fmt::fmt)

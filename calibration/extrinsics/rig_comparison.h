@@ -1,0 +1,24 @@
+#pragma once
+/// @file How far a calibrated rig is from a reference one (a marker system's, the dataset's):
+/// the similarity aligning the camera centres (Umeyama, PAMI 1991), then each camera's
+/// rotation and centre error in the reference's frame.
+
+#include <vector>
+
+#include "common/geometry/camera.h"
+
+namespace tcap {
+
+/// Errors of `estimate` against `reference`, per camera in rig order.
+struct RigComparison {
+  double scale = 1.0;                    ///< reference units per estimate unit
+  std::vector<double> rotation_deg;      ///< angle between the aligned and the reference rotation
+  std::vector<double> centre_m;          ///< distance between the aligned and the reference centre
+};
+
+/// Aligns `estimate` to `reference` by the similarity that best maps the camera centres
+/// (least squares) and measures each camera.
+/// @throws std::invalid_argument for rigs of different sizes or fewer than 3 cameras.
+RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector<Camera>& reference);
+
+}  // namespace tcap
