@@ -5,7 +5,7 @@
 # the `tcap calibrate` commands are in orchestration/cli.
 add_library(tcap_calibration
   extrinsics/extrinsics_from_people.cc
-  extrinsics/keypoint_tracks.cc
+  extrinsics/person_matching.cc
   extrinsics/rig_bundle_adjustment.cc
   extrinsics/rig_comparison.cc
   extrinsics/world_frame.cc
@@ -13,4 +13,4 @@ add_library(tcap_calibration
   intrinsics/intrinsic_calibration.cc
   sync/frame_offsets.cc)
 target_include_directories(tcap_calibration PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_calibration PUBLIC tcap_common opencv_core PRIVATE opencv_imgproc opencv_calib3d Ceres::ceres fmt::fmt)
+target_link_libraries(tcap_calibration PUBLIC tcap_common tcap_fusion opencv_core PRIVATE opencv_imgproc opencv_calib3d Ceres::ceres fmt::fmt)

@@ -21,6 +21,7 @@ add_library(tcap_orchestration
   bench/bench_total.cc
   bench/bench_transport.cc
   cli/calibrate_command.cc
+  cli/calibrate_extrinsics.cc
   cli/calibrate_intrinsics.cc
   cli/calibration_command.cc
   cli/cli.cc

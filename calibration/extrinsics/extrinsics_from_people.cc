@@ -9,10 +9,8 @@
 #include <opencv2/core/eigen.hpp>
 #include <optional>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
-#include "calibration/extrinsics/keypoint_tracks.h"
+#include "calibration/extrinsics/person_matching.h"
 #include "calibration/extrinsics/rig_bundle_adjustment.h"
 #include "calibration/extrinsics/world_frame.h"
 #include "common/geometry/triangulation.h"
@@ -38,11 +36,6 @@ Camera WithPose(const Camera& c, const Pose& p) {
   return Camera(c.name(), c.K(), Rt, c.width(), c.height(), c.distortion());
 }
 
-/// Undistorted normalised coordinates of a measured pixel.
-Eigen::Vector2d Normalized(const Camera& c, const Eigen::Vector2d& pixel) {
-  return (c.K().inverse() * c.Undistort(pixel).homogeneous()).hnormalized();
-}
-
 /// The tracks' entries of two cameras, index pairs into track.pixels.
 struct SharedTrack {
   int track, in_a, in_b;
@@ -63,11 +56,9 @@ std::vector<SharedTrack> Shared(const std::vector<KeypointTrack>& tracks, int a,
 Pose RelativePose(const std::vector<Camera>& cams, const std::vector<KeypointTrack>& tracks,
                   const std::vector<SharedTrack>& shared, int a, int b, double ransac_px) {
   std::vector<cv::Point2d> pa, pb;
-  const Eigen::Matrix3d Ftrue = FundamentalMatrix(cams[a], cams[b]);
   for (const SharedTrack& s : shared) {
-    if (getenv("TCAP_DBG2") && SymmetricEpipolarDistance(Ftrue, cams[a].Undistort(tracks[s.track].pixels[s.in_a]), cams[b].Undistort(tracks[s.track].pixels[s.in_b])) > 6) continue;
-    const Eigen::Vector2d na = Normalized(cams[a], tracks[s.track].pixels[s.in_a]);
-    const Eigen::Vector2d nb = Normalized(cams[b], tracks[s.track].pixels[s.in_b]);
+    const Eigen::Vector2d na = NormalizedImagePoint(cams[a], tracks[s.track].pixels[s.in_a]);
+    const Eigen::Vector2d nb = NormalizedImagePoint(cams[b], tracks[s.track].pixels[s.in_b]);
     pa.emplace_back(na.x(), na.y());
     pb.emplace_back(nb.x(), nb.y());
   }
@@ -77,7 +68,6 @@ Pose RelativePose(const std::vector<Camera>& cams, const std::vector<KeypointTra
   if (E.empty() || E.rows != 3)
     throw std::invalid_argument(fmt::format("cameras \"{}\" and \"{}\": no essential matrix from {} shared keypoints",
                                             cams[a].name(), cams[b].name(), shared.size()));
-  if (getenv("TCAP_DBG")) fprintf(stderr, "E inliers %d of %zu, E rows %d\n", cv::countNonZero(mask), pa.size(), E.rows);
   cv::recoverPose(E, pa, pb, cv::Mat::eye(3, 3, CV_64F), R, t, mask);
   Pose p;
   cv::cv2eigen(R, p.R);
@@ -133,7 +123,7 @@ bool RegisterCamera(const Camera& camera, int c, const std::vector<KeypointTrack
     const auto& cams = tracks[t].cameras;
     const auto it = std::find(cams.begin(), cams.end(), c);
     if (it == cams.end()) continue;
-    const Eigen::Vector2d n = Normalized(camera, tracks[t].pixels[it - cams.begin()]);
+    const Eigen::Vector2d n = NormalizedImagePoint(camera, tracks[t].pixels[it - cams.begin()]);
     object.emplace_back(r->points[t]->x(), r->points[t]->y(), r->points[t]->z());
     image.emplace_back(n.x(), n.y());
   }
@@ -170,7 +160,7 @@ RigBundle MakeBundle(const std::vector<Camera>& intrinsics, const std::vector<Ke
       const int c = tracks[t].cameras[k];
       if (!r.poses[c] || dropped[t][k]) continue;
       const Camera& cam = intrinsics[c];
-      b.observations.push_back({c, point, Normalized(cam, tracks[t].pixels[k]), Eigen::Vector2d(cam.K()(0, 0), cam.K()(1, 1))});
+      b.observations.push_back({c, point, NormalizedImagePoint(cam, tracks[t].pixels[k]), Eigen::Vector2d(cam.K()(0, 0), cam.K()(1, 1))});
       ++seen;
     }
     if (seen < 2) {
@@ -236,16 +226,6 @@ Reconstruction PoseCameras(const std::vector<Camera>& intrinsics, const std::vec
   r.poses.assign(n, std::nullopt);
   r.poses[a] = Pose{};
   r.poses[b] = RelativePose(intrinsics, tracks, Shared(tracks, a, b), a, b, options.ransac_px);
-  if (getenv("TCAP_DBG")) {
-    const Eigen::Matrix3d F = FundamentalMatrix(intrinsics[a], intrinsics[b]);
-    int good = 0; const auto sh = Shared(tracks, a, b);
-    for (const auto& x : sh) good += SymmetricEpipolarDistance(F, intrinsics[a].Undistort(tracks[x.track].pixels[x.in_a]), intrinsics[b].Undistort(tracks[x.track].pixels[x.in_b])) < 6;
-    fprintf(stderr, "true-epipolar inliers %d of %zu\n", good, sh.size());
-    const Eigen::Matrix3d Rt = intrinsics[b].R() * intrinsics[a].R().transpose();
-    const Eigen::Vector3d tt = (intrinsics[b].t() - Rt * intrinsics[a].t()).normalized();
-    fprintf(stderr, "pair %d %d shared %zu: rot err %.2f deg, t est (%.3f %.3f %.3f) true (%.3f %.3f %.3f)\n", a, b, Shared(tracks, a, b).size(),
-            Eigen::AngleAxisd(Rt * r.poses[b]->R.transpose()).angle() * 57.3, r.poses[b]->t.x(), r.poses[b]->t.y(), r.poses[b]->t.z(), tt.x(), tt.y(), tt.z());
-  }
   *first = a;
   TriangulateTracks(intrinsics, tracks, options.ransac_px, &r);
   for (int placed = 2; placed < n; ++placed) {
@@ -264,11 +244,6 @@ Reconstruction PoseCameras(const std::vector<Camera>& intrinsics, const std::vec
           "people the others see, at the same time",
           intrinsics[next].name(), most, options.min_shared));
     TriangulateTracks(intrinsics, tracks, options.ransac_px, &r);
-    if (getenv("TCAP_DBG")) {
-      int pts = 0; for (auto& p : r.points) pts += p.has_value();
-      const Eigen::Matrix3d Rt = intrinsics[next].R() * intrinsics[a].R().transpose();
-      fprintf(stderr, "registered %d (seen %d): rot err %.2f deg, points %d\n", next, most, Eigen::AngleAxisd(Rt * r.poses[next]->R.transpose()).angle() * 57.3, pts);
-    }
   }
   return r;
 }
@@ -292,7 +267,10 @@ PeopleExtrinsics CalibrateExtrinsicsFromPeople(const std::vector<Camera>& intrin
   if (intrinsics.size() < 2) throw std::invalid_argument("calibrating extrinsics needs at least 2 cameras");
   if (streams.size() != intrinsics.size())
     throw std::invalid_argument(fmt::format("{} detection streams for {} cameras", streams.size(), intrinsics.size()));
-  const std::vector<KeypointTrack> tracks = BuildKeypointTracks(streams, options.min_score);
+  PersonMatchOptions match;
+  match.min_score = options.min_score;
+  match.inlier_px = options.ransac_px;
+  const std::vector<KeypointTrack> tracks = BuildPersonTracks(intrinsics, streams, match);
   int first = 0;
   Reconstruction r = PoseCameras(intrinsics, tracks, options, &first);
   PeopleExtrinsics result;

@@ -1,11 +1,12 @@
 #pragma once
 /// @file Camera poses of a rig from the people it filmed, no board: body keypoints seen by
-/// several cameras at the same instant are the calibration points. Incremental structure
-/// from motion (Schönberger & Frahm, "Structure-from-Motion Revisited", CVPR 2016, in its
-/// simplest form): the pair sharing the most keypoints is posed from its essential matrix
-/// (Nistér's five-point solver in RANSAC, OpenCV calib3d), further cameras by PnP RANSAC
-/// against the points triangulated so far, then a robust bundle adjustment of all poses
-/// and points (Ceres); finally metric scale, up and floor from the standing people.
+/// several cameras at the same instant are the calibration points, paired person to person
+/// (BuildPersonTracks). Incremental structure from motion (Schönberger & Frahm,
+/// "Structure-from-Motion Revisited", CVPR 2016, in its simplest form): the pair sharing the
+/// most keypoints is posed from its essential matrix (Nistér's five-point solver in RANSAC,
+/// OpenCV calib3d), further cameras by PnP RANSAC against the points triangulated so far,
+/// then a robust bundle adjustment of all poses and points (Ceres); finally metric scale,
+/// up and floor from the standing people.
 
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@ namespace tcap {
 
 /// Options of CalibrateExtrinsicsFromPeople.
 struct PeopleExtrinsicsOptions {
-  /// Detector score a keypoint needs (BuildKeypointTracks).
+  /// Detector score a keypoint needs (BuildPersonTracks).
   double min_score = 0.6;
   /// Keypoints two cameras must share to be posed relative to each other.
   int min_shared = 50;
@@ -29,7 +30,8 @@ struct PeopleExtrinsicsOptions {
   /// (pixels): another person's joint, a left/right swap.
   double reject_px = 15.0;
   /// Height of the filmed people (metres) for the metric scale: their standing nose is
-  /// taken to be 0.93 of it above their ankles' midpoint, 0.08 m above the floor.
+  /// taken to be 0.871 of it above their ankles, which are 0.039 of it above the floor
+  /// (WorldFrameFromPeople). A 3 % error in it is a 3 % error in every distance.
   double person_height = 1.70;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;

@@ -19,7 +19,9 @@ struct ReprojectionCost {
     T p[3];
     ceres::AngleAxisRotatePoint(angle_axis, point, p);
     for (int i = 0; i < 3; ++i) p[i] += translation[i];
-    if (p[2] <= T(1e-6)) return false;
+    // A point behind the camera costs a huge residual instead of failing the evaluation, so
+    // the solver simply refuses the step (and Ceres logs no warning for it).
+    if (p[2] < T(1e-3)) p[2] = T(1e-3);
     residual[0] = T(focal.x()) * (p[0] / p[2] - T(measured.x()));
     residual[1] = T(focal.y()) * (p[1] / p[2] - T(measured.y()));
     return true;
@@ -60,6 +62,7 @@ std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options
   solver.linear_solver_type = ceres::DENSE_SCHUR;  // a rig has few cameras: the reduced camera system is small
   solver.max_num_iterations = options.max_iterations;
   solver.num_threads = 2;
+  solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   for (size_t c = 0; c < cameras; ++c) {

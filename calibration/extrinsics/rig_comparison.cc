@@ -3,27 +3,48 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace tcap {
 
-RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
+namespace {
+
+/// reference_from_estimate, x_ref = s R x_est + t, from the camera centres (Umeyama).
+Eigen::Matrix4d Similarity(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
   if (estimate.size() != reference.size() || estimate.size() < 3)
-    throw std::invalid_argument("CompareRigs: two rigs of the same 3 or more cameras are needed");
+    throw std::invalid_argument("comparing rigs needs two rigs of the same 3 or more cameras (got " +
+                                std::to_string(estimate.size()) + " and " + std::to_string(reference.size()) + ")");
   const int n = static_cast<int>(estimate.size());
   Eigen::Matrix3Xd from(3, n), to(3, n);
   for (int c = 0; c < n; ++c) from.col(c) = estimate[c].center(), to.col(c) = reference[c].center();
-  // reference_from_estimate: x_ref = s R x_est + t.
-  const Eigen::Matrix4d T = Eigen::umeyama(from, to, true);
-  const Eigen::Matrix3d sR = T.topLeftCorner<3, 3>();
+  return Eigen::umeyama(from, to, true);
+}
+
+}  // namespace
+
+std::vector<Camera> AlignRig(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
+  const Eigen::Matrix4d T = Similarity(estimate, reference);
+  const double s = std::cbrt(T.topLeftCorner<3, 3>().determinant());
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>() / s;
+  const Eigen::Vector3d t = T.topRightCorner<3, 1>();
+  std::vector<Camera> out;
+  for (const Camera& c : estimate) {
+    // X_cam' = s X_cam = (R_c R^T) X_ref + (s t_c - R_c R^T t).
+    Eigen::Matrix<double, 3, 4> Rt;
+    const Eigen::Matrix3d Rc = c.R() * R.transpose();
+    Rt << Rc, s * c.t() - Rc * t;
+    out.emplace_back(c.name(), c.K(), Rt, c.width(), c.height(), c.distortion());
+  }
+  return out;
+}
+
+RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
+  const std::vector<Camera> aligned = AlignRig(estimate, reference);
   RigComparison result;
-  result.scale = std::cbrt(sR.determinant());
-  const Eigen::Matrix3d R = sR / result.scale;
-  for (int c = 0; c < n; ++c) {
-    const Eigen::Vector3d centre = sR * estimate[c].center() + T.topRightCorner<3, 1>();
-    result.centre_m.push_back((centre - reference[c].center()).norm());
-    // The estimate's cam_from_world in the reference frame is R_est R^T.
-    const Eigen::Matrix3d aligned = estimate[c].R() * R.transpose();
-    result.rotation_deg.push_back(Eigen::AngleAxisd(reference[c].R() * aligned.transpose()).angle() * 180.0 / M_PI);
+  result.scale = std::cbrt(Similarity(estimate, reference).topLeftCorner<3, 3>().determinant());
+  for (size_t c = 0; c < aligned.size(); ++c) {
+    result.centre_m.push_back((aligned[c].center() - reference[c].center()).norm());
+    result.rotation_deg.push_back(Eigen::AngleAxisd(reference[c].R() * aligned[c].R().transpose()).angle() * 180.0 / M_PI);
   }
   return result;
 }

@@ -21,4 +21,9 @@ struct RigComparison {
 /// @throws std::invalid_argument for rigs of different sizes or fewer than 3 cameras.
 RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector<Camera>& reference);
 
+/// `estimate` moved into `reference`'s world by that similarity (its scale included): a new
+/// calibration that keeps an earlier one's world frame and units.
+/// @throws std::invalid_argument as CompareRigs.
+std::vector<Camera> AlignRig(const std::vector<Camera>& estimate, const std::vector<Camera>& reference);
+
 }  // namespace tcap

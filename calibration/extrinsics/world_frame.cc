@@ -9,8 +9,10 @@ namespace tcap {
 namespace {
 
 constexpr int kNose = 0, kNeck = 1, kMidHip = 8, kRAnkle = 11, kLAnkle = 14;
-constexpr double kNoseFraction = 0.93;  ///< standing nose height / body height
-constexpr double kAnkleHeight = 0.08;   ///< ankle joint above the floor (metres)
+// Body proportions of a standing adult as fractions of stature (Drillis & Contini, 1966):
+// the nose about 0.91 above the floor, the ankle joint 0.039.
+constexpr double kNoseAboveAnkles = 0.91 - 0.039;
+constexpr double kAnkleHeight = 0.039;
 
 double Percentile(std::vector<double> values, double q) {
   const size_t k = std::min(values.size() - 1, static_cast<size_t>(q * (values.size() - 1) + 0.5));
@@ -52,7 +54,7 @@ WorldFrame WorldFrameFromPeople(const std::vector<FramePoint>& points, double pe
   if (nose_heights.empty())
     throw std::invalid_argument("no frame shows a person's nose and an ankle in two cameras: film people whole");
   WorldFrame w;
-  w.scale = kNoseFraction * person_height / Percentile(nose_heights, 0.9);
+  w.scale = kNoseAboveAnkles * person_height / Percentile(nose_heights, 0.9);
   // Rotation: up -> z, forward (on the floor) -> x.
   Eigen::Vector3d x = forward - forward.dot(up) * up;
   if (x.norm() < 1e-6) x = up.unitOrthogonal();
@@ -68,7 +70,7 @@ WorldFrame WorldFrameFromPeople(const std::vector<FramePoint>& points, double pe
     ankle_mean += w.scale * (w.rotation * p.position);
   }
   ankle_mean /= static_cast<double>(ankle_heights.size());
-  const double floor = Percentile(ankle_heights, 0.05) - kAnkleHeight;
+  const double floor = Percentile(ankle_heights, 0.05) - kAnkleHeight * person_height;
   w.translation = Eigen::Vector3d(-ankle_mean.x(), -ankle_mean.y(), -floor);
   return w;
 }

@@ -23,8 +23,9 @@ struct WorldFrame {
 
 /// Up is the mean direction from mid-hip to neck (people stand and walk upright more than
 /// they bend); scale makes the 90th percentile of the nose's height above the ankles'
-/// midpoint (or the one ankle seen) 0.93 * person_height; the floor is 0.08 m below the 5th percentile of the
-/// ankles' height, and the origin lies on it below the ankles' mean. `forward` (a
+/// midpoint (or the one ankle seen) 0.871 * person_height (a standing adult's nose at 0.91
+/// of stature, the ankle joint at 0.039: Drillis & Contini, 1966); the floor is
+/// 0.039 * person_height below the 5th percentile of the ankles' height, and the origin lies on it below the ankles' mean. `forward` (a
 /// reconstruction direction, e.g. the first camera's optical axis) becomes the world x
 /// axis, projected onto the floor.
 /// @throws std::invalid_argument when the points hold no mid-hip/neck pair or no frame

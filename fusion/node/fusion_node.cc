@@ -437,8 +437,13 @@ void FusionLoop::WaitForLastParts(const std::atomic<bool>& stop) {
   SubmitReadyFits(false);
   if (!fits_.empty()) {
     // The last frames' parts come one round trip after their skeletons (synchronous mode).
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double, std::milli>(options_.final_parts_wait_ms));
+    // Recorded, every edge sends one part sample per frame however slow its networks are,
+    // so the wait is that of a stalled edge: a loaded machine must not change the last fit.
+    const double wait_ms = options_.recorded && options_.expect_parts
+                               ? std::max(options_.final_parts_wait_ms, options_.assembly.stall_ms)
+                               : options_.final_parts_wait_ms;
+    const auto until =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(wait_ms));
     while (Clock::now() < until && !stop && !fits_.empty()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       TakeParts();

@@ -49,7 +49,8 @@ struct FusionNodeOptions {
   /// (WriteMaskExr: one tau channel per person). Empty: no dumps.
   std::string dump_masks;
   FittingOptions fitting;  ///< of the fit; threads is forced to 1 (the network loop keeps a core)
-  /// At the end of a fitting run: how long to wait for the last frame's parts (ms).
+  /// At the end of a fitting run: how long to wait for the last frame's parts (ms); with
+  /// `recorded` and `expect_parts`, at least assembly.stall_ms (every edge sends them).
   double final_parts_wait_ms = 300;
   /// If set, serve the cluster's health (every node's reports from the health topic) as
   /// Prometheus metrics on this address, e.g. "127.0.0.1:9464" (see health_exporter.h).

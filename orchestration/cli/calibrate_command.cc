@@ -106,12 +106,36 @@ void AddIntrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   cmd->callback([args, action] { *action = [args] { return RunCalibrateIntrinsics(*args, std::cout, std::cerr); }; });
 }
 
+void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
+  auto args = std::make_shared<CalibrateExtrinsicsArgs>();
+  CLI::App* cmd = calibrate.add_subcommand("extrinsics", "The cameras' poses from the people they filmed (no board)");
+  bool from_people = false;
+  cmd->add_flag("--from-people", from_people, "Calibrate from people's body keypoints (the method there is today)")
+      ->required();
+  cmd->add_option("--calibration", args->calibration, "The cameras' intrinsics (any calibration format; poses ignored)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--detections", args->detections,
+                  "Synchronised detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--person-height", args->person_height, "Height of the filmed people (m), for the metric scale")
+      ->capture_default_str();
+  cmd->add_option("--align-to", args->align_to, "Keep the world frame and units of this calibration")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--compare", args->compare, "Print rotation and centre errors against this calibration")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Calibration file to write (.json, .yml/.yaml/.xml or .toml)");
+  cmd->callback([args, action] { *action = [args] { return RunCalibrateExtrinsics(*args, std::cout, std::cerr); }; });
+}
+
 }  // namespace
 
 void AddCalibrateCommand(CLI::App& app, CommandAction* action) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "Calibrate a rig from what it filmed");
   calibrate->require_subcommand(1);
   AddIntrinsicsCommand(*calibrate, action);
+  AddExtrinsicsCommand(*calibrate, action);
   auto args = std::make_shared<CalibrateSyncArgs>();
   CLI::App* sync = calibrate->add_subcommand(
       "sync", "Frame offsets between the cameras from the detected people's motion (rig frame f = camera frame f + offset)");

@@ -1,7 +1,8 @@
 #pragma once
 /// @file `tcap calibrate ...`: making a rig's calibration from what it filmed (calibration/):
 /// `intrinsics`, one camera's K and distortion from checkerboard photos or a video
-/// (calibration/intrinsics), and `sync`, the frame offsets between the cameras from the
+/// (calibration/intrinsics), `extrinsics --from-people`, the cameras' poses from the people
+/// (calibration/extrinsics), and `sync`, the frame offsets between the cameras from the
 /// detected people (calibration/sync/frame_offsets.h).
 
 #include <ostream>
@@ -51,7 +52,24 @@ struct CalibrateIntrinsicsArgs {
 /// usable views, unwritable output).
 int RunCalibrateIntrinsics(const CalibrateIntrinsicsArgs& args, std::ostream& out, std::ostream& err);
 
-/// Adds `calibrate intrinsics` and `calibrate sync` to `app` (command.h).
+/// Arguments of RunCalibrateExtrinsics.
+struct CalibrateExtrinsicsArgs {
+  std::string calibration;     ///< the cameras' intrinsics (their poses are ignored)
+  std::string detections;      ///< synchronised detections (LoadDetectionStreams)
+  double person_height = 1.70; ///< PeopleExtrinsicsOptions::person_height
+  std::string align_to;        ///< keep this calibration's world frame (AlignRig; empty: the people's)
+  std::string compare;         ///< print rotation and centre errors against this calibration
+  std::string out;             ///< calibration file to write
+};
+
+/// Poses the rig from the people (CalibrateExtrinsicsFromPeople) and prints per camera the
+/// reprojection RMS, kept and rejected keypoints and height; writes the rig to args.out.
+/// Returns 0, or 2 with the reason on `err` (unreadable input, a camera that cannot be
+/// posed, named with what to check).
+int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& out, std::ostream& err);
+
+/// Adds `calibrate intrinsics`, `calibrate extrinsics` and `calibrate sync` to `app`
+/// (command.h).
 void AddCalibrateCommand(CLI::App& app, CommandAction* action);
 
 }  // namespace tcap

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,29 +18,53 @@ namespace {
 
 const std::string kShelf = std::string(TCAP_SHARED_DIR) + "/data/shelf";
 
-/// One person walking a circle in a rig, every camera seeing them exactly, as streams.
-std::vector<std::vector<ViewDetections>> WalkingPerson(const std::vector<Camera>& cameras, int frames) {
+/// Two people walking circles in a rig, every camera seeing both exactly (PAFs join each
+/// person's own joints only), as streams.
+std::vector<std::vector<ViewDetections>> TwoWalkingPeople(const std::vector<Camera>& cameras, int frames) {
   std::vector<std::vector<ViewDetections>> streams(cameras.size());
   for (int t = 0; t < frames; ++t) {
-    const double a = 0.05 * t;
-    const FrameDetections frame = unit::ProjectPeople(cameras, Body25Layout(), {unit::Person(1.2 * std::cos(a), 1.2 * std::sin(a), a + M_PI / 2)},
-                                                      unit::OwnerPaf(0.9, 0.0)).frame;
+    const double a = 0.05 * t, b = -0.04 * t + 1.0;
+    const std::vector<Eigen::Matrix3Xd> people = {unit::Person(1.2 * std::cos(a), 1.2 * std::sin(a), a + M_PI / 2),
+                                                  unit::Person(0.5 * std::cos(b), 0.5 * std::sin(b), b - M_PI / 2)};
+    const FrameDetections frame = unit::ProjectPeople(cameras, Body25Layout(), people, unit::OwnerPaf(0.9, 0.0)).frame;
     for (size_t c = 0; c < cameras.size(); ++c) streams[c].push_back(frame[c]);
   }
   return streams;
 }
 
-TEST(UnitExtrinsicsFromPeople, ASyntheticRigComesBackExactly) {
+// Two people in view at once: joints are only paired within a matched person, so the rig
+// comes back exactly, in a z-up world with the people 1.75 m tall (their height is given).
+TEST(UnitExtrinsicsFromPeople, ASyntheticRigFilmingTwoPeopleComesBackExactly) {
   const std::vector<Camera> truth = unit::Rig(6);
-  const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(truth, WalkingPerson(truth, 120));
+  PeopleExtrinsicsOptions options;
+  options.person_height = 1.75;
+  const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(truth, TwoWalkingPeople(truth, 100), options);
   const RigComparison cmp = CompareRigs(result.cameras, truth);
+  EXPECT_NEAR(cmp.scale, 1.0, 0.03);  // the people's height gave metres
   for (size_t c = 0; c < truth.size(); ++c) {
     EXPECT_LT(cmp.rotation_deg[c], 0.05) << c;
     EXPECT_LT(cmp.centre_m[c], 0.005) << c;
     EXPECT_LT(result.rms_px[c], 0.1) << c;
+    EXPECT_EQ(result.rejected[c], 0) << c;
+    // Up is up: the camera's world height matches the truth's (the floor is at z = 0 in both).
+    EXPECT_NEAR(result.cameras[c].center().z(), truth[c].center().z(), 0.1) << c;
   }
 }
 
+TEST(UnitExtrinsicsFromPeople, ACameraThatSeesNobodySaysSo) {
+  const std::vector<Camera> truth = unit::Rig(4);
+  auto streams = TwoWalkingPeople(truth, 60);
+  for (ViewDetections& v : streams[2]) v = ViewDetections::Empty(25, Body25Layout().limb_count());
+  try {
+    CalibrateExtrinsicsFromPeople(truth, streams);
+    ADD_FAILURE() << "expected an error naming the camera";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("camera \"" + truth[2].name() + "\""), std::string::npos) << e.what();
+  }
+}
+
+// The measure: Shelf's five cameras from the shared OpenPose detections alone (three
+// or four people in view in every frame), against calibration.json after a similarity.
 TEST(ShelfExtrinsics, TheFiveCamerasComeBackFromTheDetectionsAlone) {
   const std::vector<Camera> truth = LoadCalibration(kShelf + "/calibration.json");
   const auto streams = LoadDetectionStreams(kShelf + "/detection", truth);
@@ -49,8 +74,11 @@ TEST(ShelfExtrinsics, TheFiveCamerasComeBackFromTheDetectionsAlone) {
     std::cout << truth[c].name() << ": rotation " << cmp.rotation_deg[c] << " deg, centre " << 100 * cmp.centre_m[c]
               << " cm, rms " << result.rms_px[c] << " px, " << result.observations[c] << " kept, "
               << result.rejected[c] << " rejected\n";
+    EXPECT_LT(cmp.rotation_deg[c], 1.0) << truth[c].name();  // the aim: <= 1 deg, <= 5 cm
+    EXPECT_LT(cmp.centre_m[c], 0.05) << truth[c].name();
   }
-  std::cout << "scale " << cmp.scale << "\n";
+  // Metres from the people's height (1.70 m by default): Shelf's actors are close to it.
+  EXPECT_NEAR(cmp.scale, 1.0, 0.1);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "calibration/intrinsics/board.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -21,10 +22,11 @@ TEST(UnitBoard, ParsesMetresAndMillimetres) {
 }
 
 TEST(UnitBoard, BadTextNamesTheTextAndTheForm) {
-  for (const std::string& text : {"chessboard:4x7:0.06", "checkerboard:4x7", "checkerboard:1x7:0.06",
+  for (const char* text : {"chessboard:4x7:0.06", "checkerboard:4x7", "checkerboard:1x7:0.06",
                                   "checkerboard:5x5:0.06", "checkerboard:4x7:0"}) {
     const std::string message = unit::InvalidArgumentMessage([&] { ParseBoardSpec(text); });
-    EXPECT_NE(message.find("\"" + text + "\""), std::string::npos) << message;
+    const std::string quoted = fmt::format("\"{}\"", text);
+    EXPECT_NE(message.find(quoted), std::string::npos) << message;
     EXPECT_NE(message.find("checkerboard:COLSxROWS:SQUARE"), std::string::npos) << message;
   }
 }

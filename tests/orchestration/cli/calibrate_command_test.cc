@@ -106,5 +106,17 @@ TEST(CalibrateIntrinsics, BadBoardTextOrAFolderWithoutPhotosEndsWithTheReason) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CalibrateExtrinsics, ACameraWithoutDetectionsEndsWithTheReason) {
+  const auto dir = Scratch("extrinsics_bad");
+  std::filesystem::copy_file(kShelf + "/detection/0.txt", dir / "0.txt");
+  CalibrateExtrinsicsArgs args;
+  args.calibration = kShelf + "/calibration.json";
+  args.detections = dir.string();
+  std::ostringstream out, err;
+  EXPECT_EQ(RunCalibrateExtrinsics(args, out, err), 2);
+  EXPECT_THAT(err.str(), AllOf(HasSubstr("tcap calibrate extrinsics"), HasSubstr("camera \"1\" not found")));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tcap

@@ -1,0 +1,59 @@
+// `tcap calibrate extrinsics --from-people` (declared in calibrate_command.h): the rig's
+// poses from its recorded detections (CalibrateExtrinsicsFromPeople).
+#include <fmt/format.h>
+
+#include <exception>
+#include <vector>
+
+#include "calibration/extrinsics/extrinsics_from_people.h"
+#include "calibration/extrinsics/rig_comparison.h"
+#include "common/io/calibration_io.h"
+#include "common/io/detection_io.h"
+#include "orchestration/cli/calibrate_command.h"
+
+namespace tcap {
+namespace {
+
+void PrintComparison(const std::vector<Camera>& rig, const std::string& path, std::ostream& out) {
+  const std::vector<Camera> reference = LoadCalibration(path);
+  const RigComparison cmp = CompareRigs(rig, reference);
+  out << fmt::format("against {} (similarity, scale {:.4f}):\n", path, cmp.scale);
+  for (size_t c = 0; c < rig.size(); ++c)
+    out << fmt::format("  {:<12} rotation {:.2f} deg, centre {:.1f} cm\n", rig[c].name(), cmp.rotation_deg[c],
+                       100 * cmp.centre_m[c]);
+}
+
+}  // namespace
+
+int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& out, std::ostream& err) {
+  try {
+    const std::vector<Camera> intrinsics = LoadCalibration(args.calibration);
+    const auto streams = LoadDetectionStreams(args.detections, intrinsics);
+    PeopleExtrinsicsOptions options;
+    options.person_height = args.person_height;
+    out << fmt::format("tcap calibrate extrinsics: {} cameras from the people in {} (people {:.2f} m tall)\n",
+                       intrinsics.size(), args.detections, args.person_height);
+    const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(intrinsics, streams, options);
+    out << fmt::format("{:<12} {:>9} {:>9} {:>9} {:>12}\n", "camera", "rms (px)", "kept", "rejected", "height (m)");
+    for (size_t c = 0; c < result.cameras.size(); ++c)
+      out << fmt::format("{:<12} {:>9.2f} {:>9} {:>9} {:>12.2f}\n", result.cameras[c].name(), result.rms_px[c],
+                         result.observations[c], result.rejected[c], result.cameras[c].center().z());
+    out << fmt::format("{} keypoints in the bundle adjustment; world: z up, floor at z = 0\n", result.points);
+    std::vector<Camera> rig = result.cameras;
+    if (!args.align_to.empty()) {
+      rig = AlignRig(rig, LoadCalibration(args.align_to));
+      out << "aligned to the world of " << args.align_to << "\n";
+    }
+    if (!args.compare.empty()) PrintComparison(rig, args.compare, out);
+    if (!args.out.empty()) {
+      SaveCalibration(args.out, rig);
+      out << "wrote " << args.out << "\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    err << "tcap calibrate extrinsics: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace tcap
