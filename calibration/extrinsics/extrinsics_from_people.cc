@@ -175,13 +175,15 @@ RigBundle MakeBundle(const std::vector<Camera>& intrinsics, const std::vector<Ke
 
 /// Adjusts the bundle twice: after the first pass, observations over reject_px are
 /// dropped. Writes the result back into `r` and fills the per-camera statistics.
-void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<KeypointTrack>& tracks, int fixed,
-                     const PeopleExtrinsicsOptions& options, Reconstruction* r, PeopleExtrinsics* result) {
+void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<KeypointTrack>& tracks,
+                     std::pair<int, int> gauge, const PeopleExtrinsicsOptions& options, Reconstruction* r,
+                     PeopleExtrinsics* result) {
   std::vector<std::vector<bool>> dropped(tracks.size());
   for (size_t t = 0; t < tracks.size(); ++t) dropped[t].assign(tracks[t].cameras.size(), false);
   BundleOptions bundle_options;
   bundle_options.loss_px = options.loss_px;
-  bundle_options.fixed_camera = fixed;
+  bundle_options.fixed_camera = gauge.first;
+  bundle_options.fixed_baseline_camera = gauge.second;
   std::vector<int> point_track;
   RigBundle bundle = MakeBundle(intrinsics, tracks, *r, dropped, &point_track);
   std::vector<double> errors = AdjustBundle(&bundle, bundle_options);
@@ -216,17 +218,18 @@ void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<Ke
   result->points = static_cast<int>(bundle.points.size());
 }
 
-/// Poses every camera: the initial pair, then the camera seeing the most triangulated
+/// Poses every camera: the initial pair (returned in *pair: its first camera stays at the
+/// origin, its second at unit distance), then the camera seeing the most triangulated
 /// keypoints, one at a time; throws naming a camera that cannot be posed.
 Reconstruction PoseCameras(const std::vector<Camera>& intrinsics, const std::vector<KeypointTrack>& tracks,
-                           const PeopleExtrinsicsOptions& options, int* first) {
+                           const PeopleExtrinsicsOptions& options, std::pair<int, int>* pair) {
   const int n = static_cast<int>(intrinsics.size());
   const auto [a, b] = InitialPair(tracks, n, options.min_shared);
   Reconstruction r;
   r.poses.assign(n, std::nullopt);
   r.poses[a] = Pose{};
   r.poses[b] = RelativePose(intrinsics, tracks, Shared(tracks, a, b), a, b, options.ransac_px);
-  *first = a;
+  *pair = {a, b};
   TriangulateTracks(intrinsics, tracks, options.ransac_px, &r);
   for (int placed = 2; placed < n; ++placed) {
     // The unposed camera that sees the most triangulated keypoints goes next.
@@ -271,15 +274,15 @@ PeopleExtrinsics CalibrateExtrinsicsFromPeople(const std::vector<Camera>& intrin
   match.min_score = options.min_score;
   match.inlier_px = options.ransac_px;
   const std::vector<KeypointTrack> tracks = BuildPersonTracks(intrinsics, streams, match);
-  int first = 0;
-  Reconstruction r = PoseCameras(intrinsics, tracks, options, &first);
+  std::pair<int, int> gauge;
+  Reconstruction r = PoseCameras(intrinsics, tracks, options, &gauge);
   PeopleExtrinsics result;
-  AdjustAndReject(intrinsics, tracks, first, options, &r, &result);
+  AdjustAndReject(intrinsics, tracks, gauge, options, &r, &result);
 
   std::vector<FramePoint> points;
   for (size_t t = 0; t < tracks.size(); ++t)
     if (r.points[t]) points.push_back({tracks[t].frame, tracks[t].joint, *r.points[t]});
-  const Eigen::Vector3d forward = r.poses[first]->R.row(2).transpose();  // the first camera's optical axis
+  const Eigen::Vector3d forward = r.poses[gauge.first]->R.row(2).transpose();  // the first camera's optical axis
   const WorldFrame w = WorldFrameFromPeople(points, options.person_height, forward);
   result.scale = w.scale;
   for (size_t c = 0; c < intrinsics.size(); ++c) {

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+#include <ceres/sphere_manifold.h>
 
 #include <Eigen/Geometry>
 #include <stdexcept>
@@ -58,6 +59,11 @@ std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options
     problem.SetParameterBlockConstant(angle_axis[options.fixed_camera].data());
     problem.SetParameterBlockConstant(bundle->translations[options.fixed_camera].data());
   }
+  if (options.fixed_baseline_camera >= 0 && options.fixed_baseline_camera < static_cast<int>(cameras) &&
+      options.fixed_baseline_camera != options.fixed_camera &&
+      problem.HasParameterBlock(bundle->translations[options.fixed_baseline_camera].data()) &&
+      bundle->translations[options.fixed_baseline_camera].norm() > 0)
+    problem.SetManifold(bundle->translations[options.fixed_baseline_camera].data(), new ceres::SphereManifold<3>());
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_SCHUR;  // a rig has few cameras: the reduced camera system is small
   solver.max_num_iterations = options.max_iterations;

@@ -31,8 +31,11 @@ struct BundleOptions {
   /// (another person's joint) pull little.
   double loss_px = 3.0;
   int max_iterations = 100;
-  /// The camera whose pose stays fixed (the gauge; scale is fixed later by the world frame).
+  /// The camera whose pose stays fixed, and the one whose translation keeps its length (it
+  /// moves on a sphere): together they fix the gauge, rotation, position and scale, which
+  /// the images cannot (the world frame gives them later). -1: none.
   int fixed_camera = 0;
+  int fixed_baseline_camera = -1;
 };
 
 /// Refines every camera pose but the fixed one and every point, in place; returns each

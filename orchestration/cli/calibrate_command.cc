@@ -115,12 +115,16 @@ void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   cmd->add_option("--calibration", args->calibration, "The cameras' intrinsics (any calibration format; poses ignored)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--detections", args->detections,
-                  "Synchronised detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
+  auto* detections = cmd->add_option(
+                           "--detections", args->detections,
+                           "Synchronised detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
+                       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--recording", args->recording, "Or a tcap recording holding them (tcap process's run.tcaprec)")
+      ->check(CLI::ExistingFile)
+      ->excludes(detections);
   cmd->add_option("--person-height", args->person_height, "Height of the filmed people (m), for the metric scale")
       ->capture_default_str();
+  cmd->add_option("--min-score", args->min_score, "Detector score a keypoint needs to be used")->capture_default_str();
   cmd->add_option("--align-to", args->align_to, "Keep the world frame and units of this calibration")
       ->check(CLI::ExistingFile);
   cmd->add_option("--compare", args->compare, "Print rotation and centre errors against this calibration")

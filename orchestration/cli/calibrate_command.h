@@ -56,7 +56,9 @@ int RunCalibrateIntrinsics(const CalibrateIntrinsicsArgs& args, std::ostream& ou
 struct CalibrateExtrinsicsArgs {
   std::string calibration;     ///< the cameras' intrinsics (their poses are ignored)
   std::string detections;      ///< synchronised detections (LoadDetectionStreams)
+  std::string recording;       ///< or a tcap recording (tcap process, a cluster run) holding them
   double person_height = 1.70; ///< PeopleExtrinsicsOptions::person_height
+  double min_score = 0.6;      ///< PeopleExtrinsicsOptions::min_score
   std::string align_to;        ///< keep this calibration's world frame (AlignRig; empty: the people's)
   std::string compare;         ///< print rotation and centre errors against this calibration
   std::string out;             ///< calibration file to write

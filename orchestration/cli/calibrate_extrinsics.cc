@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <exception>
+#include <stdexcept>
 #include <vector>
 
 #include "calibration/extrinsics/extrinsics_from_people.h"
 #include "calibration/extrinsics/rig_comparison.h"
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
+#include "common/recording/recording_reader.h"
 #include "orchestration/cli/calibrate_command.h"
 
 namespace tcap {
@@ -23,16 +25,39 @@ void PrintComparison(const std::vector<Camera>& rig, const std::string& path, st
                        100 * cmp.centre_m[c]);
 }
 
+/// The detections as one stream per camera: from the folder, or from the recording's frames
+/// (whose cameras must be those of the calibration, by name and order).
+std::vector<std::vector<ViewDetections>> Streams(const CalibrateExtrinsicsArgs& args,
+                                                 const std::vector<Camera>& cameras) {
+  if (args.recording.empty()) return LoadDetectionStreams(args.detections, cameras);
+  const RecordingSequence recording = ReadRecordingSequence(args.recording);
+  if (recording.cameras.size() != cameras.size())
+    throw std::invalid_argument(fmt::format("{} holds {} cameras, {} has {}", args.recording, recording.cameras.size(),
+                                            args.calibration, cameras.size()));
+  for (size_t c = 0; c < cameras.size(); ++c)
+    if (recording.cameras[c].name() != cameras[c].name())
+      throw std::invalid_argument(fmt::format("{}: camera {} is \"{}\" but {} names it \"{}\"", args.recording, c,
+                                              recording.cameras[c].name(), args.calibration, cameras[c].name()));
+  std::vector<std::vector<ViewDetections>> streams(cameras.size());
+  for (const FrameDetections& frame : recording.frames)
+    for (size_t c = 0; c < cameras.size() && c < frame.size(); ++c) streams[c].push_back(frame[c]);
+  return streams;
+}
+
 }  // namespace
 
 int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& out, std::ostream& err) {
   try {
     const std::vector<Camera> intrinsics = LoadCalibration(args.calibration);
-    const auto streams = LoadDetectionStreams(args.detections, intrinsics);
+    if (args.recording.empty() == args.detections.empty())
+      throw std::invalid_argument("give either --detections or --recording");
+    const auto streams = Streams(args, intrinsics);
     PeopleExtrinsicsOptions options;
     options.person_height = args.person_height;
+    options.min_score = args.min_score;
     out << fmt::format("tcap calibrate extrinsics: {} cameras from the people in {} (people {:.2f} m tall)\n",
-                       intrinsics.size(), args.detections, args.person_height);
+                       intrinsics.size(), args.recording.empty() ? args.detections : args.recording,
+                       args.person_height);
     const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(intrinsics, streams, options);
     out << fmt::format("{:<12} {:>9} {:>9} {:>9} {:>12}\n", "camera", "rms (px)", "kept", "rejected", "height (m)");
     for (size_t c = 0; c < result.cameras.size(); ++c)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,8 @@
 #include <fmt/format.h>
 
 #include "common/io/calibration_io.h"
+#include "common/recording/recording_writer.h"
+#include "tests/support/unit_test_util.h"
 
 namespace tcap {
 namespace {
@@ -103,6 +106,49 @@ TEST(CalibrateIntrinsics, BadBoardTextOrAFolderWithoutPhotosEndsWithTheReason) {
   err.str("");
   EXPECT_EQ(RunCalibrateIntrinsics(args, out, err), 2);
   EXPECT_THAT(err.str(), HasSubstr("checkerboard:COLSxROWS:SQUARE"));
+  std::filesystem::remove_all(dir);
+}
+
+// A recording (what tcap process and the cluster write) of two people walking in a synthetic
+// rig: the poses come back, --compare says how close, and a calibration whose cameras are
+// not the recording's is refused naming both.
+TEST(CalibrateExtrinsics, FromARecordingOfTwoWalkingPeople) {
+  const auto dir = Scratch("extrinsics_recording");
+  const std::vector<Camera> truth = unit::Rig(4);
+  {
+    RecordingWriter writer((dir / "run.tcaprec").string(), truth, Body25Layout(), {.sync_every_record = false});
+    for (int f = 0; f < 80; ++f) {
+      const double a = 0.05 * f, b = 1.0 - 0.04 * f;
+      const FrameDetections views =
+          unit::ProjectPeople(truth, Body25Layout(),
+                              {unit::Person(1.2 * std::cos(a), 1.2 * std::sin(a), a + M_PI / 2),
+                               unit::Person(0.5 * std::cos(b), 0.5 * std::sin(b), b - M_PI / 2)},
+                              unit::OwnerPaf(0.9, 0.0))
+              .frame;
+      for (int c = 0; c < 4; ++c) writer.Append(c, f, 1000 * f, 1000 * f + 10, views[c]);
+    }
+    writer.Close();
+  }
+  SaveCalibration((dir / "truth.json").string(), truth);
+  CalibrateExtrinsicsArgs args;
+  args.calibration = (dir / "truth.json").string();
+  args.recording = (dir / "run.tcaprec").string();
+  args.compare = args.calibration;
+  args.person_height = 1.75;
+  args.out = (dir / "rig.toml").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(RunCalibrateExtrinsics(args, out, err), 0) << err.str();
+  EXPECT_THAT(out.str(), AllOf(HasSubstr("rotation 0.00 deg, centre 0.0 cm"), HasSubstr("wrote")));
+  EXPECT_EQ(LoadCalibration(args.out).size(), 4u);
+  std::vector<Camera> renamed = truth;
+  renamed[1] = Camera("other", truth[1].K(), truth[1].cam_from_world(), truth[1].width(), truth[1].height());
+  SaveCalibration((dir / "renamed.json").string(), renamed);
+  args.calibration = (dir / "renamed.json").string();
+  args.compare.clear();
+  err.str("");
+  EXPECT_EQ(RunCalibrateExtrinsics(args, out, err), 2);
+  // (The JSON file keeps its cameras sorted by name, so "other" moved to the end.)
+  EXPECT_THAT(err.str(), AllOf(HasSubstr("run.tcaprec: camera 1 is \"1\""), HasSubstr("renamed.json names it")));
   std::filesystem::remove_all(dir);
 }
 
