@@ -75,6 +75,13 @@ IntrinsicResult CalibrateIntrinsics(const std::vector<BoardObservation>& observa
   IntrinsicResult result;
   result.views.resize(observations.size());
   std::vector<int> views = Usable(observations, options, &result.views, &result.size);
+  const bool none_found = std::none_of(observations.begin(), observations.end(),
+                                       [](const BoardObservation& o) { return o.board.has_value(); });
+  if (none_found && !observations.empty())
+    throw std::invalid_argument(fmt::format(
+        "the board {} was found in none of the {} views: check --board, which counts inner corners, not squares "
+        "(a board of 5 x 8 squares has 4 x 7 inner corners)",
+        board.ToString(), observations.size()));
   if (static_cast<int>(views.size()) < options.min_views)
     throw std::invalid_argument(TooFewViews(views.size(), options.min_views));
   cv::Mat K, dist;

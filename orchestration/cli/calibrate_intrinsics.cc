@@ -112,7 +112,7 @@ int RunCalibrateIntrinsics(const CalibrateIntrinsicsArgs& args, std::ostream& ou
     }
     return 0;
   } catch (const std::exception& e) {
-    err << "tcap calibrate intrinsics: " << e.what() << "\n";
+    err << "tcap calibrate intrinsics: camera \"" << args.camera << "\": " << e.what() << "\n";
     return 2;
   }
 }

@@ -51,6 +51,19 @@ TEST(UnitExtrinsicsFromPeople, ASyntheticRigFilmingTwoPeopleComesBackExactly) {
   }
 }
 
+// The scale check: a 16-camera ring calibrates from two walking people without
+// diverging (the bundle adjustment's gauge is fixed, every camera is posed by PnP).
+TEST(UnitExtrinsicsFromPeople, SixteenCamerasCalibrateWithoutDivergence) {
+  const std::vector<Camera> truth = unit::Rig(16);
+  const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(truth, TwoWalkingPeople(truth, 40));
+  const RigComparison cmp = CompareRigs(result.cameras, truth);
+  for (size_t c = 0; c < truth.size(); ++c) {
+    EXPECT_LT(cmp.rotation_deg[c], 0.05) << c;
+    EXPECT_LT(cmp.centre_m[c], 0.005) << c;
+    EXPECT_LT(result.rms_px[c], 0.1) << c;
+  }
+}
+
 TEST(UnitExtrinsicsFromPeople, ACameraThatSeesNobodySaysSo) {
   const std::vector<Camera> truth = unit::Rig(4);
   auto streams = TwoWalkingPeople(truth, 60);

@@ -117,6 +117,16 @@ TEST(IntrinsicCalibration, TooFewViewsSayWhatToDo) {
   EXPECT_NE(message.find("take more photos"), std::string::npos) << message;
 }
 
+TEST(IntrinsicCalibration, AWrongBoardSizeIsNamedWithTheFix) {
+  const cv::Mat image = RenderBoard(0.2, 0.1, 0.55, {0, 0});
+  const BoardSpec squares = ParseBoardSpec("checkerboard:8x6:0.04");  // squares counted, not inner corners
+  std::vector<BoardObservation> views;
+  for (int i = 0; i < 5; ++i) views.push_back({"view", image.size(), FindBoard(image, squares)});
+  const std::string message = unit::InvalidArgumentMessage([&] { CalibrateIntrinsics(views, squares); });
+  EXPECT_NE(message.find("found in none of the 5 views"), std::string::npos) << message;
+  EXPECT_NE(message.find("inner corners, not squares"), std::string::npos) << message;
+}
+
 // The shared real footage: each phone's 7 checkerboard photos (4 x 7 inner corners, 60 mm)
 // against the Qualisys calibration of the same phones. Focal lengths agree within 1 % and
 // the radial distortion closely; the principal points only within ~50 px, because the
