@@ -12,6 +12,7 @@
 
 #include "calibration/extrinsics/person_matching.h"
 #include "calibration/extrinsics/rig_bundle_adjustment.h"
+#include "calibration/extrinsics/rig_comparison.h"
 #include "calibration/extrinsics/world_frame.h"
 #include "common/geometry/triangulation.h"
 
@@ -86,7 +87,7 @@ std::pair<int, int> InitialPair(const std::vector<KeypointTrack>& tracks, int n,
     }
   if (best.first < 0 || static_cast<int>(most) < min_shared)
     throw std::invalid_argument(fmt::format(
-        "no two cameras share {} unambiguous keypoints (best: {}): film people seen by several cameras at once, and "
+        "no two cameras share {} matched keypoints (best: {}): film people seen by several cameras at once, and "
         "check the detections and that the recording is synchronised",
         min_shared, most));
   return best;
@@ -285,13 +286,9 @@ PeopleExtrinsics CalibrateExtrinsicsFromPeople(const std::vector<Camera>& intrin
   const Eigen::Vector3d forward = r.poses[gauge.first]->R.row(2).transpose();  // the first camera's optical axis
   const WorldFrame w = WorldFrameFromPeople(points, options.person_height, forward);
   result.scale = w.scale;
-  for (size_t c = 0; c < intrinsics.size(); ++c) {
-    // X_cam' = s X_cam = (R Rw^T) X_world + (s t - R Rw^T tw).
-    Pose p;
-    p.R = r.poses[c]->R * w.rotation.transpose();
-    p.t = w.scale * r.poses[c]->t - p.R * w.translation;
-    result.cameras.push_back(WithPose(intrinsics[c], p));
-  }
+  std::vector<Camera> reconstructed;
+  for (size_t c = 0; c < intrinsics.size(); ++c) reconstructed.push_back(WithPose(intrinsics[c], *r.poses[c]));
+  result.cameras = MoveRig(reconstructed, w.scale, w.rotation, w.translation);
   return result;
 }
 

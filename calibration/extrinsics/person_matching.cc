@@ -29,31 +29,16 @@ CameraPeople ParsePeople(const Camera& camera, const std::vector<ViewDetections>
   AssociationOptions parse;
   parse.min_parsed_joints = 4;
   CameraPeople out(frames);
+  const std::vector<Camera> one = {camera};
   for (size_t f = 0; f < frames; ++f) {
-    ViewDetections view = stream[f];
-    for (auto& candidates : view.candidates)
-      std::erase_if(candidates, [&](const JointCandidate& c) { return c.score < min_score; });
+    const FrameDetections frame = {stream[f]};  // the graph refers into it: it must outlive the graph
+    const ViewDetections& view = frame[0];
     if (view.candidates.size() != static_cast<size_t>(layout.joint_count())) continue;
-    // Scores were filtered, so the PAF matrices no longer fit: rebuild them on the kept ones.
-    ViewDetections kept = stream[f];
-    std::vector<std::vector<int>> index(layout.joint_count());
-    for (int j = 0; j < layout.joint_count(); ++j)
-      for (size_t c = 0; c < kept.candidates[j].size(); ++c)
-        if (kept.candidates[j][c].score >= min_score) index[j].push_back(static_cast<int>(c));
-    for (size_t l = 0; l < layout.limbs.size() && l < kept.pafs.size(); ++l) {
-      const auto [a, b] = layout.limbs[l];
-      Eigen::MatrixXd m = Eigen::MatrixXd::Zero(index[a].size(), index[b].size());
-      for (size_t i = 0; i < index[a].size(); ++i)
-        for (size_t k = 0; k < index[b].size(); ++k)
-          if (index[a][i] < kept.pafs[l].rows() && index[b][k] < kept.pafs[l].cols())
-            m(i, k) = kept.pafs[l](index[a][i], index[b][k]);
-      view.pafs[l] = m;
-    }
-    const std::vector<Camera> one = {camera};
-    const FrameDetections frame = {view};  // the graph refers into it: it must outlive the graph
     const CandidateGraph graph(one, layout, frame);
+    // Weak keypoints are left out of the parse as if another person had claimed them.
     FreeMask free(1, std::vector<std::vector<bool>>(layout.joint_count()));
-    for (int j = 0; j < layout.joint_count(); ++j) free[0][j].assign(view.candidates[j].size(), true);
+    for (int j = 0; j < layout.joint_count(); ++j)
+      for (const JointCandidate& c : view.candidates[j]) free[0][j].push_back(c.score >= min_score);
     for (const ParsedPerson& p : ParseFreeCandidates(graph, limbs, 0, free, parse)) {
       Person2D person{std::vector<std::optional<Eigen::Vector2d>>(layout.joint_count()),
                       std::vector<std::optional<Eigen::Vector2d>>(layout.joint_count())};

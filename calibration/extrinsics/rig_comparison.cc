@@ -22,20 +22,23 @@ Eigen::Matrix4d Similarity(const std::vector<Camera>& estimate, const std::vecto
 
 }  // namespace
 
-std::vector<Camera> AlignRig(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
-  const Eigen::Matrix4d T = Similarity(estimate, reference);
-  const double s = std::cbrt(T.topLeftCorner<3, 3>().determinant());
-  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>() / s;
-  const Eigen::Vector3d t = T.topRightCorner<3, 1>();
+std::vector<Camera> MoveRig(const std::vector<Camera>& rig, double scale, const Eigen::Matrix3d& rotation,
+                            const Eigen::Vector3d& translation) {
   std::vector<Camera> out;
-  for (const Camera& c : estimate) {
-    // X_cam' = s X_cam = (R_c R^T) X_ref + (s t_c - R_c R^T t).
+  for (const Camera& c : rig) {
+    // X_cam' = s X_cam = (R_c R^T) X_new + (s t_c - R_c R^T t).
     Eigen::Matrix<double, 3, 4> Rt;
-    const Eigen::Matrix3d Rc = c.R() * R.transpose();
-    Rt << Rc, s * c.t() - Rc * t;
+    const Eigen::Matrix3d Rc = c.R() * rotation.transpose();
+    Rt << Rc, scale * c.t() - Rc * translation;
     out.emplace_back(c.name(), c.K(), Rt, c.width(), c.height(), c.distortion());
   }
   return out;
+}
+
+std::vector<Camera> AlignRig(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
+  const Eigen::Matrix4d T = Similarity(estimate, reference);
+  const double s = std::cbrt(T.topLeftCorner<3, 3>().determinant());
+  return MoveRig(estimate, s, T.topLeftCorner<3, 3>() / s, T.topRightCorner<3, 1>());
 }
 
 RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {

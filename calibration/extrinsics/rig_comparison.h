@@ -3,6 +3,7 @@
 /// the similarity aligning the camera centres (Umeyama, PAMI 1991), then each camera's
 /// rotation and centre error in the reference's frame.
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "common/geometry/camera.h"
@@ -20,6 +21,11 @@ struct RigComparison {
 /// (least squares) and measures each camera.
 /// @throws std::invalid_argument for rigs of different sizes or fewer than 3 cameras.
 RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector<Camera>& reference);
+
+/// `rig` moved into a new world, X_new = scale * rotation * X + translation: every camera sees
+/// the same image, its cam_from_world now in the new world's frame and units.
+std::vector<Camera> MoveRig(const std::vector<Camera>& rig, double scale, const Eigen::Matrix3d& rotation,
+                            const Eigen::Vector3d& translation);
 
 /// `estimate` moved into `reference`'s world by that similarity (its scale included): a new
 /// calibration that keeps an earlier one's world frame and units.
