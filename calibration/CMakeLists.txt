@@ -1,16 +1,20 @@
 # calibration/: making a rig's calibration from what it films (target tcap_calibration):
-# extrinsics/ camera poses from the filmed people (OpenCV calib3d, Ceres), intrinsics/ K
-# and distortion from checkerboard views (OpenCV calib3d), sync/ the frame
+# board/ the printed boards (checkerboard, ChArUco) and finding them in images,
+# extrinsics/ camera poses from the filmed people or a board (OpenCV calib3d, Ceres), intrinsics/ K
+# and distortion from board views (OpenCV calib3d), sync/ the frame
 # offsets between cameras from the people's motion. Plain algorithms (data in, data out);
 # the `tcap calibrate` commands are in orchestration/cli.
 add_library(tcap_calibration
+  board/board.cc
+  board/charuco.cc
+  extrinsics/extrinsics_from_board.cc
   extrinsics/extrinsics_from_people.cc
   extrinsics/person_matching.cc
+  extrinsics/pose_graph.cc
   extrinsics/rig_bundle_adjustment.cc
   extrinsics/rig_comparison.cc
   extrinsics/world_frame.cc
-  intrinsics/board.cc
   intrinsics/intrinsic_calibration.cc
   sync/frame_offsets.cc)
 target_include_directories(tcap_calibration PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_calibration PUBLIC tcap_common tcap_fusion opencv_core PRIVATE opencv_imgproc opencv_calib3d Ceres::ceres fmt::fmt)
+target_link_libraries(tcap_calibration PUBLIC tcap_common tcap_fusion opencv_core PRIVATE opencv_imgproc opencv_calib3d opencv_aruco Ceres::ceres fmt::fmt)

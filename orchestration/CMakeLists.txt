@@ -20,6 +20,7 @@ add_library(tcap_orchestration
   bench/bench_process.cc
   bench/bench_total.cc
   bench/bench_transport.cc
+  cli/calibrate_board.cc
   cli/calibrate_command.cc
   cli/calibrate_extrinsics.cc
   cli/calibrate_intrinsics.cc

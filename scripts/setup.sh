@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git procps iproute2
-  libeigen3-dev libceres-dev libopencv-dev libdlib-dev libdlib-data
+  libeigen3-dev libceres-dev libopencv-dev libopencv-contrib-dev libdlib-dev libdlib-data
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libprotobuf-dev protobuf-compiler libonnx-dev

@@ -207,15 +207,7 @@ void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<Ke
     if (r->poses[c]) r->poses[c] = Pose{bundle.rotations[c], bundle.translations[c]};
   r->points.assign(tracks.size(), std::nullopt);
   for (size_t i = 0; i < point_track.size(); ++i) r->points[point_track[i]] = bundle.points[i];
-  std::vector<double> sum(n, 0.0);
-  result->observations.assign(n, 0);
-  for (size_t i = 0; i < errors.size(); ++i) {
-    sum[bundle.observations[i].camera] += errors[i] * errors[i];
-    ++result->observations[bundle.observations[i].camera];
-  }
-  result->rms_px.assign(n, 0.0);
-  for (size_t c = 0; c < n; ++c)
-    if (result->observations[c] > 0) result->rms_px[c] = std::sqrt(sum[c] / result->observations[c]);
+  PerCameraReprojection(bundle, errors, &result->rms_px, &result->observations);
   result->points = static_cast<int>(bundle.points.size());
 }
 

@@ -5,31 +5,110 @@
 #include <ceres/sphere_manifold.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <stdexcept>
 
 namespace tcap {
 namespace {
 
-/// Pixel residual of a point seen by a camera: focal * (projected - measured), with the
-/// pose as angle-axis and translation.
+/// Pixel residual of a world point seen by a camera: focal * (projected - measured), with
+/// the pose as angle-axis and translation.
+template <typename T>
+void PixelResidual(const Eigen::Vector2d& measured, const Eigen::Vector2d& focal, const T* angle_axis,
+                   const T* translation, const T* point, T* residual) {
+  T p[3];
+  ceres::AngleAxisRotatePoint(angle_axis, point, p);
+  for (int i = 0; i < 3; ++i) p[i] += translation[i];
+  // A point behind the camera costs a huge residual instead of failing the evaluation, so
+  // the solver simply refuses the step (and Ceres logs no warning for it).
+  if (p[2] < T(1e-3)) p[2] = T(1e-3);
+  residual[0] = T(focal.x()) * (p[0] / p[2] - T(measured.x()));
+  residual[1] = T(focal.y()) * (p[1] / p[2] - T(measured.y()));
+}
+
+/// A free point.
 struct ReprojectionCost {
   Eigen::Vector2d measured, focal;
 
   template <typename T>
   bool operator()(const T* angle_axis, const T* translation, const T* point, T* residual) const {
-    T p[3];
-    ceres::AngleAxisRotatePoint(angle_axis, point, p);
-    for (int i = 0; i < 3; ++i) p[i] += translation[i];
-    // A point behind the camera costs a huge residual instead of failing the evaluation, so
-    // the solver simply refuses the step (and Ceres logs no warning for it).
-    if (p[2] < T(1e-3)) p[2] = T(1e-3);
-    residual[0] = T(focal.x()) * (p[0] / p[2] - T(measured.x()));
-    residual[1] = T(focal.y()) * (p[1] / p[2] - T(measured.y()));
+    PixelResidual(measured, focal, angle_axis, translation, point, residual);
     return true;
   }
 };
 
+/// A point of a rigid object: its world position from the object's pose.
+struct RigidReprojectionCost {
+  Eigen::Vector2d measured, focal;
+  Eigen::Vector3d local;
+
+  template <typename T>
+  bool operator()(const T* angle_axis, const T* translation, const T* object_angle_axis, const T* object_translation,
+                  T* residual) const {
+    const T local_t[3] = {T(local.x()), T(local.y()), T(local.z())};
+    T world[3];
+    ceres::AngleAxisRotatePoint(object_angle_axis, local_t, world);
+    for (int i = 0; i < 3; ++i) world[i] += object_translation[i];
+    PixelResidual(measured, focal, angle_axis, translation, world, residual);
+    return true;
+  }
+};
+
+std::vector<Eigen::Vector3d> AngleAxes(const std::vector<Eigen::Matrix3d>& rotations) {
+  std::vector<Eigen::Vector3d> out;
+  for (const Eigen::Matrix3d& R : rotations) {
+    const Eigen::AngleAxisd aa(R);
+    out.push_back(aa.angle() * aa.axis());
+  }
+  return out;
+}
+
+Eigen::Matrix3d Rotation(const Eigen::Vector3d& angle_axis) {
+  const double angle = angle_axis.norm();
+  return angle > 0 ? Eigen::AngleAxisd(angle, angle_axis / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+}
+
+/// One residual block per observation, free or rigid.
+void AddObservations(RigBundle* bundle, std::vector<Eigen::Vector3d>* angle_axis,
+                     std::vector<Eigen::Vector3d>* object_angle_axis, double loss_px, ceres::Problem* problem) {
+  const int cameras = static_cast<int>(bundle->rotations.size());
+  for (const BundleObservation& o : bundle->observations) {
+    if (o.camera < 0 || o.camera >= cameras || o.point < 0 || o.point >= static_cast<int>(bundle->points.size()))
+      throw std::invalid_argument("AdjustBundle: an observation indexes a missing camera or point");
+    const std::optional<RigidPoint>* rigid = bundle->rigid.empty() ? nullptr : &bundle->rigid.at(o.point);
+    if (rigid && rigid->has_value()) {
+      const int object = (*rigid)->object;
+      if (object < 0 || object >= static_cast<int>(object_angle_axis->size()))
+        throw std::invalid_argument("AdjustBundle: a rigid point indexes a missing object");
+      auto* cost = new ceres::AutoDiffCostFunction<RigidReprojectionCost, 2, 3, 3, 3, 3>(
+          new RigidReprojectionCost{o.normalized, o.focal, (*rigid)->local});
+      problem->AddResidualBlock(cost, new ceres::HuberLoss(loss_px), (*angle_axis)[o.camera].data(),
+                                bundle->translations[o.camera].data(), (*object_angle_axis)[object].data(),
+                                bundle->object_translations[object].data());
+    } else {
+      auto* cost =
+          new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 3, 3, 3>(new ReprojectionCost{o.normalized, o.focal});
+      problem->AddResidualBlock(cost, new ceres::HuberLoss(loss_px), (*angle_axis)[o.camera].data(),
+                                bundle->translations[o.camera].data(), bundle->points[o.point].data());
+    }
+  }
+}
+
 }  // namespace
+
+void PerCameraReprojection(const RigBundle& bundle, const std::vector<double>& errors, std::vector<double>* rms_px,
+                           std::vector<int>* observations) {
+  const size_t n = bundle.rotations.size();
+  std::vector<double> sum(n, 0.0);
+  observations->assign(n, 0);
+  for (size_t i = 0; i < errors.size(); ++i) {
+    sum[bundle.observations[i].camera] += errors[i] * errors[i];
+    ++(*observations)[bundle.observations[i].camera];
+  }
+  rms_px->assign(n, 0.0);
+  for (size_t c = 0; c < n; ++c)
+    if ((*observations)[c] > 0) (*rms_px)[c] = std::sqrt(sum[c] / (*observations)[c]);
+}
 
 double ReprojectionError(const RigBundle& bundle, const BundleObservation& o) {
   const Eigen::Vector3d p = bundle.rotations[o.camera] * bundle.points[o.point] + bundle.translations[o.camera];
@@ -40,20 +119,14 @@ double ReprojectionError(const RigBundle& bundle, const BundleObservation& o) {
 
 std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options) {
   const size_t cameras = bundle->rotations.size();
-  std::vector<Eigen::Vector3d> angle_axis(cameras);
-  for (size_t c = 0; c < cameras; ++c) {
-    const Eigen::AngleAxisd aa(bundle->rotations[c]);
-    angle_axis[c] = aa.angle() * aa.axis();
-  }
+  if (!bundle->rigid.empty() && bundle->rigid.size() != bundle->points.size())
+    throw std::invalid_argument("AdjustBundle: rigid must be empty or hold one entry per point");
+  if (bundle->object_rotations.size() != bundle->object_translations.size())
+    throw std::invalid_argument("AdjustBundle: object rotations and translations differ in number");
+  std::vector<Eigen::Vector3d> angle_axis = AngleAxes(bundle->rotations);
+  std::vector<Eigen::Vector3d> object_angle_axis = AngleAxes(bundle->object_rotations);
   ceres::Problem problem;
-  for (const BundleObservation& o : bundle->observations) {
-    if (o.camera < 0 || o.camera >= static_cast<int>(cameras) || o.point < 0 ||
-        o.point >= static_cast<int>(bundle->points.size()))
-      throw std::invalid_argument("AdjustBundle: an observation indexes a missing camera or point");
-    auto* cost = new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 3, 3, 3>(new ReprojectionCost{o.normalized, o.focal});
-    problem.AddResidualBlock(cost, new ceres::HuberLoss(options.loss_px), angle_axis[o.camera].data(),
-                             bundle->translations[o.camera].data(), bundle->points[o.point].data());
-  }
+  AddObservations(bundle, &angle_axis, &object_angle_axis, options.loss_px, &problem);
   if (options.fixed_camera >= 0 && options.fixed_camera < static_cast<int>(cameras) &&
       problem.HasParameterBlock(angle_axis[options.fixed_camera].data())) {
     problem.SetParameterBlockConstant(angle_axis[options.fixed_camera].data());
@@ -71,11 +144,11 @@ std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
-  for (size_t c = 0; c < cameras; ++c) {
-    const double angle = angle_axis[c].norm();
-    bundle->rotations[c] = angle > 0 ? Eigen::AngleAxisd(angle, angle_axis[c] / angle).toRotationMatrix()
-                                     : Eigen::Matrix3d::Identity();
-  }
+  for (size_t c = 0; c < cameras; ++c) bundle->rotations[c] = Rotation(angle_axis[c]);
+  for (size_t k = 0; k < object_angle_axis.size(); ++k) bundle->object_rotations[k] = Rotation(object_angle_axis[k]);
+  for (size_t p = 0; p < bundle->rigid.size(); ++p)
+    if (const auto& r = bundle->rigid[p])
+      bundle->points[p] = bundle->object_rotations[r->object] * r->local + bundle->object_translations[r->object];
   std::vector<double> errors;
   for (const BundleObservation& o : bundle->observations) errors.push_back(ReprojectionError(*bundle, o));
   return errors;

@@ -2,8 +2,11 @@
 /// @file Bundle adjustment of a rig's camera poses and the 3D points they share (Triggs et
 /// al., "Bundle Adjustment - A Modern Synthesis", 2000), in Ceres with a robust loss;
 /// intrinsics are fixed, so observations are undistorted normalised image coordinates.
+/// Points are free (people's keypoints) or rigidly attached to an object whose pose is
+/// estimated (a calibration board's corners in one capture).
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace tcap {
@@ -17,12 +20,24 @@ struct BundleObservation {
   Eigen::Vector2d focal = Eigen::Vector2d::Ones();
 };
 
-/// The unknowns and their observations. Poses are cam_from_world (X_cam = R X + t).
+/// A point of a rigid object: point = R_object * local + t_object.
+struct RigidPoint {
+  int object = 0;
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+};
+
+/// The unknowns and their observations. Poses are cam_from_world (X_cam = R X + t); object
+/// poses world_from_object.
 struct RigBundle {
   std::vector<Eigen::Matrix3d> rotations;
   std::vector<Eigen::Vector3d> translations;
   std::vector<Eigen::Vector3d> points;
   std::vector<BundleObservation> observations;
+  std::vector<Eigen::Matrix3d> object_rotations;
+  std::vector<Eigen::Vector3d> object_translations;
+  /// Empty: every point is free. Otherwise one per point: its object, or nullopt for a free
+  /// point; a rigid point's entry in `points` is recomputed from its object's pose.
+  std::vector<std::optional<RigidPoint>> rigid;
 };
 
 /// Options of AdjustBundle.
@@ -38,10 +53,16 @@ struct BundleOptions {
   int fixed_baseline_camera = -1;
 };
 
-/// Refines every camera pose but the fixed one and every point, in place; returns each
-/// observation's reprojection error (pixels) after the adjustment.
-/// @throws std::invalid_argument for an observation indexing a missing camera or point.
+/// Refines every camera pose but the fixed one, every free point and every object pose, in
+/// place; returns each observation's reprojection error (pixels) after the adjustment.
+/// @throws std::invalid_argument for an observation indexing a missing camera or point, or
+///         a rigid point a missing object.
 std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options = {});
+
+/// Per camera: the RMS of `errors` (one per observation of `bundle`, pixels) and how many
+/// observations it has.
+void PerCameraReprojection(const RigBundle& bundle, const std::vector<double>& errors, std::vector<double>* rms_px,
+                           std::vector<int>* observations);
 
 /// Reprojection error (pixels) of one observation under the bundle's current estimate.
 double ReprojectionError(const RigBundle& bundle, const BundleObservation& observation);

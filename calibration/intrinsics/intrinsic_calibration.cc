@@ -39,9 +39,12 @@ std::vector<int> Usable(const std::vector<BoardObservation>& observations, const
 double Calibrate(const std::vector<BoardObservation>& observations, const std::vector<int>& views,
                  const BoardSpec& board, cv::Size size, const IntrinsicOptions& options, cv::Mat* K, cv::Mat* dist,
                  std::vector<double>* per_view) {
-  std::vector<std::vector<cv::Point3f>> object(views.size(), board.ObjectPoints());
+  std::vector<std::vector<cv::Point3f>> object;
   std::vector<std::vector<cv::Point2f>> image;
-  for (int i : views) image.push_back(observations[i].board->corners);
+  for (int i : views) {
+    object.push_back(observations[i].board->ObjectPoints(board));
+    image.push_back(observations[i].board->corners);
+  }
   std::vector<cv::Mat> rvecs, tvecs;
   cv::Mat std_intrinsics, std_extrinsics, errors;
   const int flags = options.fit_k3 ? 0 : cv::CALIB_FIX_K3;
@@ -79,9 +82,10 @@ IntrinsicResult CalibrateIntrinsics(const std::vector<BoardObservation>& observa
                                        [](const BoardObservation& o) { return o.board.has_value(); });
   if (none_found && !observations.empty())
     throw std::invalid_argument(fmt::format(
-        "the board {} was found in none of the {} views: check --board, which counts inner corners, not squares "
-        "(a board of 5 x 8 squares has 4 x 7 inner corners)",
-        board.ToString(), observations.size()));
+        "the board {} was found in none of the {} views: check --board, {}", board.ToString(), observations.size(),
+        board.kind == BoardKind::kCharuco
+            ? "which counts squares (not inner corners) and names the marker dictionary the board was printed with"
+            : "which counts inner corners, not squares (a board of 5 x 8 squares has 4 x 7 inner corners)"));
   if (static_cast<int>(views.size()) < options.min_views)
     throw std::invalid_argument(TooFewViews(views.size(), options.min_views));
   cv::Mat K, dist;
@@ -106,7 +110,7 @@ IntrinsicResult CalibrateIntrinsics(const std::vector<BoardObservation>& observa
   for (size_t k = 0; k < views.size(); ++k) {
     result.views[views[k]].used = true;
     result.views[views[k]].rms_px = per_view[k];
-    result.used_corners.push_back(observations[views[k]].board->corners);
+    result.used_views.push_back(*observations[views[k]].board);
   }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) result.K(r, c) = K.at<double>(r, c);
@@ -118,18 +122,18 @@ IntrinsicResult CalibrateIntrinsics(const std::vector<BoardObservation>& observa
 cv::Mat CoveragePicture(const IntrinsicResult& result, const BoardSpec& board) {
   cv::Mat picture(result.size, CV_8UC3, cv::Scalar(30, 30, 30));
   const int radius = std::max(2, result.size.width / 200);
-  for (size_t v = 0; v < result.used_corners.size(); ++v) {
-    const auto& corners = result.used_corners[v];
+  for (size_t v = 0; v < result.used_views.size(); ++v) {
+    const BoardView& view = result.used_views[v];
     // A colour per view, so overlapping boards stay apart.
-    const double hue = 180.0 * static_cast<double>(v) / std::max<size_t>(1, result.used_corners.size());
+    const double hue = 180.0 * static_cast<double>(v) / std::max<size_t>(1, result.used_views.size());
     cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue, 200, 255)), bgr;
     cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
     const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
     const cv::Scalar colour(c[0], c[1], c[2]);
-    for (int r = 0; r < board.rows; ++r)
-      for (int k = 0; k + 1 < board.columns; ++k)
-        cv::line(picture, corners[r * board.columns + k], corners[r * board.columns + k + 1], colour, 1, cv::LINE_AA);
-    for (const cv::Point2f& p : corners) cv::circle(picture, p, radius, colour, cv::FILLED, cv::LINE_AA);
+    // Neighbours along a row joined: the board's rows show, and a partial ChArUco view's gaps.
+    for (const auto& [a, b] : view.RowNeighbours(board))
+      cv::line(picture, view.corners[a], view.corners[b], colour, 1, cv::LINE_AA);
+    for (const cv::Point2f& p : view.corners) cv::circle(picture, p, radius, colour, cv::FILLED, cv::LINE_AA);
   }
   return picture;
 }

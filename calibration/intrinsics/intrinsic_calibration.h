@@ -1,6 +1,6 @@
 #pragma once
 /// @file A camera's intrinsics (K and lens distortion) from photos or video frames of a
-/// checkerboard (Zhang, "A flexible new technique for camera calibration", PAMI 2000, as
+/// checkerboard or ChArUco board (Zhang, "A flexible new technique for camera calibration", PAMI 2000, as
 /// OpenCV's calibrateCamera implements it), with the views that would spoil it left out.
 
 #include <Eigen/Core>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/intrinsics/board.h"
+#include "calibration/board/board.h"
 
 namespace tcap {
 
@@ -54,7 +54,7 @@ struct IntrinsicResult {
   cv::Size size;
   double rms_px = 0;  ///< reprojection RMS over the used views' corners
   std::vector<ViewReport> views;  ///< one per observation, in input order
-  std::vector<std::vector<cv::Point2f>> used_corners;  ///< the used views' corners (coverage)
+  std::vector<BoardView> used_views;  ///< the used views' boards (coverage)
 };
 
 /// Calibrates from `observations`: views without the board, too blurred, or of another size

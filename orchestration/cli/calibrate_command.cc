@@ -92,13 +92,14 @@ namespace {
 
 void AddIntrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   auto args = std::make_shared<CalibrateIntrinsicsArgs>();
-  CLI::App* cmd = calibrate.add_subcommand("intrinsics", "One camera's K and lens distortion from checkerboard photos or a video");
+  CLI::App* cmd = calibrate.add_subcommand("intrinsics", "One camera's K and lens distortion from photos or a video of a board");
   auto* images = cmd->add_option("--images", args->images, "Folder of photos of the board")->check(CLI::ExistingDirectory);
   auto* video = cmd->add_option("--video", args->video, "Or a video of the board")->check(CLI::ExistingFile);
   images->excludes(video);
   cmd->add_option("--every", args->every, "Video: use every Nth frame (default: about 40 frames over the video)");
   cmd->add_option("--board", args->board,
-                  "checkerboard:COLSxROWS:SQUARE, inner corners and square side in metres (or 60mm)")
+                  "checkerboard:COLSxROWS:SQUARE (inner corners, square side in metres or 60mm) or "
+                  "charuco:SQUARESXxSQUARESY:SQUARE:MARKER[:DICT] (squares, as OpenCV counts them)")
       ->required();
   cmd->add_option("--camera", args->camera, "The camera's name in the written calibration")->capture_default_str();
   cmd->add_option("--out", args->out, "Calibration file to write (.json, .yml/.yaml/.xml or .toml)");
@@ -108,29 +109,42 @@ void AddIntrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
 
 void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   auto args = std::make_shared<CalibrateExtrinsicsArgs>();
-  CLI::App* cmd = calibrate.add_subcommand("extrinsics", "The cameras' poses from the people they filmed (no board)");
-  bool from_people = false;
-  cmd->add_flag("--from-people", from_people, "Calibrate from people's body keypoints (the method there is today)")
-      ->required();
+  CLI::App* cmd = calibrate.add_subcommand("extrinsics", "The cameras' poses from the people they filmed, or from a board");
+  auto* from_people = cmd->add_flag("--from-people", args->from_people, "Calibrate from people's body keypoints (no board)");
+  auto* board = cmd->add_option("--board", args->board,
+                                "Or from a board seen by pairs of cameras: checkerboard:COLSxROWS:SQUARE (inner corners) "
+                                "or charuco:SQUARESXxSQUARESY:SQUARE:MARKER[:DICT]");
+  from_people->excludes(board);
   cmd->add_option("--calibration", args->calibration, "The cameras' intrinsics (any calibration format; poses ignored)")
       ->required()
       ->check(CLI::ExistingFile);
   auto* detections = cmd->add_option(
                            "--detections", args->detections,
-                           "Synchronised detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json (OpenPose)")
+                           "People: synchronised detections, <camera>.txt (4D-association) or <camera>/*_keypoints.json")
                        ->check(CLI::ExistingDirectory);
-  cmd->add_option("--recording", args->recording, "Or a tcap recording holding them (tcap process's run.tcaprec)")
+  cmd->add_option("--recording", args->recording, "People: or a tcap recording holding them (tcap process's run.tcaprec)")
       ->check(CLI::ExistingFile)
       ->excludes(detections);
-  cmd->add_option("--person-height", args->person_height, "Height of the filmed people (m), for the metric scale")
+  auto* images = cmd->add_option("--images", args->images,
+                                 "Board: folder of <camera>/ photo folders, one capture per file name")
+                     ->check(CLI::ExistingDirectory);
+  cmd->add_option("--videos", args->videos, "Board: or folder of synchronised <camera>.mp4 (any extension)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(images);
+  cmd->add_option("--every", args->every, "Board videos: use every Nth frame (default: about 100 frames)");
+  cmd->add_option("--person-height", args->person_height, "People: their height (m), for the metric scale")
       ->capture_default_str();
-  cmd->add_option("--min-score", args->min_score, "Detector score a keypoint needs to be used")->capture_default_str();
+  cmd->add_option("--min-score", args->min_score, "People: detector score a keypoint needs")->capture_default_str();
   cmd->add_option("--align-to", args->align_to, "Keep the world frame and units of this calibration")
       ->check(CLI::ExistingFile);
   cmd->add_option("--compare", args->compare, "Print rotation and centre errors against this calibration")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "Calibration file to write (.json, .yml/.yaml/.xml or .toml)");
-  cmd->callback([args, action] { *action = [args] { return RunCalibrateExtrinsics(*args, std::cout, std::cerr); }; });
+  cmd->callback([args, action] {
+    if (!args->from_people && args->board.empty())
+      throw CLI::ValidationError("extrinsics", "give --from-people or --board");
+    *action = [args] { return RunCalibrateExtrinsics(*args, std::cout, std::cerr); };
+  });
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "common/geometry/camera.h"
 #include "orchestration/cli/command.h"
 
 namespace CLI {
@@ -52,11 +54,17 @@ struct CalibrateIntrinsicsArgs {
 /// usable views, unwritable output).
 int RunCalibrateIntrinsics(const CalibrateIntrinsicsArgs& args, std::ostream& out, std::ostream& err);
 
-/// Arguments of RunCalibrateExtrinsics.
+/// Arguments of RunCalibrateExtrinsics: from the people (detections or recording) or from a
+/// board (board with images or videos).
 struct CalibrateExtrinsicsArgs {
   std::string calibration;     ///< the cameras' intrinsics (their poses are ignored)
+  bool from_people = false;    ///< the command line chose the people (--from-people)
   std::string detections;      ///< synchronised detections (LoadDetectionStreams)
   std::string recording;       ///< or a tcap recording (tcap process, a cluster run) holding them
+  std::string board;           ///< or a board (ParseBoardSpec text) filmed in ...
+  std::string images;          ///< ... <images>/<camera>/ photos, matched across cameras by file name
+  std::string videos;          ///< ... or <videos>/<camera>.<ext>, synchronised videos
+  int every = 0;               ///< videos: every Nth frame (0: about 100 frames over the video)
   double person_height = 1.70; ///< PeopleExtrinsicsOptions::person_height
   double min_score = 0.6;      ///< PeopleExtrinsicsOptions::min_score
   std::string align_to;        ///< keep this calibration's world frame (AlignRig; empty: the people's)
@@ -64,11 +72,20 @@ struct CalibrateExtrinsicsArgs {
   std::string out;             ///< calibration file to write
 };
 
-/// Poses the rig from the people (CalibrateExtrinsicsFromPeople) and prints per camera the
-/// reprojection RMS, kept and rejected keypoints and height; writes the rig to args.out.
+/// Poses the rig from the people (CalibrateExtrinsicsFromPeople) or from the board
+/// (CalibrateExtrinsicsFromBoard) and prints per camera the reprojection RMS, what was kept
+/// and rejected and its height; writes the rig to args.out.
 /// Returns 0, or 2 with the reason on `err` (unreadable input, a camera that cannot be
 /// posed, named with what to check).
 int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& out, std::ostream& err);
+
+namespace detail {
+/// Whether `path` has a photo's extension (.jpg, .jpeg, .png, .bmp, .tif, .tiff; any case).
+bool IsPhoto(const std::string& path);
+/// The board path of RunCalibrateExtrinsics (calibrate_board.cc): returns the posed rig.
+std::vector<Camera> PoseRigFromBoard(const CalibrateExtrinsicsArgs& args, const std::vector<Camera>& intrinsics,
+                                     std::ostream& out);
+}  // namespace detail
 
 /// Adds `calibrate intrinsics`, `calibrate extrinsics` and `calibrate sync` to `app`
 /// (command.h).

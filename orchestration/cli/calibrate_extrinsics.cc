@@ -1,5 +1,6 @@
 // `tcap calibrate extrinsics --from-people` (declared in calibrate_command.h): the rig's
-// poses from its recorded detections (CalibrateExtrinsicsFromPeople).
+// poses from its recorded detections (CalibrateExtrinsicsFromPeople), or from a board
+// (calibrate_board.cc).
 #include <fmt/format.h>
 
 #include <exception>
@@ -44,27 +45,33 @@ std::vector<std::vector<ViewDetections>> Streams(const CalibrateExtrinsicsArgs& 
   return streams;
 }
 
+std::vector<Camera> PoseRigFromPeople(const CalibrateExtrinsicsArgs& args, const std::vector<Camera>& intrinsics,
+                                      std::ostream& out) {
+  if (args.recording.empty() == args.detections.empty())
+    throw std::invalid_argument("give either --detections or --recording");
+  const auto streams = Streams(args, intrinsics);
+  PeopleExtrinsicsOptions options;
+  options.person_height = args.person_height;
+  options.min_score = args.min_score;
+  out << fmt::format("tcap calibrate extrinsics: {} cameras from the people in {} (people {:.2f} m tall)\n",
+                     intrinsics.size(), args.recording.empty() ? args.detections : args.recording,
+                     args.person_height);
+  const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(intrinsics, streams, options);
+  out << fmt::format("{:<12} {:>9} {:>9} {:>9} {:>12}\n", "camera", "rms (px)", "kept", "rejected", "height (m)");
+  for (size_t c = 0; c < result.cameras.size(); ++c)
+    out << fmt::format("{:<12} {:>9.2f} {:>9} {:>9} {:>12.2f}\n", result.cameras[c].name(), result.rms_px[c],
+                       result.observations[c], result.rejected[c], result.cameras[c].center().z());
+  out << fmt::format("{} keypoints in the bundle adjustment; world: z up, floor at z = 0\n", result.points);
+  return result.cameras;
+}
+
 }  // namespace
 
 int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& out, std::ostream& err) {
   try {
     const std::vector<Camera> intrinsics = LoadCalibration(args.calibration);
-    if (args.recording.empty() == args.detections.empty())
-      throw std::invalid_argument("give either --detections or --recording");
-    const auto streams = Streams(args, intrinsics);
-    PeopleExtrinsicsOptions options;
-    options.person_height = args.person_height;
-    options.min_score = args.min_score;
-    out << fmt::format("tcap calibrate extrinsics: {} cameras from the people in {} (people {:.2f} m tall)\n",
-                       intrinsics.size(), args.recording.empty() ? args.detections : args.recording,
-                       args.person_height);
-    const PeopleExtrinsics result = CalibrateExtrinsicsFromPeople(intrinsics, streams, options);
-    out << fmt::format("{:<12} {:>9} {:>9} {:>9} {:>12}\n", "camera", "rms (px)", "kept", "rejected", "height (m)");
-    for (size_t c = 0; c < result.cameras.size(); ++c)
-      out << fmt::format("{:<12} {:>9.2f} {:>9} {:>9} {:>12.2f}\n", result.cameras[c].name(), result.rms_px[c],
-                         result.observations[c], result.rejected[c], result.cameras[c].center().z());
-    out << fmt::format("{} keypoints in the bundle adjustment; world: z up, floor at z = 0\n", result.points);
-    std::vector<Camera> rig = result.cameras;
+    std::vector<Camera> rig = args.board.empty() ? PoseRigFromPeople(args, intrinsics, out)
+                                                 : detail::PoseRigFromBoard(args, intrinsics, out);
     if (!args.align_to.empty()) {
       rig = AlignRig(rig, LoadCalibration(args.align_to));
       out << "aligned to the world of " << args.align_to << "\n";

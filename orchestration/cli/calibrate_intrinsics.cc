@@ -30,10 +30,9 @@ BoardObservation Observe(const std::string& name, const cv::Mat& image, const Bo
 
 std::vector<BoardObservation> ObservePhotos(const std::string& folder, const BoardSpec& board, std::ostream& out) {
   if (!fs::is_directory(folder)) throw IoError(folder + ": folder of calibration photos not found");
-  static const std::set<std::string> kExtensions = {".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff"};
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folder))
-    if (entry.is_regular_file() && kExtensions.count(detail::Lowercase(entry.path().extension().string())))
+    if (entry.is_regular_file() && detail::IsPhoto(entry.path().string()))
       files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   if (files.empty()) throw IoError(folder + ": no photos (.jpg, .jpeg, .png, .bmp, .tif) in it");
@@ -81,6 +80,11 @@ void PrintIntrinsics(const IntrinsicResult& r, std::ostream& out) {
 }
 
 }  // namespace
+
+bool detail::IsPhoto(const std::string& path) {
+  static const std::set<std::string> kExtensions = {".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff"};
+  return kExtensions.count(detail::Lowercase(fs::path(path).extension().string())) > 0;
+}
 
 int RunCalibrateIntrinsics(const CalibrateIntrinsicsArgs& args, std::ostream& out, std::ostream& err) {
   try {

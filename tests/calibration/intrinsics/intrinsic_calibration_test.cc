@@ -12,12 +12,15 @@
 #include <vector>
 
 #include "common/io/calibration_qualisys.h"
+#include "tests/support/board_render.h"
 #include "tests/support/unit_test_util.h"
 
 namespace tcap {
 namespace {
 
 namespace fs = std::filesystem;
+using unit::DrawFlat;
+using unit::FlatBoard;
 const fs::path kFootage = fs::path(TCAP_SHARED_DIR) / "data/pose2sim-single/calibration";
 
 constexpr int kWidth = 800, kHeight = 600;
@@ -28,44 +31,35 @@ cv::Matx33d TrueK() { return {760.0, 0.0, 410.0, 0.0, 765.0, 290.0, 0.0, 0.0, 1.
 
 /// The board rendered into the camera from a pose (board tilted by `tilt_x`, `tilt_y`
 /// radians, its centre at `depth` metres, shifted by `shift` metres).
-cv::Mat RenderBoard(double tilt_x, double tilt_y, double depth, cv::Point2d shift) {
-  constexpr int kSquarePx = 40, kMargin = 40;
-  const int cols = kBoard.columns + 1, rows = kBoard.rows + 1;
-  cv::Mat board(rows * kSquarePx + 2 * kMargin, cols * kSquarePx + 2 * kMargin, CV_8U, cv::Scalar(255));
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c)
-      if ((r + c) % 2 == 0) board(cv::Rect(kMargin + c * kSquarePx, kMargin + r * kSquarePx, kSquarePx, kSquarePx)) = 0;
+cv::Mat RenderBoard(const FlatBoard& flat, const BoardSpec& spec, double tilt_x, double tilt_y, double depth,
+                    cv::Point2d shift) {
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(tilt_x, Eigen::Vector3d::UnitX()) *
                              Eigen::AngleAxisd(tilt_y, Eigen::Vector3d::UnitY()))
                                 .toRotationMatrix();
-  // Board pixel -> board metres (inner corner (0, 0) at the origin, as ObjectPoints has it).
-  const double m = kBoard.square / kSquarePx, origin = kMargin + kSquarePx;
-  const Eigen::Vector3d centre_m(0.5 * (kBoard.columns - 1) * kBoard.square, 0.5 * (kBoard.rows - 1) * kBoard.square, 0);
-  const Eigen::Vector3d t = Eigen::Vector3d(shift.x, shift.y, depth) - R * centre_m;
-  Eigen::Matrix3d plane;
-  plane << R.col(0), R.col(1), t;
-  Eigen::Matrix3d to_metres;
-  to_metres << m, 0, -origin * m, 0, m, -origin * m, 0, 0, 1;
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  for (const cv::Point3f& p : spec.ObjectPoints()) centre_m += Eigen::Vector3d(p.x, p.y, 0) / spec.CornerCount();
   Eigen::Matrix3d K;
   const cv::Matx33d k = TrueK();
   K << k(0, 0), k(0, 1), k(0, 2), k(1, 0), k(1, 1), k(1, 2), k(2, 0), k(2, 1), k(2, 2);
-  const Eigen::Matrix3d H = K * plane * to_metres;
-  cv::Mat Hcv(3, 3, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) Hcv.at<double>(r, c) = H(r, c);
-  cv::Mat image;
-  cv::warpPerspective(board, image, Hcv, cv::Size(kWidth, kHeight), cv::INTER_AREA, cv::BORDER_CONSTANT, cv::Scalar(120));
-  return image;
+  const Camera camera("synthetic", K, Eigen::Matrix<double, 3, 4>::Identity(), kWidth, kHeight);
+  return unit::RenderBoard(flat, camera, R, Eigen::Vector3d(shift.x, shift.y, depth) - R * centre_m);
 }
 
-std::vector<BoardObservation> SyntheticViews() {
+cv::Mat RenderBoard(double tilt_x, double tilt_y, double depth, cv::Point2d shift) {
+  static const FlatBoard flat = DrawFlat(kBoard);
+  return RenderBoard(flat, kBoard, tilt_x, tilt_y, depth, shift);
+}
+
+/// Eight views of `spec` at several tilts and positions.
+std::vector<BoardObservation> SyntheticViews(const BoardSpec& spec = kBoard) {
+  const FlatBoard flat = DrawFlat(spec);
   std::vector<BoardObservation> out;
   const double tilts[][2] = {{0.3, 0.0}, {-0.3, 0.1}, {0.0, 0.4}, {0.1, -0.4}, {0.35, 0.3}, {-0.3, -0.3}, {0.2, 0.2}, {-0.1, 0.35}};
   int i = 0;
   for (const auto& tilt : tilts) {
     const cv::Point2d shift(0.06 * ((i % 3) - 1), 0.05 * ((i % 2) ? 1 : -1));
-    const cv::Mat image = RenderBoard(tilt[0], tilt[1], 0.55 + 0.05 * (i % 3), shift);
-    out.push_back({"view " + std::to_string(i++), image.size(), FindBoard(image, kBoard)});
+    const cv::Mat image = RenderBoard(flat, spec, tilt[0], tilt[1], 0.55 + 0.05 * (i % 3), shift);
+    out.push_back({"view " + std::to_string(i++), image.size(), FindBoard(image, spec)});
   }
   return out;
 }
@@ -125,6 +119,45 @@ TEST(IntrinsicCalibration, AWrongBoardSizeIsNamedWithTheFix) {
   const std::string message = unit::InvalidArgumentMessage([&] { CalibrateIntrinsics(views, squares); });
   EXPECT_NE(message.find("found in none of the 5 views"), std::string::npos) << message;
   EXPECT_NE(message.find("inner corners, not squares"), std::string::npos) << message;
+}
+
+// A ChArUco board calibrates like a checkerboard, and is still found with part of it hidden.
+TEST(IntrinsicCalibration, RecoversTheKFromChArUcoViewsAndKeepsPartlyHiddenBoards) {
+  const BoardSpec charuco = ParseBoardSpec("charuco:8x6:0.035:0.026:DICT_4X4_50");
+  std::vector<BoardObservation> views = SyntheticViews(charuco);
+  for (const BoardObservation& v : views) {
+    ASSERT_TRUE(v.board.has_value()) << v.name;
+    EXPECT_GT(v.board->corners.size(), 0.8 * charuco.CornerCount()) << v.name;
+  }
+  const FlatBoard flat = DrawFlat(charuco);
+  cv::Mat hidden = RenderBoard(flat, charuco, 0.25, -0.2, 0.55, {0.0, 0.0});
+  hidden(cv::Rect(0, 0, kWidth / 2, kHeight)) = 120;  // the left half of the board behind something
+  const std::optional<BoardView> partial = FindBoard(hidden, charuco);
+  ASSERT_TRUE(partial.has_value());
+  EXPECT_LT(partial->corners.size(), 0.7 * charuco.CornerCount());
+  views.push_back({"half hidden", hidden.size(), partial});
+  const IntrinsicResult r = CalibrateIntrinsics(views, charuco);
+  const cv::Matx33d K = TrueK();
+  EXPECT_NEAR(r.K(0, 0), K(0, 0), 0.005 * K(0, 0));
+  EXPECT_NEAR(r.K(1, 1), K(1, 1), 0.005 * K(1, 1));
+  EXPECT_NEAR(r.K(0, 2), K(0, 2), 3.0);
+  EXPECT_NEAR(r.K(1, 2), K(1, 2), 3.0);
+  EXPECT_LT(r.rms_px, 0.3);
+  for (const ViewReport& v : r.views) EXPECT_TRUE(v.used) << v.name << ": " << v.rejected;
+}
+
+TEST(IntrinsicCalibration, AChArUcoBoardOfAnotherDictionarySaysSo) {
+  const BoardSpec printed = ParseBoardSpec("charuco:8x6:0.035:0.026:DICT_4X4_50");
+  const BoardSpec said = ParseBoardSpec("charuco:8x6:0.035:0.026:DICT_6X6_250");
+  const FlatBoard flat = DrawFlat(printed);
+  std::vector<BoardObservation> views;
+  for (int i = 0; i < 4; ++i) {
+    const cv::Mat image = RenderBoard(flat, printed, 0.1 * i, 0.2, 0.55, {0, 0});
+    views.push_back({"view", image.size(), FindBoard(image, said)});
+  }
+  const std::string message = unit::InvalidArgumentMessage([&] { CalibrateIntrinsics(views, said); });
+  EXPECT_NE(message.find("found in none of the 4 views"), std::string::npos) << message;
+  EXPECT_NE(message.find("marker dictionary"), std::string::npos) << message;
 }
 
 // The shared real footage: each phone's 7 checkerboard photos (4 x 7 inner corners, 60 mm)

@@ -13,8 +13,12 @@
 
 #include <fmt/format.h>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "calibration/extrinsics/rig_comparison.h"
 #include "common/io/calibration_io.h"
 #include "common/recording/recording_writer.h"
+#include "tests/support/board_render.h"
 #include "tests/support/unit_test_util.h"
 
 namespace tcap {
@@ -161,6 +165,47 @@ TEST(CalibrateExtrinsics, ACameraWithoutDetectionsEndsWithTheReason) {
   std::ostringstream out, err;
   EXPECT_EQ(RunCalibrateExtrinsics(args, out, err), 2);
   EXPECT_THAT(err.str(), AllOf(HasSubstr("tcap calibrate extrinsics"), HasSubstr("camera \"1\" not found")));
+  std::filesystem::remove_all(dir);
+}
+
+// Board photos of a 4-camera ring, one folder per camera, a capture per file name: the rig
+// comes back in metres, and a camera without its folder is named.
+TEST(CalibrateExtrinsics, FromPhotosOfAChArUcoBoard) {
+  const auto dir = Scratch("extrinsics_board");
+  const std::vector<Camera> truth = unit::Rig(4);
+  SaveCalibration((dir / "rig.json").string(), truth);
+  const BoardSpec board = ParseBoardSpec(unit::kRingBoard);
+  const unit::FlatBoard flat = unit::DrawFlat(board);
+  for (const Camera& camera : truth) std::filesystem::create_directories(dir / "photos" / camera.name());
+  for (int k = 0; k < 20; ++k) {
+    const RigidTransform world_from_board = unit::BoardInRing(k);
+    for (const Camera& camera : truth) {
+      if ((camera.center() - world_from_board.t).dot(-world_from_board.R.col(2)) <= 0) continue;  // behind it
+      const Eigen::Matrix3d R = camera.R() * world_from_board.R;
+      const Eigen::Vector3d t = camera.R() * world_from_board.t + camera.t();
+      cv::imwrite((dir / "photos" / camera.name() / fmt::format("capture{:02}.png", k)).string(),
+                  unit::RenderBoard(flat, camera, R, t));
+    }
+  }
+  CalibrateExtrinsicsArgs args;
+  args.calibration = (dir / "rig.json").string();
+  args.board = unit::kRingBoard;
+  args.images = (dir / "photos").string();
+  args.compare = args.calibration;
+  args.out = (dir / "posed.toml").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(RunCalibrateExtrinsics(args, out, err), 0) << err.str();
+  EXPECT_THAT(out.str(), AllOf(HasSubstr("(reference)"), HasSubstr("world: the board in capture \"capture")));
+  const RigComparison cmp = CompareRigs(LoadCalibration(args.out), truth);
+  EXPECT_NEAR(cmp.scale, 1.0, 0.003) << out.str();
+  for (size_t c = 0; c < truth.size(); ++c) {
+    EXPECT_LT(cmp.rotation_deg[c], 0.1) << c;
+    EXPECT_LT(cmp.centre_m[c], 0.01) << c;
+  }
+  std::filesystem::remove_all(dir / "photos" / "2");
+  std::ostringstream out2, err2;
+  EXPECT_EQ(RunCalibrateExtrinsics(args, out2, err2), 2);
+  EXPECT_THAT(err2.str(), AllOf(HasSubstr("photos/2: no folder of camera \"2\""), HasSubstr("<images>/<camera name>/")));
   std::filesystem::remove_all(dir);
 }
 
