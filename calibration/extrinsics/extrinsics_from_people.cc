@@ -15,6 +15,8 @@
 #include "calibration/extrinsics/rig_comparison.h"
 #include "calibration/extrinsics/world_frame.h"
 #include "common/geometry/triangulation.h"
+#include "common/skeleton/body25.h"
+#include "fusion/association/four_d_associator.h"
 
 namespace tcap {
 namespace {
@@ -244,6 +246,50 @@ Reconstruction PoseCameras(const std::vector<Camera>& intrinsics, const std::vec
   return r;
 }
 
+/// Up, metric scale and floor from the reconstructed people (WorldFrameFromPeople): sets
+/// result->cameras and result->scale.
+void PlaceInWorld(const std::vector<Camera>& intrinsics, const std::vector<KeypointTrack>& tracks,
+                  const Reconstruction& r, int first_camera, const PeopleExtrinsicsOptions& options,
+                  PeopleExtrinsics* result) {
+  std::vector<FramePoint> points;
+  for (size_t t = 0; t < tracks.size(); ++t)
+    if (r.points[t]) points.push_back({tracks[t].frame, tracks[t].person, tracks[t].joint, *r.points[t]});
+  const Eigen::Vector3d forward = r.poses[first_camera]->R.row(2).transpose();  // its optical axis
+  const WorldFrame w = WorldFrameFromPeople(points, options.person_height, forward);
+  result->scale = w.scale;
+  std::vector<Camera> reconstructed;
+  for (size_t c = 0; c < intrinsics.size(); ++c) reconstructed.push_back(WithPose(intrinsics[c], *r.poses[c]));
+  result->cameras = MoveRig(reconstructed, w.scale, w.rotation, w.translation);
+}
+
+/// Keypoint tracks from the 4D association (FourDAssociator) under a first metric rig: each
+/// tracked person's joints with the 2D candidates the association gave them (score at least
+/// `min_score`), so joints are paired through the people's motion, not frame by frame.
+std::vector<KeypointTrack> AssociatedTracks(const std::vector<Camera>& rig,
+                                            const std::vector<std::vector<ViewDetections>>& streams, double min_score) {
+  FourDAssociator associator(rig, Body25Layout());
+  size_t frames = streams[0].size();
+  for (const auto& stream : streams) frames = std::min(frames, stream.size());
+  std::vector<KeypointTrack> tracks;
+  for (size_t k = 0; k < frames; ++k) {
+    FrameDetections frame;
+    for (const auto& stream : streams) frame.push_back(stream[k]);
+    std::vector<AssociatedDetections> associated;
+    associator.Process(frame, nullptr, &associated);
+    for (const AssociatedDetections& person : associated)
+      for (int j = 0; j < associator.layout().joint_count(); ++j) {
+        KeypointTrack track{static_cast<int>(k), person.id, j, {}, {}};
+        for (size_t c = 0; c < person.views.size(); ++c)
+          if (person.views[c].cols() > j && person.views[c](2, j) >= min_score) {
+            track.cameras.push_back(static_cast<int>(c));
+            track.pixels.emplace_back(person.views[c](0, j), person.views[c](1, j));
+          }
+        if (track.cameras.size() >= 2) tracks.push_back(std::move(track));
+      }
+  }
+  return tracks;
+}
+
 }  // namespace
 
 void PeopleExtrinsicsOptions::Validate() const {
@@ -271,16 +317,17 @@ PeopleExtrinsics CalibrateExtrinsicsFromPeople(const std::vector<Camera>& intrin
   Reconstruction r = PoseCameras(intrinsics, tracks, options, &gauge);
   PeopleExtrinsics result;
   AdjustAndReject(intrinsics, tracks, gauge, options, &r, &result);
-
-  std::vector<FramePoint> points;
-  for (size_t t = 0; t < tracks.size(); ++t)
-    if (r.points[t]) points.push_back({tracks[t].frame, tracks[t].joint, *r.points[t]});
-  const Eigen::Vector3d forward = r.poses[gauge.first]->R.row(2).transpose();  // the first camera's optical axis
-  const WorldFrame w = WorldFrameFromPeople(points, options.person_height, forward);
-  result.scale = w.scale;
-  std::vector<Camera> reconstructed;
-  for (size_t c = 0; c < intrinsics.size(); ++c) reconstructed.push_back(WithPose(intrinsics[c], *r.poses[c]));
-  result.cameras = MoveRig(reconstructed, w.scale, w.rotation, w.translation);
+  PlaceInWorld(intrinsics, tracks, r, gauge.first, options, &result);
+  if (options.refine_with_association) {
+    const std::vector<KeypointTrack> associated = AssociatedTracks(result.cameras, streams, options.min_score);
+    Reconstruction world;
+    for (const Camera& camera : result.cameras) world.poses.push_back(Pose{camera.R(), camera.t()});
+    TriangulateTracks(intrinsics, associated, options.ransac_px, &world);
+    const double first_scale = result.scale;
+    AdjustAndReject(intrinsics, associated, gauge, options, &world, &result);
+    PlaceInWorld(intrinsics, associated, world, gauge.first, options, &result);
+    result.scale *= first_scale;
+  }
   return result;
 }
 

@@ -5,8 +5,9 @@
 /// "Structure-from-Motion Revisited", CVPR 2016, in its simplest form): the pair sharing the
 /// most keypoints is posed from its essential matrix (Nistér's five-point solver in RANSAC,
 /// OpenCV calib3d), further cameras by PnP RANSAC against the points triangulated so far,
-/// then a robust bundle adjustment of all poses and points (Ceres); finally metric scale,
-/// up and floor from the standing people.
+/// then a robust bundle adjustment of all poses and points (Ceres); metric scale, up and
+/// floor from the standing people; then the 4D association under that rig gives the people's
+/// joints across views and time, adjusted once more.
 
 #include <string>
 #include <vector>
@@ -33,6 +34,10 @@ struct PeopleExtrinsicsOptions {
   /// taken to be 0.871 of it above their ankles, which are 0.039 of it above the floor
   /// (WorldFrameFromPeople). A 3 % error in it is a 3 % error in every distance.
   double person_height = 1.70;
+  /// A second pass: the 4D association (fusion/association) runs under the first rig, and
+  /// the joints it gives each tracked person are adjusted again. It pairs keypoints through
+  /// the people's motion rather than frame by frame, so it keeps more and mismatches fewer.
+  bool refine_with_association = true;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
 };

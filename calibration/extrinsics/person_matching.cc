@@ -182,7 +182,7 @@ std::vector<KeypointTrack> BuildPersonTracks(const std::vector<Camera>& intrinsi
       const Person2D &a = people[hub][m.frame][m.a], &b = people[c][m.frame][m.b];
       for (int j : InlierJoints(a, b, E, focal, options.inlier_px)) {
         KeypointTrack& t = tracks[{m.frame, m.a, j}];
-        if (t.cameras.empty()) t = {m.frame, j, {hub}, {*a.pixel[j]}};
+        if (t.cameras.empty()) t = {m.frame, m.a, j, {hub}, {*a.pixel[j]}};
         t.cameras.push_back(c);
         t.pixels.push_back(*b.pixel[j]);
       }
@@ -194,7 +194,7 @@ std::vector<KeypointTrack> BuildPersonTracks(const std::vector<Camera>& intrinsi
     std::vector<size_t> order(t.cameras.size());
     for (size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::sort(order.begin(), order.end(), [&](size_t x, size_t y) { return t.cameras[x] < t.cameras[y]; });
-    KeypointTrack sorted{t.frame, t.joint, {}, {}};
+    KeypointTrack sorted{t.frame, t.person, t.joint, {}, {}};
     for (size_t k : order) sorted.cameras.push_back(t.cameras[k]), sorted.pixels.push_back(t.pixels[k]);
     out.push_back(std::move(sorted));
   }

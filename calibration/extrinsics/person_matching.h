@@ -16,6 +16,7 @@ namespace tcap {
 /// cameras share.
 struct KeypointTrack {
   int frame = 0;
+  int person = 0;  ///< who, within the frame (the hub camera's 2D person, or a tracked id)
   int joint = 0;
   std::vector<int> cameras;             ///< rig indices, ascending
   std::vector<Eigen::Vector2d> pixels;  ///< measured (distorted) pixel per entry of `cameras`

@@ -20,20 +20,20 @@ double Percentile(std::vector<double> values, double q) {
   return values[k];
 }
 
-/// Per frame, the joints triangulated in it.
-std::map<int, std::map<int, Eigen::Vector3d>> ByFrame(const std::vector<FramePoint>& points) {
-  std::map<int, std::map<int, Eigen::Vector3d>> frames;
-  for (const FramePoint& p : points) frames[p.frame][p.joint] = p.position;
-  return frames;
+/// Per person in each frame, its joints triangulated.
+std::map<std::pair<int, int>, std::map<int, Eigen::Vector3d>> ByPerson(const std::vector<FramePoint>& points) {
+  std::map<std::pair<int, int>, std::map<int, Eigen::Vector3d>> people;
+  for (const FramePoint& p : points) people[{p.frame, p.person}][p.joint] = p.position;
+  return people;
 }
 
 }  // namespace
 
 WorldFrame WorldFrameFromPeople(const std::vector<FramePoint>& points, double person_height,
                                 const Eigen::Vector3d& forward) {
-  const auto frames = ByFrame(points);
+  const auto people = ByPerson(points);
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
-  for (const auto& [f, joints] : frames) {
+  for (const auto& [person, joints] : people) {
     const auto neck = joints.find(kNeck), hip = joints.find(kMidHip);
     if (neck != joints.end() && hip != joints.end()) up += (neck->second - hip->second).normalized();
   }
@@ -41,11 +41,9 @@ WorldFrame WorldFrameFromPeople(const std::vector<FramePoint>& points, double pe
     throw std::invalid_argument("no frame shows a person's neck and mid-hip in two cameras: film people whole");
   up.normalize();
   std::vector<double> nose_heights;
-  for (const auto& [f, joints] : frames) {
+  for (const auto& [person, joints] : people) {
     const auto nose = joints.find(kNose), r = joints.find(kRAnkle), l = joints.find(kLAnkle);
     if (nose == joints.end() || (r == joints.end() && l == joints.end())) continue;
-    // With one person in the frame's unambiguous keypoints; with two, the nose and an ankle
-    // may be different people's: the percentile keeps that from deciding.
     const Eigen::Vector3d ankle = r == joints.end()   ? l->second
                                   : l == joints.end() ? r->second
                                                       : Eigen::Vector3d(0.5 * (r->second + l->second));

@@ -7,9 +7,11 @@
 
 namespace tcap {
 
-/// One triangulated body keypoint: frame, BODY_25 joint, position (reconstruction units).
+/// One triangulated body keypoint: frame, person within it, BODY_25 joint, position
+/// (reconstruction units).
 struct FramePoint {
   int frame = 0;
+  int person = 0;
   int joint = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };

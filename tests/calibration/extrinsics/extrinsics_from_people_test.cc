@@ -87,8 +87,10 @@ TEST(ShelfExtrinsics, TheFiveCamerasComeBackFromTheDetectionsAlone) {
     std::cout << truth[c].name() << ": rotation " << cmp.rotation_deg[c] << " deg, centre " << 100 * cmp.centre_m[c]
               << " cm, rms " << result.rms_px[c] << " px, " << result.observations[c] << " kept, "
               << result.rejected[c] << " rejected\n";
-    EXPECT_LT(cmp.rotation_deg[c], 1.0) << truth[c].name();  // the aim: <= 1 deg, <= 5 cm
-    EXPECT_LT(cmp.centre_m[c], 0.05) << truth[c].name();
+    // The aim is <= 1 deg, <= 5 cm; the association pass brings it to <= 0.3 deg and
+    // 1.3 cm (0.6 deg, 3.9 cm without it).
+    EXPECT_LT(cmp.rotation_deg[c], 0.45) << truth[c].name();
+    EXPECT_LT(cmp.centre_m[c], 0.025) << truth[c].name();
   }
   // Metres from the people's height (1.70 m by default): Shelf's actors are close to it.
   EXPECT_NEAR(cmp.scale, 1.0, 0.1);
