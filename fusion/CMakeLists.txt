@@ -48,4 +48,5 @@ target_include_directories(tcap_fusion PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres opencv_core opencv_imgproc
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs)
 
+add_subdirectory(export)
 add_subdirectory(node)

@@ -1,0 +1,12 @@
+#pragma once
+/// @file Writing an export's text to its file.
+
+#include <string>
+
+namespace tcap::exporter {
+
+/// Writes `text` to `path`, replacing it.
+/// @throws IoError naming the file when it cannot be opened or written.
+void WriteTextFile(const std::string& path, const std::string& text);
+
+}  // namespace tcap::exporter

@@ -1,0 +1,84 @@
+// A real client reads the exports: Debian's Blender imports each BVH (the test setup
+// installs it: scripts/setup.sh --tests). Skipped, with a message, where Blender is absent.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common/body_model/builtin_model.h"
+#include "fusion/export/humanoid_joints.h"
+#include "fusion/export/run_export.h"
+#include "tests/fusion/export/synthetic_run.h"
+#include "tests/support/io_test_util.h"
+
+namespace tcap::exporter {
+namespace {
+
+using testing_io::ReadText;
+using testing_io::ScratchDir;
+
+bool HaveBlender() { return std::system("command -v blender > /dev/null 2>&1") == 0; }
+
+/// Runs import_bvh.py on `bvh` and returns its JSON (fails the test when Blender fails).
+nlohmann::json ImportInBlender(const ScratchDir& dir, const std::string& bvh, double scale, int frame) {
+  const std::string script = std::string(TCAP_SOURCE_DIR) + "/tests/fusion/export/blender/import_bvh.py";
+  const std::string out = dir.Path("blender.json"), log = dir.Path("blender.log");
+  const std::string command = "blender -b --factory-startup --python '" + script + "' -- '" + bvh + "' " +
+                              std::to_string(scale) + " " + std::to_string(frame) + " '" + out + "' > '" + log +
+                              "' 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << ReadText(log);
+  const std::string text = ReadText(out);
+  EXPECT_FALSE(text.empty()) << "Blender wrote no report; its log:\n" << ReadText(log);
+  return text.empty() ? nlohmann::json::object() : nlohmann::json::parse(text);
+}
+
+/// Blender's world position of a tcap world point: the importer turns BVH's y up into
+/// Blender's z up, which undoes the export's z-up-to-y-up turn, so the axes are tcap's.
+Eigen::Vector3d Head(const nlohmann::json& report, const std::string& bone) {
+  const std::vector<double> v = report["heads"][bone].get<std::vector<double>>();
+  return {v[0], v[1], v[2]};
+}
+
+TEST(BlenderImport, ABvhImportsWithItsBonesFramesAndWristsWhereTcapPutsThem) {
+  if (!HaveBlender()) GTEST_SKIP() << "blender is not installed (scripts/setup.sh --tests installs it)";
+  ScratchDir dir;
+  // Person 0 misses fits in frames 5-6 (posed from the skeleton), is absent in frame 0, and
+  // its fitted shape drifts by +-0.2 betas as on the real footage (stature +-0.8 cm).
+  const testing_export::SyntheticRun run = testing_export::WriteSyntheticRun(
+      dir.Path("run"),
+      {.frames = 20, .fps = 30.0, .frames_without_fit = {5, 6}, .frames_absent = {0}, .betas_drift = 0.2});
+  RunExportOptions options;
+  options.run_dir = dir.Path("run");
+  options.fps = run.fps;
+  const std::vector<ExportedFile> files = ExportRun(BuiltinBodyModel(), options);
+  ASSERT_EQ(files.size(), 2u);
+  for (const ExportedFile& file : files) {
+    SCOPED_TRACE(file.path);
+    const int frame = 12 - file.first_frame;  // run frame 12, a fitted frame of both people
+    const nlohmann::json report = ImportInBlender(dir, file.path, 0.01, frame);  // cm -> m
+    ASSERT_TRUE(report.contains("bones"));
+    std::vector<std::string> expected;
+    for (const HumanoidJoint& j : HumanoidJoints()) expected.push_back(j.name);
+    std::vector<std::string> bones = report["bones"].get<std::vector<std::string>>();
+    std::sort(bones.begin(), bones.end());
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(bones, expected);
+    EXPECT_EQ(report["frame_range"][0].get<double>(), 1.0);
+    EXPECT_EQ(report["frame_range"][1].get<double>(), file.frames);
+    EXPECT_NEAR(report["fps"].get<double>(), 30.0, 1e-3);  // Blender keeps fps_base as a float
+    const BodyModelParams& fit = run.params[file.person_id][12];
+    for (const auto& [bone, joint] : {std::pair{"LeftHand", smplx::kLeftWrist}, {"RightHand", smplx::kRightWrist},
+                                      {"Hips", smplx::kPelvis}, {"LeftFoot", smplx::kLeftAnkle}}) {
+      const double error = (Head(report, bone) - testing_export::PosedJoint(fit, joint)).norm();
+      EXPECT_LT(error, 0.01) << bone;
+      RecordProperty(std::string("person") + std::to_string(file.person_id) + "_" + bone + "_error_cm",
+                     std::to_string(100 * error));
+      std::cout << "person " << file.person_id << " " << bone << ": Blender vs tcap " << 100 * error << " cm\n";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tcap::exporter
