@@ -1,6 +1,6 @@
 # orchestration/: the tcap command-line tool by job (target tcap_orchestration):
 #   cli/      the `tcap` entry point and the one-shot commands (models, calibrate, calibration,
-#             detect, eval, render, report)
+#             detect, eval, export, render, report)
 #   process/  recorded runs in one process: `tcap process`, `tcap replay`
 #   cluster/  a rig of node processes from its config: run, supervise, monitor, render
 #             deployment files (configs/ holds the shipped configs)
@@ -27,6 +27,7 @@ add_library(tcap_orchestration
   cli/cli.cc
   cli/detect_command.cc
   cli/eval_shelf.cc
+  cli/export_command.cc
   cli/models_command.cc
   cli/render_command.cc
   cli/report_command.cc
@@ -45,7 +46,7 @@ add_library(tcap_orchestration
 target_include_directories(tcap_orchestration PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tcap_orchestration
   PUBLIC tcap_node_commands tcap_sim_nodes tcap_recording tcap_fusion tcap_edge tcap_synthetic tcap_eval
-         tcap_model_import tcap_calibration tcap_common
+         tcap_model_import tcap_calibration tcap_export tcap_common
   PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 
 add_executable(tcap cli/main.cc)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every build and test dependency of tcap from Debian 12 packages.
 # Idempotent: packages already present are left alone. Must run as root (or with sudo).
+#   bash scripts/setup.sh            what building and running tcap need
+#   bash scripts/setup.sh --tests    also what only the tests need (scripts/test.sh)
 set -euo pipefail
 
 packages=(
@@ -13,6 +15,10 @@ packages=(
   libopenexr-dev prometheus-cpp-dev
   zlib1g-dev libpugixml-dev libtomlplusplus-dev
 )
+# Test-only: a real client for the exports (tests/fusion/export/blender_import_test.cc
+# imports tcap's BVH files in Blender).
+test_packages=(blender)
+if [ "${1:-}" = "--tests" ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()
 for p in "${packages[@]}"; do

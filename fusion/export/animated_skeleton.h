@@ -19,7 +19,8 @@ namespace tcap::exporter {
 struct SkeletonJoint {
   std::string name;                 ///< humanoid name (humanoid_joints.h)
   int parent = -1;                  ///< index of the parent joint; -1 for the root; parents first
-  Eigen::Vector3d rest_offset = Eigen::Vector3d::Zero();  ///< from the parent at rest (model frame, m); the root's: its rest position
+  /// From the parent at rest (model frame, m); the root's: its rest position.
+  Eigen::Vector3d rest_offset = Eigen::Vector3d::Zero();
   /// A leaf's tip from the joint at rest (model frame, m), e.g. the fingertip of a third
   /// finger joint (BVH's End Site); zero for joints with children.
   Eigen::Vector3d end_site = Eigen::Vector3d::Zero();

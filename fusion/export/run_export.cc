@@ -67,7 +67,7 @@ ExportFormat ParseExportFormat(const std::string& name) {
   for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (ExportFormat f : {ExportFormat::kBvh, ExportFormat::kTrc})
     if (lower == ExportFormatName(f)) return f;
-  throw std::invalid_argument("export format '" + name + "': expected bvh or trc");
+  throw std::invalid_argument("export format '" + name + "': expected bvh or trc (glb and fbx are not written yet)");
 }
 
 void RunExportOptions::Validate() const {

@@ -15,6 +15,7 @@
 #include "orchestration/cli/calibration_command.h"
 #include "orchestration/cli/detect_command.h"
 #include "orchestration/cli/eval_shelf.h"
+#include "orchestration/cli/export_command.h"
 #include "orchestration/cluster/cluster_run.h"
 #include "orchestration/cli/command.h"
 #include "orchestration/cli/models_command.h"
@@ -53,6 +54,7 @@ int RunCli(int argc, char** argv) {
   AddRenderCommand(app, &action);
   AddReportCommand(app, &action);
   AddEvalCommand(app, &action);
+  AddExportCommand(app, &action);
   AddCalibrateCommand(app, &action);
   AddCalibrationCommand(app, &action);
   AddDetectCommand(app, &action);

@@ -61,8 +61,9 @@ TEST(PersonAnimation, ChildrenSitAtTheirRestOffsetsFromTheirParents) {
   for (int f : {0, 13, 23})
     for (int j = 1; j < a.animation.joint_count(); ++j) {
       const SkeletonPose& pose = a.animation.frames[f];
-      const Eigen::Vector3d expected = pose.world_from_joint[a.animation.joints[j].parent] * a.animation.joints[j].rest_offset;
-      EXPECT_LT((pose.world_from_joint[j].translation() - expected).norm(), 1e-12) << a.animation.joints[j].name;
+      const SkeletonJoint& joint = a.animation.joints[j];
+      const Eigen::Vector3d expected = pose.world_from_joint[joint.parent] * joint.rest_offset;
+      EXPECT_LT((pose.world_from_joint[j].translation() - expected).norm(), 1e-12) << joint.name;
     }
 }
 
