@@ -1,0 +1,27 @@
+"""Imports a BVH file into Blender the way a user would, and reports what Blender made of it.
+
+Run by tests/fusion/export/blender_import_test.cc:
+    blender -b --factory-startup --python import_bvh.py -- FILE.bvh SCALE FRAME OUT.json
+SCALE is the importer's scale (0.01 for a file in centimetres), FRAME the file's frame
+(0 = first) whose bone positions are reported. Writes OUT.json: the armature's bone names,
+the imported action's frame range, the scene's frame rate and, at FRAME, the world
+position (Blender's axes, metres) of the head of every bone.
+"""
+import json
+import os
+import sys
+
+import bpy
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..", "tools", "blender"))
+from tcap_bvh import import_bvh  # noqa: E402
+
+bvh, scale, frame, out = sys.argv[sys.argv.index("--") + 1:]
+armature = import_bvh(bvh, float(scale))
+scene = bpy.context.scene
+first, last = armature.animation_data.action.frame_range
+scene.frame_set(int(first) + int(frame))
+heads = {b.name: list(armature.matrix_world @ b.head) for b in armature.pose.bones}
+with open(out, "w") as f:
+    json.dump({"bones": [b.name for b in armature.data.bones], "frame_range": [first, last],
+               "fps": scene.render.fps / scene.render.fps_base, "heads": heads}, f)
