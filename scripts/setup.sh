@@ -13,7 +13,7 @@ packages=(
   libprotobuf-dev protobuf-compiler libonnx-dev
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
-  zlib1g-dev libpugixml-dev libtomlplusplus-dev
+  zlib1g-dev libpugixml-dev libtomlplusplus-dev liblo-dev
 )
 # Test-only: a real client for the exports (tests/fusion/export/blender_import_test.cc
 # imports tcap's BVH files in Blender).

@@ -34,7 +34,7 @@ tcap_tests(fusion
   FOLDERS fusion/assembly fusion/association fusion/feedback fusion/fitting fusion/output fusion/pipeline
           fusion/quality fusion/tracking
   LIBS tcap_fusion tcap_synthetic tcap_eval)
-tcap_tests(export FOLDERS fusion/export LIBS tcap_export tcap_synthetic)
+tcap_tests(export FOLDERS fusion/export LIBS tcap_export tcap_synthetic PkgConfig::LIBLO)
 # Its own binary: the health exporter's civetweb threads must not share a process with
 # OpenCV videoio's libraries.
 tcap_tests(fusion_node FOLDERS fusion/node LIBS tcap_fusion_node tcap_synthetic)
@@ -46,7 +46,7 @@ tcap_tests(model_import FOLDERS tools/model_import LIBS tcap_model_import)
 tcap_tests(orchestration
   FOLDERS orchestration/bench orchestration/cli orchestration/cluster orchestration/nodes orchestration/process
           orchestration/sim
-  LIBS tcap_orchestration)
+  LIBS tcap_orchestration PkgConfig::LIBLO)
 tcap_tests(integration FOLDERS integration LIBS tcap_orchestration)
 
 # The product nodes link no synthetic or evaluation code: no symbol the binaries define

@@ -2,7 +2,8 @@
 # animations for animation tools and engines, TRC markers for OpenSim. Every animation
 # format writes one shared animated skeleton (animated_skeleton.h), posed with the body
 # model's forward kinematics from the run's fits (person_animation.h); marker formats
-# write the 3D keypoints (marker_track.h).
+# write the 3D keypoints (marker_track.h); vmc_* streams the fitted people live to engines
+# (VMC over OSC).
 add_library(tcap_export
   animated_skeleton.cc
   bvh_writer.cc
@@ -12,6 +13,11 @@ add_library(tcap_export
   run_export.cc
   run_outputs.cc
   text_file.cc
-  trc_writer.cc)
+  trc_writer.cc
+  vmc_frame.cc
+  vmc_sender.cc)
 target_include_directories(tcap_export PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(tcap_export PUBLIC tcap_fusion tcap_common PRIVATE fmt::fmt)
+# liblo (Debian's liblo-dev): OSC over UDP for the live VMC stream.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET GLOBAL liblo)
+target_link_libraries(tcap_export PUBLIC tcap_fusion tcap_common PRIVATE fmt::fmt PkgConfig::LIBLO)

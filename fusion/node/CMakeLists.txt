@@ -8,4 +8,4 @@ add_library(tcap_fusion_node
   fit_worker.cc
   fusion_node.cc
   health_exporter.cc)
-target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_dds tcap_recording PRIVATE prometheus-cpp::pull)
+target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_dds tcap_recording PRIVATE tcap_export prometheus-cpp::pull)

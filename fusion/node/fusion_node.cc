@@ -26,6 +26,7 @@
 #include "common/skeleton/layout.h"
 #include "common/occupancy/mask_exr.h"
 #include "common/dds/mask_message.h"
+#include "fusion/export/vmc_sender.h"
 #include "fusion/node/fit_worker.h"
 #include "fusion/node/health_exporter.h"
 #include "fusion/pipeline/fusion_pipeline.h"
@@ -42,6 +43,8 @@ void FusionNodeOptions::Validate() const {
   if (fit && out.empty()) throw std::invalid_argument("FusionNodeOptions: fit needs an output folder (out)");
   if (feedback && !fit) throw std::invalid_argument("FusionNodeOptions: feedback needs fit");
   if (!dump_masks.empty() && !feedback) throw std::invalid_argument("FusionNodeOptions: dump_masks needs feedback");
+  if (!vmc.empty() && !fit) throw std::invalid_argument("FusionNodeOptions: vmc streams the fitted bodies: it needs fit");
+  if (!vmc.empty()) exporter::ParseVmcAddress(vmc);  // throws naming a malformed address
   if (feedback) occupancy.Validate();
   if (!(final_parts_wait_ms >= 0)) throw std::invalid_argument("FusionNodeOptions: final_parts_wait_ms must be >= 0");
   if (!(late_warning_fraction > 0 && late_warning_fraction <= 1))
@@ -141,6 +144,8 @@ class FusionLoop {
   bool FitReady(const PendingFit& pending, bool draining) const;
   void SubmitReadyFits(bool draining);
   void PublishMasks(const FittedFrame& fitted);
+  /// Streams the fitted people with VMC (fit worker thread).
+  void StreamVmc(const FittedFrame& fitted);
   void WarnWhenLate(Clock::time_point now);
   void ReportHealth();
   void ExportHealth();
@@ -167,6 +172,7 @@ class FusionLoop {
   // Feedback: the fit worker renders, encodes and writes the masks of each fitted frame
   // (Cyclone's writers are thread-safe); the counters are read once the worker finished.
   std::atomic<int64_t> masks_published_{0}, masks_dumped_{0};
+  std::optional<exporter::VmcSender> vmc_;  // used by the fit worker's thread only
   std::mutex mask_latency_mutex_;
   LatencyWindow mask_latency_{100000};
   std::optional<FitWorker> fitter_;  // last: joined before what its listener uses goes
@@ -196,7 +202,11 @@ FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camer
   if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
   if (options_.fit) {
     FitListener listener;
-    if (options_.feedback) listener = [this](const FittedFrame& fitted) { PublishMasks(fitted); };
+    if (!options_.vmc.empty()) vmc_.emplace(exporter::ParseVmcAddress(options_.vmc));
+    listener = [this](const FittedFrame& fitted) {
+      if (options_.feedback) PublishMasks(fitted);
+      if (vmc_) StreamVmc(fitted);
+    };
     fitter_.emplace(pipeline_, options_.out, std::move(listener));
   }
 }
@@ -364,6 +374,11 @@ void FusionLoop::SubmitReadyFits(bool draining) {
   }
 }
 
+void FusionLoop::StreamVmc(const FittedFrame& fitted) {
+  const double time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+  vmc_->Send(BuiltinBodyModel(), fitted.people, time_s);
+}
+
 void FusionLoop::PublishMasks(const FittedFrame& fitted) {
   const auto t0 = Clock::now();
   for (size_t c = 0; c < fitted.maps.size(); ++c) {
@@ -467,6 +482,10 @@ void FusionLoop::Finish() {
     summary_.fit_p50_ms = f.fit_p50_ms;
     summary_.fit_max_ms = f.fit_max_ms;
     summary_.masks_published = masks_published_;
+    if (vmc_) {
+      summary_.vmc_bundles = vmc_->sent();
+      summary_.vmc_skipped = vmc_->skipped();
+    }
     summary_.masks_dumped = masks_dumped_;
     const LatencySummary m = mask_latency_.Summary();
     summary_.mask_p50_ms = m.p50;

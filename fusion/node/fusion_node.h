@@ -49,6 +49,10 @@ struct FusionNodeOptions {
   /// (WriteMaskExr: one tau channel per person). Empty: no dumps.
   std::string dump_masks;
   FittingOptions fitting;  ///< of the fit; threads is forced to 1 (the network loop keeps a core)
+  /// With fit: stream every fitted frame's people live with the VMC protocol to this
+  /// "HOST:PORT" (fusion/export/vmc_sender.h: the first person to PORT, the next to PORT + 1,
+  /// up to 4). Empty: no stream.
+  std::string vmc;
   /// At the end of a fitting run: how long to wait for the last frame's parts (ms); with
   /// `recorded` and `expect_parts`, at least assembly.stall_ms (every edge sends them).
   double final_parts_wait_ms = 300;
@@ -115,6 +119,8 @@ struct FusionRunSummary {
   /// a mask); the recording does not keep tau, so this is where the wire's tau shows.
   int64_t views_with_tau = 0;
   int64_t masks_published = 0;   ///< visibility masks written (feedback), one per camera and fitted frame
+  int64_t vmc_bundles = 0;       ///< VMC bundles sent (vmc), one per fitted person and frame
+  int64_t vmc_skipped = 0;       ///< fitted people not streamed: more than VMC's ports
   /// Feedback: tracked joints (wrists, head) the fitted hands and face refined
   /// (FourDAssociator::RefineJoints, carried from the fitted frame by CarryRefinement).
   int64_t joints_refined = 0;

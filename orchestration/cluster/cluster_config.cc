@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/io/io_error.h"
+#include "fusion/export/vmc_sender.h"
 #include "synthetic/total_motion.h"
 
 namespace tcap {
@@ -260,10 +261,19 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     c.fusion_host = r.Get<std::string>(fusion, "host", "fusion.", c.fusion_host);
     c.deadline_ms = r.Get<double>(fusion, "deadline_ms", "fusion.", c.deadline_ms);
     c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
+    c.vmc = r.Get<std::string>(fusion, "vmc", "fusion.", c.vmc);
     if (!(c.deadline_ms >= 0)) r.Fail("fusion.deadline_ms", "must be >= 0");
   }
   if (const YAML::Node detectors = root["detectors"]) ReadDetectors(r, detectors, &c);
   ReadPartsAndFit(r, root, &c);
+  if (!c.vmc.empty() && !c.fit) r.Fail("fusion.vmc", "streams the fitted bodies: set fit: true");
+  if (!c.vmc.empty()) {
+    try {
+      exporter::ParseVmcAddress(c.vmc);
+    } catch (const std::invalid_argument& e) {
+      r.Fail("fusion.vmc", e.what());
+    }
+  }
   if (const YAML::Node dds = root["dds"]) ReadDds(r, dds, &c);
   return c;
 }

@@ -95,6 +95,8 @@ struct ClusterConfig {
   /// skeletons from fusion (tcap-edge --skeleton-deadline-ms). Default 40.
   double skeleton_deadline_ms = 40.0;
   std::string metrics = "127.0.0.1:9464";  ///< fusion's Prometheus endpoint ("" = off)
+  /// `fusion.vmc: HOST:PORT`: fusion streams the fitted people with VMC (needs fit; "" = off).
+  std::string vmc;
   int dds_domain = 0;
   std::string dds_config = "loopback";     ///< "loopback", "lan-unicast" or an XML file
   std::vector<std::string> dds_peers;      ///< unicast peers for lan-unicast

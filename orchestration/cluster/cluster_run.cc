@@ -163,6 +163,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
+  if (!c.vmc.empty()) fusion.argv.insert(fusion.argv.end(), {"--vmc", c.vmc});
   if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", c.FrameLayout(), "--recorded"});
   if (c.FromFrames() && c.fit && c.parts != "off") fusion.argv.push_back("--expect-parts");
   fusion.final_exit_codes = {kExitNoPeople};

@@ -36,6 +36,7 @@ FusionNodeOptions FusionOptions(const FusionArgs& args) {
   FusionNodeOptions options;
   options.layout = args.layout;
   options.fit = args.fit;
+  options.vmc = args.vmc;
   options.feedback = args.feedback;
   options.dump_masks = args.dump_masks;
   options.out = args.out;
@@ -73,6 +74,7 @@ SummaryTable FusionSummary(const FusionArgs& args, const FusionRunSummary& s) {
        {{"masks_published", s.masks_published}, {"masks_dumped", s.masks_dumped}, {"mask_p50_ms", s.mask_p50_ms, 1},
         {"mask_max_ms", s.mask_max_ms, 1}, {"views_with_tau", s.views_with_tau},
         {"joints_refined", s.joints_refined}}},
+      {"vmc", !args.vmc.empty(), {{"vmc_bundles", s.vmc_bundles}, {"vmc_skipped", s.vmc_skipped}}},
   };
 }
 

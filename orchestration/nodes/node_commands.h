@@ -72,6 +72,7 @@ struct FusionArgs {
   bool fit = false;            ///< fit SMPL-X bodies with the part observations, write <out>/smpl
   bool feedback = false;       ///< with fit: publish every view's visibility mask of the fitted bodies
   std::string dump_masks;      ///< with feedback: write each mask as <dir>/<frame>_<camera>.exr
+  std::string vmc;             ///< with fit: stream the fitted people with VMC to HOST:PORT
   std::string summary;       ///< write the run's summary as JSON here
   /// Recorded sources under flow control (FusionNodeOptions::recorded): frames taken whole.
   bool recorded = false;

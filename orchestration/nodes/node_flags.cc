@@ -115,7 +115,7 @@ void AddFusionRunFlags(CLI::App& app, FusionArgs* args) {
   AddDdsFlags(app, &args->dds);
 }
 
-/// Fitting, feedback masks and the summary.
+/// Fitting, feedback masks, the VMC stream and the summary.
 void AddFusionFitFlags(CLI::App& app, FusionArgs* args) {
   app.add_flag("--fit", args->fit,
                "Fit SMPL-X bodies (built-in model) with the edges' hand and face observations; writes "
@@ -124,6 +124,9 @@ void AddFusionFitFlags(CLI::App& app, FusionArgs* args) {
                "With --fit: publish every view's visibility mask of the fitted bodies for the edges (--use-masks)");
   app.add_option("--dump-masks", args->dump_masks,
                  "With --feedback: write each mask as OpenEXR (tau per person) to DIR/<frame>_<camera>.exr");
+  app.add_option("--vmc", args->vmc,
+                 "With --fit: stream the fitted people live with the VMC protocol (OSC/UDP) to HOST:PORT, the first "
+                 "person to PORT, the next to PORT + 1 (up to 4), e.g. 127.0.0.1:39539");
   app.add_option("--summary", args->summary, "Write the run's summary as JSON to this file");
 }
 

@@ -21,6 +21,7 @@
 
 #include "common/occupancy/mask_exr.h"
 #include "tests/orchestration/process/process_test_util.h"
+#include "tests/support/vmc_receiver.h"
 
 namespace tcap {
 namespace {
@@ -49,7 +50,7 @@ struct FeedbackCluster {
 
 /// Fusion with --fit --feedback --dump-masks, one --use-masks edge per camera
 /// (dumping what it received), the common start a few seconds ahead.
-FeedbackCluster StartCluster(const std::string& name, int frames) {
+FeedbackCluster StartCluster(const std::string& name, int frames, int vmc_port) {
   FeedbackCluster c;
   c.dir = std::filesystem::temp_directory_path() / ("tcap_feedback_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(c.dir);
@@ -62,6 +63,7 @@ FeedbackCluster StartCluster(const std::string& name, int frames) {
                                      (c.dir / "fusion_masks").string(), "--out", (c.dir / "out").string(), "--frames", std::to_string(frames),
                                      "--idle-timeout", "5", "--summary", (c.dir / "fusion.json").string()};
   fusion.insert(fusion.end(), world.begin(), world.end());
+  if (vmc_port > 0) fusion.insert(fusion.end(), {"--vmc", "127.0.0.1:" + std::to_string(vmc_port)});
   c.fusion = SpawnLogged(fusion, (c.dir / "fusion.log").string());
   c.start = std::chrono::system_clock::now() + std::chrono::seconds(8);
   const std::string start_ns =
@@ -82,7 +84,9 @@ FeedbackCluster StartCluster(const std::string& name, int frames) {
 
 TEST(FeedbackCluster, EdgesReceiveTheMasksFusionRenderedAndSendTau) {
   constexpr int kFrames = 25;
-  const FeedbackCluster c = StartCluster("masks", kFrames);
+  unit::VmcReceiver vmc(2);  // the fits also stream live to a VMC receiver per person
+  ASSERT_TRUE(vmc.ok());
+  const FeedbackCluster c = StartCluster("masks", kFrames, vmc.base_port());
   ASSERT_GT(c.fusion, 0);
   for (int e = 0; e < kCameras; ++e) EXPECT_EQ(WaitExit(c.edges[e], std::chrono::seconds(90)), 0) << c.Logs();
   ASSERT_EQ(WaitExit(c.fusion, std::chrono::seconds(90)), 0) << c.Logs();
@@ -91,6 +95,14 @@ TEST(FeedbackCluster, EdgesReceiveTheMasksFusionRenderedAndSendTau) {
   EXPECT_EQ(fusion["frames"], kFrames) << c.Logs();
   EXPECT_EQ(fusion["fit_failures"], 0) << c.Logs();
   EXPECT_EQ(fusion["masks_published"], kCameras * fusion["smpl_frames"].get<int>()) << c.Logs();
+  // Every fitted person of every frame reached their VMC port, with all 52 bones.
+  vmc.Stop();
+  EXPECT_EQ(fusion["vmc_bundles"], fusion["fitted_bodies"]) << c.Logs();
+  EXPECT_EQ(static_cast<int>(vmc.Arrivals(vmc.base_port()).size() + vmc.Arrivals(vmc.base_port() + 1).size()),
+            fusion["vmc_bundles"].get<int>());
+  EXPECT_GT(vmc.Arrivals(vmc.base_port() + 1).size(), 0u);  // the second person, on the next port
+  EXPECT_EQ(vmc.Bones().size(), 52u);
+  EXPECT_LT(vmc.WorstQuaternionError(), 1e-5);
   for (int e = 0; e < kCameras; ++e) {
     const nlohmann::json edge = ReadJson(c.dir / ("edge" + std::to_string(e) + ".json"));
     EXPECT_EQ(edge["published"], kFrames);
@@ -123,7 +135,7 @@ TEST(FeedbackCluster, EdgesReceiveTheMasksFusionRenderedAndSendTau) {
 
 TEST(FeedbackCluster, ADeadFusionNeverHoldsBackAnEdge) {
   constexpr int kFrames = 75;  // 3 s at 25 fps; fusion dies after about half of it
-  const FeedbackCluster c = StartCluster("dead", kFrames);
+  const FeedbackCluster c = StartCluster("dead", kFrames, 0);
   ASSERT_GT(c.fusion, 0);
   std::this_thread::sleep_until(c.start + std::chrono::milliseconds(1500));
   kill(c.fusion, SIGKILL);
