@@ -1,9 +1,15 @@
 # calibration/: making a rig's calibration from what it films (target tcap_calibration):
 # extrinsics/ camera poses from the filmed people (OpenCV calib3d, Ceres), intrinsics/ K
 # and distortion from checkerboard views (OpenCV calib3d), sync/ the frame
-# offsets between cameras from the people's motion. Plain algorithms (data in, data out);
+# offsets between cameras from the people's motion, check/ whether the rig still fits
+# what it films (a camera that moved). Plain algorithms (data in, data out);
 # the `tcap calibrate` commands are in orchestration/cli.
 add_library(tcap_calibration
+  check/calibration_checker.cc
+  check/check_options.cc
+  check/check_sequence.cc
+  check/leave_one_out.cc
+  check/shift_onset.cc
   extrinsics/extrinsics_from_people.cc
   extrinsics/person_matching.cc
   extrinsics/rig_bundle_adjustment.cc

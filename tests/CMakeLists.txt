@@ -37,7 +37,7 @@ tcap_tests(fusion
 # Its own binary: the health exporter's civetweb threads must not share a process with
 # OpenCV videoio's libraries.
 tcap_tests(fusion_node FOLDERS fusion/node LIBS tcap_fusion_node tcap_synthetic)
-tcap_tests(calibration FOLDERS calibration/extrinsics calibration/intrinsics calibration/sync
+tcap_tests(calibration FOLDERS calibration/check calibration/extrinsics calibration/intrinsics calibration/sync
   LIBS tcap_calibration tcap_synthetic opencv_imgcodecs opencv_imgproc opencv_calib3d)
 tcap_tests(synthetic FOLDERS synthetic LIBS tcap_synthetic)
 tcap_tests(eval FOLDERS eval LIBS tcap_eval)

@@ -15,13 +15,6 @@ struct Cell {
   std::vector<double> errors;
 };
 
-/// One person's joints in one view: pixel and whether it projects inside the image.
-struct ProjectedPerson {
-  std::vector<Eigen::Vector2d> pixels;
-  std::vector<bool> in_image;
-  double gate_px = 0.0;
-};
-
 ErrorStats Summarise(const Cell& cell) {
   ErrorStats s;
   s.projected = cell.projected;
@@ -40,7 +33,30 @@ Cell Merge(const std::vector<const Cell*>& cells) {
   return merged;
 }
 
-ProjectedPerson Project(const Camera& camera, const Skeleton3D& person, const QualityOptions& options) {
+/// Adds person-joint errors of one view and joint to `cell`: the matched candidates' distances.
+void AddErrors(const std::vector<ProjectedPerson>& people, const std::vector<JointCandidate>& candidates, int j,
+               const QualityOptions& options, Cell* cell) {
+  const std::vector<int> match = MatchJointCandidates(people, candidates, j, options);
+  for (std::size_t k = 0; k < people.size(); ++k) {
+    if (!people[k].in_image[j]) continue;
+    ++cell->projected;
+    if (match[k] >= 0) cell->errors.push_back((candidates[match[k]].pixel - people[k].pixels[j]).norm());
+  }
+}
+
+}  // namespace
+
+double MatchGatePx(const std::vector<Eigen::Vector2d>& projected, const QualityOptions& options) {
+  if (projected.size() < 2) return options.gate_min_px;
+  Eigen::Vector2d lo = projected.front(), hi = projected.front();
+  for (const Eigen::Vector2d& p : projected) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return std::max(options.gate_min_px, options.gate_fraction * (hi - lo).norm());
+}
+
+ProjectedPerson ProjectPerson(const Camera& camera, const Skeleton3D& person, const QualityOptions& options) {
   const int joints = static_cast<int>(person.joints.cols());
   ProjectedPerson p;
   p.pixels.assign(joints, Eigen::Vector2d::Zero());
@@ -58,10 +74,9 @@ ProjectedPerson Project(const Camera& camera, const Skeleton3D& person, const Qu
   return p;
 }
 
-/// Matches the people's joint `j` to the view's candidates of `j`: greedy one-to-one in
-/// increasing distance inside each person's gate; adds the errors and counts to `cell`.
-void MatchJoint(const std::vector<ProjectedPerson>& people, const std::vector<JointCandidate>& candidates, int j,
-                const QualityOptions& options, Cell* cell) {
+std::vector<int> MatchJointCandidates(const std::vector<ProjectedPerson>& people,
+                                      const std::vector<JointCandidate>& candidates, int j,
+                                      const QualityOptions& options) {
   struct Pair {
     double distance;
     std::size_t person, candidate;
@@ -69,7 +84,6 @@ void MatchJoint(const std::vector<ProjectedPerson>& people, const std::vector<Jo
   std::vector<Pair> pairs;
   for (std::size_t k = 0; k < people.size(); ++k) {
     if (!people[k].in_image[j]) continue;
-    ++cell->projected;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
       if (!(candidates[c].score > options.min_candidate_score)) continue;
       const double d = (candidates[c].pixel - people[k].pixels[j]).norm();
@@ -77,24 +91,14 @@ void MatchJoint(const std::vector<ProjectedPerson>& people, const std::vector<Jo
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
-  std::vector<bool> person_done(people.size(), false), candidate_taken(candidates.size(), false);
+  std::vector<int> match(people.size(), -1);
+  std::vector<bool> candidate_taken(candidates.size(), false);
   for (const Pair& pair : pairs) {
-    if (person_done[pair.person] || candidate_taken[pair.candidate]) continue;
-    person_done[pair.person] = candidate_taken[pair.candidate] = true;
-    cell->errors.push_back(pair.distance);
+    if (match[pair.person] >= 0 || candidate_taken[pair.candidate]) continue;
+    match[pair.person] = static_cast<int>(pair.candidate);
+    candidate_taken[pair.candidate] = true;
   }
-}
-
-}  // namespace
-
-double MatchGatePx(const std::vector<Eigen::Vector2d>& projected, const QualityOptions& options) {
-  if (projected.size() < 2) return options.gate_min_px;
-  Eigen::Vector2d lo = projected.front(), hi = projected.front();
-  for (const Eigen::Vector2d& p : projected) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return std::max(options.gate_min_px, options.gate_fraction * (hi - lo).norm());
+  return match;
 }
 
 ReprojectionReport ComputeReprojection(const QualityInputs& inputs, const QualityOptions& options) {
@@ -105,8 +109,8 @@ ReprojectionReport ComputeReprojection(const QualityInputs& inputs, const Qualit
     if (frame.views.empty() || frame.people.empty()) continue;
     for (std::size_t v = 0; v < cameras; ++v) {
       std::vector<ProjectedPerson> people;
-      for (const Skeleton3D& person : frame.people) people.push_back(Project(inputs.cameras[v], person, options));
-      for (int j = 0; j < joints; ++j) MatchJoint(people, frame.views[v].candidates[j], j, options, &cells[v][j]);
+      for (const Skeleton3D& person : frame.people) people.push_back(ProjectPerson(inputs.cameras[v], person, options));
+      for (int j = 0; j < joints; ++j) AddErrors(people, frame.views[v].candidates[j], j, options, &cells[v][j]);
     }
   }
   ReprojectionReport report;
