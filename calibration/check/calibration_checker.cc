@@ -168,8 +168,6 @@ void CalibrationChecker::Advance(std::size_t camera, const CheckWindow& window, 
     p.run_frame = window.first_frame;
     p.run_against_rig = std::isnan(s.baseline_px);
     p.run_before_px = p.run_against_rig ? others_shift : s.baseline_px;
-    p.run_after_px = s.latest.shift_px;
-    p.run_shift = s.latest.shift;
   }
   if (!s.moved && s.suspect_windows >= options_.persist_windows) Flag(camera);
 }
@@ -187,10 +185,11 @@ void CalibrationChecker::Flag(std::size_t camera) {
     before = before || f.frame < p.run_frame;
   }
   s.moved = true;
-  s.moved_at_frame = before ? ShiftOnset(around, p.run_shift, p.run_frame) : p.run_frame;
+  // The flagging window lies wholly after the change: its shift is where the camera went.
+  s.moved_at_frame = before ? ShiftOnset(around, s.latest.shift, p.run_frame) : p.run_frame;
   s.against_rig = p.run_against_rig;
   s.before_px = p.run_before_px;
-  s.after_px = p.run_after_px;
+  s.after_px = s.latest.shift_px;
 }
 
 }  // namespace tcap

@@ -59,7 +59,8 @@ struct CameraCheck {
   /// before it); -1 otherwise.
   std::int64_t moved_at_frame = -1;
   /// With moved: its shift before (its baseline; with against_rig, the other cameras'
-  /// median shift in the first suspect window) and in the first suspect window (pixels).
+  /// median shift in the first suspect window) and in the window that flagged it, the
+  /// persist_windows-th suspect one (pixels).
   double before_px = 0.0, after_px = 0.0;
   /// With moved: it had no baseline yet, so it was off from its first judged windows on.
   bool against_rig = false;
@@ -102,9 +103,8 @@ class CalibrationChecker {
     /// windows before it.
     std::deque<FrameShift> recent;
     std::int64_t run_frame = -1;                      ///< first frame of its current suspect run
-    double run_before_px = 0.0, run_after_px = 0.0;  ///< CameraCheck::before_px, after_px of that run
-    bool run_against_rig = false;                    ///< CameraCheck::against_rig of that run
-    Eigen::Vector2d run_shift = Eigen::Vector2d::Zero();  ///< shift of the run's first window
+    double run_before_px = 0.0;    ///< CameraCheck::before_px of that run
+    bool run_against_rig = false;  ///< CameraCheck::against_rig of that run
   };
   CheckWindow Close();
   /// Sets the window's verdicts and moves every camera's state on.

@@ -124,6 +124,25 @@ TEST(ShelfCalibrationCheck, EachCameraTurnedOneDegreeIsFlaggedAlone) {
   }
 }
 
+TEST(ShelfCalibrationCheck, ACameraTurnedHalfADegreeMidRunIsFlaggedAtTheFrameItTurned) {
+  const std::vector<Camera> rig = LoadCalibration(kShelf + "/calibration.json");
+  std::vector<FrameDetections> frames = LoadDetectionSequence(kShelf + "/detection", rig);
+  // Camera 1 turns about its centre at frame 173: its detections move by K R K^-1
+  // (Shelf's cameras have no lens distortion), its calibration stays.
+  const Camera& c = rig[1];
+  const Eigen::Matrix3d H = c.K() * Moved(c, 0.5, Eigen::Vector3d(1, 1, 0)).R() * c.R().transpose() * c.K().inverse();
+  for (size_t t = 173; t < frames.size(); ++t)
+    for (auto& joint : frames[t][1].candidates)
+      for (JointCandidate& k : joint) k.pixel = (H * k.pixel.homogeneous()).hnormalized();
+  std::vector<std::int64_t> ids;
+  for (size_t i = 0; i < frames.size(); ++i) ids.push_back(static_cast<std::int64_t>(i));
+  const SequenceCheck check = CheckSequence(rig, Body25Layout(), ids, frames);
+  EXPECT_EQ(Flagged(check), std::vector<int>{1});
+  EXPECT_NEAR(static_cast<double>(check.cameras[1].moved_at_frame), 173, 5);
+  EXPECT_FALSE(check.cameras[1].against_rig);
+  EXPECT_GT(check.cameras[1].after_px, 8.0);  // 0.5 deg at f = 1100 px is 9.6 px
+}
+
 TEST(UnitCheckSequence, FrameIdsAndFramesMustMatch) {
   SyntheticWorldOptions options;
   options.frame_count = 2;
