@@ -23,6 +23,7 @@ add_library(tcap_orchestration
   cli/calibrate_command.cc
   cli/calibrate_extrinsics.cc
   cli/calibrate_intrinsics.cc
+  cli/calibration_check.cc
   cli/calibration_command.cc
   cli/cli.cc
   cli/detect_command.cc

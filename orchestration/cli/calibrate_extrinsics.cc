@@ -12,6 +12,7 @@
 #include "common/io/detection_io.h"
 #include "common/recording/recording_reader.h"
 #include "orchestration/cli/calibrate_command.h"
+#include "orchestration/process/recorded_sequence.h"
 
 namespace tcap {
 namespace {
@@ -31,13 +32,7 @@ std::vector<std::vector<ViewDetections>> Streams(const CalibrateExtrinsicsArgs& 
                                                  const std::vector<Camera>& cameras) {
   if (args.recording.empty()) return LoadDetectionStreams(args.detections, cameras);
   const RecordingSequence recording = ReadRecordingSequence(args.recording);
-  if (recording.cameras.size() != cameras.size())
-    throw std::invalid_argument(fmt::format("{} holds {} cameras, {} has {}", args.recording, recording.cameras.size(),
-                                            args.calibration, cameras.size()));
-  for (size_t c = 0; c < cameras.size(); ++c)
-    if (recording.cameras[c].name() != cameras[c].name())
-      throw std::invalid_argument(fmt::format("{}: camera {} is \"{}\" but {} names it \"{}\"", args.recording, c,
-                                              recording.cameras[c].name(), args.calibration, cameras[c].name()));
+  CheckRecordingCameras(args.recording, recording.cameras, args.calibration, cameras);
   std::vector<std::vector<ViewDetections>> streams(cameras.size());
   for (const FrameDetections& frame : recording.frames)
     for (size_t c = 0; c < cameras.size() && c < frame.size(); ++c) streams[c].push_back(frame[c]);

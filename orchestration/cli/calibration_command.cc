@@ -36,6 +36,31 @@ int RunCalibrationConvert(const CalibrationConvertArgs& args, std::ostream& out,
   }
 }
 
+namespace {
+
+void AddCheckCommand(CLI::App& calibration, CommandAction* action) {
+  auto args = std::make_shared<CalibrationCheckArgs>();
+  CLI::App* check = calibration.add_subcommand(
+      "check", "Whether every camera still sits where the calibration says, from a run's detections "
+               "(exit 1 when a camera moved)");
+  // No CLI11 file checks: a missing file is bad input, exit 2 with the reader's message.
+  auto* recording =
+      check->add_option("--recording", args->recording, "A tcap recording (tcap process --record, a cluster run)");
+  auto* detections = check->add_option(
+      "--detections", args->detections,
+      "Or synchronised detections: <camera>.txt (4D-association) or <camera>/*_keypoints.json");
+  recording->excludes(detections);
+  check->add_option("--calibration", args->calibration,
+                    "The rig to check (any format); with --recording it replaces the recording's rig");
+  check->add_option("--json", args->json, "Write every camera's windows to this JSON file");
+  check->add_flag("--windows", args->windows, "Print every window, not only the per-camera summary");
+  check->add_option("--window", args->window_frames, "Frames per window")->capture_default_str();
+  check->add_option("--min-score", args->min_score, "Detector score a keypoint needs to count")->capture_default_str();
+  check->callback([args, action] { *action = [args] { return RunCalibrationCheck(*args, std::cout, std::cerr); }; });
+}
+
+}  // namespace
+
 void AddCalibrationCommand(CLI::App& app, CommandAction* action) {
   CLI::App* calibration = app.add_subcommand("calibration", "Camera calibration files");
   calibration->require_subcommand(1);
@@ -46,6 +71,7 @@ void AddCalibrationCommand(CLI::App& app, CommandAction* action) {
   convert->add_option("in", args->in, "Calibration to read")->required();
   convert->add_option("out", args->out, "Calibration to write")->required();
   convert->callback([args, action] { *action = [args] { return RunCalibrationConvert(*args, std::cout, std::cerr); }; });
+  AddCheckCommand(*calibration, action);
 }
 
 }  // namespace tcap

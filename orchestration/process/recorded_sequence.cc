@@ -1,5 +1,9 @@
 #include "orchestration/process/recorded_sequence.h"
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
 #include "common/recording/recording_reader.h"
@@ -18,6 +22,17 @@ std::optional<RecordedSequence> LoadRecordedSequence(const std::string& calibrat
     err << command << ": " << e.what() << "\n";
     return std::nullopt;
   }
+}
+
+void CheckRecordingCameras(const std::string& recording, const std::vector<Camera>& recorded,
+                           const std::string& calibration, const std::vector<Camera>& cameras) {
+  if (recorded.size() != cameras.size())
+    throw std::invalid_argument(
+        fmt::format("{} holds {} cameras, {} has {}", recording, recorded.size(), calibration, cameras.size()));
+  for (size_t c = 0; c < cameras.size(); ++c)
+    if (recorded[c].name() != cameras[c].name())
+      throw std::invalid_argument(fmt::format("{}: camera {} is \"{}\" but {} names it \"{}\"", recording, c,
+                                              recorded[c].name(), calibration, cameras[c].name()));
 }
 
 std::optional<RecordedSequence> LoadRecording(const std::string& path, const std::string& command, std::ostream& err) {

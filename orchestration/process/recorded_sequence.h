@@ -24,6 +24,13 @@ struct RecordedSequence {
 std::optional<RecordedSequence> LoadRecordedSequence(const std::string& calibration, const std::string& detections,
                                                      const std::string& command, std::ostream& err);
 
+/// Checks that `cameras`, read from the calibration file `calibration`, are the cameras of
+/// the recording `recording` whose rig is `recorded`: the same count, names and order, as
+/// a calibration given for a recording must be (another calibration of the same rig).
+/// @throws std::invalid_argument naming both files and the first camera that differs.
+void CheckRecordingCameras(const std::string& recording, const std::vector<Camera>& recorded,
+                           const std::string& calibration, const std::vector<Camera>& cameras);
+
 /// Loads a tcap recording (common/recording: rig and detections of a live run); warnings
 /// about a truncated file go to `err`. BODY_25 recordings only.
 std::optional<RecordedSequence> LoadRecording(const std::string& path, const std::string& command, std::ostream& err);
