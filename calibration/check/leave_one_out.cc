@@ -51,6 +51,11 @@ std::vector<std::vector<Eigen::Vector2d>> LeaveOneOutResiduals(const std::vector
   std::vector<std::vector<Eigen::Vector2d>> residuals(cameras.size());
   if (views.empty() || people.empty()) return residuals;
   const int joints = static_cast<int>(views[0].candidates.size());
+  for (size_t v = 1; v < views.size(); ++v)
+    if (static_cast<int>(views[v].candidates.size()) != joints)
+      throw std::invalid_argument("LeaveOneOutResiduals: view " + std::to_string(v) + " has " +
+                                  std::to_string(views[v].candidates.size()) + " joints, view 0 " +
+                                  std::to_string(joints));
   for (const Skeleton3D& person : people)
     if (person.joints.cols() != joints)
       throw std::invalid_argument("LeaveOneOutResiduals: person " + std::to_string(person.id) + " has " +

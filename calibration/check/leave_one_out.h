@@ -34,7 +34,7 @@ namespace tcap {
 ///
 /// Returns one list per camera (rig order), empty where the camera measured nothing.
 /// @throws std::invalid_argument when `views` or a non-empty `untrusted` is not one entry
-/// per camera, or for invalid options.
+/// per camera, when views or people differ in joint count, or for invalid options.
 std::vector<std::vector<Eigen::Vector2d>> LeaveOneOutResiduals(const std::vector<Camera>& cameras,
                                                                const FrameDetections& views,
                                                                const std::vector<Skeleton3D>& people,

@@ -252,6 +252,17 @@ Owned<tcap_NodeHealth> ToWire(const HealthReport& r) {
   out->late = r.late;
   tcap_NamedCount* counters = AllocSequence(&out->counters, r.counters.size());
   for (size_t i = 0; i < r.counters.size(); ++i) ToWire(r.counters[i], &counters[i], "NodeHealth.counters.name");
+  tcap_CameraCheck* checks = AllocSequence(&out->calibration, r.calibration.size());
+  for (size_t i = 0; i < r.calibration.size(); ++i) {
+    const CameraCheckHealth& c = r.calibration[i];
+    CopyBounded(checks[i].camera, c.camera, "NodeHealth.calibration.camera");
+    checks[i].median_px = static_cast<float>(c.median_px);
+    checks[i].p90_px = static_cast<float>(c.p90_px);
+    checks[i].shift_px = static_cast<float>(c.shift_px);
+    checks[i].count = c.count;
+    checks[i].moved = c.moved;
+    checks[i].moved_at_frame = c.moved_at_frame;
+  }
   return out;
 }
 
@@ -269,6 +280,8 @@ HealthReport FromWire(const tcap_NodeHealth& s) {
   r.dropped = s.dropped;
   r.late = s.late;
   for (const tcap_NamedCount& c : View(s.counters)) r.counters.emplace_back(StringOf(c.name), c.value);
+  for (const tcap_CameraCheck& c : View(s.calibration))
+    r.calibration.push_back({StringOf(c.camera), c.median_px, c.p90_px, c.shift_px, c.count, c.moved, c.moved_at_frame});
   return r;
 }
 

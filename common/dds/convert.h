@@ -164,6 +164,17 @@ struct StageLatency {
 /// A named counter or gauge (queue depth, per-camera late count, ...).
 using NamedCount = std::pair<std::string, uint64_t>;
 
+/// One camera's live calibration check (see CameraCheck in the IDL, calibration/check).
+struct CameraCheckHealth {
+  std::string camera;
+  double median_px = 0, p90_px = 0, shift_px = 0;  ///< newest window's residuals (NaN: none)
+  uint32_t count = 0;
+  bool moved = false;
+  int64_t moved_at_frame = -1;
+
+  bool operator==(const CameraCheckHealth&) const = default;
+};
+
 /// One node's health report (see NodeHealth in the IDL).
 struct HealthReport {
   std::string node_id;
@@ -177,9 +188,11 @@ struct HealthReport {
   uint64_t dropped = 0;
   uint64_t late = 0;
   std::vector<NamedCount> counters;
+  std::vector<CameraCheckHealth> calibration;  ///< fusion's calibration check, rig order (empty: none)
 };
 
-/// @throws std::invalid_argument for names too long for the wire (ids 63, others 31).
+/// @throws std::invalid_argument for names too long for the wire (ids and camera names 63,
+/// others 31).
 Owned<tcap_NodeHealth> ToWire(const HealthReport& report);
 /// Copies a health report.
 HealthReport FromWire(const tcap_NodeHealth& sample);

@@ -1,5 +1,6 @@
 # fusion/node: the fusion node (target tcap_fusion_node): the same algorithms behind DDS,
-# with the recording writer and the Prometheus health exporter.
+# with the recording writer, the live calibration check (calibration/check) and the
+# Prometheus health exporter.
 # prometheus-cpp (Debian's prometheus-cpp-dev): the health exporter's /metrics endpoint.
 if(NOT TARGET prometheus-cpp::pull)
   find_package(prometheus-cpp CONFIG REQUIRED)
@@ -8,4 +9,4 @@ add_library(tcap_fusion_node
   fit_worker.cc
   fusion_node.cc
   health_exporter.cc)
-target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_dds tcap_recording PRIVATE prometheus-cpp::pull)
+target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_calibration tcap_dds tcap_recording PRIVATE prometheus-cpp::pull)

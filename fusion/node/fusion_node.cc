@@ -47,6 +47,7 @@ void FusionNodeOptions::Validate() const {
   if (!(late_warning_fraction > 0 && late_warning_fraction <= 1))
     throw std::invalid_argument("FusionNodeOptions: late_warning_fraction must be in (0, 1]");
   if (!(late_window_s > 0)) throw std::invalid_argument("FusionNodeOptions: late_window_s must be > 0");
+  if (check_calibration) calibration_check.Validate();
   association.Validate();
 }
 
@@ -138,6 +139,7 @@ class FusionLoop {
   void TakeParts();
   void Process(std::vector<AssembledFrame> frames);
   void PublishSkeletons(const AssembledFrame& frame, const std::vector<Skeleton3D>& people);
+  void CheckCalibration(const AssembledFrame& frame, const std::vector<Skeleton3D>& people);
   bool FitReady(const PendingFit& pending, bool draining) const;
   void SubmitReadyFits(bool draining);
   void PublishMasks(const FittedFrame& fitted);
@@ -154,6 +156,8 @@ class FusionLoop {
   std::optional<HealthExporter> exporter_;
   FrameAssembler assembler_;
   FusionPipeline pipeline_;
+  std::optional<CalibrationChecker> checker_;  ///< check_calibration with >= 3 cameras
+  LatencyWindow check_latency_{100000};
   std::filesystem::path keypoints_folder_;
   RecordingWriter recorder_;
   FusionRunSummary summary_;
@@ -186,6 +190,7 @@ FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camer
       assembler_(options.assembly, layout_),
       pipeline_(BuiltinBodyModel(), cameras, PipelineOptions(options)) {
   if (!options_.metrics_address.empty()) exporter_.emplace(options_.metrics_address);
+  if (options_.check_calibration && cameras_.size() >= 3) checker_.emplace(cameras_, options_.calibration_check);
   if (!options_.out.empty()) {
     keypoints_folder_ = std::filesystem::path(options_.out) / "keypoints3d";
     std::filesystem::create_directories(keypoints_folder_);
@@ -299,6 +304,7 @@ void FusionLoop::Process(std::vector<AssembledFrame> frames) {
     std::vector<Skeleton3D> people = pipeline_.Associate(frame.views);
     processing_.Add(MsSince(t0));
     PublishSkeletons(frame, people);
+    CheckCalibration(frame, people);
     ++summary_.frames;
     summary_.complete_frames += frame.complete;
     summary_.frames_with_people += !people.empty();
@@ -330,6 +336,23 @@ void FusionLoop::PublishSkeletons(const AssembledFrame& frame, const std::vector
   // Capture (edge clock) to publish (this clock): across hosts this needs synchronised clocks.
   if (message.header.capture_time_ns > 0)
     end_to_end_.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
+}
+
+// After the skeletons are out, so the check never delays them.
+void FusionLoop::CheckCalibration(const AssembledFrame& frame, const std::vector<Skeleton3D>& people) {
+  if (!checker_) return;
+  const auto t0 = Clock::now();
+  std::vector<bool> was_moved;
+  for (const CameraCheck& c : checker_->cameras()) was_moved.push_back(c.moved);
+  checker_->AddFrame(frame.frame_id, frame.views, people);
+  check_latency_.Add(MsSince(t0));
+  for (size_t c = 0; c < was_moved.size(); ++c) {
+    const CameraCheck& s = checker_->cameras()[c];
+    if (!s.moved || was_moved[c]) continue;
+    std::cerr << fmt::format("tcap-fusion: warning: camera {} moved at about frame {}: residual shift {:.1f} px -> "
+                             "{:.1f} px; recalibrate it (tcap calibrate extrinsics --from-people) or put it back\n",
+                             s.camera, s.moved_at_frame, s.before_px, s.after_px);
+  }
 }
 
 bool FusionLoop::FitReady(const PendingFit& pending, bool draining) const {
@@ -411,6 +434,13 @@ void FusionLoop::ReportHealth() {
     report.stages.push_back({name, s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
   }
   report.queue_depths.push_back({"pending_frames", static_cast<uint64_t>(assembler_.pending_frames())});
+  if (checker_) {
+    const LatencySummary s = check_latency_.Summary();
+    report.stages.push_back({"calibration_check", s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
+    for (const CameraCheck& c : checker_->cameras())
+      report.calibration.push_back({c.camera, c.latest.median_px, c.latest.p90_px, c.latest.shift_px,
+                                    static_cast<uint32_t>(c.latest.count), c.moved, c.moved_at_frame});
+  }
   for (size_t c = 0; c < cameras_.size(); ++c) {
     const CameraDelivery& d = assembler_.delivery()[c];
     report.late += static_cast<uint64_t>(d.late);
@@ -475,6 +505,10 @@ void FusionLoop::Finish() {
     if (dds_.masks_writer) dds_.masks_writer->WaitForAcks(std::chrono::milliseconds(200));
   }
   summary_.joints_refined = pipeline_.joints_refined();
+  if (checker_) {
+    checker_->Finish();
+    summary_.calibration = checker_->cameras();
+  }
   recorder_.Close();
   summary_.cameras = assembler_.delivery();
   const LatencySummary p = processing_.Summary();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/check/calibration_checker.h"
 #include "common/dds/participant.h"
 #include "common/geometry/camera.h"
 #include "fusion/assembly/frame_assembler.h"
@@ -75,6 +76,13 @@ struct FusionNodeOptions {
   /// `late_window_s` seconds missed the deadline (the edges are slower than the frame rate).
   double late_warning_fraction = 0.5;
   double late_window_s = 5.0;
+  /// Check the calibration live (calibration/check, the same checker as `tcap calibration
+  /// check`): each processed frame's views against its people. Every camera's residuals of
+  /// the newest window and its "moved" flag go into the health report (and so to `tcap
+  /// monitor` and the Prometheus metrics), and a log line says when a camera is flagged.
+  /// Needs at least 3 cameras; with fewer there is no check.
+  bool check_calibration = true;
+  CalibrationCheckOptions calibration_check;
   FrameAssemblerOptions assembly;  ///< camera_count is set from the rig
   AssociationOptions association;
   dds::ParticipantOptions dds;
@@ -120,6 +128,8 @@ struct FusionRunSummary {
   int64_t joints_refined = 0;
   int64_t masks_dumped = 0;      ///< of those, written as EXR (dump_masks)
   double mask_p50_ms = 0, mask_max_ms = 0;  ///< per frame: posing, rendering, encoding, writing all views
+  /// The calibration check's camera states at the end (empty without the check).
+  std::vector<CameraCheck> calibration;
 };
 
 /// Runs the fusion loop until `expected_frames` frames are done, the edges fall silent for

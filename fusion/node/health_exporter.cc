@@ -44,7 +44,12 @@ struct HealthExporter::Families {
         dropped(Counter(r, "tcap_node_dropped_total", "Samples dropped since the node started")),
         late(Counter(r, "tcap_node_late_total", "Samples or views that missed their deadline since the node started")),
         counter(Counter(r, "tcap_node_counter_total", "A named counter of the node's health report")),
-        camera_views(Counter(r, "tcap_camera_views_total", "Per-camera view outcomes counted by the node")) {}
+        camera_views(Counter(r, "tcap_camera_views_total", "Per-camera view outcomes counted by the node")),
+        residual(Gauge(r, "tcap_camera_residual_px",
+                       "Calibration check: a camera's leave-one-out reprojection residual over its newest window (px)")),
+        residual_samples(Gauge(r, "tcap_camera_residual_samples", "Calibration check: residuals in that window")),
+        moved(Gauge(r, "tcap_camera_moved", "Calibration check: 1 once the camera was flagged as moved, else 0")),
+        moved_at(Gauge(r, "tcap_camera_moved_at_frame", "Calibration check: the frame a moved camera moved at; -1")) {}
 
   static Gauges& Gauge(prometheus::Registry& r, const std::string& name, const std::string& help) {
     return prometheus::BuildGauge().Name(name).Help(help).Register(r);
@@ -53,7 +58,7 @@ struct HealthExporter::Families {
     return prometheus::BuildCounter().Name(name).Help(help).Register(r);
   }
 
-  Gauges &up, &fps, &last_frame, &queue_depth, &latency, &samples;
+  Gauges &up, &fps, &last_frame, &queue_depth, &latency, &samples, &residual, &residual_samples, &moved, &moved_at;
   Counters &frames, &dropped, &late, &counter, &camera_views;
 };
 
@@ -139,6 +144,14 @@ void HealthExporter::Update(const dds::HealthReport& report, Clock::time_point r
     if (const auto camera = CameraCounter(name))
       SetCounter(f.camera_views, {{"node", node}, {"camera", camera->second}, {"outcome", camera->first}},
                  static_cast<double>(value));
+  }
+  for (const dds::CameraCheckHealth& c : report.calibration) {
+    for (const auto& [stat, px] : {std::pair{"median", c.median_px}, std::pair{"p90", c.p90_px},
+                                   std::pair{"shift", c.shift_px}})
+      f.residual.Add({{"node", node}, {"camera", c.camera}, {"stat", stat}}).Set(px);
+    f.residual_samples.Add({{"node", node}, {"camera", c.camera}}).Set(c.count);
+    f.moved.Add({{"node", node}, {"camera", c.camera}}).Set(c.moved ? 1 : 0);
+    f.moved_at.Add({{"node", node}, {"camera", c.camera}}).Set(static_cast<double>(c.moved_at_frame));
   }
 }
 

@@ -17,6 +17,10 @@
 /// | tcap_stage_latency_samples | gauge   | stage                     | durations in the window        |
 /// | tcap_node_counter_total    | counter | counter                   | each named counter as reported |
 /// | tcap_camera_views_total    | counter | camera, outcome           | per-camera counters, see below |
+/// | tcap_camera_residual_px    | gauge   | camera, stat              | calibration check, see below   |
+/// | tcap_camera_residual_samples | gauge | camera                    | residuals in its newest window |
+/// | tcap_camera_moved          | gauge   | camera                    | 1 once flagged as moved, else 0 |
+/// | tcap_camera_moved_at_frame | gauge   | camera                    | frame it moved at about; -1    |
 ///
 /// The `_total` values are counters although reports carry absolute counts: Prometheus'
 /// rate() and increase() then apply, and a node restart (its count going down) shows as
@@ -27,6 +31,10 @@
 /// Named counters whose name is `<outcome>_<camera>` or `<outcome>/<camera>` with outcome
 /// one of late, missing, received, rejected (e.g. fusion's "missing_3") are also exported
 /// per camera as tcap_camera_views_total{camera="3",outcome="missing"}.
+///
+/// The calibration check (fusion's reports, calibration/check) exports each camera's
+/// leave-one-out reprojection residuals of its newest window: stat "median", "p90" and
+/// "shift" (the systematic part the check judges; NaN before a window was measured).
 
 #include <chrono>
 #include <map>

@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <string_view>
 #include <optional>
 #include <vector>
 
@@ -72,6 +74,23 @@ std::string Layout(const std::vector<Row>& rows) {
   return text;
 }
 
+std::string Px(double px) { return std::isnan(px) ? "-" : fmt::format("{:.1f}", px); }
+
+/// One line per camera of a node's calibration check (none when it reports no check).
+std::string CalibrationLines(const std::string& node, const std::vector<dds::CameraCheckHealth>& cameras) {
+  if (cameras.empty()) return "";
+  size_t width = std::string_view("camera").size();
+  for (const dds::CameraCheckHealth& c : cameras) width = std::max(width, c.camera.size());
+  std::string text = fmt::format("calibration check of {}:\n  {:<{}}  {:>13}  {:>8}  {:>10}  {:>9}  state\n", node,
+                                 "camera", width, "residual (px)", "p90 (px)", "shift (px)", "residuals");
+  for (const dds::CameraCheckHealth& c : cameras) {
+    const std::string state = c.moved ? fmt::format("MOVED? (at about frame {})", c.moved_at_frame) : "ok";
+    text += fmt::format("  {:<{}}  {:>13}  {:>8}  {:>10}  {:>9}  {}\n", c.camera, width, Px(c.median_px), Px(c.p90_px),
+                        Px(c.shift_px), c.count, state);
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string HealthTable::Render(Clock::time_point now) const {
@@ -98,7 +117,9 @@ std::string HealthTable::Render(Clock::time_point now) const {
       rows.push_back(row);
     }
   }
-  return Layout(rows);
+  std::string text = Layout(rows);
+  for (const auto& [id, entry] : nodes_) text += CalibrationLines(id, entry.report.calibration);
+  return text;
 }
 
 namespace {

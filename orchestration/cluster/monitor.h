@@ -41,7 +41,10 @@ class HealthTable {
 
   /// The table at `now`, one line per node and stage, nodes in id order: node, role, fps,
   /// frames, last frame, stage with p50/p90/p99/max (ms), queue depths, dropped, late, age
-  /// of the report (s) and state ("ok" or "STALE"). Lines end with '\n'.
+  /// of the report (s) and state ("ok" or "STALE"). Then, for each node reporting a
+  /// calibration check (fusion), a line per camera: its residual median, p90 and shift (px)
+  /// over the newest window, the residuals counted, and "ok" or "MOVED? (at about frame N)".
+  /// Lines end with '\n'.
   std::string Render(Clock::time_point now) const;
 
  private:

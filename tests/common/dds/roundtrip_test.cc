@@ -202,6 +202,7 @@ TEST(DdsRoundTripTest, NodeHealthArrivesWithEveryValue) {
   r.dropped = 5;
   r.late = 7;
   r.counters = {{"late/cam3", 7}, {"missing/cam3", 1ull << 40}};
+  r.calibration = {{"cam0", 7.5, 20.25, 1.5, 1800, false, -1}, {"cam1", 22.0, 31.5, 20.75, 2100, true, 1234567}};
   Owned<tcap_NodeHealth> wire = ToWire(r);
   ASSERT_TRUE(writer.WriteStamped(*wire));
   r.send_time_ns = wire->send_time_ns;
@@ -223,6 +224,7 @@ TEST(DdsRoundTripTest, NodeHealthArrivesWithEveryValue) {
   EXPECT_EQ(h.dropped, r.dropped);
   EXPECT_EQ(h.late, r.late);
   EXPECT_EQ(h.counters, r.counters);
+  EXPECT_EQ(h.calibration, r.calibration);  // the values are exact in float
 }
 
 // The types without C++ counterparts yet go through the raw structs: this checks that the

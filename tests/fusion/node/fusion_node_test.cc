@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <optional>
 #include <thread>
 
 #include "common/dds/config.h"
@@ -105,6 +108,62 @@ TEST(FusionNodeDds, MostViewsLateIsCountedAndWarned) {
   EXPECT_EQ(summary.views_missing, 20);
   EXPECT_GE(summary.late_warnings, 1);
   EXPECT_EQ(summary.frames_with_people, 0);  // one view triangulates nobody
+}
+
+// Live calibration check: camera 2 turns 2 degrees at frame 40 (its detections move by
+// K R K^-1, its calibration stays); the node flags it, and only it, in its summary and in
+// the health reports it publishes.
+TEST(FusionNodeDds, ACameraThatTurnsIsFlaggedInTheHealthReport) {
+  const SyntheticWorld world = OnePerson(4, 90);
+  FusionNodeOptions options = TestNode(90, 120, 50);
+  options.calibration_check.window_frames = 10;
+  options.calibration_check.min_samples = 50;
+  options.calibration_check.baseline_windows = 2;
+  const dds::ParticipantOptions po = options.dds;
+  FusionNode node(options, world.cameras());
+  dds::Participant participant(po);
+  dds::Topic<tcap_NodeHealth> health_topic(participant);
+  dds::Reader<tcap_NodeHealth> health(participant, health_topic);
+  std::atomic<bool> stop{false};
+  FusionRunSummary summary;
+  std::thread fusion([&] { summary = node.Run(stop); });
+  dds::Topic<tcap_BodyDetections> topic(participant);
+  dds::Writer<tcap_BodyDetections> writer(participant, topic);
+  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  const Camera& turned = world.cameras()[2];
+  const Eigen::Matrix3d H =
+      turned.K() * Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d(0.3, 1, 0).normalized()).toRotationMatrix() *
+      turned.K().inverse();
+  for (int f = 0; f < 90; ++f) {
+    const FrameDetections views = world.Frame(f).detections;
+    for (int c = 0; c < 4; ++c) {
+      dds::DetectionsMessage m;
+      m.header.camera_id = c;
+      m.header.frame_id = static_cast<uint64_t>(f);
+      m.header.node_id = "test";
+      m.view = views[c];
+      if (c == 2 && f >= 40)
+        for (auto& joint : m.view.candidates)
+          for (JointCandidate& k : joint) k.pixel = (H * k.pixel.homogeneous()).hnormalized();
+      writer.WriteStamped(*dds::ToWire(m));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  }
+  fusion.join();
+  ASSERT_EQ(summary.calibration.size(), 4u);
+  for (size_t c = 0; c < 4; ++c) EXPECT_EQ(summary.calibration[c].moved, c == 2) << c;
+  EXPECT_NEAR(static_cast<double>(summary.calibration[2].moved_at_frame), 40, 3);
+  std::optional<dds::HealthReport> last;
+  health.Take([&](const tcap_NodeHealth& s, const dds_sample_info_t&) { last = dds::FromWire(s); });
+  ASSERT_TRUE(last.has_value());
+  ASSERT_EQ(last->calibration.size(), 4u);
+  EXPECT_TRUE(last->calibration[2].moved);
+  EXPECT_FALSE(last->calibration[0].moved);
+  EXPECT_EQ(last->calibration[2].camera, "2");
+  EXPECT_GT(last->calibration[2].shift_px, 20.0);
+  EXPECT_EQ(std::count_if(last->stages.begin(), last->stages.end(),
+                          [](const dds::StageLatency& s) { return s.name == "calibration_check"; }),
+            1);
 }
 
 }  // namespace

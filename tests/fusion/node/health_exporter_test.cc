@@ -14,6 +14,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "common/dds/config.h"
 #include "common/dds/topics.h"
@@ -109,6 +110,7 @@ dds::HealthReport FusionReport() {
   r.dropped = 7;
   r.late = 11;
   r.counters = {{"missing_0", 3}, {"late/cam1", 5}, {"skeletons_received", 9}};
+  r.calibration = {{"0", 7.5, 20.25, 1.5, 1800, false, -1}, {"1", 22.0, 31.5, 20.75, 2100, true, 4321}};
   return r;
 }
 
@@ -172,6 +174,17 @@ TEST(HealthExporterServer, ScrapeReturnsTheReportAsLabelledMetrics) {
   EXPECT_EQ(Sample(response, "tcap_camera_views_total", {{"node", "fusion"}, {"camera", "cam1"}, {"outcome", "late"}}), 5.0);
   EXPECT_FALSE(Sample(response, "tcap_camera_views_total",
                       {{"node", "fusion"}, {"camera", "received"}, {"outcome", "skeletons"}}).has_value());
+  for (const auto& [camera, median, p90, shift] : {std::tuple{"0", 7.5, 20.25, 1.5}, std::tuple{"1", 22.0, 31.5, 20.75}}) {
+    EXPECT_EQ(Sample(response, "tcap_camera_residual_px", {{"node", "fusion"}, {"camera", camera}, {"stat", "median"}}),
+              median);
+    EXPECT_EQ(Sample(response, "tcap_camera_residual_px", {{"node", "fusion"}, {"camera", camera}, {"stat", "p90"}}), p90);
+    EXPECT_EQ(Sample(response, "tcap_camera_residual_px", {{"node", "fusion"}, {"camera", camera}, {"stat", "shift"}}),
+              shift);
+  }
+  EXPECT_EQ(Sample(response, "tcap_camera_residual_samples", {{"node", "fusion"}, {"camera", "1"}}), 2100.0);
+  EXPECT_EQ(Sample(response, "tcap_camera_moved", {{"node", "fusion"}, {"camera", "0"}}), 0.0);
+  EXPECT_EQ(Sample(response, "tcap_camera_moved", {{"node", "fusion"}, {"camera", "1"}}), 1.0);
+  EXPECT_EQ(Sample(response, "tcap_camera_moved_at_frame", {{"node", "fusion"}, {"camera", "1"}}), 4321.0);
   EXPECT_THAT(response, HasSubstr("# TYPE tcap_node_frames_total counter"));
   EXPECT_THAT(response, HasSubstr("# TYPE tcap_node_fps gauge"));
   EXPECT_EQ(HttpGet(exporter->port(), "/metrics").find("200 OK") != std::string::npos, true) << "serves repeatedly";

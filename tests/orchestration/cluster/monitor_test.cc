@@ -3,6 +3,8 @@
 #include "orchestration/cluster/monitor.h"
 
 #include <gmock/gmock.h>
+
+#include <cmath>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -88,6 +90,34 @@ TEST(MonitorHealthTable, RendersEveryColumnAndOneLinePerStage) {
   EXPECT_THAT(edge[0], AllOf(HasSubstr("edge"), HasSubstr("publish"), HasSubstr("0.12"), HasSubstr("0.50"),
                              HasSubstr("0.5s"), HasSubstr("ok")));
   EXPECT_LT(text.find("edge-0"), text.find("fusion"));
+}
+
+TEST(MonitorHealthTable, FusionsCalibrationCheckIsALinePerCameraWithMovedFlagged) {
+  HealthTable table;
+  dds::HealthReport r = FusionReport();
+  r.calibration = {{"cam0", 7.5, 20.25, 1.5, 1800, false, -1},
+                   {"cam1", 22.0, 31.5, 20.75, 2100, true, 4321},
+                   {"cam2", std::nan(""), std::nan(""), std::nan(""), 0, false, -1}};
+  table.Update(r, Clock::time_point{});
+  table.Update(EdgeReport("edge-0"), Clock::time_point{});
+  const std::string text = table.Render(Clock::time_point{});
+  ASSERT_EQ(LinesWith(text, "calibration check of fusion:").size(), 1u) << text;
+  const auto header = LinesWith(text, "residual (px)");
+  ASSERT_EQ(header.size(), 1u);
+  EXPECT_THAT(header[0], AllOf(HasSubstr("camera"), HasSubstr("p90 (px)"), HasSubstr("shift (px)"),
+                               HasSubstr("residuals"), HasSubstr("state")));
+  const auto cam0 = LinesWith(text, "cam0"), cam1 = LinesWith(text, "cam1"), cam2 = LinesWith(text, "cam2");
+  ASSERT_EQ(cam0.size(), 1u);
+  ASSERT_EQ(cam1.size(), 1u);
+  ASSERT_EQ(cam2.size(), 1u);
+  EXPECT_THAT(cam0[0], AllOf(HasSubstr("7.5"), HasSubstr("20.2"), HasSubstr("1.5"), HasSubstr("1800"),
+                             HasSubstr(" ok"), Not(HasSubstr("MOVED"))));
+  EXPECT_THAT(cam1[0], AllOf(HasSubstr("22.0"), HasSubstr("31.5"), HasSubstr("20.8"), HasSubstr("2100"),
+                             HasSubstr("MOVED? (at about frame 4321)")));
+  EXPECT_THAT(cam2[0], AllOf(HasSubstr(" - "), HasSubstr(" ok")));  // nothing measured yet
+  // Only fusion reports a check: no calibration lines for the edge.
+  EXPECT_TRUE(LinesWith(text, "calibration check of edge-0").empty());
+  EXPECT_GT(text.find("calibration check"), text.find("edge-0")) << "after the node table";
 }
 
 TEST(MonitorHealthTable, NodeWithoutStagesOrQueuesShowsDashes) {
