@@ -1,5 +1,7 @@
 #include "calibration/check/calibration_checker.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,6 +39,15 @@ ResidualStats Summarise(const std::vector<Eigen::Vector2d>& residuals) {
 }
 
 }  // namespace
+
+std::string DescribeMove(const CameraCheck& c) {
+  if (c.against_rig)
+    return fmt::format("camera {} moved at about frame {}: residual shift {:.1f} px where the other cameras show "
+                       "{:.1f} px (off from its first frames)",
+                       c.camera, c.moved_at_frame, c.after_px, c.before_px);
+  return fmt::format("camera {} moved at about frame {}: residual shift {:.1f} px -> {:.1f} px", c.camera,
+                     c.moved_at_frame, c.before_px, c.after_px);
+}
 
 CalibrationChecker::CalibrationChecker(std::vector<Camera> cameras, CalibrationCheckOptions options)
     : cameras_(std::move(cameras)), options_(options), progress_(cameras_.size()) {

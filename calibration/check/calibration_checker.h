@@ -66,6 +66,12 @@ struct CameraCheck {
   bool against_rig = false;
 };
 
+/// "camera C moved at about frame N: residual shift A px -> B px", or for a camera off
+/// from its first frames (against_rig) "... residual shift B px where the other cameras show
+/// A px (off from its first frames)": the line the CLI and the fusion node print for a
+/// flagged camera (nothing after it, no newline).
+std::string DescribeMove(const CameraCheck& camera);
+
 /// Incremental calibration check of one rig. Feed the frames in increasing frame id; a
 /// window spans window_frames frame ids from the first frame fed, and closes when a frame
 /// past it arrives (or at Finish). Not thread-safe.

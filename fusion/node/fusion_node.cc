@@ -349,9 +349,8 @@ void FusionLoop::CheckCalibration(const AssembledFrame& frame, const std::vector
   for (size_t c = 0; c < was_moved.size(); ++c) {
     const CameraCheck& s = checker_->cameras()[c];
     if (!s.moved || was_moved[c]) continue;
-    std::cerr << fmt::format("tcap-fusion: warning: camera {} moved at about frame {}: residual shift {:.1f} px -> "
-                             "{:.1f} px; recalibrate it (tcap calibrate extrinsics --from-people) or put it back\n",
-                             s.camera, s.moved_at_frame, s.before_px, s.after_px);
+    std::cerr << "tcap-fusion: warning: " << DescribeMove(s)
+              << "; recalibrate it (tcap calibrate extrinsics --from-people) or put it back\n";
   }
 }
 

@@ -67,7 +67,7 @@ CheckInput LoadInput(const CalibrationCheckArgs& args, std::ostream& err) {
 struct CameraSummary {
   int judged = 0;
   std::size_t count = 0;
-  double median_px, p90_px, shift_px, max_shift_px;
+  double median_px = 0, p90_px = 0, shift_px = 0, max_shift_px = 0;  ///< NaN when never judged
 };
 
 CameraSummary Summarise(const std::vector<CheckWindow>& windows, size_t c) {
@@ -96,9 +96,11 @@ void PrintSummary(const SequenceCheck& check, std::ostream& out) {
   for (size_t c = 0; c < check.cameras.size(); ++c) {
     const CameraSummary s = Summarise(check.windows, c);
     const CameraCheck& camera = check.cameras[c];
-    const std::string state = camera.moved          ? fmt::format("MOVED at frame {}", camera.moved_at_frame)
-                              : s.judged == 0 ? "not judged (too few keypoints seen by 3 cameras)"
-                                                    : "ok";
+    std::string state = "ok";
+    if (camera.moved)
+      state = fmt::format("MOVED at frame {}", camera.moved_at_frame);
+    else if (s.judged == 0)
+      state = "not judged (too few keypoints seen by 3 cameras)";
     out << fmt::format("{:<12} {:>7} {:>11} {:>9} {:>9} {:>10} {:>14}  {}\n", camera.camera,
                        fmt::format("{}/{}", s.judged, check.windows.size()), Px(s.median_px), Px(s.p90_px), s.count,
                        Px(s.shift_px), Px(s.max_shift_px), state);
@@ -124,16 +126,11 @@ void PrintVerdicts(const SequenceCheck& check, const CalibrationCheckArgs& args,
   for (const CameraCheck& c : check.cameras) {
     if (!c.moved) continue;
     // Off from the start, the footage checked shows the camera where it is now.
-    const std::string change =
-        c.against_rig
-            ? fmt::format("residual shift {:.1f} px where the other cameras show {:.1f} px (off from its first frames)",
-                          c.after_px, c.before_px)
-            : fmt::format("residual shift {:.1f} px -> {:.1f} px", c.before_px, c.after_px);
     const std::string footage =
         c.against_rig ? checked : fmt::format("--recording|--detections <footage filmed after frame {}>", c.moved_at_frame);
-    out << fmt::format("camera {} moved at about frame {}: {}; recalibrate it with tcap calibrate extrinsics "
-                       "--from-people --calibration {} {} --align-to {} --out <new calibration>\n",
-                       c.camera, c.moved_at_frame, change, calibration, footage, calibration);
+    out << fmt::format("{}; recalibrate it with tcap calibrate extrinsics --from-people --calibration {} {} "
+                       "--align-to {} --out <new calibration>\n",
+                       DescribeMove(c), calibration, footage, calibration);
   }
 }
 

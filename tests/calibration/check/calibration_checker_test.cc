@@ -132,6 +132,20 @@ TEST(UnitCalibrationChecker, AWindowWithoutEnoughResidualsIsNotJudged) {
   EXPECT_DOUBLE_EQ(checker.cameras()[0].latest.shift_px, 30.0);
 }
 
+TEST(UnitCalibrationChecker, AMoveIsDescribedAgainstItsBaselineOrTheRig) {
+  CameraCheck c;
+  c.camera = "cam2";
+  c.moved = true;
+  c.moved_at_frame = 137;
+  c.before_px = 0.24;
+  c.after_px = 38.42;
+  EXPECT_EQ(DescribeMove(c), "camera cam2 moved at about frame 137: residual shift 0.2 px -> 38.4 px");
+  c.against_rig = true;
+  c.moved_at_frame = 0;
+  EXPECT_EQ(DescribeMove(c), "camera cam2 moved at about frame 0: residual shift 38.4 px where the other cameras "
+                             "show 0.2 px (off from its first frames)");
+}
+
 TEST(UnitCalibrationChecker, BadInputIsRejectedWithTheReason) {
   EXPECT_NE(unit::InvalidArgumentMessage([] { CalibrationChecker c(unit::Rig(2)); }).find("at least 3 cameras"),
             std::string::npos);
