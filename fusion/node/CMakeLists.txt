@@ -6,6 +6,7 @@ if(NOT TARGET prometheus-cpp::pull)
   find_package(prometheus-cpp CONFIG REQUIRED)
 endif()
 add_library(tcap_fusion_node
+  check_worker.cc
   fit_worker.cc
   fusion_node.cc
   health_exporter.cc)

@@ -27,6 +27,7 @@
 #include "common/occupancy/mask_exr.h"
 #include "common/dds/mask_message.h"
 #include "fusion/export/vmc_sender.h"
+#include "fusion/node/check_worker.h"
 #include "fusion/node/fit_worker.h"
 #include "fusion/node/health_exporter.h"
 #include "fusion/pipeline/fusion_pipeline.h"
@@ -161,8 +162,7 @@ class FusionLoop {
   std::optional<HealthExporter> exporter_;
   FrameAssembler assembler_;
   FusionPipeline pipeline_;
-  std::optional<CalibrationChecker> checker_;  ///< check_calibration with >= 3 cameras
-  LatencyWindow check_latency_{100000};
+  std::optional<CheckWorker> checker_;  ///< check_calibration with >= 3 cameras
   std::filesystem::path keypoints_folder_;
   RecordingWriter recorder_;
   FusionRunSummary summary_;
@@ -348,20 +348,10 @@ void FusionLoop::PublishSkeletons(const AssembledFrame& frame, const std::vector
     end_to_end_.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);
 }
 
-// After the skeletons are out, so the check never delays them.
+// After the skeletons are out, and on the check's own thread (CheckWorker), so the check
+// never delays them nor the reading of the edges' samples.
 void FusionLoop::CheckCalibration(const AssembledFrame& frame, const std::vector<Skeleton3D>& people) {
-  if (!checker_) return;
-  const auto t0 = Clock::now();
-  std::vector<bool> was_moved;
-  for (const CameraCheck& c : checker_->cameras()) was_moved.push_back(c.moved);
-  checker_->AddFrame(frame.frame_id, frame.views, people);
-  check_latency_.Add(MsSince(t0));
-  for (size_t c = 0; c < was_moved.size(); ++c) {
-    const CameraCheck& s = checker_->cameras()[c];
-    if (!s.moved || was_moved[c]) continue;
-    std::cerr << "tcap-fusion: warning: " << DescribeMove(s)
-              << "; recalibrate it (tcap calibrate extrinsics --from-people) or put it back\n";
-  }
+  if (checker_) checker_->Submit(frame.frame_id, frame.views, people);
 }
 
 bool FusionLoop::FitReady(const PendingFit& pending, bool draining) const {
@@ -449,9 +439,10 @@ void FusionLoop::ReportHealth() {
   }
   report.queue_depths.push_back({"pending_frames", static_cast<uint64_t>(assembler_.pending_frames())});
   if (checker_) {
-    const LatencySummary s = check_latency_.Summary();
+    const LatencySummary s = checker_->Latency();
     report.stages.push_back({"calibration_check", s.p50, s.p90, s.p99, s.max, static_cast<uint32_t>(s.count)});
-    for (const CameraCheck& c : checker_->cameras())
+    report.counters.push_back({"calibration_check_skipped", static_cast<uint64_t>(checker_->skipped())});
+    for (const CameraCheck& c : checker_->Cameras())
       report.calibration.push_back({c.camera, c.latest.median_px, c.latest.p90_px, c.latest.shift_px,
                                     static_cast<uint32_t>(c.latest.count), c.moved, c.moved_at_frame});
   }
@@ -523,10 +514,7 @@ void FusionLoop::Finish() {
     if (dds_.masks_writer) dds_.masks_writer->WaitForAcks(std::chrono::milliseconds(200));
   }
   summary_.joints_refined = pipeline_.joints_refined();
-  if (checker_) {
-    checker_->Finish();
-    summary_.calibration = checker_->cameras();
-  }
+  if (checker_) summary_.calibration = checker_->Finish();
   recorder_.Close();
   summary_.cameras = assembler_.delivery();
   const LatencySummary p = processing_.Summary();
