@@ -177,6 +177,7 @@ BoardExtrinsics CalibrateExtrinsicsFromBoard(const std::vector<Camera>& intrinsi
   RigBundle bundle = MakeBundle(intrinsics, captures, poses, graph, board, &objects);
   BundleOptions bundle_options;
   bundle_options.loss_px = options.loss_px;
+  bundle_options.refine_focal = options.refine_focal;
   // The gauge: the reference camera stays put; the boards' known size gives the scale.
   bundle_options.fixed_camera = std::find(graph.parent.begin(), graph.parent.end(), -1) - graph.parent.begin();
   result.rejected.assign(intrinsics.size(), 0);
@@ -184,7 +185,7 @@ BoardExtrinsics CalibrateExtrinsicsFromBoard(const std::vector<Camera>& intrinsi
   const std::vector<double> errors = AdjustBundle(&bundle, bundle_options);
   PerCameraReprojection(bundle, errors, &result.rms_px, &result.observations);
   result.world_capture = objects.front();
-  result.cameras = BoardWorld(intrinsics, bundle, 0);
+  result.cameras = BoardWorld(WithFocalScales(intrinsics, bundle), bundle, 0);
   return result;
 }
 

@@ -27,6 +27,9 @@ struct BoardExtrinsicsOptions {
   double loss_px = 1.0;
   /// Observations worse than this after a first adjustment are dropped (pixels).
   double reject_px = 3.0;
+  /// Refine each camera's focal length (fx and fy together) in the bundle adjustment too;
+  /// the principal point and distortion stay as given. Off: the intrinsics are kept.
+  bool refine_focal = false;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
 };

@@ -177,8 +177,9 @@ RigBundle MakeBundle(const std::vector<Camera>& intrinsics, const std::vector<Ke
 }
 
 /// Adjusts the bundle twice: after the first pass, observations over reject_px are
-/// dropped. Writes the result back into `r` and fills the per-camera statistics.
-void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<KeypointTrack>& tracks,
+/// dropped. Writes the result back into `r` (and, with refine_focal, the focal lengths into
+/// *intrinsics) and fills the per-camera statistics.
+void AdjustAndReject(std::vector<Camera>* intrinsics, const std::vector<KeypointTrack>& tracks,
                      std::pair<int, int> gauge, const PeopleExtrinsicsOptions& options, Reconstruction* r,
                      PeopleExtrinsics* result) {
   std::vector<std::vector<bool>> dropped(tracks.size());
@@ -187,10 +188,12 @@ void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<Ke
   bundle_options.loss_px = options.loss_px;
   bundle_options.fixed_camera = gauge.first;
   bundle_options.fixed_baseline_camera = gauge.second;
+  bundle_options.refine_focal = options.refine_focal;
   std::vector<int> point_track;
-  RigBundle bundle = MakeBundle(intrinsics, tracks, *r, dropped, &point_track);
+  RigBundle bundle = MakeBundle(*intrinsics, tracks, *r, dropped, &point_track);
   std::vector<double> errors = AdjustBundle(&bundle, bundle_options);
-  const size_t n = intrinsics.size();
+  *intrinsics = WithFocalScales(*intrinsics, bundle);
+  const size_t n = intrinsics->size();
   result->rejected.assign(n, 0);
   for (size_t i = 0; i < errors.size(); ++i) {
     if (errors[i] <= options.reject_px) continue;
@@ -203,8 +206,9 @@ void AdjustAndReject(const std::vector<Camera>& intrinsics, const std::vector<Ke
   for (size_t c = 0; c < n; ++c)
     if (r->poses[c]) r->poses[c] = Pose{bundle.rotations[c], bundle.translations[c]};
   for (size_t i = 0; i < point_track.size(); ++i) r->points[point_track[i]] = bundle.points[i];
-  bundle = MakeBundle(intrinsics, tracks, *r, dropped, &point_track);
+  bundle = MakeBundle(*intrinsics, tracks, *r, dropped, &point_track);
   errors = AdjustBundle(&bundle, bundle_options);
+  *intrinsics = WithFocalScales(*intrinsics, bundle);
   for (size_t c = 0; c < n; ++c)
     if (r->poses[c]) r->poses[c] = Pose{bundle.rotations[c], bundle.translations[c]};
   r->points.assign(tracks.size(), std::nullopt);
@@ -316,16 +320,17 @@ PeopleExtrinsics CalibrateExtrinsicsFromPeople(const std::vector<Camera>& intrin
   std::pair<int, int> gauge;
   Reconstruction r = PoseCameras(intrinsics, tracks, options, &gauge);
   PeopleExtrinsics result;
-  AdjustAndReject(intrinsics, tracks, gauge, options, &r, &result);
-  PlaceInWorld(intrinsics, tracks, r, gauge.first, options, &result);
+  std::vector<Camera> cameras = intrinsics;  // their focal lengths refined with refine_focal
+  AdjustAndReject(&cameras, tracks, gauge, options, &r, &result);
+  PlaceInWorld(cameras, tracks, r, gauge.first, options, &result);
   if (options.refine_with_association) {
     const std::vector<KeypointTrack> associated = AssociatedTracks(result.cameras, streams, options.min_score);
     Reconstruction world;
     for (const Camera& camera : result.cameras) world.poses.push_back(Pose{camera.R(), camera.t()});
-    TriangulateTracks(intrinsics, associated, options.ransac_px, &world);
+    TriangulateTracks(cameras, associated, options.ransac_px, &world);
     const double first_scale = result.scale;
-    AdjustAndReject(intrinsics, associated, gauge, options, &world, &result);
-    PlaceInWorld(intrinsics, associated, world, gauge.first, options, &result);
+    AdjustAndReject(&cameras, associated, gauge, options, &world, &result);
+    PlaceInWorld(cameras, associated, world, gauge.first, options, &result);
     result.scale *= first_scale;
   }
   return result;

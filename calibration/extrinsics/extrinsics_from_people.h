@@ -38,13 +38,17 @@ struct PeopleExtrinsicsOptions {
   /// the joints it gives each tracked person are adjusted again. It pairs keypoints through
   /// the people's motion rather than frame by frame, so it keeps more and mismatches fewer.
   bool refine_with_association = true;
+  /// Refine each camera's focal length (fx and fy together) in the bundle adjustments too,
+  /// for intrinsics that are only roughly known (a phone's nominal focal length); the
+  /// principal point and distortion stay as given. Off: the intrinsics are kept.
+  bool refine_focal = false;
   /// @throws std::invalid_argument naming the first invalid field.
   void Validate() const;
 };
 
 /// Result: the cameras with their new poses, and how well each is supported.
 struct PeopleExtrinsics {
-  std::vector<Camera> cameras;       ///< input intrinsics, poses in a z-up, floor-at-0 world
+  std::vector<Camera> cameras;       ///< input intrinsics (focal refined with refine_focal), poses in a z-up, floor-at-0 world
   std::vector<double> rms_px;        ///< per camera: reprojection RMS of its kept keypoints
   std::vector<int> observations;     ///< per camera: keypoints kept
   std::vector<int> rejected;         ///< per camera: keypoints dropped as outliers

@@ -11,19 +11,19 @@
 namespace tcap {
 namespace {
 
-/// Pixel residual of a world point seen by a camera: focal * (projected - measured), with
-/// the pose as angle-axis and translation.
+/// Pixel residual of a world point seen by a camera: focal * (scale * projected - measured),
+/// with the pose as angle-axis and translation and `scale` the camera's focal-length factor.
 template <typename T>
 void PixelResidual(const Eigen::Vector2d& measured, const Eigen::Vector2d& focal, const T* angle_axis,
-                   const T* translation, const T* point, T* residual) {
+                   const T* translation, const T* scale, const T* point, T* residual) {
   T p[3];
   ceres::AngleAxisRotatePoint(angle_axis, point, p);
   for (int i = 0; i < 3; ++i) p[i] += translation[i];
   // A point behind the camera costs a huge residual instead of failing the evaluation, so
   // the solver simply refuses the step (and Ceres logs no warning for it).
   if (p[2] < T(1e-3)) p[2] = T(1e-3);
-  residual[0] = T(focal.x()) * (p[0] / p[2] - T(measured.x()));
-  residual[1] = T(focal.y()) * (p[1] / p[2] - T(measured.y()));
+  residual[0] = T(focal.x()) * (scale[0] * p[0] / p[2] - T(measured.x()));
+  residual[1] = T(focal.y()) * (scale[0] * p[1] / p[2] - T(measured.y()));
 }
 
 /// A free point.
@@ -31,8 +31,8 @@ struct ReprojectionCost {
   Eigen::Vector2d measured, focal;
 
   template <typename T>
-  bool operator()(const T* angle_axis, const T* translation, const T* point, T* residual) const {
-    PixelResidual(measured, focal, angle_axis, translation, point, residual);
+  bool operator()(const T* angle_axis, const T* translation, const T* scale, const T* point, T* residual) const {
+    PixelResidual(measured, focal, angle_axis, translation, scale, point, residual);
     return true;
   }
 };
@@ -43,13 +43,13 @@ struct RigidReprojectionCost {
   Eigen::Vector3d local;
 
   template <typename T>
-  bool operator()(const T* angle_axis, const T* translation, const T* object_angle_axis, const T* object_translation,
-                  T* residual) const {
+  bool operator()(const T* angle_axis, const T* translation, const T* scale, const T* object_angle_axis,
+                  const T* object_translation, T* residual) const {
     const T local_t[3] = {T(local.x()), T(local.y()), T(local.z())};
     T world[3];
     ceres::AngleAxisRotatePoint(object_angle_axis, local_t, world);
     for (int i = 0; i < 3; ++i) world[i] += object_translation[i];
-    PixelResidual(measured, focal, angle_axis, translation, world, residual);
+    PixelResidual(measured, focal, angle_axis, translation, scale, world, residual);
     return true;
   }
 };
@@ -80,16 +80,18 @@ void AddObservations(RigBundle* bundle, std::vector<Eigen::Vector3d>* angle_axis
       const int object = (*rigid)->object;
       if (object < 0 || object >= static_cast<int>(object_angle_axis->size()))
         throw std::invalid_argument("AdjustBundle: a rigid point indexes a missing object");
-      auto* cost = new ceres::AutoDiffCostFunction<RigidReprojectionCost, 2, 3, 3, 3, 3>(
+      auto* cost = new ceres::AutoDiffCostFunction<RigidReprojectionCost, 2, 3, 3, 1, 3, 3>(
           new RigidReprojectionCost{o.normalized, o.focal, (*rigid)->local});
       problem->AddResidualBlock(cost, new ceres::HuberLoss(loss_px), (*angle_axis)[o.camera].data(),
-                                bundle->translations[o.camera].data(), (*object_angle_axis)[object].data(),
+                                bundle->translations[o.camera].data(), &bundle->focal_scales[o.camera],
+                                (*object_angle_axis)[object].data(),
                                 bundle->object_translations[object].data());
     } else {
       auto* cost =
-          new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 3, 3, 3>(new ReprojectionCost{o.normalized, o.focal});
+          new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 3, 3, 1, 3>(new ReprojectionCost{o.normalized, o.focal});
       problem->AddResidualBlock(cost, new ceres::HuberLoss(loss_px), (*angle_axis)[o.camera].data(),
-                                bundle->translations[o.camera].data(), bundle->points[o.point].data());
+                                bundle->translations[o.camera].data(), &bundle->focal_scales[o.camera],
+                                bundle->points[o.point].data());
     }
   }
 }
@@ -110,10 +112,25 @@ void PerCameraReprojection(const RigBundle& bundle, const std::vector<double>& e
     if ((*observations)[c] > 0) (*rms_px)[c] = std::sqrt(sum[c] / (*observations)[c]);
 }
 
+std::vector<Camera> WithFocalScales(const std::vector<Camera>& cameras, const RigBundle& bundle) {
+  std::vector<Camera> out;
+  for (size_t c = 0; c < cameras.size(); ++c) {
+    Eigen::Matrix3d K = cameras[c].K();
+    if (c < bundle.focal_scales.size()) {
+      K(0, 0) *= bundle.focal_scales[c];
+      K(1, 1) *= bundle.focal_scales[c];
+    }
+    out.emplace_back(cameras[c].name(), K, cameras[c].cam_from_world(), cameras[c].width(), cameras[c].height(),
+                     cameras[c].distortion());
+  }
+  return out;
+}
+
 double ReprojectionError(const RigBundle& bundle, const BundleObservation& o) {
   const Eigen::Vector3d p = bundle.rotations[o.camera] * bundle.points[o.point] + bundle.translations[o.camera];
   if (p.z() <= 1e-6) return std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d d = p.head<2>() / p.z() - o.normalized;
+  const double scale = bundle.focal_scales.empty() ? 1.0 : bundle.focal_scales[o.camera];
+  const Eigen::Vector2d d = scale * p.head<2>() / p.z() - o.normalized;
   return std::hypot(o.focal.x() * d.x(), o.focal.y() * d.y());
 }
 
@@ -125,8 +142,19 @@ std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options
     throw std::invalid_argument("AdjustBundle: object rotations and translations differ in number");
   std::vector<Eigen::Vector3d> angle_axis = AngleAxes(bundle->rotations);
   std::vector<Eigen::Vector3d> object_angle_axis = AngleAxes(bundle->object_rotations);
+  if (bundle->focal_scales.size() != cameras) bundle->focal_scales.assign(cameras, 1.0);
   ceres::Problem problem;
   AddObservations(bundle, &angle_axis, &object_angle_axis, options.loss_px, &problem);
+  for (double& scale : bundle->focal_scales) {
+    if (!problem.HasParameterBlock(&scale)) continue;
+    if (!options.refine_focal) {
+      problem.SetParameterBlockConstant(&scale);
+      continue;
+    }
+    // A focal length off by more than a factor of two is a wrong camera, not a refinement.
+    problem.SetParameterLowerBound(&scale, 0, 0.5);
+    problem.SetParameterUpperBound(&scale, 0, 2.0);
+  }
   if (options.fixed_camera >= 0 && options.fixed_camera < static_cast<int>(cameras) &&
       problem.HasParameterBlock(angle_axis[options.fixed_camera].data())) {
     problem.SetParameterBlockConstant(angle_axis[options.fixed_camera].data());

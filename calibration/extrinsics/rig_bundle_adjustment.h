@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "common/geometry/camera.h"
+
 namespace tcap {
 
 /// One point seen by one camera: normalised, undistorted coordinates (K^-1 x) and the
@@ -38,6 +40,9 @@ struct RigBundle {
   /// Empty: every point is free. Otherwise one per point: its object, or nullopt for a free
   /// point; a rigid point's entry in `points` is recomputed from its object's pose.
   std::vector<std::optional<RigidPoint>> rigid;
+  /// Per camera, the factor its focal length (fx and fy together) is off by: the projection
+  /// is scale * x / z. Empty: all 1 (AdjustBundle fills it); estimated with refine_focal.
+  std::vector<double> focal_scales;
 };
 
 /// Options of AdjustBundle.
@@ -51,6 +56,9 @@ struct BundleOptions {
   /// the images cannot (the world frame gives them later). -1: none.
   int fixed_camera = 0;
   int fixed_baseline_camera = -1;
+  /// Estimate every camera's focal-length factor (RigBundle::focal_scales) with the poses;
+  /// the principal point and the distortion stay as given.
+  bool refine_focal = false;
 };
 
 /// Refines every camera pose but the fixed one, every free point and every object pose, in
@@ -63,6 +71,9 @@ std::vector<double> AdjustBundle(RigBundle* bundle, const BundleOptions& options
 /// observations it has.
 void PerCameraReprojection(const RigBundle& bundle, const std::vector<double>& errors, std::vector<double>* rms_px,
                            std::vector<int>* observations);
+
+/// `cameras` with fx and fy multiplied by the bundle's focal_scales (unchanged where empty).
+std::vector<Camera> WithFocalScales(const std::vector<Camera>& cameras, const RigBundle& bundle);
 
 /// Reprojection error (pixels) of one observation under the bundle's current estimate.
 double ReprojectionError(const RigBundle& bundle, const BundleObservation& observation);

@@ -128,7 +128,9 @@ std::vector<Camera> detail::PoseRigFromBoard(const CalibrateExtrinsicsArgs& args
   const std::vector<BoardCapture> captures =
       args.images.empty() ? VideoCaptures(args.videos, args.every, intrinsics, board, &names, out)
                           : PhotoCaptures(args.images, intrinsics, board, &names, out);
-  const BoardExtrinsics result = CalibrateExtrinsicsFromBoard(intrinsics, captures, board);
+  BoardExtrinsicsOptions options;
+  options.refine_focal = args.refine_focal;
+  const BoardExtrinsics result = CalibrateExtrinsicsFromBoard(intrinsics, captures, board, options);
   PrintBoardRig(result, names, out);
   return result.cameras;
 }

@@ -135,6 +135,8 @@ void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   cmd->add_option("--person-height", args->person_height, "People: their height (m), for the metric scale")
       ->capture_default_str();
   cmd->add_option("--min-score", args->min_score, "People: detector score a keypoint needs")->capture_default_str();
+  cmd->add_flag("--refine-focal", args->refine_focal,
+                "Refine each camera's focal length in the bundle adjustment too (principal point and distortion kept)");
   cmd->add_option("--align-to", args->align_to, "Keep the world frame and units of this calibration")
       ->check(CLI::ExistingFile);
   cmd->add_option("--compare", args->compare, "Print rotation and centre errors against this calibration")

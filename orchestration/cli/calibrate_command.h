@@ -67,6 +67,7 @@ struct CalibrateExtrinsicsArgs {
   int every = 0;               ///< videos: every Nth frame (0: about 100 frames over the video)
   double person_height = 1.70; ///< PeopleExtrinsicsOptions::person_height
   double min_score = 0.6;      ///< PeopleExtrinsicsOptions::min_score
+  bool refine_focal = false;   ///< PeopleExtrinsicsOptions / BoardExtrinsicsOptions::refine_focal
   std::string align_to;        ///< keep this calibration's world frame (AlignRig; empty: the people's)
   std::string compare;         ///< print rotation and centre errors against this calibration
   std::string out;             ///< calibration file to write

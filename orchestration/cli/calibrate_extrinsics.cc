@@ -48,6 +48,7 @@ std::vector<Camera> PoseRigFromPeople(const CalibrateExtrinsicsArgs& args, const
   PeopleExtrinsicsOptions options;
   options.person_height = args.person_height;
   options.min_score = args.min_score;
+  options.refine_focal = args.refine_focal;
   out << fmt::format("tcap calibrate extrinsics: {} cameras from the people in {} (people {:.2f} m tall)\n",
                      intrinsics.size(), args.recording.empty() ? args.detections : args.recording,
                      args.person_height);
@@ -67,6 +68,10 @@ int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& ou
     const std::vector<Camera> intrinsics = LoadCalibration(args.calibration);
     std::vector<Camera> rig = args.board.empty() ? PoseRigFromPeople(args, intrinsics, out)
                                                  : detail::PoseRigFromBoard(args, intrinsics, out);
+    if (args.refine_focal)
+      for (size_t c = 0; c < rig.size(); ++c)
+        out << fmt::format("  {:<12} focal {:.1f} -> {:.1f} px ({:+.2f} %)\n", rig[c].name(), intrinsics[c].K()(0, 0),
+                           rig[c].K()(0, 0), 100 * (rig[c].K()(0, 0) / intrinsics[c].K()(0, 0) - 1));
     if (!args.align_to.empty()) {
       rig = AlignRig(rig, LoadCalibration(args.align_to));
       out << "aligned to the world of " << args.align_to << "\n";

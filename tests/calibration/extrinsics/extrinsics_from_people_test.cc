@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -49,6 +50,37 @@ TEST(UnitExtrinsicsFromPeople, ASyntheticRigFilmingTwoPeopleComesBackExactly) {
     // Up is up: the camera's world height matches the truth's (the floor is at z = 0 in both).
     EXPECT_NEAR(result.cameras[c].center().z(), truth[c].center().z(), 0.1) << c;
   }
+}
+
+// Intrinsics only roughly known (two cameras' focal lengths 4 % off, as a phone's nominal
+// value can be): with refine_focal the bundle adjustment finds the focal lengths again and
+// the poses come back; without it, the wrong focal lengths bend the rig.
+TEST(UnitExtrinsicsFromPeople, RoughFocalLengthsAreRefinedOnRequest) {
+  const std::vector<Camera> truth = unit::Rig(5);
+  std::vector<Camera> rough;
+  for (size_t c = 0; c < truth.size(); ++c) {
+    Eigen::Matrix3d K = truth[c].K();
+    const double off = c == 1 ? 1.04 : c == 3 ? 0.96 : 1.0;
+    K(0, 0) *= off;
+    K(1, 1) *= off;
+    rough.emplace_back(truth[c].name(), K, truth[c].cam_from_world(), truth[c].width(), truth[c].height());
+  }
+  const auto streams = TwoWalkingPeople(truth, 80);
+  PeopleExtrinsicsOptions options;
+  options.person_height = 1.75;
+  const RigComparison kept = CompareRigs(CalibrateExtrinsicsFromPeople(rough, streams, options).cameras, truth);
+  options.refine_focal = true;
+  const PeopleExtrinsics refined = CalibrateExtrinsicsFromPeople(rough, streams, options);
+  const RigComparison cmp = CompareRigs(refined.cameras, truth);
+  double worst_kept = 0;
+  for (size_t c = 0; c < truth.size(); ++c) {
+    EXPECT_NEAR(refined.cameras[c].K()(0, 0), truth[c].K()(0, 0), 0.003 * truth[c].K()(0, 0)) << c;
+    EXPECT_NEAR(refined.cameras[c].K()(1, 1), truth[c].K()(1, 1), 0.003 * truth[c].K()(1, 1)) << c;
+    EXPECT_LT(cmp.rotation_deg[c], 0.1) << c;
+    EXPECT_LT(cmp.centre_m[c], 0.01) << c;
+    worst_kept = std::max(worst_kept, kept.rotation_deg[c]);
+  }
+  EXPECT_GT(worst_kept, 0.3);  // the rough intrinsics do spoil a rig that keeps them
 }
 
 // The scale check: a 16-camera ring calibrates from two walking people without
