@@ -30,6 +30,8 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(TinyGLTF REQUIRED)  # glTF export (fusion/export)
+find_package(assimp REQUIRED)    # FBX export (fusion/export)
 
 # Location of the shared data (Shelf) used by the regression tests and the README's main job.
 set(TCAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder")

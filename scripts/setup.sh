@@ -14,10 +14,11 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
   zlib1g-dev libpugixml-dev libtomlplusplus-dev
+  libtinygltf-dev libassimp-dev
 )
 # Test-only: a real client for the exports (tests/fusion/export/blender_import_test.cc
-# imports tcap's BVH files in Blender).
-test_packages=(blender)
+# imports tcap's BVH, GLB and FBX files in Blender; its glTF importer needs numpy).
+test_packages=(blender python3-numpy)
 if [ "${1:-}" = "--tests" ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()

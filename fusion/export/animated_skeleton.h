@@ -1,6 +1,7 @@
 #pragma once
-/// @file What every animation export (BVH now; glTF and FBX to come) writes: one person's
-/// skeleton with its rest pose and, per run frame, the world transform of every joint.
+/// @file What every animation export (BVH, glTF, FBX) writes: one person's skeleton with
+/// its rest pose and shape and, per run frame, the world transform of every joint and the
+/// face expression.
 /// The writers only convert axes, units and rotation formats; which pose each frame gets
 /// (fit, skeleton, held) is decided once, when the animation is made (person_animation.h).
 ///
@@ -12,6 +13,8 @@
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
+
+#include "common/body_model/smplx_layout.h"
 
 namespace tcap::exporter {
 
@@ -36,6 +39,9 @@ enum class PoseSource {
 /// One frame of the animation.
 struct SkeletonPose {
   std::vector<Eigen::Isometry3d> world_from_joint;  ///< one per joint (tcap world, m)
+  /// The body model's expression coefficients of the frame (the fit's; zero for a frame
+  /// fitted to its skeleton), for formats with morph targets (gltf_writer.h).
+  Eigen::Matrix<double, smplx::kExpressionCount, 1> expression = Eigen::Matrix<double, smplx::kExpressionCount, 1>::Zero();
   PoseSource source = PoseSource::kFit;
 };
 
@@ -44,6 +50,8 @@ struct AnimatedSkeleton {
   int person_id = 0;
   double fps = 0.0;       ///< frames per second (> 0)
   int first_frame = 0;    ///< run frame of frames[0]
+  /// The shape of the rest skeleton (and of an exported mesh): the person's mean betas.
+  Eigen::Matrix<double, smplx::kShapeCount, 1> betas = Eigen::Matrix<double, smplx::kShapeCount, 1>::Zero();
   std::vector<SkeletonJoint> joints;
   std::vector<SkeletonPose> frames;
 

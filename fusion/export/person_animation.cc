@@ -105,6 +105,7 @@ SkeletonPose PoseFrame(const BodyModel& model, const FramePose& pose, const Body
   const Eigen::Vector3d shift = own_pelvis - posed.joints.col(smplx::kPelvis);
   SkeletonPose out;
   out.source = pose.source;
+  out.expression = pose.params.expression;
   for (const HumanoidJoint& h : HumanoidJoints()) {
     Eigen::Isometry3d world_from_joint = Eigen::Isometry3d::Identity();
     world_from_joint.linear() = posed.rotations[h.smplx_joint];
@@ -134,6 +135,7 @@ AnimatedSkeleton AnimatePerson(const BodyModel& model, const PersonTrack& track,
   out.fps = fps;
   out.first_frame = track.first_frame;
   const BodyModelParams shape = MeanShape(poses);
+  out.betas = shape.betas;
   out.joints = RestSkeleton(model, shape);
   const SkeletonPose first = PoseFrame(model, *poses[first_posed], shape);
   for (size_t f = 0; f < poses.size(); ++f) {

@@ -8,8 +8,11 @@
 
 #include "common/io/io_error.h"
 #include "fusion/export/bvh_writer.h"
+#include "fusion/export/fbx_writer.h"
+#include "fusion/export/gltf_writer.h"
 #include "fusion/export/marker_track.h"
 #include "fusion/export/run_outputs.h"
+#include "fusion/export/skinned_mesh.h"
 #include "fusion/export/trc_writer.h"
 
 namespace tcap::exporter {
@@ -31,22 +34,35 @@ std::vector<const PersonTrack*> Chosen(const std::map<int, PersonTrack>& tracks,
   return chosen;
 }
 
+/// Writes the animation formats (BVH, GLB, FBX) of `track` to `file->path`.
+void WriteAnimation(const BodyModel& model, const PersonTrack& track, const RunExportOptions& o, ExportedFile* file) {
+  const AnimatedSkeleton animation = AnimatePerson(model, track, o.fps, o.animation);
+  if (o.format == ExportFormat::kBvh) {
+    BvhOptions bvh;
+    if (o.units_per_metre > 0) bvh.units_per_metre = o.units_per_metre;
+    WriteBvh(file->path, animation, bvh);
+  } else {
+    const SkinnedMesh mesh = MakeSkinnedMesh(model, animation.betas);
+    if (o.format == ExportFormat::kGlb) WriteGlb(file->path, animation, mesh);
+    else WriteFbx(file->path, animation, mesh);
+    file->mesh_vertices = mesh.vertex_count();
+    file->morph_targets = static_cast<int>(mesh.morph_targets.size());
+  }
+  file->frames = animation.frame_count();
+  file->channels = animation.joint_count();
+  file->fitted_frames = animation.CountFrames(PoseSource::kFit);
+  file->skeleton_frames = animation.CountFrames(PoseSource::kSkeleton);
+  file->held_frames = animation.CountFrames(PoseSource::kHeld);
+}
+
 ExportedFile WritePerson(const BodyModel& model, const PersonTrack& track, const RunExportOptions& o,
                          const std::string& path) {
   ExportedFile file;
   file.path = path;
   file.person_id = track.id;
   file.first_frame = track.first_frame;
-  if (o.format == ExportFormat::kBvh) {
-    const AnimatedSkeleton animation = AnimatePerson(model, track, o.fps, o.animation);
-    BvhOptions bvh;
-    if (o.units_per_metre > 0) bvh.units_per_metre = o.units_per_metre;
-    WriteBvh(path, animation, bvh);
-    file.frames = animation.frame_count();
-    file.channels = animation.joint_count();
-    file.fitted_frames = animation.CountFrames(PoseSource::kFit);
-    file.skeleton_frames = animation.CountFrames(PoseSource::kSkeleton);
-    file.held_frames = animation.CountFrames(PoseSource::kHeld);
+  if (o.format != ExportFormat::kTrc) {
+    WriteAnimation(model, track, o, &file);
   } else {
     const MarkerTrack markers = MarkersOfPerson(track);
     TrcOptions trc;
@@ -60,14 +76,22 @@ ExportedFile WritePerson(const BodyModel& model, const PersonTrack& track, const
 
 }  // namespace
 
-const char* ExportFormatName(ExportFormat format) { return format == ExportFormat::kBvh ? "bvh" : "trc"; }
+const char* ExportFormatName(ExportFormat format) {
+  switch (format) {
+    case ExportFormat::kBvh: return "bvh";
+    case ExportFormat::kTrc: return "trc";
+    case ExportFormat::kGlb: return "glb";
+    case ExportFormat::kFbx: return "fbx";
+  }
+  return "?";
+}
 
 ExportFormat ParseExportFormat(const std::string& name) {
   std::string lower;
   for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (ExportFormat f : {ExportFormat::kBvh, ExportFormat::kTrc})
+  for (ExportFormat f : {ExportFormat::kBvh, ExportFormat::kTrc, ExportFormat::kGlb, ExportFormat::kFbx})
     if (lower == ExportFormatName(f)) return f;
-  throw std::invalid_argument("export format '" + name + "': expected bvh or trc (glb and fbx are not written yet)");
+  throw std::invalid_argument("export format '" + name + "': expected bvh, trc, glb or fbx");
 }
 
 void RunExportOptions::Validate() const {
@@ -76,6 +100,8 @@ void RunExportOptions::Validate() const {
   if (person < -1) fail("person must be a track id >= 0 or -1 (every person), found " + std::to_string(person));
   if (!(fps > 0)) fail("fps must be > 0, found " + std::to_string(fps));
   if (!(units_per_metre >= 0)) fail("units_per_metre must be >= 0 (0: the format's default)");
+  if ((format == ExportFormat::kGlb || format == ExportFormat::kFbx) && units_per_metre != 0 && units_per_metre != 1)
+    fail("units_per_metre: " + std::string(ExportFormatName(format)) + " files are in metres (give 0 or 1)");
   animation.Validate();
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Writing an export's text to its file.
+/// @file Writing an export's text (or bytes: .glb, .fbx) to its file.
 
 #include <string>
 

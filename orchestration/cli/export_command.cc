@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/body_model/builtin_model.h"
+#include "common/body_model/smplx_file.h"
 #include "fusion/export/run_export.h"
 #include "orchestration/process/run_manifest.h"
 
@@ -45,8 +46,11 @@ std::string Describe(const exporter::ExportedFile& f, exporter::ExportFormat for
   std::string text = fmt::format("wrote {}: person {}, frames {}-{} ({})", f.path, f.person_id, f.first_frame,
                                  f.first_frame + f.frames - 1, f.frames);
   if (format == exporter::ExportFormat::kTrc) return text + fmt::format(", {} markers", f.channels);
-  return text + fmt::format(", {} joints; {} fitted, {} fitted here to the skeleton, {} held (person absent)",
-                            f.channels, f.fitted_frames, f.skeleton_frames, f.held_frames);
+  text += fmt::format(", {} joints", f.channels);
+  if (format != exporter::ExportFormat::kBvh)
+    text += fmt::format(", a mesh of {} vertices with {} expression morph targets", f.mesh_vertices, f.morph_targets);
+  return text + fmt::format("; {} fitted, {} fitted here to the skeleton, {} held (person absent)", f.fitted_frames,
+                            f.skeleton_frames, f.held_frames);
 }
 
 }  // namespace
@@ -61,7 +65,9 @@ int RunExport(const ExportArgs& args, std::ostream& out, std::ostream& err) {
     options.person = args.person;
     options.units_per_metre = UnitsPerMetre(args.units);
     options.fps = FrameRate(args);
-    const std::vector<exporter::ExportedFile> files = exporter::ExportRun(BuiltinBodyModel(), options);
+    std::unique_ptr<BodyModel> smplx;  // the user's official model, else the built-in one
+    if (!args.smplx_model.empty()) smplx = std::make_unique<BodyModel>(LoadSmplxBodyModel(args.smplx_model));
+    const std::vector<exporter::ExportedFile> files = exporter::ExportRun(smplx ? *smplx : BuiltinBodyModel(), options);
     for (const exporter::ExportedFile& f : files) out << Describe(f, options.format) << "\n";
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out << fmt::format("exported {} {} file{} at {:g} fps in {:.2f} s\n", files.size(),
@@ -75,13 +81,16 @@ int RunExport(const ExportArgs& args, std::ostream& out, std::ostream& err) {
 
 void AddExportCommand(CLI::App& app, CommandAction* action) {
   auto args = std::make_shared<ExportArgs>();
-  CLI::App* cmd = app.add_subcommand("export", "A run's people as BVH animations or TRC marker files");
+  CLI::App* cmd = app.add_subcommand("export", "A run's people as BVH animations, GLB or FBX skinned meshes, or TRC marker files");
   cmd->add_option("--in", args->run_dir, "Run folder of tcap process, replay or cluster")->required();
-  cmd->add_option("--format", args->format, "bvh (animated skeleton) or trc (3D keypoints as markers)")->required();
+  cmd->add_option("--format", args->format, "bvh (animated skeleton), glb or fbx (skinned mesh, skeleton, animation) or trc (3D keypoints as markers)")->required();
   cmd->add_option("--out", args->out_dir, "Output folder (default RUN/export)");
   cmd->add_option("--person", args->person, "Only this track id (default: everyone)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--units", args->units, "m or cm (default: cm for BVH, m for TRC)");
+  cmd->add_option("--units", args->units, "m or cm (default: cm for BVH, m for TRC; GLB and FBX: m only)");
   cmd->add_option("--fps", args->fps, "Frame rate (Hz; default RUN/inputs.json's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--smplx-model", args->smplx_model,
+                  "An official SMPL-X .npz (the model the run was fitted with) for posing and the mesh "
+                  "(default: the built-in model)");
   cmd->callback([args, action] { *action = [args] { return RunExport(*args, std::cout, std::cerr); }; });
 }
 

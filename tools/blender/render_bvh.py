@@ -3,7 +3,7 @@
     blender -b --factory-startup --python tools/blender/render_bvh.py -- FILE.bvh OUT.png
             [--frame N] [--view front|side] [--size PX] [--scale 0.01]
 
-Imports FILE.bvh (tcap_bvh.py: tcap's world, metres, z up), poses it at the file's frame N
+Imports FILE.bvh (tcap_import.py: tcap's world, metres, z up), poses it at the file's frame N
 (0 = first; default the middle), and draws every bone as a tapered rod with a ball at its
 head: the person's left side blue, right side red, spine and head grey, on a floor grid
 at z = 0. The camera looks at the person from the front (the direction the hips face) or
@@ -19,7 +19,7 @@ import bpy
 from mathutils import Matrix, Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tcap_bvh import import_bvh  # noqa: E402
+from tcap_import import import_bvh  # noqa: E402
 
 
 def material(name, rgb):

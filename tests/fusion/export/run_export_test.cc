@@ -90,8 +90,16 @@ TEST(RunExport, BadRequestsSayWhatIsWrong) {
   o.fps = 0;
   EXPECT_THAT([&] { ExportRun(BuiltinBodyModel(), o); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("RunExportOptions.fps")));
+  o.fps = 30;
+  o.format = ExportFormat::kGlb;
+  o.units_per_metre = 100;
+  EXPECT_THAT([&] { ExportRun(BuiltinBodyModel(), o); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("glb files are in metres")));
   EXPECT_EQ(ParseExportFormat("BVH"), ExportFormat::kBvh);
-  EXPECT_THAT([] { ParseExportFormat("c3d"); }, ThrowsMessage<std::invalid_argument>(HasSubstr("expected bvh or trc")));
+  EXPECT_EQ(ParseExportFormat("glb"), ExportFormat::kGlb);
+  EXPECT_EQ(ParseExportFormat("FBX"), ExportFormat::kFbx);
+  EXPECT_THAT([] { ParseExportFormat("c3d"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("expected bvh, trc, glb or fbx")));
 }
 
 }  // namespace
