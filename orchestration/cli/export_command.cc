@@ -81,9 +81,13 @@ int RunExport(const ExportArgs& args, std::ostream& out, std::ostream& err) {
 
 void AddExportCommand(CLI::App& app, CommandAction* action) {
   auto args = std::make_shared<ExportArgs>();
-  CLI::App* cmd = app.add_subcommand("export", "A run's people as BVH animations, GLB or FBX skinned meshes, or TRC marker files");
+  CLI::App* cmd = app.add_subcommand(
+      "export", "A run's people as BVH animations, GLB or FBX skinned meshes with their animation, or TRC markers");
   cmd->add_option("--in", args->run_dir, "Run folder of tcap process, replay or cluster")->required();
-  cmd->add_option("--format", args->format, "bvh (animated skeleton), glb or fbx (skinned mesh, skeleton, animation) or trc (3D keypoints as markers)")->required();
+  cmd->add_option("--format", args->format,
+                  "bvh (animated skeleton), glb or fbx (skinned mesh, skeleton, animation) or trc (3D keypoints "
+                  "as markers)")
+      ->required();
   cmd->add_option("--out", args->out_dir, "Output folder (default RUN/export)");
   cmd->add_option("--person", args->person, "Only this track id (default: everyone)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--units", args->units, "m or cm (default: cm for BVH, m for TRC; GLB and FBX: m only)");

@@ -53,6 +53,14 @@ TEST(ExportCommand, WritesEveryPersonAtTheManifestsFrameRate) {
   EXPECT_THAT(trc.str(), HasSubstr("person_1.trc: person 1, frames 0-5 (6), 25 markers"));
   EXPECT_FALSE(std::filesystem::exists(dir.Path("trc/person_0.trc")));
   EXPECT_THAT(ReadText(dir.Path("trc/person_1.trc")), HasSubstr("50\t50\t6\t25\tcm\t50\t1\t6\n"));
+
+  for (const std::string format : {"glb", "fbx"}) {
+    std::ostringstream mesh;
+    ASSERT_EQ(RunExport(Args(dir.Path("run"), format), mesh, err), 0) << err.str();
+    EXPECT_THAT(mesh.str(), HasSubstr("person_0." + format + ": person 0, frames 0-5 (6), 52 joints, a mesh of "));
+    EXPECT_THAT(mesh.str(), HasSubstr("vertices with 0 expression morph targets; 6 fitted"));
+    EXPECT_TRUE(std::filesystem::exists(dir.Path("run/export/person_1." + format)));
+  }
 }
 
 TEST(ExportCommand, BadInputExitsWithTwoAndTheFix) {
@@ -65,10 +73,16 @@ TEST(ExportCommand, BadInputExitsWithTwoAndTheFix) {
   };
   EXPECT_THAT(run(Args(dir.Path("run"), "bvh")), HasSubstr("inputs.json is missing"));
   EXPECT_THAT(run(Args(dir.Path("run"), "bvh")), HasSubstr("--fps"));
-  EXPECT_THAT(run(Args(dir.Path("run"), "obj", 30)), HasSubstr("expected bvh or trc"));
+  EXPECT_THAT(run(Args(dir.Path("run"), "obj", 30)), HasSubstr("expected bvh, trc, glb or fbx"));
   ExportArgs millimetres = Args(dir.Path("run"), "bvh", 30);
   millimetres.units = "mm";
   EXPECT_THAT(run(millimetres), HasSubstr("--units mm: expected m or cm"));
+  ExportArgs glb_in_cm = Args(dir.Path("run"), "glb", 30);
+  glb_in_cm.units = "cm";
+  EXPECT_THAT(run(glb_in_cm), HasSubstr("glb files are in metres"));
+  ExportArgs no_model = Args(dir.Path("run"), "glb", 30);
+  no_model.smplx_model = dir.Path("SMPLX_NEUTRAL.npz");
+  EXPECT_THAT(run(no_model), HasSubstr("SMPLX_NEUTRAL.npz"));
   EXPECT_THAT(run(Args(dir.Path("nowhere"), "trc", 30)), HasSubstr("no such run folder"));
   EXPECT_THAT(run(Args(dir.Path("nowhere"), "trc")), HasSubstr("no such run folder"));
 }
