@@ -41,7 +41,8 @@ struct SkeletonPose {
   std::vector<Eigen::Isometry3d> world_from_joint;  ///< one per joint (tcap world, m)
   /// The body model's expression coefficients of the frame (the fit's; zero for a frame
   /// fitted to its skeleton), for formats with morph targets (gltf_writer.h).
-  Eigen::Matrix<double, smplx::kExpressionCount, 1> expression = Eigen::Matrix<double, smplx::kExpressionCount, 1>::Zero();
+  Eigen::Matrix<double, smplx::kExpressionCount, 1> expression =
+      Eigen::Matrix<double, smplx::kExpressionCount, 1>::Zero();
   PoseSource source = PoseSource::kFit;
 };
 

@@ -79,9 +79,9 @@ void ExpectBlenderReads(ExportFormat format, double scale, double first_key, boo
                                       {"Hips", smplx::kPelvis}, {"LeftFoot", smplx::kLeftAnkle}}) {
       const double error = (Head(report, bone) - testing_export::PosedJoint(fit, joint)).norm();
       EXPECT_LT(error, 0.01) << bone;
-      ::testing::Test::RecordProperty(std::string(ExportFormatName(format)) + "_person" + std::to_string(file.person_id) + "_" + bone +
-                         "_error_cm",
-                     std::to_string(100 * error));
+      const std::string key =
+          std::string(ExportFormatName(format)) + "_person" + std::to_string(file.person_id) + "_" + bone + "_error_cm";
+      ::testing::Test::RecordProperty(key, std::to_string(100 * error));
       std::cout << ExportFormatName(format) << " person " << file.person_id << " " << bone << ": Blender vs tcap "
                 << 100 * error << " cm\n";
     }

@@ -42,7 +42,8 @@ std::string Node(size_t at, const std::string& name, const std::string& properti
 /// GlobalSettings { P: "UnitScaleFactor", "double", "Number", "", 1 } as Assimp 5.2 writes
 /// it: no null record after the children; then the top-level null record and a footer.
 std::string AssimpFile(bool null_records) {
-  const std::string header = std::string("Kaydara FBX Binary  ") + '\0' + "\x1a" + '\0' + std::string("\x4c\x1d\0\0", 4);
+  const std::string header =
+      std::string("Kaydara FBX Binary  ") + '\0' + "\x1a" + '\0' + std::string("\x4c\x1d\0\0", 4);  // version 7500
   const std::string properties = StringProperty("UnitScaleFactor") + StringProperty("double") +
                                  StringProperty("Number") + StringProperty("") + DoubleProperty(1.0);
   const size_t p_at = 27 + 25 + 14;  // after GlobalSettings' header and name

@@ -55,7 +55,8 @@ std::vector<Eigen::Isometry3d> NodeWorld(const tinygltf::Model& m, int key, int 
   for (const tinygltf::AnimationChannel& c : m.animations[0].channels) {
     if (c.target_node >= joints) continue;
     const std::vector<float> v = Floats(m, m.animations[0].samplers[c.sampler].output);
-    if (c.target_path == "translation") local[c.target_node].translation() = Eigen::Vector3f(&v[3 * key]).cast<double>();
+    if (c.target_path == "translation")
+      local[c.target_node].translation() = Eigen::Vector3f(&v[3 * key]).cast<double>();
     if (c.target_path == "rotation")
       local[c.target_node].linear() =
           Eigen::Quaterniond(v[4 * key + 3], v[4 * key], v[4 * key + 1], v[4 * key + 2]).toRotationMatrix();
@@ -117,7 +118,8 @@ TEST(GltfWriter, TheGlbReadsBackWithItsSkinAnimationAndASkinnedMeshThatIsTheMode
     }
     const double error = (BvhFromWorld().transpose() * skinned - expected.col(v)).norm();
     const std::vector<SkinInfluence>& skin = BuiltinBodyModel().data().skin[v];
-    const bool jaw = std::any_of(skin.begin(), skin.end(), [](const SkinInfluence& s) { return s.joint == smplx::kJaw; });
+    const bool jaw =
+        std::any_of(skin.begin(), skin.end(), [](const SkinInfluence& s) { return s.joint == smplx::kJaw; });
     (jaw ? worst_jaw : worst) = std::max(jaw ? worst_jaw : worst, error);
   }
   EXPECT_LT(worst, 1e-4) << "m, worst vertex";  // float storage

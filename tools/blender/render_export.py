@@ -1,13 +1,15 @@
-"""Renders one frame of a tcap BVH as a stick figure: a picture to check an export by eye.
+"""Renders one frame of a tcap export (BVH, GLB or FBX): a picture to check it by eye.
 
-    blender -b --factory-startup --python tools/blender/render_bvh.py -- FILE.bvh OUT.png
-            [--frame N] [--view front|side] [--size PX] [--scale 0.01]
+    blender -b --factory-startup --python tools/blender/render_export.py -- FILE OUT.png
+            [--frame N] [--view front|side] [--size PX] [--scale 0.01] [--fps 30]
 
-Imports FILE.bvh (tcap_import.py: tcap's world, metres, z up), poses it at the file's frame N
-(0 = first; default the middle), and draws every bone as a tapered rod with a ball at its
-head: the person's left side blue, right side red, spine and head grey, on a floor grid
-at z = 0. The camera looks at the person from the front (the direction the hips face) or
-from their right side, from 4.5 m. Cycles on the CPU (no GPU or display needed).
+Imports FILE (.bvh, .glb or .fbx; tcap_import.py: tcap's world, metres, z up), poses it at
+the file's frame N (0 = first; default the middle). A BVH is drawn as a stick figure, every
+bone a tapered rod with a ball at its head: the person's left side blue, right side red,
+spine and head grey. A GLB or FBX shows its skinned mesh, as the armature deforms it, in a
+skin tone. On a floor grid at z = 0; the camera looks at the person from the front (the
+direction the hips face) or from their right side, from 4.5 m. Cycles on the CPU (no GPU
+or display needed). --scale is the BVH importer's, --fps the rate of a GLB's keys.
 """
 import argparse
 import math
@@ -19,7 +21,7 @@ import bpy
 from mathutils import Matrix, Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tcap_import import import_bvh  # noqa: E402
+from tcap_import import import_any  # noqa: E402
 
 
 def material(name, rgb):
@@ -63,6 +65,16 @@ def stick_figure(armature):
     return obj
 
 
+def skin(armature):
+    """Gives the meshes `armature` deforms a skin-tone material; returns them."""
+    meshes = [o for o in bpy.context.scene.objects if o.type == "MESH" and o.parent == armature]
+    tone = material("skin", (0.8, 0.6, 0.48))
+    for mesh in meshes:
+        mesh.data.materials.clear()
+        mesh.data.materials.append(tone)
+    return meshes
+
+
 def floor(centre):
     """A 4 m grey floor at z = 0 with a darker 0.5 m grid, under `centre`."""
     bpy.ops.mesh.primitive_grid_add(x_subdivisions=8, y_subdivisions=8, size=4.0,
@@ -86,20 +98,21 @@ def look_from(position, target, lens=50.0):
 
 
 def main():
-    args = argparse.ArgumentParser(prog="render_bvh.py")
-    args.add_argument("bvh")
+    args = argparse.ArgumentParser(prog="render_export.py")
+    args.add_argument("file")
     args.add_argument("png")
     args.add_argument("--frame", type=int, default=-1, help="file frame, 0 = first (default: the middle)")
     args.add_argument("--view", choices=("front", "side"), default="front")
     args.add_argument("--size", type=int, default=800)
-    args.add_argument("--scale", type=float, default=0.01, help="importer scale (0.01: the file is in cm)")
+    args.add_argument("--scale", type=float, default=0.01, help="BVH importer scale (0.01: the file is in cm)")
+    args.add_argument("--fps", type=float, default=30.0, help="frame rate of a GLB's keys")
     a = args.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
 
     for obj in list(bpy.data.objects):  # the factory scene's cube, camera and light
         bpy.data.objects.remove(obj)
     scene = bpy.context.scene
-    armature = import_bvh(a.bvh, a.scale)
-    first, last = (int(f) for f in armature.animation_data.action.frame_range)
+    armature = import_any(a.file, a.scale, a.fps)
+    first, last = (int(round(f)) for f in armature.animation_data.action.frame_range)
     frame = first + (a.frame if a.frame >= 0 else (last - first) // 2)
     scene.frame_set(frame)
     armature.hide_render = True
@@ -114,7 +127,8 @@ def main():
     forward = left.cross(up)  # the model's x (left) cross y (up) is z (forward)
     target = Vector((hips.x, hips.y, 0.9))
     look_from(target + 4.5 * (forward if a.view == "front" else -left), target)
-    stick_figure(armature)
+    if not skin(armature):
+        stick_figure(armature)
     floor(hips)
     sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
     sun.data.energy = 3.0
@@ -128,7 +142,7 @@ def main():
     scene.render.filepath = os.path.abspath(a.png)
     bpy.ops.render.render(write_still=True)
     heights = {n: round((world @ bones[n].head).z, 3) for n in ("Head", "Hips", "LeftHand", "RightHand", "LeftFoot")}
-    print(f"render_bvh: frame {frame - first} of {last - first + 1}, {a.view} view, joint heights (m) {heights}; "
+    print(f"render_export: frame {frame - first} of {last - first + 1}, {a.view} view, joint heights (m) {heights}; "
           f"wrote {scene.render.filepath}")
 
 
