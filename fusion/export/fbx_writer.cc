@@ -34,7 +34,10 @@ void KeysInSeconds(aiScene* scene) {
 }  // namespace
 
 void WriteFbx(const std::string& path, const AnimatedSkeleton& skeleton, const SkinnedMesh& mesh) {
-  const std::string glb = GlbBytes(skeleton, mesh);
+  SkinnedMesh without_targets = mesh;  // see fbx_writer.h: Assimp 5.2's blend shapes break the file
+  without_targets.morph_targets.clear();
+  without_targets.morph_expression.clear();
+  const std::string glb = GlbBytes(skeleton, without_targets);
   Assimp::Importer importer;
   // No post-processing: the scene is taken as tcap wrote it (no re-triangulation, no
   // merged or split vertices, which would reorder the skin weights).

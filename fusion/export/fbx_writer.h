@@ -14,6 +14,8 @@
 /// given in seconds (its FBX exporter ignores the ticks per second of the glTF importer's
 /// millisecond keys) and fbx_fixup.h on the written bytes (missing null records that make
 /// Blender refuse the file; centimetres and 24 fps in GlobalSettings).
+/// No morph targets: Assimp 5.2 writes blend shapes whose Geometry names lack their class
+/// (Blender's importer stops on them) and not their animation, so the mesh goes without.
 
 #include <string>
 
@@ -22,7 +24,7 @@
 
 namespace tcap::exporter {
 
-/// Writes the FBX of `skeleton` with `mesh` to `path` (its folder must exist).
+/// Writes the FBX of `skeleton` with `mesh` (less its morph targets) to `path` (its folder must exist).
 /// @throws IoError naming the file when Assimp cannot read the scene back or write it (with
 /// Assimp's message); std::invalid_argument as GlbBytes.
 void WriteFbx(const std::string& path, const AnimatedSkeleton& skeleton, const SkinnedMesh& mesh);

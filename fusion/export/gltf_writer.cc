@@ -204,6 +204,11 @@ std::string GlbBytes(const AnimatedSkeleton& s, const SkinnedMesh& mesh) {
   body.name = "body";
   body.primitives.push_back(MeshPrimitive(mesh, &b));
   body.weights.assign(mesh.morph_targets.size(), 0.0);
+  if (!mesh.morph_targets.empty()) {  // names by the convention Blender, three.js and Unity's importers read
+    tinygltf::Value::Array names;
+    for (int e : mesh.morph_expression) names.emplace_back("expression_" + std::to_string(e));
+    body.extras = tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(names)}});
+  }
   m.meshes.push_back(body);
   tinygltf::Node mesh_node;
   mesh_node.name = "person_" + std::to_string(s.person_id);

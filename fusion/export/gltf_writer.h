@@ -8,7 +8,8 @@
 ///    node is its rest offset with no rotation (SMPL-X's T-pose);
 ///  - one mesh node (the person, "person_<id>"), skinned (its skin: every joint node,
 ///    inverseBindMatrices the inverse rest transforms), with POSITION, NORMAL, JOINTS_0 and
-///    WEIGHTS_0 (skinned_mesh.h) and, where the model has them, the expression morph targets;
+///    WEIGHTS_0 (skinned_mesh.h) and, where the model has them, the expression morph targets
+///    (named expression_<coefficient> in the mesh's extras.targetNames);
 ///  - one animation, LINEAR, key times frame / fps: the root's translation and every
 ///    joint's rotation relative to its parent (quaternions with the sign of the previous
 ///    key's, so interpolation takes the short way), and the morph target weights (the

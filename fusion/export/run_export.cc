@@ -46,7 +46,8 @@ void WriteAnimation(const BodyModel& model, const PersonTrack& track, const RunE
     if (o.format == ExportFormat::kGlb) WriteGlb(file->path, animation, mesh);
     else WriteFbx(file->path, animation, mesh);
     file->mesh_vertices = mesh.vertex_count();
-    file->morph_targets = static_cast<int>(mesh.morph_targets.size());
+    // The FBX goes without them (fbx_writer.h).
+    file->morph_targets = o.format == ExportFormat::kGlb ? static_cast<int>(mesh.morph_targets.size()) : 0;
   }
   file->frames = animation.frame_count();
   file->channels = animation.joint_count();

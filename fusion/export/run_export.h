@@ -55,7 +55,7 @@ struct ExportedFile {
   int skeleton_frames = 0;  ///< animations: frames posed by fitting the skeleton here
   int held_frames = 0;      ///< animations: frames holding an earlier pose (person absent)
   int mesh_vertices = 0;    ///< GLB, FBX: vertices of the skinned mesh
-  int morph_targets = 0;    ///< GLB, FBX: expression morph targets of the mesh
+  int morph_targets = 0;    ///< GLB: expression morph targets of the mesh (FBX: none, fbx_writer.h)
 };
 
 /// Writes one file per person (or the one `person`), in increasing id order. `model` poses

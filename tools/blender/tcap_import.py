@@ -40,6 +40,12 @@ def import_gltf(path, fps):
     bpy.context.scene.render.fps = round(fps)
     bpy.context.scene.render.fps_base = round(fps) / fps
     bpy.ops.import_scene.gltf(filepath=path)
+    # Blender 3.4's importer sets each shape key's range from the first key's weight only
+    # (min(coords[1:2]) in gltf2_blender_animation_weight.py), so expression weights below
+    # or above it are clamped; the range becomes Blender's widest.
+    for mesh in bpy.data.meshes:
+        for key in (mesh.shape_keys.key_blocks if mesh.shape_keys else []):
+            key.slider_min, key.slider_max = -10.0, 10.0
     return _armature()
 
 

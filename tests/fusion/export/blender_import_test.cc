@@ -103,5 +103,37 @@ TEST(BlenderImport, AnFbxImportsWithItsMeshBonesFramesAndWristsWhereTcapPutsThem
   ExpectBlenderReads(ExportFormat::kFbx, 1.0, 1.0, true);
 }
 
+TEST(BlenderImport, AGlbsExpressionMorphTargetsBecomeShapeKeysWithTheFitsWeightsAndTheFbxGoesWithout) {
+  if (!HaveBlender()) GTEST_SKIP() << "blender is not installed (scripts/setup.sh --tests installs it)";
+  // The built-in model with expressions that move the mesh (as an official SMPL-X file's
+  // do): expression e pushes mesh vertex 10 e forward by 1 cm.
+  BodyModelData data = MakeBuiltinBodyModelData();
+  for (int e = 0; e < smplx::kExpressionCount; ++e) data.expression_dirs(3 * (10 * e) + 2, e) = 0.01;
+  const BodyModel model(std::move(data));
+  ScratchDir dir;
+  const testing_export::SyntheticRun run = testing_export::WriteSyntheticRun(dir.Path("run"), {.frames = 16});
+  RunExportOptions options;
+  options.run_dir = dir.Path("run");
+  options.format = ExportFormat::kGlb;
+  options.fps = run.fps;
+  options.person = 1;
+  const std::vector<ExportedFile> files = ExportRun(model, options);
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0].morph_targets, smplx::kExpressionCount);
+  const nlohmann::json report = ImportInBlender(dir, files[0].path, 1.0, run.fps, 12);
+  ASSERT_EQ(report["shape_keys"].size(), static_cast<size_t>(smplx::kExpressionCount));
+  for (int e = 0; e < smplx::kExpressionCount; ++e) {
+    const std::string name = "expression_" + std::to_string(e);
+    ASSERT_TRUE(report["shape_keys"].contains(name)) << name;
+    EXPECT_NEAR(report["shape_keys"][name].get<double>(), run.params[1][12].expression[e], 1e-4) << name;
+  }
+  options.format = ExportFormat::kFbx;  // no blend shapes (fbx_writer.h), and Blender reads it
+  const std::vector<ExportedFile> fbx = ExportRun(model, options);
+  EXPECT_EQ(fbx.at(0).morph_targets, 0);
+  const nlohmann::json fbx_report = ImportInBlender(dir, fbx.at(0).path, 1.0, run.fps, 12);
+  EXPECT_EQ(fbx_report["bones"].size(), HumanoidJoints().size());
+  EXPECT_TRUE(fbx_report["shape_keys"].empty());
+}
+
 }  // namespace
 }  // namespace tcap::exporter

@@ -7,7 +7,8 @@ SCALE is the BVH importer's scale (0.01 for a file in centimetres), FPS the fram
 GLB's keys are read at, FRAME the file's frame (0 = first) whose bone positions are
 reported. Writes OUT.json: the armature's bone names, the imported action's frame range,
 the scene's frame rate, the vertex count of the meshes the armature deforms and, at
-FRAME, the world position (Blender's axes, metres) of the head of every bone.
+FRAME, the world position (Blender's axes, metres) of the head of every bone and the value
+of every shape key (morph target) of those meshes.
 """
 import json
 import os
@@ -25,7 +26,8 @@ first, last = armature.animation_data.action.frame_range
 scene.frame_set(int(round(first)) + int(frame))
 heads = {b.name: list(armature.matrix_world @ b.head) for b in armature.pose.bones}
 meshes = [o for o in scene.objects if o.type == "MESH" and o.parent == armature]
+shape_keys = {k.name: k.value for m in meshes if m.data.shape_keys for k in m.data.shape_keys.key_blocks[1:]}
 with open(out, "w") as f:
     json.dump({"bones": [b.name for b in armature.data.bones], "frame_range": [first, last],
                "fps": scene.render.fps / scene.render.fps_base, "heads": heads,
-               "mesh_vertices": sum(len(m.data.vertices) for m in meshes)}, f)
+               "mesh_vertices": sum(len(m.data.vertices) for m in meshes), "shape_keys": shape_keys}, f)
