@@ -1,7 +1,9 @@
 #include "fusion/export/fbx_fixup.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <stdexcept>
 
 namespace tcap::exporter {
@@ -103,9 +105,14 @@ class FbxRebuilder {
 
 }  // namespace
 
+void FbxSceneSettings::Validate() const {
+  if (!(fps > 0)) throw std::invalid_argument("FbxSceneSettings.fps must be > 0, found " + std::to_string(fps));
+  if (!(duration_s >= 0))
+    throw std::invalid_argument("FbxSceneSettings.duration_s must be >= 0, found " + std::to_string(duration_s));
+}
+
 std::string FixAssimpFbx(const std::string& fbx, const FbxSceneSettings& settings) {
-  if (!(settings.fps > 0) || !(settings.duration_s >= 0))
-    throw std::invalid_argument("FbxSceneSettings: fps must be > 0 and duration_s >= 0");
+  settings.Validate();
   return FbxRebuilder(fbx, settings).Run();
 }
 

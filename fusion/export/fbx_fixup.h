@@ -23,11 +23,14 @@ namespace tcap::exporter {
 struct FbxSceneSettings {
   double fps = 30.0;         ///< the animation's frame rate (> 0)
   double duration_s = 0.0;   ///< its last key's time (s, >= 0)
+
+  /// @throws std::invalid_argument naming the field unless fps > 0 and duration_s >= 0.
+  void Validate() const;
 };
 
 /// The corrected bytes of `fbx`.
-/// @throws std::invalid_argument when `fbx` is not a binary FBX or a node's offsets run
-/// past the file (the message says where).
+/// @throws std::invalid_argument for invalid settings, or when `fbx` is not a binary FBX or
+/// a node's offsets run past the file (the message says where).
 std::string FixAssimpFbx(const std::string& fbx, const FbxSceneSettings& settings);
 
 }  // namespace tcap::exporter

@@ -75,7 +75,7 @@ TEST(FbxFixup, RefusesWhatIsNotABinaryFbx) {
   EXPECT_THAT([&] { FixAssimpFbx(cut, {30.0, 0.0}); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("node at byte 27")));
   EXPECT_THAT([] { FixAssimpFbx(AssimpFile(false), {0.0, 0.0}); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("fps must be > 0")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("FbxSceneSettings.fps must be > 0")));
 }
 
 }  // namespace
