@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "calibration/extrinsics/rig_comparison.h"
 #include "common/io/calibration_io.h"
@@ -95,6 +96,43 @@ TEST(CalibrateIntrinsics, PhotosGiveACalibrationFileAndACoveragePicture) {
   EXPECT_NEAR(cameras[0].K()(0, 0), 1674, 10);
   EXPECT_THAT(out.str(), HasSubstr(fmt::format("fx {:.2f}", cameras[0].K()(0, 0))));
   EXPECT_TRUE(std::filesystem::file_size(args.coverage) > 0);
+  std::filesystem::remove_all(dir);
+}
+
+// A video of a ChArUco board moved in front of a camera (MJPG in AVI, as OpenCV writes it):
+// every frame is sampled and the camera's K comes back through the video path.
+TEST(CalibrateIntrinsics, AVideoOfABoardGivesTheCamerasK) {
+  const auto dir = Scratch("intrinsics_video");
+  Eigen::Matrix3d K;
+  K << 900, 0, 330, 0, 905, 235, 0, 0, 1;
+  const Camera camera("phone", K, Eigen::Matrix<double, 3, 4>::Identity(), 640, 480);
+  const BoardSpec board = ParseBoardSpec("charuco:7x5:0.03:0.022");
+  const unit::FlatBoard flat = unit::DrawFlat(board);
+  const std::string video = (dir / "board.avi").string();
+  cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(640, 480), false);
+  ASSERT_TRUE(writer.isOpened()) << "OpenCV cannot write MJPG video here";
+  for (int f = 0; f < 20; ++f) {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.5 * std::sin(0.9 * f), Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(0.5 * std::cos(0.7 * f), Eigen::Vector3d::UnitY()))
+                                  .toRotationMatrix();
+    const Eigen::Vector3d t = Eigen::Vector3d(0.07 * std::sin(f), 0.05 * std::cos(1.3 * f), 0.45) -
+                              R * Eigen::Vector3d(0.09, 0.06, 0);  // the board's centre ahead
+    writer.write(unit::RenderBoard(flat, camera, R, t));
+  }
+  writer.release();
+  CalibrateIntrinsicsArgs args;
+  args.video = video;
+  args.every = 1;
+  args.board = board.ToString();
+  args.out = (dir / "phone.json").string();
+  std::ostringstream out, err;
+  ASSERT_EQ(RunCalibrateIntrinsics(args, out, err), 0) << err.str() << out.str();
+  EXPECT_THAT(out.str(), HasSubstr("frame 19"));
+  const Camera got = LoadCalibration(args.out)[0];
+  EXPECT_NEAR(got.K()(0, 0), 900, 9);
+  EXPECT_NEAR(got.K()(1, 1), 905, 9);
+  EXPECT_NEAR(got.K()(0, 2), 330, 5);
+  EXPECT_NEAR(got.K()(1, 2), 235, 5);
   std::filesystem::remove_all(dir);
 }
 
