@@ -35,6 +35,21 @@ std::vector<Camera> MoveRig(const std::vector<Camera>& rig, double scale, const 
   return out;
 }
 
+std::vector<Camera> ScaleRigToDistance(const std::vector<Camera>& rig, const std::string& a, const std::string& b,
+                                       double metres, double* scale) {
+  const auto centre = [&](const std::string& name) {
+    for (const Camera& c : rig)
+      if (c.name() == name) return c.center();
+    throw std::invalid_argument("camera \"" + name + "\" is not in the rig (the distance names two of its cameras)");
+  };
+  if (!(metres > 0)) throw std::invalid_argument("the distance between the cameras must be > 0 metres");
+  const double now = (centre(a) - centre(b)).norm();
+  if (now < 1e-9) throw std::invalid_argument("cameras \"" + a + "\" and \"" + b + "\" are at the same place");
+  const double s = metres / now;
+  if (scale) *scale = s;
+  return MoveRig(rig, s, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+}
+
 std::vector<Camera> AlignRig(const std::vector<Camera>& estimate, const std::vector<Camera>& reference) {
   const Eigen::Matrix4d T = Similarity(estimate, reference);
   const double s = std::cbrt(T.topLeftCorner<3, 3>().determinant());

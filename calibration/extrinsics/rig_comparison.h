@@ -4,6 +4,7 @@
 /// rotation and centre error in the reference's frame.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "common/geometry/camera.h"
@@ -26,6 +27,14 @@ RigComparison CompareRigs(const std::vector<Camera>& estimate, const std::vector
 /// the same image, its cam_from_world now in the new world's frame and units.
 std::vector<Camera> MoveRig(const std::vector<Camera>& rig, double scale, const Eigen::Matrix3d& rotation,
                             const Eigen::Vector3d& translation);
+
+/// `rig` scaled about its world origin so that the centres of cameras `a` and `b` (by name)
+/// lie `metres` apart: metric scale from a distance measured on the rig (a tape between two
+/// cameras), where the people's height is not known well enough. Returns the scale applied
+/// in *scale when given.
+/// @throws std::invalid_argument for an unknown camera name, metres <= 0, or coincident centres.
+std::vector<Camera> ScaleRigToDistance(const std::vector<Camera>& rig, const std::string& a, const std::string& b,
+                                       double metres, double* scale = nullptr);
 
 /// `estimate` moved into `reference`'s world by that similarity (its scale included): a new
 /// calibration that keeps an earlier one's world frame and units.

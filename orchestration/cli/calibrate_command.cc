@@ -135,6 +135,9 @@ void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   cmd->add_option("--person-height", args->person_height, "People: their height (m), for the metric scale")
       ->capture_default_str();
   cmd->add_option("--min-score", args->min_score, "People: detector score a keypoint needs")->capture_default_str();
+  cmd->add_option("--distance", args->distance,
+                  "CAM_A:CAM_B:METRES, a measured distance between two cameras' centres: metric scale from it instead "
+                  "of the people's height");
   cmd->add_flag("--refine-focal", args->refine_focal,
                 "Refine each camera's focal length in the bundle adjustment too (principal point and distortion kept)");
   cmd->add_option("--align-to", args->align_to, "Keep the world frame and units of this calibration")

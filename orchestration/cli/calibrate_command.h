@@ -68,6 +68,7 @@ struct CalibrateExtrinsicsArgs {
   double person_height = 1.70; ///< PeopleExtrinsicsOptions::person_height
   double min_score = 0.6;      ///< PeopleExtrinsicsOptions::min_score
   bool refine_focal = false;   ///< PeopleExtrinsicsOptions / BoardExtrinsicsOptions::refine_focal
+  std::string distance;        ///< "CAM_A:CAM_B:METRES": scale the rig to this measured distance (ScaleRigToDistance)
   std::string align_to;        ///< keep this calibration's world frame (AlignRig; empty: the people's)
   std::string compare;         ///< print rotation and centre errors against this calibration
   std::string out;             ///< calibration file to write

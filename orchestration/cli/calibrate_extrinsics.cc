@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <exception>
+#include <regex>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +26,19 @@ void PrintComparison(const std::vector<Camera>& rig, const std::string& path, st
   for (size_t c = 0; c < rig.size(); ++c)
     out << fmt::format("  {:<12} rotation {:.2f} deg, centre {:.1f} cm\n", rig[c].name(), cmp.rotation_deg[c],
                        100 * cmp.centre_m[c]);
+}
+
+/// The rig scaled to "CAM_A:CAM_B:METRES" (ScaleRigToDistance).
+std::vector<Camera> ScaledToDistance(const std::vector<Camera>& rig, const std::string& text, std::ostream& out) {
+  static const std::regex form(R"(([^:]+):([^:]+):([0-9]*\.?[0-9]+))");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw std::invalid_argument("--distance \"" + text + "\": expected CAM_A:CAM_B:METRES, e.g. cam01:cam02:3.25");
+  double scale = 1.0;
+  std::vector<Camera> scaled = ScaleRigToDistance(rig, m[1], m[2], std::stod(m[3]), &scale);
+  out << fmt::format("scaled by {:.4f}: cameras {} and {} {:.3f} m apart\n", scale, m[1].str(), m[2].str(),
+                     std::stod(m[3]));
+  return scaled;
 }
 
 /// The detections as one stream per camera: from the folder, or from the recording's frames
@@ -72,6 +86,7 @@ int RunCalibrateExtrinsics(const CalibrateExtrinsicsArgs& args, std::ostream& ou
       for (size_t c = 0; c < rig.size(); ++c)
         out << fmt::format("  {:<12} focal {:.1f} -> {:.1f} px ({:+.2f} %)\n", rig[c].name(), intrinsics[c].K()(0, 0),
                            rig[c].K()(0, 0), 100 * (rig[c].K()(0, 0) / intrinsics[c].K()(0, 0) - 1));
+    if (!args.distance.empty()) rig = ScaledToDistance(rig, args.distance, out);
     if (!args.align_to.empty()) {
       rig = AlignRig(rig, LoadCalibration(args.align_to));
       out << "aligned to the world of " << args.align_to << "\n";

@@ -51,5 +51,18 @@ TEST(UnitRigComparison, OneCameraOffShowsInItsErrors) {
   EXPECT_THROW(CompareRigs({truth[0], truth[1]}, {truth[0], truth[1]}), std::invalid_argument);
 }
 
+TEST(UnitRigComparison, ARigIsScaledToAMeasuredDistance) {
+  const std::vector<Camera> rig = unit::Rig(4);
+  const double now = (rig[0].center() - rig[2].center()).norm();
+  double scale = 0;
+  const std::vector<Camera> scaled = ScaleRigToDistance(rig, "0", "2", 3.0, &scale);
+  EXPECT_NEAR(scale, 3.0 / now, 1e-12);
+  EXPECT_NEAR((scaled[0].center() - scaled[2].center()).norm(), 3.0, 1e-9);
+  EXPECT_NEAR(scaled[1].center().z(), scale * rig[1].center().z(), 1e-9);  // about the world origin
+  EXPECT_NE(unit::InvalidArgumentMessage([&] { ScaleRigToDistance(rig, "0", "cam9", 3.0); }).find("\"cam9\" is not"),
+            std::string::npos);
+  EXPECT_FALSE(unit::InvalidArgumentMessage([&] { ScaleRigToDistance(rig, "0", "1", 0.0); }).empty());
+}
+
 }  // namespace
 }  // namespace tcap
