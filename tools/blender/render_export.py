@@ -1,7 +1,7 @@
 """Renders one frame of a tcap export (BVH, GLB or FBX): a picture to check it by eye.
 
     blender -b --factory-startup --python tools/blender/render_export.py -- FILE OUT.png
-            [--frame N] [--view front|side] [--size PX] [--scale 0.01] [--fps 30]
+            [--frame N] [--view front|side] [--size PX] [--scale 0.01] [--fps HZ]
 
 Imports FILE (.bvh, .glb or .fbx; tcap_import.py: tcap's world, metres, z up), poses it at
 the file's frame N (0 = first; default the middle). A BVH is drawn as a stick figure, every
@@ -105,7 +105,7 @@ def main():
     args.add_argument("--view", choices=("front", "side"), default="front")
     args.add_argument("--size", type=int, default=800)
     args.add_argument("--scale", type=float, default=0.01, help="BVH importer scale (0.01: the file is in cm)")
-    args.add_argument("--fps", type=float, default=30.0, help="frame rate of a GLB's keys")
+    args.add_argument("--fps", type=float, default=None, help="frame rate of a GLB's keys (default: the file's own)")
     a = args.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
 
     for obj in list(bpy.data.objects):  # the factory scene's cube, camera and light

@@ -10,6 +10,8 @@ lands in tcap's world frame (z up), in metres:
        is the file's first frame).
 """
 import builtins
+import json
+import struct
 
 import bpy
 import numpy
@@ -35,8 +37,24 @@ def import_bvh(path, scale=0.01):
     return _armature()
 
 
-def import_gltf(path, fps):
-    """Imports a .glb with its skinned mesh, its keys at `fps` frames per second; returns the armature."""
+def glb_key_rate(path):
+    """The frame rate of a tcap .glb's keys (evenly spaced, one per frame): from its first
+    animation sampler's key count and time span (glTF keeps times, not a frame rate)."""
+    with open(path, "rb") as f:
+        magic, _, _ = struct.unpack("<4sII", f.read(12))
+        length, kind = struct.unpack("<I4s", f.read(8))
+        if magic != b"glTF" or kind != b"JSON":
+            raise ValueError(path + ": not a binary glTF file")
+        gltf = json.loads(f.read(length))
+    keys = gltf["accessors"][gltf["animations"][0]["samplers"][0]["input"]]
+    span = keys["max"][0] - keys["min"][0]
+    return (keys["count"] - 1) / span if keys["count"] > 1 and span > 0 else 30.0
+
+
+def import_gltf(path, fps=None):
+    """Imports a .glb with its skinned mesh, its keys at `fps` frames per second (default:
+    the file's own key rate); returns the armature."""
+    fps = fps or glb_key_rate(path)
     bpy.context.scene.render.fps = round(fps)
     bpy.context.scene.render.fps_base = round(fps) / fps
     bpy.ops.import_scene.gltf(filepath=path)
@@ -55,7 +73,7 @@ def import_fbx(path):
     return _armature()
 
 
-def import_any(path, scale=0.01, fps=30.0):
+def import_any(path, scale=0.01, fps=None):
     """The importer of `path`'s extension (.bvh, .glb, .fbx)."""
     if path.endswith(".glb"):
         return import_gltf(path, fps)

@@ -120,7 +120,9 @@ TEST(BlenderImport, AGlbsExpressionMorphTargetsBecomeShapeKeysWithTheFitsWeights
   const std::vector<ExportedFile> files = ExportRun(model, options);
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0].morph_targets, smplx::kExpressionCount);
-  const nlohmann::json report = ImportInBlender(dir, files[0].path, 1.0, run.fps, 12);
+  // fps 0: the importer reads the rate from the GLB's own keys, as tools/blender does by default.
+  const nlohmann::json report = ImportInBlender(dir, files[0].path, 1.0, 0.0, 12);
+  EXPECT_NEAR(report["fps"].get<double>(), run.fps, 1e-3);
   ASSERT_EQ(report["shape_keys"].size(), static_cast<size_t>(smplx::kExpressionCount));
   for (int e = 0; e < smplx::kExpressionCount; ++e) {
     const std::string name = "expression_" + std::to_string(e);

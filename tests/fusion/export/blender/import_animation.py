@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from tcap_import import import_any  # noqa: E402
 
 path, scale, fps, frame, out = sys.argv[sys.argv.index("--") + 1:]
-armature = import_any(path, float(scale), float(fps))
+armature = import_any(path, float(scale), float(fps) or None)  # 0: the GLB's own key rate
 scene = bpy.context.scene
 first, last = armature.animation_data.action.frame_range
 scene.frame_set(int(round(first)) + int(frame))
