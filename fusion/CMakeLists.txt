@@ -49,4 +49,5 @@ target_link_libraries(tcap_fusion PUBLIC tcap_common Ceres::ceres opencv_core op
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs)
 
 add_subdirectory(export)
+add_subdirectory(viewer)
 add_subdirectory(node)

@@ -33,6 +33,7 @@ add_library(tcap_orchestration
   cli/models_command.cc
   cli/render_command.cc
   cli/report_command.cc
+  cli/view_command.cc
   cluster/cluster_config.cc
   cluster/cluster_render.cc
   cluster/cluster_run.cc
@@ -48,7 +49,7 @@ add_library(tcap_orchestration
 target_include_directories(tcap_orchestration PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tcap_orchestration
   PUBLIC tcap_node_commands tcap_sim_nodes tcap_recording tcap_fusion tcap_edge tcap_synthetic tcap_eval
-         tcap_model_import tcap_calibration tcap_export tcap_common
+         tcap_model_import tcap_calibration tcap_export tcap_viewer tcap_common
   PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 
 add_executable(tcap cli/main.cc)

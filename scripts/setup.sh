@@ -13,11 +13,12 @@ packages=(
   libprotobuf-dev protobuf-compiler libonnx-dev
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
-  zlib1g-dev libpugixml-dev libtomlplusplus-dev liblo-dev
+  zlib1g-dev libpugixml-dev libtomlplusplus-dev liblo-dev libcivetweb-dev
 )
-# Test-only: a real client for the exports (tests/fusion/export/blender_import_test.cc
-# imports tcap's BVH files in Blender).
-test_packages=(blender)
+# Test-only: real clients for the exports and the viewer (tests/fusion/export/
+# blender_import_test.cc imports tcap's BVH files in Blender; tests/orchestration/cli/
+# view_command_test.cc opens `tcap view` in headless Chromium).
+test_packages=(blender chromium)
 if [ "${1:-}" = "--tests" ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()

@@ -34,6 +34,7 @@ tcap_tests(fusion
   FOLDERS fusion/assembly fusion/association fusion/feedback fusion/fitting fusion/output fusion/pipeline
           fusion/quality fusion/tracking
   LIBS tcap_fusion tcap_synthetic tcap_eval)
+tcap_tests(viewer FOLDERS fusion/viewer LIBS tcap_viewer)
 tcap_tests(export FOLDERS fusion/export LIBS tcap_export tcap_synthetic PkgConfig::LIBLO)
 # Its own binary: the health exporter's civetweb threads must not share a process with
 # OpenCV videoio's libraries.

@@ -24,6 +24,7 @@
 #include "orchestration/process/process_command.h"
 #include "orchestration/process/replay.h"
 #include "orchestration/cli/report_command.h"
+#include "orchestration/cli/view_command.h"
 
 namespace tcap {
 namespace {
@@ -62,6 +63,7 @@ int RunCli(int argc, char** argv) {
   AddClusterCommand(app, &action);
   AddMonitorCommand(app, &action);
   AddBenchCommands(app, &action);
+  AddViewCommand(app, &action);
   CLI11_PARSE(app, argc, argv);
   return action ? action() : 0;
 }
