@@ -9,5 +9,5 @@ add_library(tcap_fusion_node
   fit_worker.cc
   fusion_node.cc
   health_exporter.cc)
-target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_calibration tcap_dds tcap_recording PRIVATE tcap_export
+target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_calibration tcap_dds tcap_recording tcap_viewer PRIVATE tcap_export
   prometheus-cpp::pull)

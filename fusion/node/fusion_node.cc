@@ -27,6 +27,7 @@
 #include "common/occupancy/mask_exr.h"
 #include "common/dds/mask_message.h"
 #include "fusion/export/vmc_sender.h"
+#include "fusion/viewer/live_viewer.h"
 #include "fusion/node/fit_worker.h"
 #include "fusion/node/health_exporter.h"
 #include "fusion/pipeline/fusion_pipeline.h"
@@ -45,6 +46,7 @@ void FusionNodeOptions::Validate() const {
   if (!dump_masks.empty() && !feedback) throw std::invalid_argument("FusionNodeOptions: dump_masks needs feedback");
   if (!vmc.empty() && !fit) throw std::invalid_argument("FusionNodeOptions: vmc streams the fitted bodies: it needs fit");
   if (!vmc.empty()) exporter::ParseVmcAddress(vmc);  // throws naming a malformed address
+  if (!viewer.empty()) viewer::ViewerServerOptions{viewer, viewer_three_dir}.Validate();
   if (feedback) occupancy.Validate();
   if (!(final_parts_wait_ms >= 0)) throw std::invalid_argument("FusionNodeOptions: final_parts_wait_ms must be >= 0");
   if (!(late_warning_fraction > 0 && late_warning_fraction <= 1))
@@ -177,6 +179,7 @@ class FusionLoop {
   // (Cyclone's writers are thread-safe); the counters are read once the worker finished.
   std::atomic<int64_t> masks_published_{0}, masks_dumped_{0};
   std::optional<exporter::VmcSender> vmc_;  // used by the fit worker's thread only
+  std::optional<viewer::LiveViewer> viewer_;
   std::mutex mask_latency_mutex_;
   LatencyWindow mask_latency_{100000};
   std::optional<FitWorker> fitter_;  // last: joined before what its listener uses goes
@@ -205,12 +208,18 @@ FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camer
   // at once; a power cut may lose the last records, and the reader recovers the rest.
   if (!options_.record.empty()) recorder_.Open(options_.record, cameras_, layout_, RecordingWriterOptions{false});
   if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
+  if (!options_.viewer.empty()) {
+    viewer_.emplace(viewer::ViewerServerOptions{options_.viewer, options_.viewer_three_dir}, cameras_,
+                    BuiltinBodyModel(), options_.node_id);
+    std::cerr << "tcap-fusion: viewer at " << viewer_->server().url() << "\n";
+  }
   if (options_.fit) {
     FitListener listener;
     if (!options_.vmc.empty()) vmc_.emplace(exporter::ParseVmcAddress(options_.vmc));
     listener = [this](const FittedFrame& fitted) {
       if (options_.feedback) PublishMasks(fitted);
       if (vmc_) StreamVmc(fitted);
+      if (viewer_) viewer_->SetFits(fitted.people);
     };
     fitter_.emplace(pipeline_, options_.out, std::move(listener));
   }
@@ -314,6 +323,7 @@ void FusionLoop::Process(std::vector<AssembledFrame> frames) {
     std::vector<Skeleton3D> people = pipeline_.Associate(frame.views);
     processing_.Add(MsSince(t0));
     PublishSkeletons(frame, people);
+    if (viewer_) viewer_->ShowFrame(frame.frame_id, people, MsSince(t0));
     CheckCalibration(frame, people);
     ++summary_.frames;
     summary_.complete_frames += frame.complete;

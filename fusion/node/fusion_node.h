@@ -15,6 +15,7 @@
 #include "fusion/association/association_options.h"
 #include "common/occupancy/occupancy_map.h"
 #include "fusion/fitting/fitting_options.h"
+#include "fusion/viewer/viewer_server.h"
 
 namespace tcap {
 
@@ -54,6 +55,12 @@ struct FusionNodeOptions {
   /// "HOST:PORT" (fusion/export/vmc_sender.h: the first person to PORT, the next to PORT + 1,
   /// up to 4). Empty: no stream.
   std::string vmc;
+  /// Serve the live 3D web viewer (fusion/viewer/live_viewer.h) on this "HOST:PORT" (port 0:
+  /// a free one, printed): each processed frame's skeletons, with the fitted bodies when
+  /// fit. Empty: no viewer.
+  std::string viewer;
+  /// With viewer: the npm folder of three.js (ViewerServerOptions::three_dir).
+  std::string viewer_three_dir = viewer::ViewerServerOptions::DefaultThreeDir();
   /// At the end of a fitting run: how long to wait for the last frame's parts (ms); with
   /// `recorded` and `expect_parts`, at least assembly.stall_ms (every edge sends them).
   double final_parts_wait_ms = 300;

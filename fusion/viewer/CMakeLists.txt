@@ -22,6 +22,7 @@ endforeach()
 configure_file(web_assets.cc.in "${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc" @ONLY)
 
 add_library(tcap_viewer
+  live_viewer.cc
   thread_stack.cc
   viewer_frame.cc
   viewer_server.cc

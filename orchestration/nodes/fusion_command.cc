@@ -37,6 +37,8 @@ FusionNodeOptions FusionOptions(const FusionArgs& args) {
   options.layout = args.layout;
   options.fit = args.fit;
   options.vmc = args.vmc;
+  options.viewer = args.viewer;
+  if (!args.viewer_three.empty()) options.viewer_three_dir = args.viewer_three;
   options.feedback = args.feedback;
   options.dump_masks = args.dump_masks;
   options.out = args.out;

@@ -73,6 +73,8 @@ struct FusionArgs {
   bool feedback = false;       ///< with fit: publish every view's visibility mask of the fitted bodies
   std::string dump_masks;      ///< with feedback: write each mask as <dir>/<frame>_<camera>.exr
   std::string vmc;             ///< with fit: stream the fitted people with VMC to HOST:PORT
+  std::string viewer;          ///< serve the live 3D web viewer on HOST:PORT ("": off)
+  std::string viewer_three;    ///< with viewer: the npm folder of three.js ("": the build's)
   std::string summary;       ///< write the run's summary as JSON here
   /// Recorded sources under flow control (FusionNodeOptions::recorded): frames taken whole.
   bool recorded = false;

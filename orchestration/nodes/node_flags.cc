@@ -115,7 +115,7 @@ void AddFusionRunFlags(CLI::App& app, FusionArgs* args) {
   AddDdsFlags(app, &args->dds);
 }
 
-/// Fitting, feedback masks, the VMC stream and the summary.
+/// Fitting, feedback masks, the VMC stream, the live viewer and the summary.
 void AddFusionFitFlags(CLI::App& app, FusionArgs* args) {
   app.add_flag("--fit", args->fit,
                "Fit SMPL-X bodies (built-in model) with the edges' hand and face observations; writes "
@@ -127,6 +127,11 @@ void AddFusionFitFlags(CLI::App& app, FusionArgs* args) {
   app.add_option("--vmc", args->vmc,
                  "With --fit: stream the fitted people live with the VMC protocol (OSC/UDP) to HOST:PORT, the first "
                  "person to PORT, the next to PORT + 1 (up to 4), e.g. 127.0.0.1:39539");
+  app.add_option("--viewer", args->viewer,
+                 "Serve the live 3D web viewer (skeletons, fitted bodies, cameras) on HOST:PORT, e.g. "
+                 "127.0.0.1:8088 (port 0: a free one, printed)");
+  app.add_option("--viewer-three", args->viewer_three,
+                 "With --viewer: the npm folder of three.js (default: the build's build/npm/node_modules/three)");
   app.add_option("--summary", args->summary, "Write the run's summary as JSON to this file");
 }
 
