@@ -24,7 +24,8 @@ void LiveViewer::ShowFrame(int64_t frame, const std::vector<Skeleton3D>& skeleto
   const auto now = std::chrono::steady_clock::now();
   if (last_frame_.time_since_epoch().count() != 0) {
     const double seconds = std::chrono::duration<double>(now - last_frame_).count();
-    if (seconds > 0) fps_ = fps_ < 0 ? 1 / seconds : (1 - kRateSmoothing) * fps_ + kRateSmoothing / seconds;
+    // Smoothing the interval, not its inverse: frames that arrive in bursts would overstate the rate.
+    interval_s_ = interval_s_ < 0 ? seconds : (1 - kRateSmoothing) * interval_s_ + kRateSmoothing * seconds;
   }
   last_frame_ = now;
   std::vector<ViewerPerson> people = ViewerPeople(skeletons, {}, model_);
@@ -37,7 +38,8 @@ void LiveViewer::ShowFrame(int64_t frame, const std::vector<Skeleton3D>& skeleto
         if (fit.keypoints.cols() > person.keypoints.cols()) person.keypoints = fit.keypoints;
       }
   }
-  server_.Broadcast(FrameJson(static_cast<int>(frame), people, {{node_name_, latency_ms, fps_}}));
+  const double fps = interval_s_ > 0 ? 1 / interval_s_ : -1;
+  server_.Broadcast(FrameJson(static_cast<int>(frame), people, {{node_name_, latency_ms, fps}}));
 }
 
 void LiveViewer::SetFits(const std::vector<FittedPerson>& fitted) {

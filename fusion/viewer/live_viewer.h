@@ -39,7 +39,7 @@ class LiveViewer {
   std::mutex mutex_;  // guards fits_
   std::vector<ViewerPerson> fits_;
   std::chrono::steady_clock::time_point last_frame_{};
-  double fps_ = -1;  // smoothed frame rate (-1 until two frames)
+  double interval_s_ = -1;  // smoothed time between frames (-1 until two frames)
 };
 
 }  // namespace tcap::viewer

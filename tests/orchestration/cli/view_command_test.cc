@@ -1,8 +1,7 @@
 // `tcap view` in a real browser: a synthetic finished run (two walking people with fitted
 // bodies, hands and faces, a 4-camera rig) served by OpenRunViewer, opened by headless
-// Chromium (Debian's `chromium`, a test-only package of scripts/setup.sh). The page records
-// what it drew in <body data-people data-frame data-frames-drawn>; --dump-dom reads it after
-// a few seconds of the page's (virtual) time, and a second run writes a screenshot.
+// Chromium (tests/support/headless_chromium.h), which reads what the page drew and writes
+// a screenshot.
 #include "orchestration/cli/view_command.h"
 
 #include <gtest/gtest.h>
@@ -11,10 +10,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 #include <string>
 
 #include "common/body_model/builtin_model.h"
@@ -24,6 +21,7 @@
 #include "fusion/output/smpl_writer.h"
 #include "orchestration/process/run_manifest.h"
 #include "synthetic/rig.h"
+#include "tests/support/headless_chromium.h"
 
 namespace tcap {
 namespace {
@@ -74,23 +72,6 @@ void WriteSyntheticRun(const fs::path& run) {
   WriteRunManifest(RunManifestPath(run.string()), manifest);
 }
 
-/// Runs a shell command, returning its standard output.
-std::string Capture(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  pclose(pipe);
-  return out;
-}
-
-int BodyAttribute(const std::string& dom, const std::string& name) {
-  std::smatch m;
-  if (!std::regex_search(dom, m, std::regex("<body[^>]*data-" + name + "=\"(-?[0-9]+)\""))) return -1000;
-  return std::stoi(m[1]);
-}
-
 class ViewCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -112,19 +93,16 @@ class ViewCommandTest : public ::testing::Test {
 };
 
 TEST_F(ViewCommandTest, HeadlessChromiumDrawsThePeopleAndFramesAdvance) {
-  if (Capture("command -v chromium").empty()) GTEST_SKIP() << "chromium is not installed (bash scripts/setup.sh --tests)";
+  if (!unit::HasChromium()) GTEST_SKIP() << "chromium is not installed (bash scripts/setup.sh --tests)";
   const std::unique_ptr<viewer::ViewerServer> server = OpenRunViewer(Args());
-  // SwiftShader gives WebGL without a GPU; the virtual time budget runs the page for 4 s of
-  // its own time, during which it plays the run at 25 fps.
-  const std::string chromium = "timeout 120 chromium --headless=new --no-sandbox --disable-gpu --enable-unsafe-swiftshader "
-                               "--use-angle=swiftshader --window-size=1280,800 --user-data-dir=" +
-                               (dir_ / "chromium").string() + " --virtual-time-budget=4000 ";
-  const std::string dom = Capture(chromium + "--dump-dom " + server->url() + " 2>/dev/null");
-  EXPECT_EQ(BodyAttribute(dom, "people"), 2) << dom.substr(0, 2000);
-  EXPECT_GE(BodyAttribute(dom, "frames-drawn"), 5);  // frames advance
-  EXPECT_GT(BodyAttribute(dom, "frame"), 0);
+  // 10 s of page time: the page plays the run at 25 fps, asking for each frame once the
+  // last arrived. Virtual time also runs while a reply is on its way, so how many frames
+  // that is depends on the machine: at least a few.
   const fs::path screenshot = dir_ / "viewer.png";
-  Capture(chromium + "--screenshot=" + screenshot.string() + " " + server->url() + " 2>/dev/null");
+  const std::string dom = unit::OpenInChromium(server->url(), screenshot, dir_ / "chromium", 10000);
+  EXPECT_EQ(unit::BodyAttribute(dom, "people"), 2) << dom.substr(0, 2000);
+  EXPECT_GE(unit::BodyAttribute(dom, "frames-drawn"), 3);  // frames advance
+  EXPECT_GT(unit::BodyAttribute(dom, "frame"), 0);
   ASSERT_TRUE(fs::exists(screenshot));
   EXPECT_GT(fs::file_size(screenshot), 10000u);  // a drawn scene, not a blank page
   std::cout << "screenshot: " << screenshot.string() << std::endl;
