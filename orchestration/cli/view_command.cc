@@ -54,30 +54,26 @@ RunFrames ReadRunFrames(const std::string& run_dir) {
   return run;
 }
 
-/// The summary's figure `group.field`, or -1.
-double Figure(const json& summary, const char* group, const char* field) {
-  const json* g = summary.contains(group) ? &summary.at(group) : nullptr;
-  if (g == nullptr || !g->contains(field) || !g->at(field).is_number()) return -1;
-  return g->at(field).get<double>();
+/// The summary's number `field` (summaries are flat: SummaryJson), or -1.
+double Figure(const json& summary, const char* field) {
+  return summary.contains(field) && summary.at(field).is_number() ? summary.at(field).get<double>() : -1;
 }
 
-/// Per node figures of RUN/summary.json: `tcap process` (one process: the cameras' detection
-/// time, the run's rate) or `tcap cluster` (the fusion node's end-to-end latency). None
-/// without a summary (a `tcap replay` run).
+/// Per node figures of RUN/summary.json: `tcap process` (one process: the cameras'
+/// detection time, association time, the run's rate) or `tcap cluster` (the fusion node's
+/// end-to-end latency). None without a summary (a `tcap replay` run).
 std::vector<viewer::ViewerNode> RunNodes(const std::string& run_dir) {
   std::ifstream in(fs::path(run_dir) / "summary.json");
   if (!in) return {};
   const json summary = json::parse(in, nullptr, false);
-  if (summary.is_discarded()) return {};
+  if (!summary.is_object()) return {};
+  if (summary.contains("fusion") && summary["fusion"].is_object())
+    return {{"fusion", Figure(summary["fusion"], "end_to_end_p50_ms"), -1}};
   std::vector<viewer::ViewerNode> nodes;
-  if (summary.contains("fusion")) {
-    nodes.push_back({"fusion", Figure(summary["fusion"], "latency", "end_to_end_p50_ms"), -1});
-    return nodes;
-  }
-  const double fps = Figure(summary, "run", "frames_per_second");
+  const double fps = Figure(summary, "frames_per_second");
   for (const json& c : summary.value("cameras", json::array()))
-    nodes.push_back({c.value("name", "camera"), c.value("detect_p50_ms", -1.0), fps});
-  nodes.push_back({"fusion", Figure(summary, "run", "association_p50_ms"), fps});
+    if (c.is_object()) nodes.push_back({c.value("name", "camera"), Figure(c, "detect_p50_ms"), fps});
+  nodes.push_back({"fusion", Figure(summary, "association_p50_ms"), fps});
   return nodes;
 }
 

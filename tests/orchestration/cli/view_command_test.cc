@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -70,6 +71,9 @@ void WriteSyntheticRun(const fs::path& run) {
   manifest.fps = 25;
   manifest.frames = kFrames;
   WriteRunManifest(RunManifestPath(run.string()), manifest);
+  // A `tcap process` summary (flat figures): the page's node table shows them.
+  std::ofstream(run / "summary.json")
+      << R"({"frames_per_second": 24.5, "association_p50_ms": 1.5, "cameras": [{"name": "0", "detect_p50_ms": 12.5}]})";
 }
 
 class ViewCommandTest : public ::testing::Test {
@@ -103,6 +107,8 @@ TEST_F(ViewCommandTest, HeadlessChromiumDrawsThePeopleAndFramesAdvance) {
   EXPECT_EQ(unit::BodyAttribute(dom, "people"), 2) << dom.substr(0, 2000);
   EXPECT_GE(unit::BodyAttribute(dom, "frames-drawn"), 3);  // frames advance
   EXPECT_GT(unit::BodyAttribute(dom, "frame"), 0);
+  EXPECT_NE(dom.find("<tr><td>0</td><td>12.5</td><td>24.5</td></tr>"), std::string::npos) << dom.substr(0, 3000);
+  EXPECT_NE(dom.find("<tr><td>fusion</td><td>1.5</td><td>24.5</td></tr>"), std::string::npos);
   ASSERT_TRUE(fs::exists(screenshot));
   EXPECT_GT(fs::file_size(screenshot), 10000u);  // a drawn scene, not a blank page
   std::cout << "screenshot: " << screenshot.string() << std::endl;
