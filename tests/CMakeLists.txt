@@ -34,7 +34,9 @@ tcap_tests(fusion
   FOLDERS fusion/assembly fusion/association fusion/feedback fusion/fitting fusion/output fusion/pipeline
           fusion/quality fusion/tracking
   LIBS tcap_fusion tcap_synthetic tcap_eval)
-tcap_tests(viewer FOLDERS fusion/viewer LIBS tcap_viewer)
+# The viewer's server tests talk to it with civetweb's own HTTP and WebSocket clients.
+find_package(civetweb CONFIG REQUIRED)
+tcap_tests(viewer FOLDERS fusion/viewer LIBS tcap_viewer civetweb::civetweb)
 tcap_tests(export FOLDERS fusion/export LIBS tcap_export tcap_synthetic PkgConfig::LIBLO)
 # Its own binary: the health exporter's civetweb threads must not share a process with
 # OpenCV videoio's libraries.

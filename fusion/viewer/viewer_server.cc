@@ -68,7 +68,8 @@ ViewerServer::ViewerServer(ViewerServerOptions options, std::string scene_json, 
     : options_(std::move(options)), scene_json_(std::move(scene_json)), on_message_(std::move(on_message)) {
   options_.Validate();
   host_ = SplitAddress(options_.address).first;
-  if (!ThreadStackRaised()) throw std::runtime_error("viewer: civetweb's worker threads would overflow their stack (thread_stack.h)");
+  if (!ThreadStackRaised())
+    throw std::runtime_error("viewer: civetweb's worker threads would overflow their stack (thread_stack.h)");
   mg_init_library(0);
   const char* mg_options[] = {"listening_ports", options_.address.c_str(), "num_threads", "8", nullptr};
   mg_callbacks callbacks{};

@@ -86,7 +86,8 @@ std::string CalibrationPath(const ViewArgs& args, double* fps) {
     if (args.calibration.empty()) return m.calibration;
   }
   if (!args.calibration.empty()) return args.calibration;
-  throw IoError(manifest + " is missing (a tcap replay run has none): give the rig's calibration with --calibration CAL");
+  throw IoError(manifest +
+                " is missing (a tcap replay run has none): give the rig's calibration with --calibration CAL");
 }
 
 /// The page's request {"get": frame} answered with that frame ("" for anything else).
