@@ -1,6 +1,6 @@
 # orchestration/: the tcap command-line tool by job (target tcap_orchestration):
 #   cli/      the `tcap` entry point and the one-shot commands (models, calibrate, calibration,
-#             detect, eval, export, render, report)
+#             detect, eval, export, render, report, view)
 #   process/  recorded runs in one process: `tcap process`, `tcap replay`
 #   cluster/  a rig of node processes from its config: run, supervise, monitor, render
 #             deployment files (configs/ holds the shipped configs)
