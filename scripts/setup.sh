@@ -13,12 +13,14 @@ packages=(
   libprotobuf-dev protobuf-compiler libonnx-dev
   cyclonedds-dev cyclonedds-tools
   libopenexr-dev prometheus-cpp-dev
-  zlib1g-dev libpugixml-dev libtomlplusplus-dev liblo-dev
+  zlib1g-dev libpugixml-dev libtomlplusplus-dev liblo-dev libcivetweb-dev
   libtinygltf-dev libassimp-dev
 )
-# Test-only: a real client for the exports (tests/fusion/export/blender_import_test.cc
-# imports tcap's BVH, GLB and FBX files in Blender; its glTF importer needs numpy).
-test_packages=(blender python3-numpy)
+# Test-only: real clients for the exports and the viewer (tests/fusion/export/
+# blender_import_test.cc imports tcap's BVH, GLB and FBX files in Blender, whose glTF
+# importer needs numpy; tests/orchestration/cli/view_command_test.cc opens `tcap view` in
+# headless Chromium).
+test_packages=(blender python3-numpy chromium)
 if [ "${1:-}" = "--tests" ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()
