@@ -106,7 +106,9 @@ TEST_F(ViewCommandTest, HeadlessChromiumDrawsThePeopleAndFramesAdvance) {
   const std::string dom = unit::OpenInChromium(server->url(), screenshot, dir_ / "chromium", 10000);
   EXPECT_EQ(unit::BodyAttribute(dom, "people"), 2) << dom.substr(0, 2000);
   EXPECT_GE(unit::BodyAttribute(dom, "frames-drawn"), 3);  // frames advance
-  EXPECT_GT(unit::BodyAttribute(dom, "frame"), 0);
+  // Playback loops over the run's frames, so the frame shown at the end may be any of them.
+  EXPECT_GE(unit::BodyAttribute(dom, "frame"), 0);
+  EXPECT_LT(unit::BodyAttribute(dom, "frame"), kFrames);
   EXPECT_NE(dom.find("<tr><td>0</td><td>12.5</td><td>24.5</td></tr>"), std::string::npos) << dom.substr(0, 3000);
   EXPECT_NE(dom.find("<tr><td>fusion</td><td>1.5</td><td>24.5</td></tr>"), std::string::npos);
   ASSERT_TRUE(fs::exists(screenshot));

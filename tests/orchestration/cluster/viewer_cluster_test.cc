@@ -37,12 +37,13 @@ TEST(ViewerCluster, ChromiumDrawsTheLivePeopleAndFramesAdvance) {
   const fs::path dir = fs::temp_directory_path() / ("tcap_viewer_cluster_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // 300 frames at 25 fps: 12 s of streaming, for the browser to join in the middle.
+  // 750 frames at 25 fps: 30 s of streaming, for the browser to join in the middle even
+  // when a loaded machine takes many seconds to start it.
   const std::vector<std::string> world = {"--synthetic-total", "handshake", "--synthetic-cameras", "2",
-                                          "--synthetic-frames", "300", "--domain",
+                                          "--synthetic-frames", "750", "--domain",
                                           std::to_string(150 + getpid() % 10)};
   std::vector<std::string> fusion = {kBin + "/tcap-fusion-sim", "--fit", "--out", (dir / "out").string(),
-                                     "--frames", "300", "--idle-timeout", "5", "--viewer", "127.0.0.1:0"};
+                                     "--frames", "750", "--idle-timeout", "5", "--viewer", "127.0.0.1:0"};
   fusion.insert(fusion.end(), world.begin(), world.end());
   const pid_t fusion_pid = SpawnLogged(fusion, (dir / "fusion.log").string());
   ASSERT_GT(fusion_pid, 0);
