@@ -262,6 +262,7 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     c.deadline_ms = r.Get<double>(fusion, "deadline_ms", "fusion.", c.deadline_ms);
     c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
     c.vmc = r.Get<std::string>(fusion, "vmc", "fusion.", c.vmc);
+    c.viewer = r.Get<std::string>(fusion, "viewer", "fusion.", c.viewer);
     if (!(c.deadline_ms >= 0)) r.Fail("fusion.deadline_ms", "must be >= 0");
   }
   if (const YAML::Node detectors = root["detectors"]) ReadDetectors(r, detectors, &c);

@@ -97,6 +97,8 @@ struct ClusterConfig {
   std::string metrics = "127.0.0.1:9464";  ///< fusion's Prometheus endpoint ("" = off)
   /// `fusion.vmc: HOST:PORT`: fusion streams the fitted people with VMC (needs fit; "" = off).
   std::string vmc;
+  /// `fusion.viewer: HOST:PORT`: fusion serves the live 3D web viewer there ("" = off).
+  std::string viewer;
   int dds_domain = 0;
   std::string dds_config = "loopback";     ///< "loopback", "lan-unicast" or an XML file
   std::vector<std::string> dds_peers;      ///< unicast peers for lan-unicast

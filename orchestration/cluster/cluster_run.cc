@@ -164,6 +164,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
   if (!c.vmc.empty()) fusion.argv.insert(fusion.argv.end(), {"--vmc", c.vmc});
+  if (!c.viewer.empty()) fusion.argv.insert(fusion.argv.end(), {"--viewer", c.viewer});
   if (c.FromFrames()) fusion.argv.insert(fusion.argv.end(), {"--layout", c.FrameLayout(), "--recorded"});
   if (c.FromFrames() && c.fit && c.parts != "off") fusion.argv.push_back("--expect-parts");
   fusion.final_exit_codes = {kExitNoPeople};

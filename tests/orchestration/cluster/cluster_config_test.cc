@@ -186,6 +186,27 @@ TEST(ClusterConfig, PartsAndFitErrorsNameTheField) {
   expect_error("name: x\nrig: {synthetic_total: {scenario: gestures, seed: -3}}\n", "rig.synthetic_total.seed");
   expect_error("name: x\nrig: {synthetic_total: {scenario: gestures}, synthetic: {}}\n", "rig", "not both");
   expect_error(total + "cameras: [{id: '6'}]\n", "cameras", "0..5");
+  expect_error(total + "fusion: {vmc: '127.0.0.1:39539'}\n", "fusion.vmc", "fit: true");
+  expect_error(total + "fit: true\nfusion: {vmc: 'localhost'}\n", "fusion.vmc", "HOST:PORT");
+}
+
+// The live outputs of fusion: the VMC stream and the web viewer reach its command line.
+TEST(ClusterConfig, VmcAndViewerReachTheFusionCommand) {
+  const ClusterConfig c = LoadClusterConfig(Write(
+      "live", "name: t\nrig: {synthetic_total: {scenario: gestures}}\nfit: true\n"
+              "fusion: {vmc: '10.0.0.7:39539', viewer: '0.0.0.0:8088', metrics: ''}\n"));
+  EXPECT_EQ(c.vmc, "10.0.0.7:39539");
+  EXPECT_EQ(c.viewer, "0.0.0.0:8088");
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  args.bin_dir = "/opt/tcap/bin";
+  const auto& fusion = ClusterProcesses(c, args, 123)[0].argv;
+  const auto after = [&](const std::string& flag) {
+    const auto it = std::find(fusion.begin(), fusion.end(), flag);
+    return it == fusion.end() || it + 1 == fusion.end() ? std::string() : *(it + 1);
+  };
+  EXPECT_EQ(after("--vmc"), "10.0.0.7:39539");
+  EXPECT_EQ(after("--viewer"), "0.0.0.0:8088");
 }
 
 }  // namespace
