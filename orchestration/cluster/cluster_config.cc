@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <set>
 
 #include "common/io/io_error.h"
@@ -180,6 +181,22 @@ void ReadCameraSource(const ConfigReader& r, const YAML::Node& source, const std
 }
 
 /// `cameras:` (or every camera of a synthetic world), checked against the rig.
+/// What a name, a host and an image may hold: they are pasted into container files and node
+/// command lines, so quotes, spaces and newlines must never reach them.
+enum class Token { kName, kHost, kImage };
+
+void RequireToken(const ConfigReader& r, const std::string& key, const std::string& value, Token kind) {
+  static const std::regex kName(R"([A-Za-z0-9][A-Za-z0-9._-]{0,62})");
+  static const std::regex kHost(R"([A-Za-z0-9.:\[\]-]{1,253})");
+  static const std::regex kImage(R"([A-Za-z0-9][A-Za-z0-9._/:@-]{0,254})");
+  const std::regex& form = kind == Token::kName ? kName : kind == Token::kHost ? kHost : kImage;
+  if (std::regex_match(value, form)) return;
+  const char* allowed = kind == Token::kName    ? "letters, digits, '.', '_' and '-' (up to 63, starting with a letter or digit)"
+                        : kind == Token::kHost ? "a host name or IP address (letters, digits, '.', ':', '-', '[', ']')"
+                                               : "an image reference (letters, digits, '.', '_', '/', ':', '@', '-')";
+  r.Fail(key, "'" + value + "' is not allowed: use " + allowed);
+}
+
 void ReadCameras(const ConfigReader& r, const YAML::Node& root, ClusterConfig* config) {
   ClusterConfig& c = *config;
   const YAML::Node cameras = root["cameras"];
@@ -191,8 +208,10 @@ void ReadCameras(const ConfigReader& r, const YAML::Node& root, ClusterConfig* c
     CameraNodeConfig node;
     node.id = r.Get<std::string>(cam, "id", where, "");
     if (node.id.empty()) r.Fail(where + "id", "missing camera id");
+    RequireToken(r, where + "id", node.id, Token::kName);
     if (!ids.insert(node.id).second) r.Fail(where + "id", "camera '" + node.id + "' listed twice");
     node.host = r.Get<std::string>(cam, "host", where, node.host);
+    RequireToken(r, where + "host", node.host, Token::kHost);
     ReadCameraSource(r, cam["source"], where, c.SyntheticWorld(), &node.source);
     if (c.SyntheticWorld() && node.source.kind != CameraSourceConfig::Kind::kSynthetic)
       r.Fail(where + "source", "a synthetic rig's cameras take synthetic sources");
@@ -250,15 +269,18 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   ClusterConfig c;
   c.name = r.Get<std::string>(root, "name", "", "");
   if (c.name.empty()) r.Fail("name", "missing: give the cluster a name (used for containers and outputs)");
+  RequireToken(r, "name", c.name, Token::kName);
   c.fps = r.Get<double>(root, "fps", "", c.fps);
   if (!(c.fps > 0 && c.fps <= 1000)) r.Fail("fps", "must be in (0, 1000]");
   c.frames = r.Get<int64_t>(root, "frames", "", c.frames);
   c.image = r.Get<std::string>(root, "image", "", c.image);
+  RequireToken(r, "image", c.image, Token::kImage);
 
   ReadRig(r, root, &c);
   ReadCameras(r, root, &c);
   if (const YAML::Node fusion = root["fusion"]) {
     c.fusion_host = r.Get<std::string>(fusion, "host", "fusion.", c.fusion_host);
+    RequireToken(r, "fusion.host", c.fusion_host, Token::kHost);
     c.deadline_ms = r.Get<double>(fusion, "deadline_ms", "fusion.", c.deadline_ms);
     c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
     c.vmc = r.Get<std::string>(fusion, "vmc", "fusion.", c.vmc);

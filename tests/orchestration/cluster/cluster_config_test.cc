@@ -190,6 +190,29 @@ TEST(ClusterConfig, PartsAndFitErrorsNameTheField) {
   expect_error(total + "fit: true\nfusion: {vmc: 'localhost'}\n", "fusion.vmc", "HOST:PORT");
 }
 
+// Names, hosts and images are pasted into container files and node command lines: a quote
+// or a newline in one (an injected `privileged: true`, an extra flag) is refused, naming the key.
+TEST(ClusterConfig, NamesHostsAndImagesCannotCarryQuotesOrNewlines) {
+  auto expect_error = [](const std::string& text, const std::string& key) {
+    try {
+      LoadClusterConfig(Write("inject", text));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not allowed"), std::string::npos) << e.what();
+    }
+  };
+  const std::string rig = "rig: {synthetic: {cameras: 2}}\n";
+  expect_error("name: \"a\\\"\\n    privileged: true\"\n" + rig, "name");
+  expect_error("name: t\nimage: 'tcap --metrics 0.0.0.0:1'\n" + rig, "image");
+  expect_error("name: t\n" + rig + "fusion: {host: 'fusion --metrics 0.0.0.0:1'}\n", "fusion.host");
+  expect_error("name: t\nrig: {calibration: c.json}\ncameras: [{id: \"a'b\", source: {replay: d}}]\n",
+               "cameras[0].id");
+  expect_error("name: t\nrig: {calibration: c.json}\ncameras: [{id: a, host: \"h\\nx\", source: {replay: d}}]\n",
+               "cameras[0].host");
+  EXPECT_NO_THROW(LoadClusterConfig(Write("fine", "name: studio-A_1.2\nimage: registry.local:5000/tcap@sha256\n" + rig)));
+}
+
 // The live outputs of fusion: the VMC stream and the web viewer reach its command line.
 TEST(ClusterConfig, VmcAndViewerReachTheFusionCommand) {
   const ClusterConfig c = LoadClusterConfig(Write(
