@@ -2,9 +2,9 @@
 
 #include <lo/lo.h>
 
-#include <regex>
 #include <stdexcept>
 
+#include "common/io/host_port.h"
 namespace tcap::exporter {
 
 struct VmcSender::Destination {
@@ -57,13 +57,12 @@ void VmcOptions::Validate() const {
 }
 
 VmcOptions ParseVmcAddress(const std::string& text) {
-  static const std::regex form(R"(([^:\s]+):(\d{1,5}))");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
+  const std::optional<HostPort> parsed = ParseHostPort(text);
+  if (!parsed || parsed->host.empty())
     throw std::invalid_argument("VMC address \"" + text + "\": expected HOST:PORT, e.g. 127.0.0.1:39539");
   VmcOptions options;
-  options.host = m[1];
-  options.port = std::stoi(m[2]);
+  options.host = parsed->host;
+  options.port = parsed->port;
   options.Validate();
   return options;
 }

@@ -8,26 +8,20 @@
 #include <prometheus/text_serializer.h>
 
 #include <array>
-#include <charconv>
 #include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "common/io/host_port.h"
 namespace tcap {
 
 int MetricsPort(std::string_view address) {
-  const size_t colon = address.rfind(':');
-  // A bare IPv6 address ("::1") has colons but no port; only "]:" ends its host part.
-  if (colon != std::string_view::npos && address.front() == '[' && (colon == 0 || address[colon - 1] != ']'))
+  if (const std::optional<HostPort> parsed = ParseHostPort(address)) return parsed->port;
+  if (!address.empty() && address.front() == '[')
     throw std::invalid_argument("metrics address '" + std::string(address) + "': expected [IPV6]:PORT");
-  const std::string_view digits = colon == std::string_view::npos ? address : address.substr(colon + 1);
-  int port = -1;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), port);
-  if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || port < 0 || port > 65535)
-    throw std::invalid_argument("metrics address '" + std::string(address) +
-                                "': expected PORT, HOST:PORT or [IPV6]:PORT with a port of 0..65535");
-  return port;
+  throw std::invalid_argument("metrics address '" + std::string(address) +
+                              "': expected PORT, HOST:PORT or [IPV6]:PORT with a port of 0..65535");
 }
 
 struct HealthExporter::Families {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/io/host_port.h"
 #include "fusion/viewer/thread_stack.h"
 #include "fusion/viewer/web_assets.h"
 
@@ -23,13 +24,11 @@ constexpr const char* kThreeFiles[] = {"build/three.module.js", "examples/jsm/co
 
 /// HOST and PORT of "HOST:PORT". @throws std::invalid_argument naming the field.
 std::pair<std::string, int> SplitAddress(const std::string& address) {
-  const size_t colon = address.rfind(':');
-  const std::string port = colon == std::string::npos ? "" : address.substr(colon + 1);
-  const bool digits = !port.empty() && port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
-  if (colon == 0 || !digits || std::stoi(port) > 65535)
+  const std::optional<HostPort> parsed = ParseHostPort(address);
+  if (!parsed || parsed->host.empty())
     throw std::invalid_argument("ViewerServerOptions.address \"" + address +
                                 "\": expected HOST:PORT, e.g. 127.0.0.1:8088 (port 0 picks a free one)");
-  return {address.substr(0, colon), std::stoi(port)};
+  return {parsed->host, parsed->port};
 }
 
 /// three_dir's file for a request /three/<rest>, or "" for none (or a path leaving the folder).
