@@ -28,6 +28,9 @@ void LiveViewer::ShowFrame(int64_t frame, const std::vector<Skeleton3D>& skeleto
     interval_s_ = interval_s_ < 0 ? seconds : (1 - kRateSmoothing) * interval_s_ + kRateSmoothing * seconds;
   }
   last_frame_ = now;
+  // The network loop calls this every frame: with no browser connected there is nothing to
+  // build (the meshes alone are thousands of numbers per person).
+  if (server_.clients() == 0) return;
   std::vector<ViewerPerson> people = ViewerPeople(skeletons, {}, model_);
   {
     std::lock_guard lock(mutex_);
