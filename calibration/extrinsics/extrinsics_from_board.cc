@@ -106,16 +106,21 @@ RigBundle MakeBundle(const std::vector<Camera>& intrinsics, const std::vector<Bo
     objects->push_back(static_cast<int>(k));
     bundle.object_rotations.push_back(reference_from_board.R);
     bundle.object_translations.push_back(reference_from_board.t);
+    std::vector<int> point_of(object.size(), -1);  // a corner seen by several cameras is one point
     for (const int c : seen) {
       const BoardView& view = *captures[k][c];
       const Camera& camera = intrinsics[c];
       for (size_t i = 0; i < view.ids.size(); ++i) {
-        const cv::Point3f& p = object[view.ids[i]];
-        const Eigen::Vector3d local(p.x, p.y, p.z);
-        bundle.points.push_back(reference_from_board * local);
-        bundle.rigid.push_back(RigidPoint{index, local});
+        int& point = point_of[view.ids[i]];
+        if (point < 0) {
+          const cv::Point3f& p = object[view.ids[i]];
+          const Eigen::Vector3d local(p.x, p.y, p.z);
+          point = static_cast<int>(bundle.points.size());
+          bundle.points.push_back(reference_from_board * local);
+          bundle.rigid.push_back(RigidPoint{index, local});
+        }
         const Eigen::Vector2d pixel(view.corners[i].x, view.corners[i].y);
-        bundle.observations.push_back({c, static_cast<int>(bundle.points.size()) - 1,
+        bundle.observations.push_back({c, point,
                                        NormalizedImagePoint(camera, pixel),
                                        Eigen::Vector2d(camera.K()(0, 0), camera.K()(1, 1))});
       }
