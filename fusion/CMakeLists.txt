@@ -3,6 +3,7 @@
 # no DDS here; the fusion node is fusion/node (tcap_fusion_node).
 add_library(tcap_fusion
   assembly/frame_assembler.cc
+  assembly/frame_id_guard.cc
   association/association_options.cc
   association/bone_check.cc
   association/candidate_graph.cc

@@ -22,6 +22,9 @@
 
 namespace tcap::dds {
 
+/// The largest frame id a sample may carry (2^31 - 1: 828 days at 30 Hz).
+inline constexpr uint64_t kMaxFrameId = 2147483647;
+
 /// C++ form of tcap::SampleHeader (see the IDL for the meaning of each field).
 struct Header {
   int camera_id = -1;
@@ -37,6 +40,8 @@ struct Header {
 /// @throws std::invalid_argument when node_id is longer than 63 characters.
 void ToWire(const Header& header, tcap_SampleHeader* out);
 /// Copies a wire header.
+/// @throws MalformedSample for a frame id beyond kMaxFrameId (frames are numbered in
+/// 32-bit signed ints in files and in fusion; a larger id is corrupt or forged).
 Header FromWire(const tcap_SampleHeader& header);
 
 /// One view's detections of one frame, as published by an edge.

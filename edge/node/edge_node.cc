@@ -32,6 +32,10 @@ void EdgeNodeOptions::Validate() const {
 
 namespace {
 
+/// How far ahead of this edge's newest frame a mask may be (fusion fits frames a late
+/// camera missed, a deadline ahead of it; 300 frames is 10 s at 30 Hz).
+constexpr int64_t kMaskFramesAhead = 300;
+
 EdgePipelineOptions PipelineOptions(const EdgeNodeOptions& options) {
   options.Validate();
   EdgePipelineOptions p;
@@ -150,6 +154,9 @@ void EdgeLoop::TakeFeedback() {
     try {
       dds::SkeletonsMessage message = dds::FromWire(sample);
       const int64_t frame = static_cast<int64_t>(message.header.frame_id);
+      // Fusion never gets past the source's end: a later id is corrupt or forged, and
+      // taking it would make a paced edge skip every frame it has left.
+      if (frame > last_) throw dds::MalformedSample("skeletons of frame " + std::to_string(frame) + " beyond the last");
       latest_skeletons_ = std::max(latest_skeletons_, frame);
       pipeline_.AddSkeletons(frame, std::move(message.persons));
     } catch (const dds::MalformedSample&) {
@@ -163,6 +170,10 @@ void EdgeLoop::TakeFeedback() {
     if (!options_.apply_mask) return;
     try {
       dds::MaskMessage message = dds::FromWire(mask);
+      // A mask far ahead of this edge would stay "latest" for good and block every real one.
+      const int64_t frame = static_cast<int64_t>(message.header.frame_id);
+      if (frame > last_ || frame > static_cast<int64_t>(frame_header_.frame_id) + kMaskFramesAhead)
+        throw dds::MalformedSample("mask of frame " + std::to_string(frame) + " far ahead of this edge");
       if (!latest_mask_ || message.header.frame_id >= latest_mask_->header.frame_id) latest_mask_ = std::move(message);
     } catch (const dds::MalformedSample&) {
       ++summary_.malformed_masks;

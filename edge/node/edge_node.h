@@ -94,11 +94,14 @@ struct EdgeRunSummary {
   int64_t dropped = 0;         ///< samples the transport refused (reliable writer full)
   int64_t skeletons_received = 0;
   int64_t masks_received = 0;  ///< visibility masks for this camera
-  int64_t malformed_masks = 0; ///< of those, refused by FromWire or by apply_mask (not applied)
+  /// Of those, refused by FromWire, by apply_mask, or for a frame id beyond the source's last
+  /// frame or far ahead of this edge's (not applied).
+  int64_t malformed_masks = 0;
   int64_t frames_with_mask = 0;     ///< apply_mask set: frames published with a mask's priors
   int64_t frames_without_mask = 0;  ///< apply_mask set: frames published without (no fresh mask)
   double publish_p50_ms = 0, publish_max_ms = 0;  ///< ToWire + write per sample
-  int64_t malformed_skeletons = 0;  ///< skeleton samples that failed FromWire
+  /// Skeleton samples that failed FromWire or claim a frame beyond the source's last.
+  int64_t malformed_skeletons = 0;
   int64_t parts_published = 0;      ///< part observations written (sum over samples)
   int64_t part_samples = 0;         ///< part observation samples written (one per bootstrapped frame)
   int64_t frames_bootstrapped = 0;  ///< frames whose people were known and bootstrapped

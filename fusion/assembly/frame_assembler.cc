@@ -16,10 +16,15 @@ void FrameAssemblerOptions::Validate() const {
   require(drop_after_missed >= 1, "drop_after_missed must be >= 1");
   require(max_pending_frames >= 1, "max_pending_frames must be >= 1");
   require(stall_ms > 0, "stall_ms must be > 0");
+  frame_ids.Validate();
 }
 
 FrameAssembler::FrameAssembler(const FrameAssemblerOptions& options, const SkeletonLayout& layout)
-    : options_(options), layout_(&layout), delivery_(options.camera_count), last_heard_(options.camera_count) {
+    : options_(options),
+      layout_(&layout),
+      delivery_(options.camera_count),
+      last_heard_(options.camera_count),
+      guard_(std::max(options.camera_count, 1), options.frame_ids) {
   options_.Validate();
   layout.Validate();
 }
@@ -43,6 +48,14 @@ SampleVerdict FrameAssembler::Add(int camera, int64_t frame_id, ViewDetections d
   if (camera < 0 || camera >= options_.camera_count) return SampleVerdict::kBadCamera;
   CameraDelivery& cam = delivery_[camera];
   last_heard_[camera] = now;
+  if (!guard_.Inside(camera, frame_id, last_assembled_)) {
+    const std::optional<int64_t> jump = guard_.Jump();
+    if (!jump) {
+      ++cam.out_of_window;
+      return SampleVerdict::kOutOfWindow;
+    }
+    JumpTo(*jump);
+  }
   if (frame_id <= last_assembled_) {
     ++cam.late;
     return SampleVerdict::kLate;
@@ -114,9 +127,27 @@ void FrameAssembler::DropStalled(const Pending& p, Clock::time_point now) {
   }
 }
 
+void FrameAssembler::JumpTo(int64_t frame_id) {
+  for (Pending& p : pending_) jumped_.push_back(Assemble(std::move(p)));
+  pending_.clear();
+  last_assembled_ = frame_id - 1;
+  ++clock_jumps_;
+}
+
+bool FrameAssembler::DiscardImplausibleOldest() {
+  const Pending& oldest = pending_.front();
+  if (guard_.Near(oldest.frame_id, last_assembled_)) return false;
+  for (int c = 0; c < options_.camera_count; ++c)
+    if (oldest.views[c]) ++delivery_[c].out_of_window;
+  pending_.pop_front();
+  return true;
+}
+
 std::vector<AssembledFrame> FrameAssembler::Poll(Clock::time_point now) {
-  std::vector<AssembledFrame> ready;
+  std::vector<AssembledFrame> ready = std::move(jumped_);
+  jumped_.clear();
   while (!pending_.empty()) {
+    if (DiscardImplausibleOldest()) continue;
     Pending& oldest = pending_.front();
     const bool overfull = static_cast<int>(pending_.size()) > options_.max_pending_frames;
     if (options_.complete_frames) DropStalled(oldest, now);
@@ -129,8 +160,10 @@ std::vector<AssembledFrame> FrameAssembler::Poll(Clock::time_point now) {
 }
 
 std::vector<AssembledFrame> FrameAssembler::Flush() {
-  std::vector<AssembledFrame> ready;
+  std::vector<AssembledFrame> ready = std::move(jumped_);
+  jumped_.clear();
   while (!pending_.empty()) {
+    if (DiscardImplausibleOldest()) continue;
     ready.push_back(Assemble(std::move(pending_.front())));
     pending_.pop_front();
   }

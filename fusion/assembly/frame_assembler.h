@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/skeleton/detections.h"
+#include "fusion/assembly/frame_id_guard.h"
 #include "common/skeleton/layout.h"
 
 namespace tcap {
@@ -33,6 +34,9 @@ struct FrameAssemblerOptions {
   bool complete_frames = false;
   /// complete_frames: how long a silent camera is waited for (ms).
   double stall_ms = 30000.0;
+  /// Which frame ids are plausible: a sample far from the rig's current frame is refused
+  /// (SampleVerdict::kOutOfWindow) unless most cameras agree the clock jumped.
+  FrameIdGuardOptions frame_ids;
   /// @throws std::invalid_argument naming the offending field.
   void Validate() const;
 };
@@ -44,6 +48,7 @@ enum class SampleVerdict {
   kDuplicate,     ///< the camera already delivered this frame
   kBadCamera,     ///< camera index outside the rig
   kMalformed,     ///< detections not shaped for the layout
+  kOutOfWindow,   ///< frame id far from the rig's current frame (corrupt, forged, or a lone camera's jump)
 };
 
 /// One assembled frame: every camera's detections (empty where it did not deliver).
@@ -60,6 +65,9 @@ struct CameraDelivery {
   int64_t late = 0;       ///< samples that came after their frame was assembled
   int64_t missing = 0;    ///< frames assembled without this camera
   int64_t rejected = 0;   ///< duplicates, malformed samples
+  /// Samples refused for a frame id far from the rig's (and waiting frames of its that
+  /// were discarded for that reason once the rig's frame was known).
+  int64_t out_of_window = 0;
   int consecutive_missed = 0;
   bool expected = true;   ///< part of the set frames wait for
   int64_t stalls = 0;     ///< complete_frames: times it left the expected set for silence
@@ -91,6 +99,11 @@ class FrameAssembler {
   int pending_frames() const { return static_cast<int>(pending_.size()); }
   /// Frame id of the last assembled frame (-1 before the first).
   int64_t last_assembled() const { return last_assembled_; }
+  /// Whether a frame id is near the rig's current frame (FrameIdGuard::Near): what other
+  /// per-frame samples (part observations) are held to.
+  bool InWindow(int64_t frame_id) const { return guard_.Near(frame_id, last_assembled_); }
+  /// Times most cameras agreed that the rig's clock jumped and assembly followed them.
+  int64_t clock_jumps() const { return clock_jumps_; }
 
  private:
   struct Pending {
@@ -105,6 +118,12 @@ class FrameAssembler {
   /// complete_frames: drops the cameras `p` waits for that stalled by `now`.
   void DropStalled(const Pending& p, Clock::time_point now);
   AssembledFrame Assemble(Pending&& p);
+  /// Follows the rig's clock to `frame_id`: what waits is assembled as it is (handed out by
+  /// the next Poll), and frames from frame_id on are taken.
+  void JumpTo(int64_t frame_id);
+  /// Discards the oldest waiting frame when it lies beyond the window of the last assembled
+  /// one (its samples came before the rig's frame was known); returns whether it did.
+  bool DiscardImplausibleOldest();
 
   FrameAssemblerOptions options_;
   const SkeletonLayout* layout_;
@@ -112,6 +131,9 @@ class FrameAssembler {
   std::vector<CameraDelivery> delivery_;
   std::vector<std::optional<Clock::time_point>> last_heard_;  ///< per camera: its latest sample
   int64_t last_assembled_ = -1;
+  FrameIdGuard guard_;
+  std::vector<AssembledFrame> jumped_;  ///< assembled by JumpTo, handed out by Poll
+  int64_t clock_jumps_ = 0;
 };
 
 }  // namespace tcap

@@ -276,8 +276,9 @@ void FusionLoop::AcceptDetections(dds::DetectionsMessage message) {
   const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
   const int camera = message.header.camera_id;
   if (!message.view.tau_person_ids.empty()) ++summary_.views_with_tau;
+  // Only what assembly may take is recorded: a corrupt or forged frame id stays out of the file.
   if (recorder_.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
-      frame_id > assembler_.last_assembled())
+      frame_id > assembler_.last_assembled() && assembler_.InWindow(frame_id))
     recorder_.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
   const SampleVerdict verdict = assembler_.Add(camera, frame_id, std::move(message.view), Clock::now());
   if (verdict == SampleVerdict::kBadCamera) ++summary_.malformed;  // no camera to count it against
@@ -295,6 +296,10 @@ void FusionLoop::TakeParts() {
       const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
       if (camera < 0 || camera >= static_cast<int>(cameras_.size())) {
         ++summary_.parts_malformed;
+        return;
+      }
+      if (!assembler_.InWindow(frame_id)) {
+        ++summary_.parts_out_of_window;
         return;
       }
       ++summary_.part_samples;
@@ -345,10 +350,10 @@ void FusionLoop::PublishSkeletons(const AssembledFrame& frame, const std::vector
   message.persons = people;
   message.header.frame_id = static_cast<uint64_t>(frame.frame_id);
   message.header.node_id = options_.node_id;
-  if (const auto it = capture_ns_of_frame_.find(frame.frame_id); it != capture_ns_of_frame_.end()) {
+  if (const auto it = capture_ns_of_frame_.find(frame.frame_id); it != capture_ns_of_frame_.end())
     message.header.capture_time_ns = it->second;
-    capture_ns_of_frame_.erase(it);
-  }
+  // Frames up to this one are done; one discarded by assembly must not stay here for good.
+  capture_ns_of_frame_.erase(capture_ns_of_frame_.begin(), capture_ns_of_frame_.upper_bound(frame.frame_id));
   auto wire = dds::ToWire(message);
   dds_.skeletons_writer.WriteStamped(*wire);
   if (recorder_.is_open())
@@ -460,10 +465,13 @@ void FusionLoop::ReportHealth() {
     const CameraDelivery& d = assembler_.delivery()[c];
     report.late += static_cast<uint64_t>(d.late);
     report.counters.push_back({"missing_" + cameras_[c].name(), static_cast<uint64_t>(d.missing)});
+    report.counters.push_back({"out_of_window_" + cameras_[c].name(), static_cast<uint64_t>(d.out_of_window)});
   }
   report.dropped = static_cast<uint64_t>(summary_.malformed);
   report.counters.push_back({"parts_received", static_cast<uint64_t>(summary_.parts_received)});
   report.counters.push_back({"parts_malformed", static_cast<uint64_t>(summary_.parts_malformed)});
+  report.counters.push_back({"parts_out_of_window", static_cast<uint64_t>(summary_.parts_out_of_window)});
+  report.counters.push_back({"clock_jumps", static_cast<uint64_t>(assembler_.clock_jumps())});
   if (fitter_) report.queue_depths.push_back({"fit_backlog", static_cast<uint64_t>(fitter_->backlog())});
   auto wire = dds::ToWire(report);
   dds_.health_writer.WriteStamped(*wire);
@@ -527,6 +535,8 @@ void FusionLoop::Finish() {
   if (checker_) summary_.calibration = checker_->Finish();
   recorder_.Close();
   summary_.cameras = assembler_.delivery();
+  for (const CameraDelivery& d : summary_.cameras) summary_.out_of_window += d.out_of_window;
+  summary_.clock_jumps = assembler_.clock_jumps();
   const LatencySummary p = processing_.Summary();
   summary_.processing_p50_ms = p.p50;
   summary_.processing_p99_ms = p.p99;

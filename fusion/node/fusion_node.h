@@ -112,6 +112,9 @@ struct FusionRunSummary {
   int64_t views_missing = 0, views_expected = 0;
   int64_t late_warnings = 0;     ///< log lines saying most views were late
   int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data, unknown camera)
+  /// Detection samples refused for a frame id far from the rig's (CameraDelivery::out_of_window
+  /// summed), and times most cameras agreed the rig's clock jumped (FrameAssembler::clock_jumps).
+  int64_t out_of_window = 0, clock_jumps = 0;
   std::vector<CameraDelivery> cameras;
   /// Capture time to skeletons published.
   double end_to_end_p50_ms = 0, end_to_end_p90_ms = 0, end_to_end_p99_ms = 0, end_to_end_max_ms = 0;
@@ -123,6 +126,7 @@ struct FusionRunSummary {
   int64_t part_samples = 0;      ///< part observation samples received and accepted
   int64_t parts_received = 0;    ///< part observations in them
   int64_t parts_malformed = 0;   ///< part samples rejected (bad wire data, unknown camera)
+  int64_t parts_out_of_window = 0;  ///< part samples refused for a frame id far from the rig's
   int64_t parts_after_fit = 0;   ///< observations of frames already fitted (not used)
   int64_t smpl_frames = 0;       ///< SMPL-X frames written (fit)
   int64_t fitted_bodies = 0;     ///< people fitted, summed over frames

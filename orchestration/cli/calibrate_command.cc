@@ -1,3 +1,4 @@
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/cli/calibrate_command.h"
 
 #include <fmt/format.h>
@@ -104,7 +105,10 @@ void AddIntrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   cmd->add_option("--camera", args->camera, "The camera's name in the written calibration")->capture_default_str();
   cmd->add_option("--out", args->out, "Calibration file to write (.json, .yml/.yaml/.xml or .toml)");
   cmd->add_option("--coverage", args->coverage, "PNG of where the board's corners fell in the image");
-  cmd->callback([args, action] { *action = [args] { return RunCalibrateIntrinsics(*args, std::cout, std::cerr); }; });
+  cmd->callback([args, action] { *action = [args] {
+      if (!args->out.empty()) CheckOutputFile(args->out, "--out");
+      return RunCalibrateIntrinsics(*args, std::cout, std::cerr);
+    }; });
 }
 
 void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
@@ -133,8 +137,9 @@ void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
       ->excludes(images);
   cmd->add_option("--every", args->every, "Board videos: use every Nth frame (default: about 100 frames)");
   cmd->add_option("--person-height", args->person_height, "People: their height (m), for the metric scale")
-      ->capture_default_str();
-  cmd->add_option("--min-score", args->min_score, "People: detector score a keypoint needs")->capture_default_str();
+      ->check(FiniteRange(0.5, 2.5))->capture_default_str();
+  cmd->add_option("--min-score", args->min_score, "People: detector score a keypoint needs")
+      ->check(FiniteRange(0, 1))->capture_default_str();
   cmd->add_option("--distance", args->distance,
                   "CAM_A:CAM_B:METRES, a measured distance between two cameras' centres: metric scale from it instead "
                   "of the people's height");
@@ -148,7 +153,10 @@ void AddExtrinsicsCommand(CLI::App& calibrate, CommandAction* action) {
   cmd->callback([args, action] {
     if (!args->from_people && args->board.empty())
       throw CLI::ValidationError("extrinsics", "give --from-people or --board");
-    *action = [args] { return RunCalibrateExtrinsics(*args, std::cout, std::cerr); };
+    *action = [args] {
+      if (!args->out.empty()) CheckOutputFile(args->out, "--out");
+      return RunCalibrateExtrinsics(*args, std::cout, std::cerr);
+    };
   });
 }
 
@@ -171,9 +179,13 @@ void AddCalibrateCommand(CLI::App& app, CommandAction* action) {
       ->check(CLI::ExistingDirectory);
   sync->add_option("--max-offset", args->max_offset, "Largest offset searched from the first camera, each way (frames)")
       ->capture_default_str();
-  sync->add_option("--min-score", args->min_score, "Detector score a keypoint needs to be used")->capture_default_str();
+  sync->add_option("--min-score", args->min_score, "Detector score a keypoint needs to be used")
+      ->check(FiniteRange(0, 1))->capture_default_str();
   sync->add_option("--out", args->out, "Also write the offsets as JSON to this file");
-  sync->callback([args, action] { *action = [args] { return RunCalibrateSync(*args, std::cout, std::cerr); }; });
+  sync->callback([args, action] { *action = [args] {
+      if (!args->out.empty()) CheckOutputFile(args->out, "--out");
+      return RunCalibrateSync(*args, std::cout, std::cerr);
+    }; });
 }
 
 }  // namespace tcap

@@ -25,6 +25,7 @@
 #include "orchestration/process/replay.h"
 #include "orchestration/cli/report_command.h"
 #include "orchestration/cli/view_command.h"
+#include "orchestration/nodes/option_checks.h"
 
 namespace tcap {
 namespace {
@@ -41,6 +42,16 @@ void AddBenchCommands(CLI::App& app, CommandAction* action) {
   AddBenchTransportCommand(*bench, action);
   AddBenchDetectorsCommand(*bench, action);
   AddBenchProcessCommand(*bench, action);
+}
+
+/// "tcap replay", "tcap bench association": the parsed subcommand chain, for messages.
+std::string ParsedCommandName(const CLI::App& app) {
+  std::string name = "tcap";
+  for (const CLI::App* sub = &app; !sub->get_subcommands().empty();) {
+    sub = sub->get_subcommands().front();
+    name += " " + sub->get_name();
+  }
+  return name;
 }
 
 }  // namespace
@@ -64,8 +75,10 @@ int RunCli(int argc, char** argv) {
   AddMonitorCommand(app, &action);
   AddBenchCommands(app, &action);
   AddViewCommand(app, &action);
+  RefuseNonFiniteNumbers(app);
   CLI11_PARSE(app, argc, argv);
-  return action ? action() : 0;
+  if (!action) return 0;
+  return RunGuarded(ParsedCommandName(app), action, std::cerr);
 }
 
 }  // namespace tcap

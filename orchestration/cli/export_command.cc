@@ -1,4 +1,5 @@
 #include "orchestration/cli/export_command.h"
+#include "orchestration/nodes/option_checks.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -95,7 +96,10 @@ void AddExportCommand(CLI::App& app, CommandAction* action) {
   cmd->add_option("--smplx-model", args->smplx_model,
                   "An official SMPL-X .npz (the model the run was fitted with) for posing and the mesh "
                   "(default: the built-in model)");
-  cmd->callback([args, action] { *action = [args] { return RunExport(*args, std::cout, std::cerr); }; });
+  cmd->callback([args, action] { *action = [args] {
+      if (!args->out_dir.empty()) PrepareOutputFolder(args->out_dir, "--out");
+      return RunExport(*args, std::cout, std::cerr);
+    }; });
 }
 
 }  // namespace tcap

@@ -1,4 +1,5 @@
 #include "orchestration/cluster/cluster_run.h"
+#include "orchestration/nodes/option_checks.h"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -286,6 +287,7 @@ void AddClusterCommand(CLI::App& app, CommandAction* action) {
         std::cerr << "tcap cluster: --out is required\n";
         return 2;
       }
+      PrepareOutputFolder(args->out, "--out");
       return RunCluster(*args, std::cout, std::cerr);
     };
   });

@@ -10,6 +10,7 @@ add_library(tcap_node_commands
   edge_command.cc
   fusion_command.cc
   node_flags.cc
+  option_checks.cc
   summary_table.cc)
 target_include_directories(tcap_node_commands PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tcap_node_commands PUBLIC tcap_edge_node tcap_fusion_node CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -11,6 +11,7 @@
 #include "edge/camera/camera_part_source.h"
 #include "edge/capture/offset_frame_source.h"
 #include "orchestration/nodes/camera_edge_setup.h"
+#include "orchestration/nodes/option_checks.h"
 #include "edge/node/edge_node.h"
 #include "common/occupancy/mask_exr.h"
 #include "common/dds/mask_message.h"
@@ -156,6 +157,8 @@ void ReportEdgeRun(const EdgeArgs& args, const EdgeRunSummary& s, bool from_came
 
 int RunEdgeCommand(const EdgeArgs& args, std::ostream& out, std::ostream& err, const SimulatedRig* simulated) {
   try {
+    if (!args.summary.empty()) CheckOutputFile(args.summary, "--summary");
+    if (!args.dump_masks.empty()) PrepareOutputFolder(args.dump_masks, "--dump-masks");
     const std::optional<PartMode> part_mode = ParsePartMode(args.parts);
     if (!part_mode) throw UsageError("--parts must be off, sync or pipelined, not '" + args.parts + "'");
     const bool parts = *part_mode != PartMode::kOff;

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/nodes/node_commands.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
     std::cerr << "tcap-edge: synthetic worlds run on tcap-edge-sim, which takes these flags and the --synthetic-* ones\n";
     return 2;
   }
+  tcap::RefuseNonFiniteNumbers(app);
   CLI11_PARSE(app, argc, argv);
   const bool camera_input = !args.video.empty() || !args.images.empty() || args.device >= 0;
   if (args.calibration.empty() || (args.detections.empty() && !camera_input)) {

@@ -7,6 +7,7 @@
 
 #include "common/io/calibration_io.h"
 #include "fusion/node/fusion_node.h"
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/nodes/summary_table.h"
 
 namespace tcap {
@@ -29,7 +30,10 @@ int FusionVerdict(const FusionRunSummary& s, double deadline_ms, std::ostream& e
 
 /// The rig fusion runs for: the simulated rig's cameras or the calibration's.
 std::vector<Camera> FusionRig(const FusionArgs& args, const SimulatedRig* rig) {
-  return rig ? rig->cameras : LoadCalibration(args.calibration);
+  if (rig) return rig->cameras;
+  std::vector<Camera> cameras = LoadCalibration(args.calibration);
+  RequireTwoCameras(args.calibration, cameras.size());
+  return cameras;
 }
 
 FusionNodeOptions FusionOptions(const FusionArgs& args) {
@@ -61,13 +65,15 @@ SummaryTable FusionSummary(const FusionArgs& args, const FusionRunSummary& s) {
       {"frames", true,
        {{"frames", s.frames}, {"complete_frames", s.complete_frames}, {"frames_with_people", s.frames_with_people},
         {"views_missing", s.views_missing}, {"views_expected", s.views_expected},
-        {"late_warnings", s.late_warnings}, {"recorded", args.recorded}, {"malformed", s.malformed}}},
+        {"late_warnings", s.late_warnings}, {"recorded", args.recorded}, {"malformed", s.malformed},
+        {"out_of_window", s.out_of_window}, {"clock_jumps", s.clock_jumps}}},
       {"latency", true,
        {{"processing_p50_ms", s.processing_p50_ms}, {"processing_max_ms", s.processing_max_ms},
         {"end_to_end_p50_ms", s.end_to_end_p50_ms}, {"end_to_end_p99_ms", s.end_to_end_p99_ms}}},
       {"parts", true,
        {{"part_samples", s.part_samples}, {"parts_received", s.parts_received},
-        {"parts_malformed", s.parts_malformed}, {"parts_after_fit", s.parts_after_fit}}},
+        {"parts_malformed", s.parts_malformed}, {"parts_out_of_window", s.parts_out_of_window},
+        {"parts_after_fit", s.parts_after_fit}}},
       {"fit", args.fit,
        {{"smpl_frames", s.smpl_frames}, {"fitted_bodies", s.fitted_bodies}, {"fit_hand_views", s.fit_hand_views},
         {"fit_face_views", s.fit_face_views}, {"fit_failures", s.fit_failures}, {"fit_p50_ms", s.fit_p50_ms, 1},
@@ -88,8 +94,17 @@ SummaryRows CameraDeliveries(const std::vector<Camera>& cameras, const FusionRun
                     {"received", s.cameras[c].received},
                     {"late", s.cameras[c].late},
                     {"missing", s.cameras[c].missing},
-                    {"rejected", s.cameras[c].rejected}});
+                    {"rejected", s.cameras[c].rejected},
+                    {"out_of_window", s.cameras[c].out_of_window}});
   return rows;
+}
+
+/// Output paths are checked before any sample is taken: a run is not lost at its end.
+void CheckFusionOutputs(const FusionArgs& args) {
+  if (!args.out.empty()) PrepareOutputFolder(args.out, "--out");
+  if (!args.dump_masks.empty()) PrepareOutputFolder(args.dump_masks, "--dump-masks");
+  if (!args.record.empty()) CheckOutputFile(args.record, "--record");
+  if (!args.summary.empty()) CheckOutputFile(args.summary, "--summary");
 }
 
 /// The lines and per-camera table tcap-fusion prints at the end, and its summary JSON (with --summary).
@@ -108,6 +123,7 @@ void ReportFusionRun(const FusionArgs& args, const std::vector<Camera>& cameras,
 
 int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& err, const SimulatedRig* rig) {
   try {
+    CheckFusionOutputs(args);
     const std::vector<Camera> cameras = FusionRig(args, rig);
     FusionNode node(FusionOptions(args), cameras);
     const FusionRunSummary s = node.Run(StopOnSignals());

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/nodes/node_commands.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
     std::cerr << "tcap-fusion: synthetic worlds run on tcap-fusion-sim, which takes these flags and the --synthetic-* ones\n";
     return 2;
   }
+  tcap::RefuseNonFiniteNumbers(app);
   CLI11_PARSE(app, argc, argv);
   if (args.calibration.empty()) {
     std::cerr << "tcap-fusion: give --calibration (synthetic rigs run on tcap-fusion-sim)\n";

@@ -1,9 +1,12 @@
 #include "orchestration/nodes/node_commands.h"
 
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 
 #include "fusion/node/health_exporter.h"
+#include "orchestration/nodes/option_checks.h"
 
 namespace tcap {
 namespace {
@@ -57,13 +60,13 @@ void AddEdgePartFlags(CLI::App& app, EdgeArgs* args) {
       ->capture_default_str();
   app.add_option("--skeleton-deadline-ms", args->skeleton_deadline_ms,
                  "Sync parts: how long to wait for a frame's skeletons before skipping its parts (ms)")
-      ->capture_default_str();
+      ->check(FiniteRange(0, std::numeric_limits<double>::infinity()))->capture_default_str();
 }
 
 /// Timing, DDS, masks from fusion, pacing and the summary.
 void AddEdgeRunFlags(CLI::App& app, EdgeArgs* args) {
-  app.add_option("--fps", args->fps, "Publishing rate (Hz)")->capture_default_str();
-  app.add_option("--first-frame", args->first_frame, "First frame")->capture_default_str();
+  app.add_option("--fps", args->fps, "Publishing rate (Hz)")->check(FiniteAbove(0))->capture_default_str();
+  app.add_option("--first-frame", args->first_frame, "First frame")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--last-frame", args->last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();
   app.add_option("--start-at-ns", args->start_wall_ns,
                  "Wall-clock capture time of the first frame, ns since the epoch (same for every edge of a rig)");
@@ -92,11 +95,12 @@ void AddFusionRunFlags(CLI::App& app, FusionArgs* args) {
       ->check(CLI::IsMember({"BODY25", "COCO17"}))
       ->capture_default_str();
   app.add_option("--frames", args->frames, "Stop after this many frames (-1: until the edges fall silent)")
-      ->capture_default_str();
-  app.add_option("--deadline-ms", args->deadline_ms, "Frame assembly deadline (ms)")->capture_default_str();
+      ->check(CLI::Range(-1LL, std::numeric_limits<long long>::max()))->capture_default_str();
+  app.add_option("--deadline-ms", args->deadline_ms, "Frame assembly deadline (ms)")
+      ->check(FiniteRange(0, std::numeric_limits<double>::infinity()))->capture_default_str();
   app.add_option("--idle-timeout", args->idle_timeout_s, "Stop when no detection arrived for this long (s)")
-      ->capture_default_str();
-  app.add_option("--fps", args->fps, "Frame rate of the rig (Hz)")->capture_default_str();
+      ->check(FiniteAbove(0))->capture_default_str();
+  app.add_option("--fps", args->fps, "Frame rate of the rig (Hz)")->check(FiniteAbove(0))->capture_default_str();
   app.add_flag("--recorded", args->recorded,
                "Recorded sources (video files, image folders) under flow control: every frame is taken whole from "
                "every live edge (edges run with --paced); no deadline");

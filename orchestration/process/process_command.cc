@@ -1,3 +1,4 @@
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/process/process_command.h"
 
 #include <algorithm>
@@ -276,6 +277,7 @@ int ProcessRun::Run() {
   if (!mode) throw std::invalid_argument("--parts must be off, sync or pipelined, not '" + args_.parts + "'");
   mode_ = *mode;
   cameras_ = LoadCalibration(args_.calibration);
+  RequireTwoCameras(args_.calibration, cameras_.size());
   OpenCameras(mode_);
   const int frames = FrameRange();
   if (frames <= 0) throw std::runtime_error("no frame to process: the inputs end before --first-frame");
@@ -396,14 +398,22 @@ void AddProcessCommand(CLI::App& app, CommandAction* action) {
   cmd->add_option("--body-model", args->detectors.body, "MoveNet input: 256 or 384x640")->capture_default_str();
   cmd->add_option("--hand-model", args->detectors.hand, "Hand landmarks: full or lite")->capture_default_str();
   cmd->add_flag("!--no-palm", args->detectors.palm, "Search hand RoIs without the palm detector");
-  cmd->add_option("--fps", args->fps, "Frame rate of the inputs (default: the first video's)");
-  cmd->add_option("--first-frame", args->first_frame, "First rig frame")->capture_default_str();
-  cmd->add_option("--frames", args->frames, "Rig frames to process (default: to the shortest input's end)");
-  cmd->add_option("--threads", args->threads, "Cameras detected at once (0: one per core)")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Frame rate of the inputs (default: the first video's)")->check(FiniteAbove(0));
+  cmd->add_option("--first-frame", args->first_frame, "First rig frame")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--frames", args->frames, "Rig frames to process (default: to the shortest input's end)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", args->threads, "Cameras detected at once (0: one per core)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_flag("!--no-report", args->report, "Skip the quality report");
   cmd->add_flag("!--no-smoothing", args->smoothing, "No temporal smoothing of the tracked joints");
   cmd->add_flag("--render", args->render, "Also write overlay videos, a mosaic and a contact sheet");
-  cmd->callback([action, args] { *action = [args] { return RunProcess(*args, std::cout, std::cerr); }; });
+  cmd->callback([action, args] {
+    *action = [args] {
+      PrepareOutputFolder(args->out, "--out");
+      return RunProcess(*args, std::cout, std::cerr);
+    };
+  });
 }
 
 }  // namespace tcap

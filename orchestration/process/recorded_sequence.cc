@@ -7,6 +7,7 @@
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
 #include "common/recording/recording_reader.h"
+#include "orchestration/nodes/option_checks.h"
 
 namespace tcap {
 
@@ -15,6 +16,7 @@ std::optional<RecordedSequence> LoadRecordedSequence(const std::string& calibrat
   try {
     RecordedSequence sequence;
     sequence.cameras = LoadCalibration(calibration);
+    RequireTwoCameras(calibration, sequence.cameras.size());
     sequence.frames = LoadDetectionSequence(detections, sequence.cameras);
     for (size_t f = 0; f < sequence.frames.size(); ++f) sequence.frame_ids.push_back(static_cast<int64_t>(f));
     return sequence;
@@ -44,6 +46,7 @@ std::optional<RecordedSequence> LoadRecording(const std::string& path, const std
           << " detections; the body pipeline replays BODY25 recordings\n";
       return std::nullopt;
     }
+    RequireTwoCameras(path, recording.cameras.size());
     return RecordedSequence{std::move(recording.cameras), std::move(recording.frames), std::move(recording.frame_ids)};
   } catch (const std::exception& e) {
     err << command << ": " << e.what() << "\n";

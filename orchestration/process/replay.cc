@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "common/occupancy/mask_exr.h"
 #include "fusion/pipeline/fusion_pipeline.h"
 #include "orchestration/process/recorded_sequence.h"
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/process/progress.h"
 
 namespace tcap {
@@ -119,25 +121,31 @@ void AddReplayCommand(CLI::App& app, CommandAction* action) {
   detections->needs(calibration);
   recording->excludes(calibration)->excludes(detections);
   cmd->add_option("--out", args->out, "Output folder (keypoints3d/NNNNNN.json are written in it)")->required();
-  cmd->add_option("--first-frame", args->first_frame, "First frame to process")->capture_default_str();
+  cmd->add_option("--first-frame", args->first_frame, "First frame to process")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--last-frame", args->last_frame, "Last frame to process (inclusive, -1 = end)")
       ->capture_default_str();
-  cmd->add_option("--fps", args->options.frame_rate_hz, "Frame rate of the sequence (Hz)")->capture_default_str();
+  cmd->add_option("--fps", args->options.frame_rate_hz, "Frame rate of the sequence (Hz)")
+      ->check(FiniteAbove(0))->capture_default_str();
   cmd->add_flag("!--no-smoothing", args->options.smoothing, "Disable temporal smoothing of the joints");
   cmd->add_flag("--feedback", args->feedback,
                 "Fit bodies, render visibility masks and weigh the next frame's tracking edges with them (Eq. 6)");
   cmd->add_option("--dump-masks", args->dump_masks,
                   "With --feedback: write each frame's masks as OpenEXR (tau per person) to DIR/<frame>_<camera>.exr");
   cmd->add_option("--smoothing-cutoff", args->options.smoothing_filter.min_cutoff_hz,
-                  "1-euro filter cutoff at rest (Hz); lower is smoother")->capture_default_str();
+                  "1-euro filter cutoff at rest (Hz); lower is smoother")
+      ->check(FiniteAbove(0))->capture_default_str();
   cmd->add_option("--smoothing-beta", args->options.smoothing_filter.beta,
-                  "1-euro filter speed coefficient (s/m); higher follows fast motion better")->capture_default_str();
+                  "1-euro filter speed coefficient (s/m); higher follows fast motion better")
+      ->check(FiniteRange(0, std::numeric_limits<double>::infinity()))->capture_default_str();
   cmd->callback([action, args] {
     *action = [args] {
       if (args->recording.empty() && args->detections.empty()) {
         std::cerr << "tcap replay: give --calibration and --detections, or --recording\n";
         return 2;
       }
+      PrepareOutputFolder(args->out, "--out");
+      if (!args->dump_masks.empty()) PrepareOutputFolder(args->dump_masks, "--dump-masks");
       return RunReplay(*args, std::cout, std::cerr);
     };
   });

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/sim/simulated_rig.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
                "observations) over DDS"};
   tcap::AddEdgeFlags(app, &args);
   tcap::AddSimulationFlags(app, &simulation);
+  tcap::RefuseNonFiniteNumbers(app);
   CLI11_PARSE(app, argc, argv);
   if (!simulation.enabled()) {
     std::cerr << "tcap-edge-sim: give --synthetic-cameras N or --synthetic-total SCENARIO (else run tcap-edge)\n";

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "orchestration/nodes/option_checks.h"
 #include "orchestration/sim/simulated_rig.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tcap-fusion-sim: the fusion node for a synthetic world's rig"};
   tcap::AddFusionFlags(app, &args);
   tcap::AddSimulationFlags(app, &simulation);
+  tcap::RefuseNonFiniteNumbers(app);
   CLI11_PARSE(app, argc, argv);
   if (!simulation.enabled()) {
     std::cerr << "tcap-fusion-sim: give --synthetic-cameras N or --synthetic-total SCENARIO (else run tcap-fusion)\n";

@@ -159,6 +159,87 @@ TEST(FrameAssembler, CompleteFramesWaitForSlowViewsAndDropOnlyASilentCamera) {
   EXPECT_TRUE(a.Poll(t0 + milliseconds(2100)).empty());  // frame 3 waits for camera 0 now
 }
 
+// A corrupt or forged frame id (issue 18: 2147483647 stopped fusion at 123 of 200 frames).
+TEST(FrameAssembler, AFrameIdFarAheadMidRunIsRefusedAndCountedAndFramesGoOn) {
+  FrameAssembler a(Options(3), Body25Layout());
+  const auto t0 = Clock::now();
+  for (int c = 0; c < 3; ++c) a.Add(c, 0, Sample(), t0);
+  ASSERT_EQ(a.Poll(t0).size(), 1u);
+  for (int i = 0; i < 20; ++i)
+    EXPECT_EQ(a.Add(1, 2147483647, Sample(), t0), SampleVerdict::kOutOfWindow);  // durability delivers it again
+  EXPECT_EQ(a.delivery()[1].out_of_window, 20);
+  EXPECT_EQ(a.pending_frames(), 0);
+  EXPECT_FALSE(a.InWindow(2147483647));
+  EXPECT_TRUE(a.InWindow(1));
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(a.Add(c, 1, Sample(), t0), SampleVerdict::kAccepted);
+  const auto frames = a.Poll(t0);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].frame_id, 1);
+  EXPECT_EQ(a.last_assembled(), 1);
+  EXPECT_EQ(a.clock_jumps(), 0);
+}
+
+TEST(FrameAssembler, AFarFrameTakenBeforeTheRigsFrameWasKnownIsDiscardedNotAssembled) {
+  FrameAssemblerOptions o = Options(2);
+  o.complete_frames = true;
+  FrameAssembler a(o, Body25Layout());
+  const auto t0 = Clock::now();
+  EXPECT_EQ(a.Add(0, 2000000000, Sample(), t0), SampleVerdict::kAccepted);  // first: nothing to judge it by
+  for (int f = 0; f < 3; ++f)
+    for (int c = 0; c < 2; ++c) a.Add(c, f, Sample(), t0);
+  const auto frames = a.Poll(t0);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames.back().frame_id, 2);
+  EXPECT_EQ(a.pending_frames(), 0);  // the far frame went at once, without waiting for camera 1
+  EXPECT_EQ(a.delivery()[0].out_of_window, 1);
+  EXPECT_TRUE(a.Flush().empty());
+}
+
+TEST(FrameAssembler, AssemblyFollowsTheRigWhenMostCamerasAgreeItsClockJumped) {
+  FrameAssemblerOptions o = Options(3);
+  o.frame_ids.max_frames_away = 100;
+  o.frame_ids.jump_after = 2;
+  FrameAssembler a(o, Body25Layout());
+  const auto t0 = Clock::now();
+  // A forged first sample went out alone at its deadline: the real frames are far behind it.
+  a.Add(2, 1000000, Sample(), t0);
+  ASSERT_EQ(a.Poll(t0 + milliseconds(40)).size(), 1u);
+  EXPECT_EQ(a.last_assembled(), 1000000);
+  const auto t1 = t0 + milliseconds(50);
+  EXPECT_EQ(a.Add(0, 0, Sample(), t1), SampleVerdict::kOutOfWindow);
+  EXPECT_EQ(a.Add(1, 0, Sample(), t1), SampleVerdict::kOutOfWindow);
+  EXPECT_EQ(a.Add(0, 1, Sample(), t1), SampleVerdict::kOutOfWindow);
+  EXPECT_EQ(a.Add(1, 1, Sample(), t1), SampleVerdict::kAccepted);  // cameras 0 and 1 agree: 2 of 3
+  EXPECT_EQ(a.clock_jumps(), 1);
+  EXPECT_EQ(a.last_assembled(), 0);  // frames from 1 (the lowest agreeing id) on are taken
+  EXPECT_EQ(a.Add(0, 1, Sample(), t1), SampleVerdict::kAccepted);
+  EXPECT_EQ(a.Add(2, 1, Sample(), t1), SampleVerdict::kAccepted);
+  const auto frames = a.Poll(t1);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].frame_id, 1);
+  EXPECT_TRUE(frames[0].complete);
+}
+
+TEST(FrameAssembler, AfterAStallTheFramesWaitingAreHandedOutAndTheNewOnesTaken) {
+  FrameAssemblerOptions o = Options(2);
+  o.frame_ids.max_frames_away = 100;
+  o.frame_ids.jump_after = 1;
+  FrameAssembler a(o, Body25Layout());
+  const auto t0 = Clock::now();
+  for (int c = 0; c < 2; ++c) a.Add(c, 0, Sample(), t0);
+  ASSERT_EQ(a.Poll(t0).size(), 1u);
+  a.Add(0, 1, Sample(), t0);  // frame 1 waits for camera 1 when fusion stalls
+  EXPECT_EQ(a.Add(0, 500, Sample(), t0), SampleVerdict::kOutOfWindow);
+  EXPECT_EQ(a.Add(1, 500, Sample(), t0), SampleVerdict::kAccepted);
+  EXPECT_EQ(a.Add(0, 500, Sample(), t0), SampleVerdict::kAccepted);
+  const auto frames = a.Poll(t0);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].frame_id, 1);
+  EXPECT_FALSE(frames[0].complete);
+  EXPECT_EQ(frames[1].frame_id, 500);
+  EXPECT_TRUE(frames[1].complete);
+}
+
 TEST(FrameAssembler, OptionsAreValidated) {
   FrameAssemblerOptions o;
   EXPECT_THROW(FrameAssembler(o, Body25Layout()), std::invalid_argument);
@@ -167,6 +248,9 @@ TEST(FrameAssembler, OptionsAreValidated) {
   EXPECT_THROW(o.Validate(), std::invalid_argument);
   o = Options(2);
   o.stall_ms = 0;
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
+  o = Options(2);
+  o.frame_ids.jump_after = 0;
   EXPECT_THROW(o.Validate(), std::invalid_argument);
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <thread>
 
@@ -76,6 +77,54 @@ TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
   EXPECT_EQ(summary.cameras[1].late, 1);
   EXPECT_EQ(summary.cameras[0].received, 12);
   EXPECT_EQ(summary.cameras[1].received, 12);
+}
+
+// Issue 18: one forged sample with frame id 2147483647 stopped fusion at 123 of 200 frames,
+// and 2^31 made it exit on every restart. Far ids are refused and counted, every time
+// durability delivers them again, and the real frames all come out.
+TEST(FusionNodeDds, ForgedFrameIdsAreRefusedAndCountedAndEveryRealFrameComesOut) {
+  const SyntheticWorld world = OnePerson(2, 12);
+  FusionNodeOptions options = TestNode(12, 140, 50);
+  const std::string folder = ::testing::TempDir() + "/forged_ids_" + std::to_string(getpid());
+  options.out = folder;
+  const dds::ParticipantOptions po = options.dds;
+  FusionNode node(options, world.cameras());
+  std::atomic<bool> stop{false};
+  FusionRunSummary summary;
+  std::thread fusion([&] { summary = node.Run(stop); });
+
+  dds::Participant participant(po);
+  dds::Topic<tcap_BodyDetections> topic(participant);
+  dds::Writer<tcap_BodyDetections> writer(participant, topic);
+  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  auto send = [&](int camera, uint64_t frame, int source_frame) {
+    dds::DetectionsMessage m;
+    m.header.camera_id = camera;
+    m.header.frame_id = frame;
+    m.header.node_id = "test";
+    m.view = world.Frame(source_frame).detections[camera];
+    writer.WriteStamped(*dds::ToWire(m));
+  };
+  for (int f = 0; f < 12; ++f) {
+    send(0, static_cast<uint64_t>(f), f);
+    send(1, static_cast<uint64_t>(f), f);
+    if (f >= 3 && f <= 5) send(1, 2147483647u, f);  // far ahead: out of the window
+    if (f == 6) send(0, uint64_t{1} << 31, f);        // beyond any frame id: malformed
+    if (f == 7) send(0, uint64_t{1} << 32, f);        // was written as frame 0
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  fusion.join();
+  EXPECT_EQ(summary.frames, 12);
+  EXPECT_EQ(summary.malformed, 2);
+  EXPECT_EQ(summary.out_of_window, 3);
+  EXPECT_EQ(summary.clock_jumps, 0);
+  ASSERT_EQ(summary.cameras.size(), 2u);
+  EXPECT_EQ(summary.cameras[1].out_of_window, 3);
+  EXPECT_EQ(summary.cameras[0].received, 12);
+  EXPECT_EQ(summary.cameras[1].received, 12);
+  EXPECT_TRUE(std::filesystem::exists(folder + "/keypoints3d/000011.json"));
+  EXPECT_FALSE(std::filesystem::exists(folder + "/keypoints3d/2147483647.json"));
+  std::filesystem::remove_all(folder);
 }
 
 // Live: a camera whose views always miss the deadline is counted, view by view, in the

@@ -1,0 +1,118 @@
+#include "orchestration/nodes/option_checks.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace tcap {
+namespace {
+
+/// The number in `text`, or nothing when it is not a number at all (CLI11 reports that).
+std::optional<double> NumberOf(const std::string& text) {
+  std::istringstream in(text);
+  double value = 0;
+  if (!(in >> value)) {
+    // Streams do not read "nan"/"inf"; strtod does, and CLI11's conversion accepts them.
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str()) return std::nullopt;
+  }
+  return value;
+}
+
+std::string Bound(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string RangeText(double lo, double hi) {
+  if (std::isinf(lo) && std::isinf(hi)) return "a finite number";
+  if (std::isinf(hi)) return "a finite number >= " + Bound(lo);
+  if (std::isinf(lo)) return "a finite number <= " + Bound(hi);
+  return "a finite number in [" + Bound(lo) + ", " + Bound(hi) + "]";
+}
+
+}  // namespace
+
+CLI::Validator FiniteRange(double lo, double hi) {
+  const std::string range = RangeText(lo, hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::optional<double> v = NumberOf(text);
+        if (!v) return {};  // not a number: CLI11's conversion names it
+        if (!std::isfinite(*v) || *v < lo || *v > hi) return "'" + text + "' is not " + range;
+        return {};
+      },
+      range.substr(2));
+}
+
+CLI::Validator FiniteAbove(double lo) {
+  const std::string range = "a finite number > " + Bound(lo);
+  return CLI::Validator(
+      [lo, range](std::string& text) -> std::string {
+        const std::optional<double> v = NumberOf(text);
+        if (!v) return {};
+        if (!std::isfinite(*v) || *v <= lo) return "'" + text + "' is not " + range;
+        return {};
+      },
+      range.substr(2));
+}
+
+void RefuseNonFiniteNumbers(CLI::App& app) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (CLI::Option* option : app.get_options())
+    if (option->get_type_name() == "FLOAT") option->check(FiniteRange(-inf, inf));
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) RefuseNonFiniteNumbers(*sub);
+}
+
+void PrepareOutputFolder(const std::filesystem::path& folder, const std::string& flag) {
+  namespace fs = std::filesystem;
+  const std::string what = flag + " " + folder.string() + ": ";
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
+    throw std::invalid_argument(what + "is a file, not a folder; give a folder (it is created when absent)");
+  fs::create_directories(folder, ec);
+  if (ec) throw std::invalid_argument(what + "cannot be created (" + ec.message() + "); give a writable folder");
+  const fs::path probe = folder / ".tcap-write-probe";
+  if (!std::ofstream(probe)) throw std::invalid_argument(what + "cannot be written; give a writable folder");
+  fs::remove(probe, ec);
+}
+
+void CheckOutputFile(const std::filesystem::path& file, const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw std::invalid_argument(flag + " " + file.string() + ": is a folder; give a file name");
+  const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  PrepareOutputFolder(parent, flag + " (its folder)");
+}
+
+void RequireTwoCameras(const std::string& source, size_t cameras) {
+  if (cameras < 2)
+    throw std::invalid_argument(source + " holds " + std::to_string(cameras) + (cameras == 1 ? " camera" : " cameras") +
+                                "; tcap needs at least 2 calibrated cameras that see the same people to triangulate them");
+}
+
+int RunGuarded(const std::string& program, const std::function<int()>& command, std::ostream& err) {
+  try {
+    return command();
+  } catch (const std::invalid_argument& e) {
+    err << program << ": error: " << e.what() << "\n";
+  } catch (const std::out_of_range& e) {
+    err << program << ": error: " << e.what() << "\n";
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << program << ": error: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    err << program << ": error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}
+
+}  // namespace tcap
