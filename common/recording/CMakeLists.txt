@@ -1,6 +1,7 @@
 # common/recording: the recording file (idl/proto/recording.proto) writer and reader.
 # Separate from tcap_common so that the algorithms never pull in protobuf.
 add_library(tcap_recording
+  index_spill.cc
   record_file.cc
   recording_format.cc
   recording_reader.cc

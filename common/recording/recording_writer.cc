@@ -84,8 +84,13 @@ void RecordingWriter::Open(const std::string& path, const std::vector<Camera>& c
   const std::filesystem::path file(path);
   std::error_code ec;
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+  index_.Open(path);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw IoError(path + ": cannot create the recording: " + Errno());
+  if (fd < 0) {
+    const std::string why = Errno();
+    index_.Discard();
+    throw IoError(path + ": cannot create the recording: " + why);
+  }
 
   path_ = path;
   fd_ = fd;
@@ -95,7 +100,6 @@ void RecordingWriter::Open(const std::string& path, const std::vector<Camera>& c
   layout_ = layout;
   offset_ = 0;
   samples_ = 0;
-  index_.clear();
   WriteBytes(bytes);
   SyncParentDirectory(file);
 }
@@ -152,7 +156,7 @@ void RecordingWriter::Append(int camera_index, std::int64_t frame_id, std::int64
   AppendDelimited(record, &buffer_);
   const std::uint64_t at = offset_;
   WriteBytes(buffer_);
-  index_[frame_id].detections.push_back(at);
+  index_.Add(frame_id, IndexedKind::kDetections, at);
   ++samples_;
 }
 
@@ -170,7 +174,7 @@ void RecordingWriter::Append(std::int64_t frame_id, std::int64_t capture_time_ns
   AppendDelimited(record, &buffer_);
   const std::uint64_t at = offset_;
   WriteBytes(buffer_);
-  index_[frame_id].skeletons.push_back(at);
+  index_.Add(frame_id, IndexedKind::kSkeletons, at);
   ++samples_;
 }
 
@@ -199,7 +203,7 @@ void RecordingWriter::AppendPartObservations(int camera_index, std::int64_t fram
   AppendDelimited(record, &buffer_);
   const std::uint64_t at = offset_;
   WriteBytes(buffer_);
-  index_[frame_id].parts.push_back(at);
+  index_.Add(frame_id, IndexedKind::kParts, at);
   ++samples_;
 }
 
@@ -216,7 +220,7 @@ void RecordingWriter::CloseLocked() {
       recording::Record record;
       recording::Index* index = record.mutable_index();
       index->set_sample_count(samples_);
-      for (const auto& [frame_id, offsets] : index_) {  // std::map: increasing frame id
+      for (const auto& [frame_id, offsets] : index_.Collect()) {  // increasing frame id
         recording::FrameIndex* entry = index->add_frames();
         entry->set_frame_id(frame_id);
         for (std::uint64_t o : offsets.detections) entry->add_detection_offsets(o);
@@ -239,9 +243,11 @@ void RecordingWriter::CloseLocked() {
   } catch (...) {
     ::close(fd);
     fd_ = -1;
+    index_.Discard();
     throw;
   }
   fd_ = -1;
+  index_.Discard();
   if (::close(fd) != 0) throw IoError(path_ + ": close failed: " + Errno());
 }
 

@@ -3,13 +3,13 @@
 /// first, then every sample as it arrives, then an index and footer at close.
 
 #include <cstdint>
-#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "common/geometry/camera.h"
 #include "common/parts/part_observation.h"
+#include "common/recording/index_spill.h"
 #include "common/skeleton/detections.h"
 #include "common/skeleton/layout.h"
 
@@ -93,11 +93,6 @@ class RecordingWriter {
   std::uint64_t sample_count() const;
 
  private:
-  /// Where one frame's sample records start (the Index record's content).
-  struct FrameOffsets {
-    std::vector<std::uint64_t> detections, skeletons, parts;
-  };
-
   void WriteBytes(const std::string& bytes);
   void RequireOpen(const char* what) const;
   void RequireCamera(int camera_index) const;
@@ -112,7 +107,7 @@ class RecordingWriter {
   SkeletonLayout layout_;
   std::uint64_t offset_ = 0;
   std::uint64_t samples_ = 0;
-  std::map<std::int64_t, FrameOffsets> index_;
+  IndexSpill index_;  ///< on disk until Close(): memory stays flat however long the run
   std::string buffer_;  // reused serialisation buffer: one allocation for the whole file
 };
 

@@ -49,8 +49,10 @@ TEST(RecordingRoundTrip, ShelfDetectionsAreBitExact) {
       for (int c = 0; c < 5; ++c)
         writer.Append(c, f, testing_rec::CaptureNs(f), testing_rec::SendNs(f, c), shelf.frames[f][c]);
     EXPECT_EQ(writer.sample_count(), 1505u);
+    EXPECT_TRUE(std::filesystem::exists(path + ".index-part"));  // the index waits on disk, not in memory
     writer.Close();
     EXPECT_FALSE(writer.is_open());
+    EXPECT_FALSE(std::filesystem::exists(path + ".index-part"));
   }
   const double write_s = Seconds(t0);
   const double mb = std::filesystem::file_size(path) / 1e6;
