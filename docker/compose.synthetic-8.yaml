@@ -12,69 +12,77 @@ services:
   edge-0:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "0", "--start-at-ns", "0", "--summary", "/data/out/edge-0_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "0", "--summary", "/data/out/edge-0_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-1:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "1", "--start-at-ns", "0", "--summary", "/data/out/edge-1_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "1", "--summary", "/data/out/edge-1_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-2:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "2", "--start-at-ns", "0", "--summary", "/data/out/edge-2_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "2", "--summary", "/data/out/edge-2_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-3:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "3", "--start-at-ns", "0", "--summary", "/data/out/edge-3_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "3", "--summary", "/data/out/edge-3_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-4:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "4", "--start-at-ns", "0", "--summary", "/data/out/edge-4_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "4", "--summary", "/data/out/edge-4_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-5:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "5", "--start-at-ns", "0", "--summary", "/data/out/edge-5_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "5", "--summary", "/data/out/edge-5_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-6:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "6", "--start-at-ns", "0", "--summary", "/data/out/edge-6_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "6", "--summary", "/data/out/edge-6_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   edge-7:
     image: tcap-edge:latest
     entrypoint: ["/opt/tcap/bin/tcap-edge-sim"]
-    command: ["--camera", "7", "--start-at-ns", "0", "--summary", "/data/out/edge-7_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
+    command: ["--camera", "7", "--summary", "/data/out/edge-7_summary.json", "--last-frame", "299", "--fps", "30", "--domain", "0", "--dds-config", "lan-unicast", "--peers", "fusion,edge-0,edge-1,edge-2,edge-3,edge-4,edge-5,edge-6,edge-7", "--synthetic-cameras", "8", "--synthetic-people", "4", "--synthetic-seed", "1", "--synthetic-frames", "300"]
     volumes:
       - tcap-out:/data/out
+    environment: [TCAP_START_NS]
     depends_on: [fusion]
     restart: on-failure
   prometheus:
-    image: prom/prometheus:latest
+    image: tcap-prometheus:latest
     command: ["--config.file=/etc/prometheus/prometheus.yml"]
     configs:
       - source: prometheus

@@ -2,7 +2,8 @@
 # Installs every build and test dependency of tcap from Debian 12 packages.
 # Idempotent: packages already present are left alone. Must run as root (or with sudo).
 #   bash scripts/setup.sh            what building and running tcap need
-#   bash scripts/setup.sh --tests    also what only the tests need (scripts/test.sh)
+#   bash scripts/setup.sh --tests    also what only the tests need (scripts/test.sh), containers included
+#   bash scripts/setup.sh --containers   also Podman, for scripts/containers.sh
 set -euo pipefail
 
 packages=(
@@ -21,7 +22,13 @@ packages=(
 # importer needs numpy; tests/orchestration/cli/view_command_test.cc opens `tcap view` in
 # headless Chromium).
 test_packages=(blender python3-numpy chromium)
-if [ "${1:-}" = "--tests" ]; then packages+=("${test_packages[@]}"); fi
+# Container images and rigs (scripts/containers.sh): Podman with runc (crun refuses hybrid
+# cgroups), compose files, and debootstrap for the debian:12 base image without a registry.
+container_packages=(podman podman-compose runc debootstrap)
+case "${1:-}" in
+  --tests) packages+=("${test_packages[@]}" "${container_packages[@]}") ;;
+  --containers) packages+=("${container_packages[@]}") ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -65,8 +65,11 @@ void AddEdgeRunFlags(CLI::App& app, EdgeArgs* args) {
   app.add_option("--fps", args->fps, "Publishing rate (Hz)")->capture_default_str();
   app.add_option("--first-frame", args->first_frame, "First frame")->capture_default_str();
   app.add_option("--last-frame", args->last_frame, "Last frame (inclusive, -1 = end)")->capture_default_str();
+  // The environment form lets container deployments hand every edge the same start time.
   app.add_option("--start-at-ns", args->start_wall_ns,
-                 "Wall-clock capture time of the first frame, ns since the epoch (same for every edge of a rig)");
+                 "Wall-clock capture time of the first frame, ns since the epoch (same for every edge of a rig; "
+                 "0: when fusion is found)")
+      ->envname("TCAP_START_NS");
   AddDdsFlags(app, &args->dds);
   app.add_flag("--use-masks", args->use_masks,
                "Attach the occupancy priors of the masks fusion sends (tcap-fusion --feedback) to the detections");

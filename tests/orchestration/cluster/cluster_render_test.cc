@@ -94,5 +94,55 @@ TEST(ClusterRender, PartsAndFitAreInTheContainerCommands) {
   EXPECT_EQ(edges, 6);
 }
 
+// Containers share no start signal: the edges take the rig's start from TCAP_START_NS
+// (compose: the deployer's environment; Kubernetes: an optional ConfigMap), never a baked 0.
+TEST(ClusterRender, EdgesTakeTheirStartTimeFromTheEnvironment) {
+  const ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  const YAML::Node services = YAML::Load(RenderCompose(c))["services"];
+  for (int i = 0; i < 8; ++i) {
+    const YAML::Node edge = services["edge-" + std::to_string(i)];
+    const auto args = edge["command"].as<std::vector<std::string>>();
+    EXPECT_EQ(std::find(args.begin(), args.end(), "--start-at-ns"), args.end()) << i;
+    EXPECT_EQ(edge["environment"].as<std::vector<std::string>>(), std::vector<std::string>{"TCAP_START_NS"}) << i;
+  }
+  EXPECT_FALSE(services["fusion"]["environment"]);
+  int edges = 0;
+  for (const YAML::Node& d : YAML::LoadAll(RenderKubernetes(c))) {
+    if (d["kind"].as<std::string>() != "Deployment") continue;
+    const YAML::Node container = d["spec"]["template"]["spec"]["containers"][0];
+    const auto command = container["command"].as<std::vector<std::string>>();
+    EXPECT_EQ(std::find(command.begin(), command.end(), "--start-at-ns"), command.end());
+    if (command[0].find("tcap-edge") == std::string::npos) continue;
+    ++edges;
+    const YAML::Node env = container["env"][0];
+    EXPECT_EQ(env["name"].as<std::string>(), "TCAP_START_NS");
+    EXPECT_EQ(env["valueFrom"]["configMapKeyRef"]["name"].as<std::string>(), "tcap-synthetic-8-start");
+    EXPECT_TRUE(env["valueFrom"]["configMapKeyRef"]["optional"].as<bool>());
+  }
+  EXPECT_EQ(edges, 8);
+}
+
+// What the nodes read in a container is in the images: Prometheus from
+// docker/Dockerfile.prometheus, three.js and the detector networks where the Dockerfiles put them.
+TEST(ClusterRender, ContainersUseTheImagesOwnPrometheusThreeAndModels) {
+  ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  c.viewer = "0.0.0.0:8088";
+  const YAML::Node services = YAML::Load(RenderCompose(c))["services"];
+  EXPECT_EQ(services["prometheus"]["image"].as<std::string>(), "tcap-prometheus:latest");
+  const auto fusion = services["fusion"]["command"].as<std::vector<std::string>>();
+  const auto three = std::find(fusion.begin(), fusion.end(), "--viewer-three");
+  ASSERT_NE(three, fusion.end());
+  EXPECT_EQ(*(three + 1), "/opt/tcap/three");
+  const std::string dockerfile = Slurp(kRoot + "/docker/Dockerfile.fusion");
+  EXPECT_NE(dockerfile.find("/opt/tcap/three/build/"), std::string::npos);
+
+  const ClusterConfig video = LoadClusterConfig(kRoot + "/orchestration/configs/pose2sim-single.yaml");
+  const auto edge = YAML::Load(RenderCompose(video))["services"]["edge-cam01"]["command"].as<std::vector<std::string>>();
+  const auto models = std::find(edge.begin(), edge.end(), "--models");
+  ASSERT_NE(models, edge.end());
+  EXPECT_EQ(*(models + 1), "/opt/tcap/models");
+  EXPECT_NE(Slurp(kRoot + "/docker/Dockerfile.edge").find("/opt/tcap/models"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tcap

@@ -1,0 +1,180 @@
+#!/usr/bin/env bash
+# Builds tcap's container images with Podman and deploys the synthetic 8-camera rig from them,
+# twice: from the rendered compose file (podman-compose: the services on the compose file's
+# Podman network, DDS over unicast between the containers, peers by service name) and from
+# the rendered Kubernetes manifests (podman kube play: host networking). Each time it reads
+# fusion's summary and fails unless every frame was produced; then the same rig runs as
+# processes on this machine (tcap cluster) for the latency baseline. Must run as root.
+#   bash scripts/containers.sh [--frames N] [--source] [--skip-kube] [--skip-compose]
+#     --frames N   frames of the rig (default: the config's 300); CI runs fewer
+#     --source     compile tcap inside the images' build stage (slow) instead of copying
+#                  build/bin of this machine (scripts/build.sh) into them
+# Needs podman, podman-compose, runc and debootstrap (bash scripts/setup.sh --containers),
+# and for the default host binaries build/bin and build/models (scripts/build.sh,
+# scripts/fetch_models.sh + tcap models import, as scripts/test.sh does).
+# Writes build/containers/: staged build contexts, rendered files, each run's outputs and
+# report.txt (image sizes, build times, frames, latency).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+frames=300 source=0 compose=1 kube=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --frames) frames="$2"; shift 2 ;;
+    --source) source=1; shift ;;
+    --skip-kube) kube=0; shift ;;
+    --skip-compose) compose=0; shift ;;
+    *) echo "containers: unknown argument $1 (see the header of $0)" >&2; exit 2 ;;
+  esac
+done
+# This machine's Podman needs runc, cgroupfs and no default ulimits (docker/podman/containers.conf).
+export CONTAINERS_CONF="${CONTAINERS_CONF:-$PWD/docker/podman/containers.conf}"
+work=build/containers
+mkdir -p "$work"
+report="$work/report.txt"
+: >"$report"
+note() { echo "containers: $*" | tee -a "$report"; }
+seconds_since() { echo $(($(date +%s) - $1)); }
+# The edges' common start (ns since the epoch), far enough ahead for every container to be up:
+# Podman starts them one after another.
+start_ns() { echo $((($(date +%s) + 10 + 2 * 9) * 1000000000)); }
+
+# debian:12 from the apt source this machine uses (no registry needed).
+make_base_image() {
+  if podman image exists debian:12; then return; fi
+  local t0 root mirror
+  t0=$(date +%s) root="$(mktemp -d)"
+  mirror="$(sed -n 's/^URIs: *\(http[^ ]*debian\)$/\1/p' /etc/apt/sources.list.d/debian.sources 2>/dev/null | head -1)"
+  debootstrap --variant=minbase bookworm "$root" "${mirror:-http://deb.debian.org/debian}" >"$work/debootstrap.log"
+  # The machine's own sources (updates and security too), so images get its package versions.
+  if [ -f /etc/apt/sources.list.d/debian.sources ]; then
+    cp /etc/apt/sources.list.d/debian.sources "$root/etc/apt/sources.list.d/" && rm -f "$root/etc/apt/sources.list"
+  fi
+  rm -rf "$root"/var/cache/apt/archives/*.deb "$root"/var/lib/apt/lists/*
+  tar -C "$root" -c . | podman import --change "ENV PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin" \
+    --change 'CMD ["/bin/bash"]' - localhost/debian:12 >/dev/null
+  rm -rf "$root"
+  note "base image debian:12 (debootstrap minbase + import) $(seconds_since "$t0") s"
+}
+
+# The build context of a host-binaries image: the repository paths its Dockerfile copies.
+stage() {  # stage NAME BINARY...: the binaries and their package list (the caller adds the rest)
+  local ctx="$work/$1"; shift
+  rm -rf "$ctx" && mkdir -p "$ctx/build/bin" "$ctx/docker"
+  cp docker/dpkg-slim.cfg "$ctx/docker/"
+  for b in "$@"; do cp "build/bin/$b" "$ctx/build/bin/"; done
+  bash scripts/runtime_packages.sh "${@/#/build/bin/}" >"$ctx/build/runtime-packages.txt"
+}
+
+build_image() {  # build_image ROLE CONTEXT ARGS...
+  local role="$1" ctx="$2" t0; shift 2
+  t0=$(date +%s)
+  podman build --network host "$@" -f "docker/Dockerfile.$role" -t "tcap-$role:latest" "$ctx" >"$work/build-$role.log" 2>&1 ||
+    { tail -30 "$work/build-$role.log" >&2; echo "containers: building tcap-$role failed (log: $work/build-$role.log)" >&2; exit 1; }
+  note "image tcap-$role: built in $(seconds_since "$t0") s, $(podman image inspect --format '{{.Size}}' "tcap-$role:latest" | awk '{printf "%.0f MB", $1 / 1e6}')"
+}
+
+build_images() {
+  if [ "$source" = 1 ]; then
+    for role in edge fusion; do build_image "$role" . ; done
+  else
+    local three=build/npm/node_modules/three
+    [ -d build/models ] && [ -f "$three/build/three.module.js" ] ||
+      { echo "containers: build/models or $three is missing: run scripts/fetch_models.sh and tcap models import" >&2; exit 1; }
+    stage edge tcap tcap-edge tcap-edge-sim
+    cp -a build/models "$work/edge/build/models"
+    stage fusion tcap tcap-fusion tcap-fusion-sim
+    mkdir -p "$work/fusion/$three/build" "$work/fusion/$three/examples/jsm/controls"
+    cp "$three"/build/three.{module,core}.js "$work/fusion/$three/build/"
+    cp "$three/examples/jsm/controls/OrbitControls.js" "$work/fusion/$three/examples/jsm/controls/"
+    for role in edge fusion; do build_image "$role" "$work/$role" --build-arg TCAP_BINARIES=host; done
+  fi
+  rm -rf "$work/prometheus" && mkdir -p "$work/prometheus/docker"
+  cp docker/dpkg-slim.cfg docker/prometheus.yml "$work/prometheus/docker/"
+  build_image prometheus "$work/prometheus"
+}
+
+# The rig's config with the frame count asked for; `hosts` maps every host to this machine.
+config() {  # config NAME [localhost]
+  local out="$work/config-$1.yaml"
+  sed "s/^frames: .*/frames: $frames/" orchestration/configs/synthetic-8.yaml >"$out"
+  if [ "${2:-}" = localhost ]; then sed -i 's/capture-[ab]/localhost/g' "$out"; fi
+  echo "$out"
+}
+
+# Fails unless fusion's summary in DIR counts every frame (with "baseline": only reports);
+# adds its latency to the report.
+check_run() {  # check_run LABEL DIR [baseline]
+  python3 - "$1" "$2" "$frames" "${3:-}" <<'EOF' | tee -a "$report"
+import json, os, sys
+label, out, frames, baseline = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4] == "baseline"
+s = json.load(open(os.path.join(out, "fusion_summary.json")))
+skeletons = len(os.listdir(os.path.join(out, "keypoints3d")))
+print(f"{label}: frames {s['frames']}/{frames} ({s['complete_frames']} complete, {s['views_missing']} of "
+      f"{s['views_expected']} views missing), keypoints3d files {skeletons}, capture-to-skeletons "
+      f"p50 {s['end_to_end_p50_ms']:.2f} ms p99 {s['end_to_end_p99_ms']:.2f} ms")
+if (s["frames"] != frames or skeletons != frames) and not baseline:
+    sys.exit(f"containers: {label} produced {s['frames']} frames ({skeletons} skeleton files), expected {frames}")
+EOF
+}
+
+run_compose() {
+  local file="$work/compose.yaml" project=tcap-synthetic-8 out="$work/compose-out" t0
+  build/bin/tcap cluster --config "$(config compose)" render --compose >"$file"
+  local pc=(podman-compose -p "$project" -f "$file")  # 1.0.3 ignores the file's name:
+  "${pc[@]}" down -v >/dev/null 2>&1 || true
+  t0=$(date +%s)
+  TCAP_START_NS="$(start_ns)" "${pc[@]}" up -d >"$work/compose-up.log" 2>&1
+  podman wait "${project}_fusion_1" >/dev/null
+  local volume
+  volume="$(podman volume inspect --format '{{.Mountpoint}}' "${project}_tcap-out")"
+  rm -rf "$out" && cp -a "$volume" "$out"
+  # Prometheus scraped fusion: the `up` series of the tcap job reached 1.
+  local up
+  up="$(python3 -c 'import json, urllib.request; r = json.load(urllib.request.urlopen(
+"http://127.0.0.1:9090/api/v1/query?query=max_over_time(up%7Bjob%3D%22tcap%22%7D%5B10m%5D)", timeout=5))
+print(r["data"]["result"][0]["value"][1] if r["data"]["result"] else 0)' 2>/dev/null || echo unreachable)"
+  for c in fusion edge-0; do podman logs "${project}_${c}_1" >"$out/$c.log" 2>&1 || true; done
+  "${pc[@]}" down -v >/dev/null 2>&1
+  note "compose (podman-compose, Podman network, DDS unicast by service name): $(seconds_since "$t0") s, prometheus up=$up"
+  check_run compose "$out"
+  [ "$up" = 1 ] || { echo "containers: Prometheus did not scrape fusion (up=$up)" >&2; exit 1; }
+}
+
+run_kube() {
+  local file="$work/kubernetes.yaml" dir=/var/lib/tcap/synthetic-8 out="$work/kube-out" t0
+  build/bin/tcap cluster --config "$(config kube localhost)" render --kubernetes >"$file"
+  podman kube down "$file" >/dev/null 2>&1 || true
+  rm -rf "$dir" && mkdir -p "$dir" && chown 10001 "$dir"  # the hostPath the pods write as uid 10001
+  t0=$(date +%s)
+  printf 'apiVersion: v1\nkind: ConfigMap\nmetadata: {name: tcap-synthetic-8-start}\ndata: {start_ns: "%s"}\n' \
+    "$(start_ns)" >"$work/kubernetes-start.yaml"
+  podman kube play --configmap "$work/kubernetes-start.yaml" "$file" >"$work/kube-play.log" 2>&1
+  # Deployments restart finished pods: take fusion's outputs as soon as its summary is whole.
+  until python3 -c "import json; json.load(open('$dir/fusion_summary.json'))" 2>/dev/null; do
+    [ $(($(date +%s) - t0)) -lt $((60 + frames)) ] || { echo "containers: kube rig wrote no summary" >&2; exit 1; }
+    sleep 0.5
+  done
+  rm -rf "$out" && cp -a "$dir" "$out"
+  podman logs tcap-synthetic-8-fusion-pod-0-fusion >"$out/fusion.log" 2>&1 || true
+  podman kube down "$file" >/dev/null 2>&1
+  note "kubernetes (podman kube play, host network, DDS unicast to localhost): $(seconds_since "$t0") s"
+  check_run kube "$out"
+}
+
+run_host() {
+  local out="$work/host-out" t0
+  t0=$(date +%s)
+  rm -rf "$out"
+  # The baseline's edges start 6 s after launch (tcap cluster): on a loaded machine the
+  # first frames can be gone before they are up, which is the host tooling's, not the images'.
+  build/bin/tcap cluster --config "$(config host)" --out "$out" >"$work/host-run.log" 2>&1 || true
+  note "host processes (tcap cluster, DDS loopback): $(seconds_since "$t0") s"
+  check_run host "$out" baseline
+}
+
+make_base_image
+build_images
+if [ "$compose" = 1 ]; then run_compose; fi
+if [ "$kube" = 1 ]; then run_kube; fi
+run_host
+echo "containers: all runs produced every frame; report: $report"
