@@ -80,9 +80,9 @@ build_images() {
     local three=build/npm/node_modules/three
     [ -d build/models ] && [ -f "$three/build/three.module.js" ] ||
       { echo "containers: build/models or $three is missing: run scripts/fetch_models.sh and tcap models import" >&2; exit 1; }
-    stage edge tcap tcap-edge tcap-edge-sim
+    stage edge tcap-edge tcap-edge-sim
     cp -a build/models "$work/edge/build/models"
-    stage fusion tcap tcap-fusion tcap-fusion-sim
+    stage fusion tcap-fusion tcap-fusion-sim
     mkdir -p "$work/fusion/$three/build" "$work/fusion/$three/examples/jsm/controls"
     cp "$three"/build/three.{module,core}.js "$work/fusion/$three/build/"
     cp "$three/examples/jsm/controls/OrbitControls.js" "$work/fusion/$three/examples/jsm/controls/"
@@ -91,6 +91,21 @@ build_images() {
   rm -rf "$work/prometheus" && mkdir -p "$work/prometheus/docker"
   cp docker/dpkg-slim.cfg docker/prometheus.yml "$work/prometheus/docker/"
   build_image prometheus "$work/prometheus"
+}
+
+# Every binary of the node images finds its libraries and starts (the product nodes too,
+# which the synthetic rig does not run).
+check_images() {
+  local role missing
+  for role in edge fusion; do
+    missing="$(podman run --rm --entrypoint /bin/sh "tcap-$role:latest" -c 'ldd /opt/tcap/bin/* | grep "not found" || true')"
+    [ -z "$missing" ] || { echo "containers: tcap-$role lacks libraries: $missing" >&2; exit 1; }
+    for bin in "tcap-$role" "tcap-$role-sim"; do
+      podman run --rm --entrypoint "/opt/tcap/bin/$bin" "tcap-$role:latest" --help >/dev/null ||
+        { echo "containers: $bin does not start in tcap-$role" >&2; exit 1; }
+    done
+  done
+  note "images: every node binary resolves its libraries and starts (as uid $(podman run --rm --entrypoint /usr/bin/id tcap-edge:latest -u))"
 }
 
 # The rig's config with the frame count asked for; `hosts` maps every host to this machine.
@@ -174,6 +189,7 @@ run_host() {
 
 make_base_image
 build_images
+check_images
 if [ "$compose" = 1 ]; then run_compose; fi
 if [ "$kube" = 1 ]; then run_kube; fi
 run_host
