@@ -151,8 +151,8 @@ print(r["data"]["result"][0]["value"][1] if r["data"]["result"] else 0)' 2>/dev/
   for c in fusion edge-0; do podman logs "${project}_${c}_1" >"$out/$c.log" 2>&1 || true; done
   "${pc[@]}" down -v >/dev/null 2>&1
   note "compose (podman-compose, Podman network, DDS unicast by service name): $(seconds_since "$t0") s, prometheus up=$up"
-  check_run compose "$out"
-  [ "$up" = 1 ] || { echo "containers: Prometheus did not scrape fusion (up=$up)" >&2; exit 1; }
+  check_run compose "$out" || failed+=(compose)
+  [ "$up" = 1 ] || { echo "containers: Prometheus did not scrape fusion (up=$up)" >&2; failed+=(prometheus); }
 }
 
 run_kube() {
@@ -173,7 +173,7 @@ run_kube() {
   podman logs tcap-synthetic-8-fusion-pod-0-fusion >"$out/fusion.log" 2>&1 || true
   podman kube down "$file" >/dev/null 2>&1
   note "kubernetes (podman kube play, host network, DDS unicast to localhost): $(seconds_since "$t0") s"
-  check_run kube "$out"
+  check_run kube "$out" || failed+=(kubernetes)
 }
 
 run_host() {
@@ -187,10 +187,22 @@ run_host() {
   check_run host "$out" baseline
 }
 
+# A run that stops half-way leaves no containers behind.
+cleanup() {
+  if [ -f "$work/compose.yaml" ]; then podman-compose -p tcap-synthetic-8 -f "$work/compose.yaml" down -v >/dev/null 2>&1; fi
+  if [ -f "$work/kubernetes.yaml" ]; then podman kube down "$work/kubernetes.yaml" >/dev/null 2>&1; fi
+  return 0
+}
+trap cleanup EXIT
+failed=()  # the runs that missed frames: the others still run, for the whole report
 make_base_image
 build_images
 check_images
 if [ "$compose" = 1 ]; then run_compose; fi
 if [ "$kube" = 1 ]; then run_kube; fi
 run_host
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "containers: FAILED: ${failed[*]}; report: $report" >&2
+  exit 1
+fi
 echo "containers: all runs produced every frame; report: $report"
