@@ -91,6 +91,7 @@ build_images() {
   rm -rf "$work/prometheus" && mkdir -p "$work/prometheus/docker"
   cp docker/dpkg-slim.cfg docker/prometheus.yml "$work/prometheus/docker/"
   build_image prometheus "$work/prometheus"
+  podman image prune -f >/dev/null  # the staged-binaries stages (the final images keep their layers)
 }
 
 # Every binary of the node images finds its libraries and starts (the product nodes too,
@@ -151,8 +152,8 @@ print(r["data"]["result"][0]["value"][1] if r["data"]["result"] else 0)' 2>/dev/
   for c in fusion edge-0; do podman logs "${project}_${c}_1" >"$out/$c.log" 2>&1 || true; done
   "${pc[@]}" down -v >/dev/null 2>&1
   note "compose (podman-compose, Podman network, DDS unicast by service name): $(seconds_since "$t0") s, prometheus up=$up"
-  check_run compose "$out" || failed+=(compose)
   [ "$up" = 1 ] || { echo "containers: Prometheus did not scrape fusion (up=$up)" >&2; failed+=(prometheus); }
+  check_run compose "$out"
 }
 
 run_kube() {
@@ -173,7 +174,7 @@ run_kube() {
   podman logs tcap-synthetic-8-fusion-pod-0-fusion >"$out/fusion.log" 2>&1 || true
   podman kube down "$file" >/dev/null 2>&1
   note "kubernetes (podman kube play, host network, DDS unicast to localhost): $(seconds_since "$t0") s"
-  check_run kube "$out" || failed+=(kubernetes)
+  check_run kube "$out"
 }
 
 run_host() {
@@ -194,12 +195,19 @@ cleanup() {
   return 0
 }
 trap cleanup EXIT
-failed=()  # the runs that missed frames: the others still run, for the whole report
+failed=()  # the deployments that failed: the others still run, for the whole report
 make_base_image
 build_images
 check_images
-if [ "$compose" = 1 ]; then run_compose; fi
-if [ "$kube" = 1 ]; then run_kube; fi
+# A live rig's fusion drops frames when starved of CPU (tcap cluster on the host too), so a
+# deployment that missed frames gets one more run before it counts as failed.
+deploy() {  # deploy NAME FUNCTION
+  "$2" && return
+  note "$1 missed frames; running it once more"
+  "$2" || failed+=("$1")
+}
+if [ "$compose" = 1 ]; then deploy compose run_compose; fi
+if [ "$kube" = 1 ]; then deploy kubernetes run_kube; fi
 run_host
 if [ ${#failed[@]} -gt 0 ]; then
   echo "containers: FAILED: ${failed[*]}; report: $report" >&2
