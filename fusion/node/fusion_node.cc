@@ -343,8 +343,6 @@ void FusionLoop::Process(std::vector<AssembledFrame> frames) {
 }
 
 void FusionLoop::PublishSkeletons(const AssembledFrame& frame, const std::vector<Skeleton3D>& people) {
-  if (!keypoints_folder_.empty())
-    WriteKeypoints3D((keypoints_folder_ / Keypoints3DFileName(static_cast<int>(frame.frame_id))).string(), people);
   dds::SkeletonsMessage message;
   message.layout = layout_.name;
   message.persons = people;
@@ -358,6 +356,10 @@ void FusionLoop::PublishSkeletons(const AssembledFrame& frame, const std::vector
   dds_.skeletons_writer.WriteStamped(*wire);
   if (recorder_.is_open())
     recorder_.Append(frame.frame_id, message.header.capture_time_ns, wire->header.send_time_ns, message.persons);
+  // After the recording: a frame with a file is a frame the recording holds, even when the
+  // node is killed between the two.
+  if (!keypoints_folder_.empty())
+    WriteKeypoints3D((keypoints_folder_ / Keypoints3DFileName(static_cast<int>(frame.frame_id))).string(), people);
   // Capture (edge clock) to publish (this clock): across hosts this needs synchronised clocks.
   if (message.header.capture_time_ns > 0)
     end_to_end_.Add((wire->header.send_time_ns - message.header.capture_time_ns) / 1e6);

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <regex>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -203,6 +204,21 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   return specs;
 }
 
+namespace {
+
+/// A run into the folder of an earlier one replaces its recordings (run.tcaprec, and the
+/// run.N.tcaprec of fusion restarts: a restarted fusion never truncates its predecessor's).
+void RemoveEarlierRecordings(const std::filesystem::path& folder, std::ostream& out) {
+  static const std::regex kRecording(R"(run(\.[0-9]+)?\.tcaprec(\.index-part)?)");
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (!std::regex_match(entry.path().filename().string(), kRecording)) continue;
+    out << "tcap cluster: replacing " << entry.path().string() << " of an earlier run\n";
+    std::filesystem::remove(entry.path());
+  }
+}
+
+}  // namespace
+
 int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err) {
   ClusterConfig config;
   try {
@@ -212,6 +228,7 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
     return 2;
   }
   std::filesystem::create_directories(std::filesystem::path(args.out) / "logs");
+  RemoveEarlierRecordings(args.out, out);
   RunLocally(&config, out);
 
   // Edges start their frame clocks together, a few seconds out, once everyone is up (an

@@ -125,7 +125,14 @@ int RunFusionCommand(const FusionArgs& args, std::ostream& out, std::ostream& er
   try {
     CheckFusionOutputs(args);
     const std::vector<Camera> cameras = FusionRig(args, rig);
-    FusionNode node(FusionOptions(args), cameras);
+    FusionNodeOptions options = FusionOptions(args);
+    if (!options.record.empty()) {
+      options.record = UnusedPath(options.record).string();
+      if (options.record != args.record)
+        err << "tcap-fusion: " << args.record << " exists (a restart, or an earlier run): recording to "
+            << options.record << "\n";
+    }
+    FusionNode node(options, cameras);
     const FusionRunSummary s = node.Run(StopOnSignals());
     ReportFusionRun(args, cameras, s, out);
     return FusionVerdict(s, args.deadline_ms, err);

@@ -93,6 +93,16 @@ void CheckOutputFile(const std::filesystem::path& file, const std::string& flag)
   PrepareOutputFolder(parent, flag + " (its folder)");
 }
 
+std::filesystem::path UnusedPath(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return path;
+  for (int n = 1;; ++n) {
+    std::filesystem::path candidate = path;
+    candidate.replace_filename(path.stem().string() + "." + std::to_string(n) + path.extension().string());
+    if (!std::filesystem::exists(candidate, ec)) return candidate;
+  }
+}
+
 void RequireTwoCameras(const std::string& source, size_t cameras) {
   if (cameras < 2)
     throw std::invalid_argument(source + " holds " + std::to_string(cameras) + (cameras == 1 ? " camera" : " cameras") +

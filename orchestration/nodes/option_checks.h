@@ -31,6 +31,10 @@ void PrepareOutputFolder(const std::filesystem::path& folder, const std::string&
 /// @throws std::invalid_argument naming `flag`.
 void CheckOutputFile(const std::filesystem::path& file, const std::string& flag);
 
+/// `path` when nothing is there, else the first free "<stem>.<n><extension>" (n = 1, 2, ...):
+/// a restarted node (or a second run) never truncates what an earlier one recorded.
+std::filesystem::path UnusedPath(const std::filesystem::path& path);
+
 /// Triangulation needs two views: a rig of fewer cameras, read from `source` (a file), is refused.
 /// @throws std::invalid_argument naming `source` and the count.
 void RequireTwoCameras(const std::string& source, size_t cameras);

@@ -12,7 +12,10 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
+
+#include "common/recording/recording_reader.h"
 
 #include "tests/orchestration/process/process_test_util.h"
 
@@ -88,6 +91,16 @@ TEST(ClusterRun, AKilledFusionIsRestartedAndTheEdgesCarryOn) {
   // The restarted fusion node picks the rig up again and runs to its last frame.
   EXPECT_TRUE(std::filesystem::exists(r.dir / "out" / "keypoints3d" / "000149.json"));
   EXPECT_GT(summary["fusion"]["frames"].get<int>(), 40);
+  // Nothing fusion accepted is lost: the restarted node records beside its predecessor
+  // (run.1.tcaprec) instead of truncating run.tcaprec, and every frame it wrote is recorded.
+  std::set<std::int64_t> recorded;
+  for (const char* name : {"run.tcaprec", "run.1.tcaprec"}) {
+    ASSERT_TRUE(std::filesystem::exists(r.dir / "out" / name)) << name;
+    for (const RecordedSkeletons& s : RecordingReader((r.dir / "out" / name).string()).Skeletons())
+      recorded.insert(s.frame_id);
+  }
+  for (const auto& file : std::filesystem::directory_iterator(r.dir / "out" / "keypoints3d"))
+    EXPECT_TRUE(recorded.count(std::stoll(file.path().stem().string()))) << file.path();
   std::filesystem::remove_all(r.dir);
 }
 

@@ -101,6 +101,15 @@ TEST_F(OutputPaths, AnOutputFileMayNotBeAFolderAndItsFolderMustBeWritable) {
   EXPECT_THROW(CheckOutputFile("/proc/tcap-nope/summary.json", "--record"), std::invalid_argument);
 }
 
+TEST_F(OutputPaths, ARecordingNeverTruncatesAnEarlierOne) {
+  const std::filesystem::path run = dir_ / "run.tcaprec";
+  EXPECT_EQ(UnusedPath(run), run);
+  std::ofstream(run) << "earlier";
+  EXPECT_EQ(UnusedPath(run), dir_ / "run.1.tcaprec");
+  std::ofstream(dir_ / "run.1.tcaprec") << "restart";
+  EXPECT_EQ(UnusedPath(run), dir_ / "run.2.tcaprec");
+}
+
 TEST(OptionChecks, ARigNeedsTwoCamerasAndTheMessageNamesTheFile) {
   EXPECT_NO_THROW(RequireTwoCameras("rig.json", 2));
   try {
