@@ -72,7 +72,8 @@ void SetCounter(prometheus::Family<prometheus::Counter>& family, const prometheu
 
 /// Splits a per-camera counter name ("missing_3", "late/cam3") into outcome and camera.
 std::optional<std::pair<std::string, std::string>> CameraCounter(const std::string& name) {
-  static constexpr std::array<std::string_view, 4> kOutcomes = {"late", "missing", "received", "rejected"};
+  static constexpr std::array<std::string_view, 5> kOutcomes = {"late", "missing", "out_of_window", "received",
+                                                                 "rejected"};
   for (const std::string_view outcome : kOutcomes) {
     if (name.size() > outcome.size() + 1 && name.starts_with(outcome) &&
         (name[outcome.size()] == '_' || name[outcome.size()] == '/'))
