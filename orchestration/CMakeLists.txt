@@ -13,6 +13,7 @@ add_subdirectory(sim)
 
 add_library(tcap_orchestration
   bench/bench_association.cc
+  bench/bench_association_grid.cc
   bench/bench_detectors.cc
   bench/bench_feedback.cc
   bench/bench_hands.cc

@@ -170,13 +170,16 @@ std::vector<FloorPath> PairPaths(const PairGeometry& g, bool crossing, int K) {
 void AddRingPaths(const PairGeometry& g, int K, SyntheticRng& rng, std::vector<FloorPath>* paths) {
   // Everybody else circles on the far side of the centre: rings of 0.45 m and 0.9 m radius,
   // walked in opposite directions at one speed per ring so people on a ring keep their
-  // spacing.
+  // spacing. Walkers beyond the first eight (crowds of more than 10) take an outer ring of
+  // 1.35 m, so the worlds of up to 10 people do not depend on the crowd limit.
   const Eigen::Vector2d ring_centre = -1.35 * g.away;
   const double ring_speed[2] = {rng.Uniform(0.9, 1.2), rng.Uniform(0.9, 1.2)};
-  const int walkers = std::max(0, K - 2);
+  const int walkers = std::max(0, K - 2), inner = std::min(walkers, 8);
   for (int k = 0; k < walkers; ++k) {
-    const int ring = k % 2, slot = k / 2, on_ring = (walkers - ring + 1) / 2;
-    const double radius = ring == 0 ? 0.45 : 0.9, direction = ring == 0 ? 1.0 : -1.0;
+    const bool outer = k >= 8;
+    const int ring = outer ? 0 : k % 2, slot = outer ? k - 8 : k / 2;
+    const int on_ring = outer ? walkers - 8 : (inner - ring + 1) / 2;
+    const double radius = outer ? 1.35 : ring == 0 ? 0.45 : 0.9, direction = ring == 0 ? 1.0 : -1.0;
     const double period = 2.0 * kPi * radius / ring_speed[ring];
     const double phase0 = 2.0 * kPi * slot / on_ring + 0.5 * ring + rng.Uniform(-0.25, 0.25);
     constexpr int kSides = 24;
@@ -229,7 +232,7 @@ std::vector<std::vector<BodyState>> IntegrateWalks(const std::vector<FloorPath>&
 
 void SyntheticWorldOptions::Validate() const {
   auto finite = [](double v) { return std::isfinite(v); };
-  Require(person_count >= 1 && person_count <= 10, "person_count", "must lie in [1, 10]");
+  Require(person_count >= 1 && person_count <= 16, "person_count", "must lie in [1, 16]");
   Require(camera_count >= 1 && camera_count <= 64, "camera_count", "must lie in [1, 64]");
   Require(frame_count >= 1, "frame_count", "must be >= 1");
   Require(finite(fps) && fps > 0, "fps", "must be positive");

@@ -17,7 +17,8 @@
 ///    parallel to person 0, 1 m aside, and never crosses; with `interaction` false the
 ///    pair still meets but nobody reaches.
 ///  - Persons 2.. walk circles on the far side of the rig centre (alternating rings of
-///    0.45 m and 0.9 m radius, opposite directions, 0.9-1.2 m/s), turning continuously.
+///    0.45 m and 0.9 m radius, opposite directions, 0.9-1.2 m/s), turning continuously;
+///    persons 10.. (crowds above 10) an outer ring of 1.35 m.
 /// Statures are drawn in [1.6, 1.9] m; bone lengths follow BodyProportions.
 
 #include <Eigen/Core>
@@ -35,7 +36,7 @@ namespace tcap {
 
 /// Everything that defines a synthetic world. Defaults give a 4 s, 3-person, 5-camera scene.
 struct SyntheticWorldOptions {
-  int person_count = 3;        ///< people, 1..10 (0 and 1 are the crossing pair)
+  int person_count = 3;        ///< people, 1..16 (0 and 1 are the crossing pair)
   int camera_count = 5;        ///< cameras on the rig circle, 1..64, named "0", "1", ...
   int frame_count = 100;       ///< frames, >= 1
   double fps = 25.0;           ///< frame rate (Hz), > 0

@@ -25,23 +25,39 @@ struct IdealObservation {
   double weight;
 };
 
-bool SolveDlt(const std::vector<IdealObservation>& obs, const std::vector<int>& use, Eigen::Vector3d* X) {
-  Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
-  for (int i : use) {
-    const auto& P = *obs[i].P;
-    for (int r = 0; r < 2; ++r) {
-      Eigen::Matrix<double, 1, 4> row = obs[i].pixel[r] * P.row(2) - P.row(r);
-      const double n = row.norm();
-      if (n < 1e-12) continue;
-      row *= obs[i].weight / n;
-      AtA += row.transpose() * row;
-    }
+/// Adds observation `o`'s two DLT rows (normalised, weighted) to AtA.
+void AddDltRows(const IdealObservation& o, Eigen::Matrix4d* AtA) {
+  const auto& P = *o.P;
+  for (int r = 0; r < 2; ++r) {
+    Eigen::Matrix<double, 1, 4> row = o.pixel[r] * P.row(2) - P.row(r);
+    const double n = row.norm();
+    if (n < 1e-12) continue;
+    row *= o.weight / n;
+    *AtA += row.transpose() * row;
   }
+}
+
+/// The point minimising the DLT system AtA (its eigenvector of the smallest eigenvalue).
+bool SolveNormalEquations(const Eigen::Matrix4d& AtA, Eigen::Vector3d* X) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(AtA);
   const Eigen::Vector4d h = eig.eigenvectors().col(0);
   if (std::abs(h[3]) < 1e-12) return false;
   *X = h.head<3>() / h[3];
   return X->allFinite();
+}
+
+bool SolveDlt(const std::vector<IdealObservation>& obs, const std::vector<int>& use, Eigen::Vector3d* X) {
+  Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
+  for (int i : use) AddDltRows(obs[i], &AtA);
+  return SolveNormalEquations(AtA, X);
+}
+
+/// The two-view proposal of the consensus, without building an index list per pair.
+bool SolvePair(const IdealObservation& a, const IdealObservation& b, Eigen::Vector3d* X) {
+  Eigen::Matrix4d AtA = Eigen::Matrix4d::Zero();
+  AddDltRows(a, &AtA);
+  AddDltRows(b, &AtA);
+  return SolveNormalEquations(AtA, X);
 }
 
 double ReprojectionError(const IdealObservation& o, const Eigen::Vector3d& X) {
@@ -76,6 +92,48 @@ void Refine(const std::vector<IdealObservation>& obs, const std::vector<int>& us
   }
 }
 
+// Consensus over view pairs: every pair proposes a point; the first proposal whose inliers
+// carry the most weight wins (ties keep the earlier pair). Two exact shortcuts keep this
+// from costing O(views^3) per point: a proposal that makes every view an inlier cannot be
+// beaten (the search stops), and a proposal's inlier count stops as soon as the weight
+// still to come cannot lift it above the best so far (it could not win anyway).
+std::vector<int> ConsensusInliers(const std::vector<IdealObservation>& obs, const std::vector<int>& use,
+                                  double threshold, int min_views) {
+  double total = 0;  // summed in `use` order, as `support` is: all inliers give exactly this
+  for (int i : use) total += obs[i].weight;
+  // The weight after position k of `use`, for the bound.
+  std::vector<double> after(use.size() + 1, 0.0);
+  for (size_t k = use.size(); k-- > 0;) after[k] = after[k + 1] + obs[use[k]].weight;
+  const double slack = 1e-9 * (1.0 + total);  // rounding of the bound's own sums
+  double best_support = -1;
+  std::vector<int> best_inliers, inliers;
+  for (size_t a = 0; a < use.size(); ++a) {
+    for (size_t b = a + 1; b < use.size(); ++b) {
+      Eigen::Vector3d X;
+      if (!SolvePair(obs[use[a]], obs[use[b]], &X)) continue;
+      double support = 0;
+      inliers.clear();
+      bool hopeless = false;
+      for (size_t k = 0; k < use.size(); ++k) {
+        if (support + after[k] + slack < best_support) {
+          hopeless = true;
+          break;
+        }
+        const int i = use[k];
+        if (ReprojectionError(obs[i], X) < threshold) {
+          support += obs[i].weight;
+          inliers.push_back(i);
+        }
+      }
+      if (hopeless || !(support > best_support) || static_cast<int>(inliers.size()) < min_views) continue;
+      best_support = support;
+      best_inliers = inliers;
+      if (inliers.size() == use.size()) return best_inliers;  // every view agrees: unbeatable
+    }
+  }
+  return best_inliers;
+}
+
 }  // namespace
 
 TriangulatedPoint Triangulate(const std::vector<Camera>& cameras, const std::vector<ViewObservation>& observations,
@@ -100,29 +158,8 @@ TriangulatedPoint Triangulate(const std::vector<Camera>& cameras, const std::vec
   const bool robust = options.outlier_threshold_px > 0 && use.size() > 2;
   const double threshold = options.outlier_threshold_px > 0 ? options.outlier_threshold_px : 30.0;
   if (robust) {
-    // Consensus over view pairs: cheap for the handful of views a joint has.
-    double best_support = -1;
-    std::vector<int> best_inliers;
-    for (size_t a = 0; a < use.size(); ++a) {
-      for (size_t b = a + 1; b < use.size(); ++b) {
-        Eigen::Vector3d X;
-        if (!SolveDlt(obs, {use[a], use[b]}, &X)) continue;
-        double support = 0;
-        std::vector<int> inliers;
-        for (int i : use) {
-          if (ReprojectionError(obs[i], X) < threshold) {
-            support += obs[i].weight;
-            inliers.push_back(i);
-          }
-        }
-        if (support > best_support && static_cast<int>(inliers.size()) >= options.min_views) {
-          best_support = support;
-          best_inliers = std::move(inliers);
-        }
-      }
-    }
-    if (best_inliers.empty()) return result;
-    use = std::move(best_inliers);
+    use = ConsensusInliers(obs, use, threshold, options.min_views);
+    if (use.empty()) return result;
   }
 
   Eigen::Vector3d X;

@@ -9,6 +9,7 @@
 
 #include "common/metrics/latency.h"
 #include "fusion/association/four_d_associator.h"
+#include "orchestration/bench/bench_association_grid.h"
 #include "orchestration/process/recorded_sequence.h"
 
 namespace tcap {
@@ -56,11 +57,27 @@ int RunBenchAssociation(const BenchAssociationArgs& args, std::ostream& out, std
 
 void AddBenchAssociationCommand(CLI::App& bench, CommandAction* action) {
   auto args = std::make_shared<BenchAssociationArgs>();
+  auto grid = std::make_shared<BenchAssociationGridArgs>();
+  auto synthetic = std::make_shared<bool>(false);
   CLI::App* cmd = bench.add_subcommand("association", "Per-frame cost of association + triangulation + tracking");
-  cmd->add_option("--calibration", args->calibration, "Calibration file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--detections", args->detections, "Detections folder")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--calibration", args->calibration, "Calibration file")->check(CLI::ExistingFile);
+  cmd->add_option("--detections", args->detections, "Detections folder")->check(CLI::ExistingDirectory);
   cmd->add_option("--repeats", args->repeats, "Passes over the sequence")->capture_default_str();
-  cmd->callback([action, args] { *action = [args] { return RunBenchAssociation(*args, std::cout, std::cerr); }; });
+  cmd->add_flag("--synthetic", *synthetic, "Synthetic world over a grid of views x people instead of a sequence");
+  cmd->add_option("--views", grid->views, "--synthetic: camera counts")->capture_default_str()->delimiter(',');
+  cmd->add_option("--people", grid->people, "--synthetic: person counts")->capture_default_str()->delimiter(',');
+  cmd->add_option("--frames", grid->frames, "--synthetic: frames per cell")->capture_default_str();
+  cmd->add_option("--seed", grid->seed, "--synthetic: seed of the world")->capture_default_str();
+  cmd->callback([action, args, grid, synthetic] {
+    *action = [args, grid, synthetic] {
+      if (*synthetic) return RunBenchAssociationGrid(*grid, std::cout, std::cerr);
+      if (args->calibration.empty() || args->detections.empty()) {
+        std::cerr << "tcap bench association: give --calibration and --detections, or --synthetic\n";
+        return 2;
+      }
+      return RunBenchAssociation(*args, std::cout, std::cerr);
+    };
+  });
 }
 
 }  // namespace tcap

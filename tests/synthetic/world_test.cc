@@ -302,7 +302,7 @@ TEST(SyntheticWorld, ValidateNamesTheBadField) {
   };
   EXPECT_NO_THROW(SyntheticWorldOptions{}.Validate());
   expect_rejected("person_count", [](auto& o) { o.person_count = 0; });
-  expect_rejected("person_count", [](auto& o) { o.person_count = 11; });
+  expect_rejected("person_count", [](auto& o) { o.person_count = 17; });
   expect_rejected("camera_count", [](auto& o) { o.camera_count = 0; });
   expect_rejected("frame_count", [](auto& o) { o.frame_count = 0; });
   expect_rejected("fps", [](auto& o) { o.fps = 0; });
