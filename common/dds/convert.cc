@@ -263,6 +263,7 @@ Owned<tcap_NodeHealth> ToWire(const HealthReport& r) {
     checks[i].moved = c.moved;
     checks[i].moved_at_frame = c.moved_at_frame;
   }
+  out->frames_lost = r.frames_lost;
   return out;
 }
 
@@ -282,6 +283,7 @@ HealthReport FromWire(const tcap_NodeHealth& s) {
   for (const tcap_NamedCount& c : View(s.counters)) r.counters.emplace_back(StringOf(c.name), c.value);
   for (const tcap_CameraCheck& c : View(s.calibration))
     r.calibration.push_back({StringOf(c.camera), c.median_px, c.p90_px, c.shift_px, c.count, c.moved, c.moved_at_frame});
+  r.frames_lost = s.frames_lost;
   return r;
 }
 

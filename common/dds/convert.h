@@ -189,6 +189,9 @@ struct HealthReport {
   uint64_t late = 0;
   std::vector<NamedCount> counters;
   std::vector<CameraCheckHealth> calibration;  ///< fusion's calibration check, rig order (empty: none)
+  /// Frames the node never finished: an edge's frames not published (overload policy),
+  /// fusion's frame ids never assembled.
+  uint64_t frames_lost = 0;
 };
 
 /// @throws std::invalid_argument for names too long for the wire (ids and camera names 63,

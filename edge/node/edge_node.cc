@@ -123,6 +123,13 @@ class EdgeLoop {
   void ApplyMask(int frame, dds::DetectionsMessage* message, const ViewDetections& view);
   void PublishDetections(int frame, const ViewDetections& view);
   void BootstrapFrame(int frame);
+  /// Not paced: the frame to read instead of `frame`, the newest one due (counting those
+  /// skipped), capped at last_. `frame` itself while its successor is not due yet.
+  int64_t SkipToNewestDue(int64_t frame);
+  /// Not paced, at the end: counts the frames after reached_ that were due and never read.
+  void CountUnreachedFrames();
+  /// Sets frames_offered and frames_lost from the counts so far.
+  void CountFrames();
   void ReportHealth(uint64_t frame_id);
   void Finish();
 
@@ -135,6 +142,7 @@ class EdgeLoop {
   std::optional<dds::MaskMessage> latest_mask_;
   int64_t latest_skeletons_ = -1;  ///< newest frame fusion published skeletons for
   int64_t first_ = 0, last_ = 0;
+  int64_t reached_ = -1;  ///< the last frame read, or counted as skipped
   int64_t start_ns_ = 0, period_ns_ = 0;
   int64_t read_ns_ = 0;  ///< wall clock when the current frame was read
   Clock::time_point start_;
@@ -207,6 +215,7 @@ void EdgeLoop::Start() {
       // would be for a live camera; carry on with the next one on the rig's schedule.
       const int64_t due = (now_ns - start_ns_ + period_ns_ - 1) / period_ns_;
       first_ += due;
+      summary_.frames_late_start += due;
       start_ns_ += due * period_ns_;
     }
   }
@@ -292,8 +301,12 @@ void EdgeLoop::PublishDetections(int frame, const ViewDetections& view) {
   message.view = view;
   if (options_.apply_mask) ApplyMask(frame, &message, view);
   auto wire = dds::ToWire(message);
-  if (dds_.detections_writer.WriteStamped(*wire)) ++summary_.published;
-  else ++summary_.dropped;
+  if (dds_.detections_writer.WriteStamped(*wire)) {
+    ++summary_.published;
+  } else {
+    ++summary_.dropped;
+    ++summary_.frames_refused;
+  }
   published_ = Clock::now();
   publish_.Add(std::chrono::duration<double, std::milli>(published_ - t0).count());
   frame_header_ = message.header;
@@ -328,17 +341,40 @@ void EdgeLoop::BootstrapFrame(int frame) {
   bootstrap_.Add(MsSince(t0));
 }
 
+int64_t EdgeLoop::SkipToNewestDue(int64_t frame) {
+  const auto now = Clock::now();
+  if (now < start_ + (frame + 1 - first_) * period_) return frame;
+  const int64_t newest = std::min<int64_t>(last_, first_ + (now - start_) / period_);
+  summary_.frames_behind += newest - frame;
+  return newest;
+}
+
+void EdgeLoop::CountUnreachedFrames() {
+  const auto now = Clock::now();
+  if (options_.paced || now < start_) return;
+  const int64_t newest = std::min<int64_t>(last_, first_ + (now - start_) / period_);
+  if (newest <= reached_) return;
+  summary_.frames_behind += newest - reached_;
+  reached_ = newest;
+}
+
 EdgeRunSummary EdgeLoop::Run() {
   Start();
-  int64_t last_read = first_;
+  reached_ = first_ - 1;  // the frames before first_ are counted by Start (late start, fusion past them)
   for (int64_t f = first_; f <= last_ && !stop_; ++f) {
     if (options_.paced && latest_skeletons_ >= f) {
-      summary_.frames_skipped += latest_skeletons_ + 1 - f;  // fusion is past these (a restart)
-      f = latest_skeletons_ + 1;
+      // Fusion is past these (a restart).
+      const int64_t past = std::min<int64_t>(latest_skeletons_, last_);
+      summary_.frames_skipped += past + 1 - f;
+      reached_ = past;
+      f = past + 1;
       if (f > last_) break;
     }
-    last_read = f;
-    if (!options_.paced) std::this_thread::sleep_until(start_ + (f - first_) * period_);
+    if (!options_.paced) {
+      f = SkipToNewestDue(f);
+      std::this_thread::sleep_until(start_ + (f - first_) * period_);
+    }
+    reached_ = f;
     const auto detect_start = Clock::now();
     read_ns_ = dds::WallClockNs();
     std::optional<ViewDetections> view = pipeline_.Detect(static_cast<int>(f));
@@ -360,12 +396,22 @@ EdgeRunSummary EdgeLoop::Run() {
       next_health_ += std::chrono::seconds(1);
     }
   }
-  ReportHealth(static_cast<uint64_t>(last_read));
+  CountUnreachedFrames();
+  ReportHealth(static_cast<uint64_t>(std::max<int64_t>(reached_, 0)));
   Finish();
   return summary_;
 }
 
+void EdgeLoop::CountFrames() {
+  summary_.frames_offered = std::max<int64_t>(0, reached_ - options_.first_frame + 1);
+  const DetectionSkips skips = pipeline_.skips();
+  const int64_t unpublished_skips = options_.paced ? 0 : skips.failed + skips.wrong_size;
+  summary_.frames_lost = summary_.frames_behind + summary_.frames_late_start + summary_.frames_skipped +
+                         summary_.frames_refused + unpublished_skips;
+}
+
 void EdgeLoop::ReportHealth(uint64_t frame_id) {
+  CountFrames();
   dds::HealthReport report;
   report.node_id = options_.node_id;
   report.role = "edge";
@@ -393,6 +439,13 @@ void EdgeLoop::ReportHealth(uint64_t frame_id) {
   }
   if (options_.paced) stage("ack_wait", ack_wait_);
   report.dropped = static_cast<uint64_t>(summary_.dropped);
+  // Frames never published, always reported (a zero says nothing was lost), with reasons.
+  report.frames_lost = static_cast<uint64_t>(summary_.frames_lost);
+  for (const auto& [name, value] : {std::pair{"frames_offered", summary_.frames_offered},
+                                    std::pair{"frames_behind", summary_.frames_behind},
+                                    std::pair{"frames_late_start", summary_.frames_late_start}})
+    report.counters.push_back({name, static_cast<uint64_t>(value)});
+  if (options_.paced) report.counters.push_back({"frames_skipped", static_cast<uint64_t>(summary_.frames_skipped)});
   report.counters.push_back({"skeletons_received", static_cast<uint64_t>(summary_.skeletons_received)});
   report.counters.push_back({"masks_received", static_cast<uint64_t>(summary_.masks_received)});
   if (options_.apply_mask)

@@ -42,7 +42,15 @@ struct EdgeNodeOptions {
   /// Wall-clock time (ns since the epoch, dds::WallClockNs) of frame first_frame's capture;
   /// edges replaying one rig get the same value so their frames line up as a synchronised
   /// rig's would. 0: as soon as the fusion node is found. A start already past (an edge
-  /// restarted mid-run) skips to the next frame due on that schedule.
+  /// restarted mid-run, or one that took long to load) skips to the next frame due on that
+  /// schedule; the frames skipped are counted (EdgeRunSummary::frames_late_start).
+  ///
+  /// Overload policy (not paced): frame f is due at start + (f - first_frame) / fps, as a
+  /// live camera's would be, and the edge always publishes the newest frame due. When it
+  /// falls behind (frame f + 1 is already due before frame f is read) it skips to the
+  /// newest due frame; every frame skipped is counted (EdgeRunSummary::frames_behind), in
+  /// the summary, the health report (frames_lost and counters) and so in the metrics. A
+  /// run stopped while behind counts the due frames it did not reach too.
   int64_t start_wall_ns = 0;
   /// How long to wait for the fusion node's reader before publishing anyway (s).
   double wait_for_fusion_s = 10.0;
@@ -115,6 +123,15 @@ struct EdgeRunSummary {
   int64_t ack_timeouts = 0, frames_skipped = 0;
   /// paced, per frame: time spent waiting for fusion's acknowledgement (ms).
   double ack_wait_p50_ms = 0, ack_wait_max_ms = 0;
+  /// Where the frames went (see the overload policy of EdgeNodeOptions::start_wall_ns):
+  /// frames_offered, from first_frame up to the last frame read or due before the end, is
+  /// published + frames_lost; frames_lost is the sum of frames_behind, frames_late_start,
+  /// frames_skipped, frames_refused and (not paced: nothing is published for them)
+  /// frames_failed + frames_wrong_size.
+  int64_t frames_offered = 0, frames_lost = 0;
+  int64_t frames_behind = 0;      ///< not paced: skipped because the newest due frame was later
+  int64_t frames_late_start = 0;  ///< not paced: already due when the edge started (start_wall_ns)
+  int64_t frames_refused = 0;     ///< detection samples the transport refused (also in dropped)
 };
 
 /// Publishes one camera's detections frame by frame at `fps` (capture time = start +

@@ -30,6 +30,7 @@
 #include "fusion/node/check_worker.h"
 #include "fusion/viewer/live_viewer.h"
 #include "fusion/node/fit_worker.h"
+#include "fusion/node/frame_accounting.h"
 #include "fusion/node/health_exporter.h"
 #include "fusion/pipeline/fusion_pipeline.h"
 
@@ -168,6 +169,7 @@ class FusionLoop {
   std::filesystem::path keypoints_folder_;
   RecordingWriter recorder_;
   FusionRunSummary summary_;
+  FrameAccounting accounting_{static_cast<int>(cameras_.size()), options_.expected_frames};
   LatencyWindow end_to_end_{100000}, processing_{100000};
   std::map<int64_t, int64_t> capture_ns_of_frame_;  ///< earliest capture time per waiting frame
   /// Part observations by frame until the frame is fitted, and the cameras that sent them.
@@ -326,6 +328,7 @@ void FusionLoop::Process(std::vector<AssembledFrame> frames) {
     if (viewer_) viewer_->ShowFrame(frame.frame_id, people, MsSince(t0));
     CheckCalibration(frame, people);
     ++summary_.frames;
+    accounting_.Assembled(frame.frame_id, frame.present);
     summary_.complete_frames += frame.complete;
     summary_.frames_with_people += !people.empty();
     const int64_t missing = std::count(frame.present.begin(), frame.present.end(), false);
@@ -462,6 +465,7 @@ void FusionLoop::ReportHealth() {
     report.counters.push_back({"missing_" + cameras_[c].name(), static_cast<uint64_t>(d.missing)});
   }
   report.dropped = static_cast<uint64_t>(summary_.malformed);
+  AddFrameAccounting(accounting_, cameras_, &report);
   report.counters.push_back({"parts_received", static_cast<uint64_t>(summary_.parts_received)});
   report.counters.push_back({"parts_malformed", static_cast<uint64_t>(summary_.parts_malformed)});
   if (fitter_) report.queue_depths.push_back({"fit_backlog", static_cast<uint64_t>(fitter_->backlog())});
@@ -499,6 +503,7 @@ void FusionLoop::WaitForLastParts(const std::atomic<bool>& stop) {
 }
 
 void FusionLoop::Finish() {
+  accounting_.Finish();
   ReportHealth();
   dds_.skeletons_writer.WaitForAcks(std::chrono::milliseconds(2000));
   TakeParts();  // parts still arriving are recorded (and counted as after the fit)
@@ -527,6 +532,8 @@ void FusionLoop::Finish() {
   if (checker_) summary_.calibration = checker_->Finish();
   recorder_.Close();
   summary_.cameras = assembler_.delivery();
+  summary_.frames_lost = accounting_.frames_lost();
+  for (size_t c = 0; c < cameras_.size(); ++c) summary_.cameras_lost.push_back(accounting_.CameraLost(static_cast<int>(c)));
   const LatencySummary p = processing_.Summary();
   summary_.processing_p50_ms = p.p50;
   summary_.processing_p99_ms = p.p99;

@@ -113,6 +113,11 @@ struct FusionRunSummary {
   int64_t late_warnings = 0;     ///< log lines saying most views were late
   int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data, unknown camera)
   std::vector<CameraDelivery> cameras;
+  /// Frame ids of the run never assembled (FrameAccounting: with expected_frames, of 0 ..
+  /// expected_frames - 1), and per camera (rig order) the frames of the run without its
+  /// view: assembled without it (CameraDelivery::missing) or never assembled.
+  int64_t frames_lost = 0;
+  std::vector<int64_t> cameras_lost;
   /// Capture time to skeletons published.
   double end_to_end_p50_ms = 0, end_to_end_p90_ms = 0, end_to_end_p99_ms = 0, end_to_end_max_ms = 0;
   /// Association + tracking per frame.

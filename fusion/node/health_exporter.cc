@@ -37,6 +37,9 @@ struct HealthExporter::Families {
         frames(Counter(r, "tcap_node_frames_total", "Frames processed since the node started")),
         dropped(Counter(r, "tcap_node_dropped_total", "Samples dropped since the node started")),
         late(Counter(r, "tcap_node_late_total", "Samples or views that missed their deadline since the node started")),
+        frames_lost(Counter(r, "tcap_node_frames_lost_total",
+                            "Frames the node never finished since it started: an edge's frames not published "
+                            "(skipped when behind), fusion's frame ids never assembled")),
         counter(Counter(r, "tcap_node_counter_total", "A named counter of the node's health report")),
         camera_views(Counter(r, "tcap_camera_views_total", "Per-camera view outcomes counted by the node")),
         residual(Gauge(r, "tcap_camera_residual_px",
@@ -53,7 +56,7 @@ struct HealthExporter::Families {
   }
 
   Gauges &up, &fps, &last_frame, &queue_depth, &latency, &samples, &residual, &residual_samples, &moved, &moved_at;
-  Counters &frames, &dropped, &late, &counter, &camera_views;
+  Counters &frames, &dropped, &late, &frames_lost, &counter, &camera_views;
 };
 
 namespace {
@@ -72,7 +75,7 @@ void SetCounter(prometheus::Family<prometheus::Counter>& family, const prometheu
 
 /// Splits a per-camera counter name ("missing_3", "late/cam3") into outcome and camera.
 std::optional<std::pair<std::string, std::string>> CameraCounter(const std::string& name) {
-  static constexpr std::array<std::string_view, 4> kOutcomes = {"late", "missing", "received", "rejected"};
+  static constexpr std::array<std::string_view, 5> kOutcomes = {"late", "lost", "missing", "received", "rejected"};
   for (const std::string_view outcome : kOutcomes) {
     if (name.size() > outcome.size() + 1 && name.starts_with(outcome) &&
         (name[outcome.size()] == '_' || name[outcome.size()] == '/'))
@@ -125,6 +128,7 @@ void HealthExporter::Update(const dds::HealthReport& report, Clock::time_point r
   SetCounter(f.frames, {{"node", node}}, static_cast<double>(report.frames));
   SetCounter(f.dropped, {{"node", node}}, static_cast<double>(report.dropped));
   SetCounter(f.late, {{"node", node}}, static_cast<double>(report.late));
+  SetCounter(f.frames_lost, {{"node", node}}, static_cast<double>(report.frames_lost));
   for (const auto& [queue, depth] : report.queue_depths)
     f.queue_depth.Add({{"node", node}, {"queue", queue}}).Set(static_cast<double>(depth));
   for (const dds::StageLatency& s : report.stages) {

@@ -12,6 +12,7 @@
 /// | tcap_node_frames_total     | counter |                           | frames processed since start   |
 /// | tcap_node_dropped_total    | counter |                           | samples dropped since start    |
 /// | tcap_node_late_total       | counter |                           | samples/views past deadline    |
+/// | tcap_node_frames_lost_total | counter |                          | frames never finished (lost)   |
 /// | tcap_node_queue_depth      | gauge   | queue                     | current depth                  |
 /// | tcap_stage_latency_ms      | gauge   | stage, quantile           | 0.5, 0.9, 0.99 and 1 (= max)   |
 /// | tcap_stage_latency_samples | gauge   | stage                     | durations in the window        |
@@ -29,7 +30,7 @@
 /// node and cannot be aggregated anyway.
 ///
 /// Named counters whose name is `<outcome>_<camera>` or `<outcome>/<camera>` with outcome
-/// one of late, missing, received, rejected (e.g. fusion's "missing_3") are also exported
+/// one of late, lost, missing, received, rejected (e.g. fusion's "missing_3") are also exported
 /// per camera as tcap_camera_views_total{camera="3",outcome="missing"}.
 ///
 /// The calibration check (fusion's reports, calibration/check) exports each camera's

@@ -123,6 +123,12 @@ SummaryTable EdgeSummary(const EdgeArgs& args, const EdgeRunSummary& s, bool fro
        {{"camera", args.camera}, {"published", s.published}, {"dropped", s.dropped},
         {"publish_p50_ms", s.publish_p50_ms}, {"publish_max_ms", s.publish_max_ms},
         {"skeletons_received", s.skeletons_received}, {"malformed_skeletons", s.malformed_skeletons}}},
+      // Always printed: where the frames went (published + lost = offered), so a run that
+      // fell behind says how many frames it skipped and why, never a silent "dropped 0".
+      {"frames", true,
+       {{"frames_offered", s.frames_offered}, {"frames_published", s.published}, {"frames_lost", s.frames_lost},
+        {"frames_behind", s.frames_behind}, {"frames_late_start", s.frames_late_start},
+        {"frames_refused", s.frames_refused}}},
       {"detection", from_camera,
        {{"detect_p50_ms", s.detect_p50_ms, 1}, {"detect_max_ms", s.detect_max_ms, 1},
         {"frames_failed", s.frames_failed}, {"frames_wrong_size", s.frames_wrong_size}}},

@@ -59,7 +59,8 @@ FusionNodeOptions FusionOptions(const FusionArgs& args) {
 SummaryTable FusionSummary(const FusionArgs& args, const FusionRunSummary& s) {
   return {
       {"frames", true,
-       {{"frames", s.frames}, {"complete_frames", s.complete_frames}, {"frames_with_people", s.frames_with_people},
+       {{"frames", s.frames}, {"complete_frames", s.complete_frames}, {"frames_lost", s.frames_lost},
+        {"frames_with_people", s.frames_with_people},
         {"views_missing", s.views_missing}, {"views_expected", s.views_expected},
         {"late_warnings", s.late_warnings}, {"recorded", args.recorded}, {"malformed", s.malformed}}},
       {"latency", true,
@@ -88,6 +89,7 @@ SummaryRows CameraDeliveries(const std::vector<Camera>& cameras, const FusionRun
                     {"received", s.cameras[c].received},
                     {"late", s.cameras[c].late},
                     {"missing", s.cameras[c].missing},
+                    {"lost", c < s.cameras_lost.size() ? s.cameras_lost[c] : int64_t{0}},
                     {"rejected", s.cameras[c].rejected}});
   return rows;
 }

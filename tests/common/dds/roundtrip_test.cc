@@ -201,6 +201,7 @@ TEST(DdsRoundTripTest, NodeHealthArrivesWithEveryValue) {
   r.queue_depths = {{"frames", 2}, {"masks", 0}};
   r.dropped = 5;
   r.late = 7;
+  r.frames_lost = 65;
   r.counters = {{"late/cam3", 7}, {"missing/cam3", 1ull << 40}};
   r.calibration = {{"cam0", 7.5, 20.25, 1.5, 1800, false, -1}, {"cam1", 22.0, 31.5, 20.75, 2100, true, 1234567}};
   Owned<tcap_NodeHealth> wire = ToWire(r);
@@ -223,6 +224,7 @@ TEST(DdsRoundTripTest, NodeHealthArrivesWithEveryValue) {
   EXPECT_EQ(h.queue_depths, r.queue_depths);
   EXPECT_EQ(h.dropped, r.dropped);
   EXPECT_EQ(h.late, r.late);
+  EXPECT_EQ(h.frames_lost, r.frames_lost);
   EXPECT_EQ(h.counters, r.counters);
   EXPECT_EQ(h.calibration, r.calibration);  // the values are exact in float
 }

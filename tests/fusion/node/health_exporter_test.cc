@@ -109,7 +109,8 @@ dds::HealthReport FusionReport() {
   r.queue_depths = {{"pending_frames", 2}};
   r.dropped = 7;
   r.late = 11;
-  r.counters = {{"missing_0", 3}, {"late/cam1", 5}, {"skeletons_received", 9}};
+  r.counters = {{"missing_0", 3}, {"late/cam1", 5}, {"skeletons_received", 9}, {"lost_0", 13}};
+  r.frames_lost = 10;
   r.calibration = {{"0", 7.5, 20.25, 1.5, 1800, false, -1}, {"1", 22.0, 31.5, 20.75, 2100, true, 4321}};
   return r;
 }
@@ -163,6 +164,8 @@ TEST(HealthExporterServer, ScrapeReturnsTheReportAsLabelledMetrics) {
   EXPECT_EQ(Sample(response, "tcap_node_frames_total", node), 1234.0);
   EXPECT_EQ(Sample(response, "tcap_node_dropped_total", node), 7.0);
   EXPECT_EQ(Sample(response, "tcap_node_late_total", node), 11.0);
+  EXPECT_EQ(Sample(response, "tcap_node_frames_lost_total", node), 10.0);
+  EXPECT_EQ(Sample(response, "tcap_camera_views_total", {{"node", "fusion"}, {"camera", "0"}, {"outcome", "lost"}}), 13.0);
   EXPECT_EQ(Sample(response, "tcap_node_queue_depth", {{"node", "fusion"}, {"queue", "pending_frames"}}), 2.0);
   for (const auto& [quantile, ms] : {std::pair{"0.5", 1.25}, std::pair{"0.9", 2.5}, std::pair{"0.99", 4.75},
                                      std::pair{"1", 9.5}})

@@ -1,0 +1,104 @@
+// Fusion's frame accounting: frame ids never assembled are lost for every camera, frames
+// assembled without a camera are lost for that camera; the health report carries both.
+#include "fusion/node/frame_accounting.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "common/dds/config.h"
+#include "common/dds/topics.h"
+#include "fusion/node/fusion_node.h"
+#include "synthetic/world.h"
+#include "tests/support/front_camera.h"
+
+namespace tcap {
+namespace {
+
+TEST(FrameAccounting, GapsHeadAndTailOfAKnownRunAreLost) {
+  FrameAccounting a(2, 10);  // frames 0..9
+  a.Assembled(2, {true, true});    // 0, 1 never came
+  a.Assembled(3, {true, false});
+  a.Assembled(6, {false, true});   // 4, 5 never came
+  a.Finish();                      // 7, 8, 9 never came
+  EXPECT_EQ(a.frames_lost(), 7);
+  EXPECT_EQ(a.CameraLost(0), 7 + 1);
+  EXPECT_EQ(a.CameraLost(1), 7 + 1);
+  a.Finish();
+  EXPECT_EQ(a.frames_lost(), 7) << "the tail is counted once";
+}
+
+TEST(FrameAccounting, AnUnknownRunStartsAtItsFirstFrame) {
+  FrameAccounting a(1, -1);
+  a.Assembled(40, {true});
+  a.Assembled(41, {true});
+  a.Assembled(45, {false});
+  a.Finish();
+  EXPECT_EQ(a.frames_lost(), 3);
+  EXPECT_EQ(a.CameraLost(0), 4);
+}
+
+TEST(FrameAccounting, ARunThatAssembledNothingLostEveryFrame) {
+  FrameAccounting a(3, 150);
+  a.Finish();
+  EXPECT_EQ(a.frames_lost(), 150);
+  EXPECT_EQ(a.CameraLost(2), 150);
+}
+
+TEST(FrameAccounting, TheHealthReportCarriesTheLostFramesPerCamera) {
+  FrameAccounting a(1, 5);
+  a.Assembled(1, {false});
+  a.Finish();
+  dds::HealthReport report;
+  AddFrameAccounting(a, {testing::FrontCamera()}, &report);
+  EXPECT_EQ(report.frames_lost, 4u);
+  ASSERT_EQ(report.counters.size(), 1u);
+  EXPECT_EQ(report.counters[0].first, "lost_front");
+  EXPECT_EQ(report.counters[0].second, 5u);
+}
+
+// Over DDS: frames the edges skipped (4 and 5 from everyone, 8 from camera 1) are in the
+// node's summary, per camera too.
+TEST(FrameAccountingDds, TheFusionSummaryCountsFramesNoCameraSentAndPerCamera) {
+  SyntheticWorldOptions wo;
+  wo.camera_count = 2;
+  wo.person_count = 1;
+  wo.frame_count = 12;
+  const SyntheticWorld world(wo);
+  FusionNodeOptions options;
+  options.expected_frames = 12;
+  options.idle_timeout_s = 3;
+  options.assembly.deadline_ms = 50;
+  options.dds.domain_id = 205 + getpid() % 5;  // 205..209
+  options.dds.config = dds::LoopbackConfigXml();
+  FusionNode node(options, world.cameras());
+  const std::atomic<bool> stop{false};
+  FusionRunSummary summary;
+  std::thread fusion([&] { summary = node.Run(stop); });
+  dds::Participant participant(options.dds);
+  dds::Topic<tcap_BodyDetections> topic(participant);
+  dds::Writer<tcap_BodyDetections> writer(participant, topic);
+  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  for (int f = 0; f < 12; ++f) {
+    for (int camera = 0; camera < 2; ++camera) {
+      if (f == 4 || f == 5 || (f == 8 && camera == 1)) continue;
+      dds::DetectionsMessage m;
+      m.header.camera_id = camera;
+      m.header.frame_id = static_cast<uint64_t>(f);
+      m.header.node_id = "test";
+      m.view = world.Frame(f).detections[camera];
+      writer.WriteStamped(*dds::ToWire(m));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  fusion.join();
+  EXPECT_EQ(summary.frames, 10);
+  EXPECT_EQ(summary.frames_lost, 2);
+  EXPECT_EQ(summary.cameras_lost, (std::vector<int64_t>{2, 3}));
+}
+
+}  // namespace
+}  // namespace tcap
