@@ -36,6 +36,7 @@ add_library(tcap_orchestration
   cli/report_command.cc
   cli/view_command.cc
   cluster/cluster_config.cc
+  cluster/cluster_losses.cc
   cluster/cluster_render.cc
   cluster/cluster_run.cc
   cluster/monitor.cc

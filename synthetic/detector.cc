@@ -267,31 +267,37 @@ void DetectorErrorModel::Validate() const {
 LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const SkeletonLayout& layout,
                                       const std::vector<Eigen::Matrix3Xd>& people, const DetectorErrorModel& model,
                                       uint64_t seed) {
-  model.Validate();
-  const int J = layout.joint_count(), L = layout.limb_count();
-  CheckPeople(people, J);
-  const std::vector<int> mirror = MirrorMap(layout);
-  const Occluders occluders = MakeOccluders(layout);
-
   LabelledDetections out;
   out.detections.resize(cameras.size());
   out.owner.resize(cameras.size());
-  for (size_t c = 0; c < cameras.size(); ++c) {
-    const Camera& cam = cameras[c];
-    SyntheticRng rng(MixSeed(seed, c));
-    const ViewScene scene = LookAtScene(cam, people, mirror, model, rng);
-    ViewDetections& view = out.detections[c];
-    view = ViewDetections::Empty(J, L);
-    std::vector<std::vector<int>>& owner = out.owner[c];
-    owner.assign(J, {});
-    for (int label = 0; label < J; ++label) {
-      AddTrueCandidates(scene, cam, label, occluders, model, rng, &view.candidates[label], &owner[label]);
-      AddFalsePositives(cam, model, rng, &view.candidates[label], &owner[label]);
-      Shuffle(rng, &view.candidates[label], &owner[label]);
-    }
-    ScorePafs(scene, layout, owner, model, rng, &view.pafs);
-  }
+  for (size_t c = 0; c < cameras.size(); ++c)
+    out.detections[c] = SimulateViewDetections(cameras, static_cast<int>(c), layout, people, model, seed, &out.owner[c]);
   return out;
+}
+
+ViewDetections SimulateViewDetections(const std::vector<Camera>& cameras, int camera, const SkeletonLayout& layout,
+                                      const std::vector<Eigen::Matrix3Xd>& people, const DetectorErrorModel& model,
+                                      uint64_t seed, std::vector<std::vector<int>>* owner_out) {
+  model.Validate();
+  const int J = layout.joint_count(), L = layout.limb_count();
+  CheckPeople(people, J);
+  if (camera < 0 || camera >= static_cast<int>(cameras.size()))
+    throw std::invalid_argument("SimulateViewDetections: camera " + std::to_string(camera) + " outside the rig");
+  const std::vector<int> mirror = MirrorMap(layout);
+  const Occluders occluders = MakeOccluders(layout);
+  const Camera& cam = cameras[static_cast<size_t>(camera)];
+  SyntheticRng rng(MixSeed(seed, static_cast<uint64_t>(camera)));  // per camera: views do not depend on each other
+  const ViewScene scene = LookAtScene(cam, people, mirror, model, rng);
+  ViewDetections view = ViewDetections::Empty(J, L);
+  std::vector<std::vector<int>> owner(J);
+  for (int label = 0; label < J; ++label) {
+    AddTrueCandidates(scene, cam, label, occluders, model, rng, &view.candidates[label], &owner[label]);
+    AddFalsePositives(cam, model, rng, &view.candidates[label], &owner[label]);
+    Shuffle(rng, &view.candidates[label], &owner[label]);
+  }
+  ScorePafs(scene, layout, owner, model, rng, &view.pafs);
+  if (owner_out) *owner_out = std::move(owner);
+  return view;
 }
 
 }  // namespace tcap

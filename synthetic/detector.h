@@ -71,4 +71,12 @@ LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const 
                                       const std::vector<Eigen::Matrix3Xd>& people, const DetectorErrorModel& model,
                                       uint64_t seed);
 
+/// The detections of camera `camera` alone, exactly as SimulateDetections makes them for
+/// that view (each view has its own random stream), with the candidates' owners in
+/// `owner` when given. For a node that simulates one camera of a large rig.
+/// @throws std::invalid_argument as SimulateDetections, or for a camera outside `cameras`.
+ViewDetections SimulateViewDetections(const std::vector<Camera>& cameras, int camera, const SkeletonLayout& layout,
+                                      const std::vector<Eigen::Matrix3Xd>& people, const DetectorErrorModel& model,
+                                      uint64_t seed, std::vector<std::vector<int>>* owner = nullptr);
+
 }  // namespace tcap

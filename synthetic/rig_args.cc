@@ -30,7 +30,7 @@ std::vector<ViewDetections> SyntheticCameraFrames(const SyntheticRigArgs& args, 
                                 std::to_string(args.cameras - 1));
   std::vector<ViewDetections> frames;
   frames.reserve(args.frames);
-  for (int t = 0; t < args.frames; ++t) frames.push_back(std::move(world.Frame(t).detections[camera]));
+  for (int t = 0; t < args.frames; ++t) frames.push_back(world.CameraDetections(t, camera));
   return frames;
 }
 

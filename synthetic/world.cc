@@ -328,6 +328,11 @@ SyntheticFrame SyntheticWorld::Frame(int t) const {
   return frame;
 }
 
+ViewDetections SyntheticWorld::CameraDetections(int t, int camera) const {
+  return SimulateViewDetections(cameras_, camera, layout(), Pose(t), options_.ErrorModel(),
+                                MixSeed(options_.seed, 0xde7ec7ULL + t));
+}
+
 std::vector<SyntheticFrame> SyntheticWorld::Generate() const {
   std::vector<SyntheticFrame> frames;
   frames.reserve(options_.frame_count);

@@ -105,6 +105,10 @@ class SyntheticWorld {
   std::vector<Skeleton3D> Truth(int t) const;
   /// Detections and truth of frame t. @throws std::out_of_range unless 0 <= t < frame_count().
   SyntheticFrame Frame(int t) const;
+  /// Frame(t).detections[camera] alone, at a camera's share of the cost.
+  /// @throws std::out_of_range unless 0 <= t < frame_count(); std::invalid_argument for a
+  /// camera outside the rig.
+  ViewDetections CameraDetections(int t, int camera) const;
   /// All frames in order.
   std::vector<SyntheticFrame> Generate() const;
 

@@ -214,8 +214,8 @@ void EdgeLoop::Start() {
       // Joining a running rig (a restarted edge): the frames already due are gone, as they
       // would be for a live camera; carry on with the next one on the rig's schedule.
       const int64_t due = (now_ns - start_ns_ + period_ns_ - 1) / period_ns_;
+      summary_.frames_late_start += std::min(due, std::max<int64_t>(0, last_ - first_ + 1));
       first_ += due;
-      summary_.frames_late_start += due;
       start_ns_ += due * period_ns_;
     }
   }
@@ -360,7 +360,8 @@ void EdgeLoop::CountUnreachedFrames() {
 
 EdgeRunSummary EdgeLoop::Run() {
   Start();
-  reached_ = first_ - 1;  // the frames before first_ are counted by Start (late start, fusion past them)
+  // The frames before first_ are counted by Start (late start, fusion past them).
+  reached_ = std::min(first_ - 1, last_);
   for (int64_t f = first_; f <= last_ && !stop_; ++f) {
     if (options_.paced && latest_skeletons_ >= f) {
       // Fusion is past these (a restart).

@@ -18,6 +18,7 @@
 #include "common/dds/convert.h"
 #include "common/dds/topics.h"
 #include "orchestration/nodes/dds_args.h"
+#include "orchestration/cluster/cluster_losses.h"
 #include "orchestration/cluster/monitor.h"
 #include "orchestration/nodes/node_commands.h"
 #include "orchestration/cluster/recorded_rig.h"
@@ -105,9 +106,10 @@ void Supervise(const ClusterConfig& config, Supervisor& supervisor, const std::a
   }
 }
 
-/// summary.json: the fusion node's own summary plus each node's restarts and exit.
+/// summary.json: the fusion node's own summary plus each node's restarts and exit, and
+/// where the run's frames were lost ("frames", see cluster_losses.h).
 nlohmann::json WriteClusterSummary(const ClusterConfig& config, const Supervisor& supervisor,
-                                   const std::string& out_dir) {
+                                   const std::string& out_dir, long long frames) {
   nlohmann::json summary;
   summary["cluster"] = config.name;
   if (std::ifstream in(std::filesystem::path(out_dir) / "fusion_summary.json"); in) summary["fusion"] = nlohmann::json::parse(in, nullptr, false);
@@ -117,6 +119,8 @@ nlohmann::json WriteClusterSummary(const ClusterConfig& config, const Supervisor
       node["summary"] = nlohmann::json::parse(in, nullptr, false);
     summary["nodes"].push_back(node);
   }
+  const int64_t written = CountWrittenFrames((std::filesystem::path(out_dir) / "keypoints3d").string(), frames);
+  summary["frames"] = LossesJson(CountClusterLosses(summary, frames, written));
   std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << "\n";
   return summary;
 }
@@ -132,10 +136,10 @@ void PrintClusterSummary(const ClusterConfig& config, const Supervisor& supervis
     out << fmt::format("frames {} ({} complete); capture-to-skeletons p50 {:.2f} ms p99 {:.2f} ms\n",
                        f.value("frames", 0), f.value("complete_frames", 0), f.value("end_to_end_p50_ms", 0.0),
                        f.value("end_to_end_p99_ms", 0.0));
-    out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", "camera", "received", "late", "missing");
+    out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>6}\n", "camera", "received", "late", "missing", "lost");
     for (const auto& cam : f.value("cameras", nlohmann::json::array()))
-      out << fmt::format("{:<10} {:>9} {:>7} {:>8}\n", cam.value("name", std::string("?")), cam.value("received", 0),
-                         cam.value("late", 0), cam.value("missing", 0));
+      out << fmt::format("{:<10} {:>9} {:>7} {:>8} {:>6}\n", cam.value("name", std::string("?")), cam.value("received", 0),
+                         cam.value("late", 0), cam.value("missing", 0), cam.value("lost", 0));
   }
   if (config.fit || config.parts != "off") {  // what the part bootstrapping and the fit produced
     long long parts = 0;
@@ -220,8 +224,8 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
                                  .count();
   Supervisor supervisor;
   const std::atomic<bool>& stop = StopOnSignals();
+  ClusterRunArgs run = args;
   try {
-    ClusterRunArgs run = args;
     if (config.FromFrames()) run.frames = PrepareRecordedRig(config, args.out, args.frames > 0 ? args.frames : config.frames, out);
     for (ProcessSpec& spec : ClusterProcesses(config, run, start_ns)) supervisor.Start(std::move(spec));
   } catch (const std::exception& e) {
@@ -233,13 +237,25 @@ int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err)
   Supervise(config, supervisor, stop, out);
   supervisor.StopAll();
 
-  const nlohmann::json summary = WriteClusterSummary(config, supervisor, args.out);
+  const long long frames = run.frames > 0 ? run.frames : config.frames;
+  const nlohmann::json summary = WriteClusterSummary(config, supervisor, args.out, frames);
   PrintClusterSummary(config, supervisor, summary, out);
+  const ClusterLosses losses = CountClusterLosses(summary, frames, summary["frames"].value("written", int64_t{0}));
+  PrintClusterLosses(losses, out);
   out << "summary: " << (std::filesystem::path(args.out) / "summary.json").string() << "\n";
   const int fusion_exit = supervisor.processes()[0].last_exit_code;
   if (fusion_exit == kExitNoPeople)
     err << "tcap cluster: error: fusion produced no person in any frame (see " << args.out << "/logs/fusion.log)\n";
-  return stop ? 130 : (fusion_exit == 0 ? 0 : 1);
+  if (stop) return 130;
+  if (fusion_exit != 0) return 1;
+  if (!losses.ok()) {
+    // A run that finished but dropped frames because the machine could not keep up is
+    // not a success: its output has holes the frame rate promised not to have.
+    err << "tcap cluster: error: " << losses.overload_lost << " frames lost to overload (see \"frames\" in "
+        << args.out << "/summary.json)\n";
+    return kExitFramesLost;
+  }
+  return 0;
 }
 
 namespace {

@@ -27,8 +27,11 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& config, const Clu
 
 /// Starts fusion and the edges, restarts crashed nodes with backoff, ends when fusion is
 /// done (or on SIGINT/SIGTERM, stopping every node cleanly), writes out/summary.json
-/// (frames, per-camera delivery, per-node latency and restarts) and prints the table.
-/// Returns the exit code (0 when fusion finished cleanly).
+/// (frames, per-camera delivery, per-node latency and restarts, and under "frames" where
+/// frames were lost: cluster_losses.h) and prints the table.
+/// Returns the exit code: 0 when fusion finished cleanly and no edge lost a frame to
+/// overload; kExitFramesLost when fusion finished but edges did; 1 when fusion failed;
+/// 130 when stopped by a signal; 2 for a bad config.
 int RunCluster(const ClusterRunArgs& args, std::ostream& out, std::ostream& err);
 
 /// Registers `tcap cluster` and `tcap cluster render` (command.h).

@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "common/skeleton/body25.h"
 #include "synthetic/body.h"
 #include "synthetic/world.h"
 
@@ -70,6 +72,38 @@ TEST(SyntheticWorld, FramesDoNotDependOnGenerationOrder) {
   EXPECT_EQ(late.candidate_person, all[57].candidate_person);
   EXPECT_THROW(world.Frame(o.frame_count), std::out_of_range);
   EXPECT_THROW(world.Truth(-1), std::out_of_range);
+}
+
+TEST(SyntheticWorld, OneCamerasDetectionsAreThatViewOfTheWholeFrame) {
+  SyntheticWorldOptions o;
+  o.camera_count = 6;
+  o.person_count = 5;
+  const SyntheticWorld world(o);
+  for (const int t : {0, 33}) {
+    const SyntheticFrame frame = world.Frame(t);
+    for (int c = 0; c < o.camera_count; ++c)
+      EXPECT_TRUE(SameDetections({world.CameraDetections(t, c)}, {frame.detections[c]})) << t << " " << c;
+  }
+  EXPECT_THROW(world.CameraDetections(0, 6), std::invalid_argument);
+  EXPECT_THROW(world.CameraDetections(o.frame_count, 0), std::out_of_range);
+}
+
+TEST(SyntheticWorld, CrowdsBeyondTenWalkAnOuterRing) {
+  SyntheticWorldOptions o;
+  o.person_count = 16;
+  o.frame_count = 10;
+  const SyntheticWorld world(o);
+  const std::vector<Skeleton3D> truth = world.Truth(0);
+  ASSERT_EQ(truth.size(), 16u);
+  double farthest = 0;
+  for (size_t p = 0; p < truth.size(); ++p) {
+    const Eigen::Vector3d pelvis = truth[p].joints.col(body25::kMidHip).head<3>();
+    farthest = std::max(farthest, pelvis.head<2>().norm());
+    for (size_t q = 0; q < p; ++q)
+      EXPECT_GT((pelvis - truth[q].joints.col(body25::kMidHip).head<3>()).norm(), 0.3) << p << " and " << q;
+  }
+  EXPECT_GT(farthest, 2.0) << "the outer ring reaches beyond the inner two";
+  EXPECT_LT(farthest, 3.0) << "inside the 4 m rig";
 }
 
 TEST(SyntheticWorld, ShapesIdsAndCameras) {

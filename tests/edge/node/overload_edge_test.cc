@@ -88,6 +88,19 @@ TEST(OverloadedEdge, AStartPastTheRigScheduleCountsTheFramesAlreadyDue) {
   EXPECT_GE(asked.front(), 11);
 }
 
+TEST(OverloadedEdge, AStartPastTheLastFrameLosesEveryFrameAndNoMore) {
+  std::vector<int> asked;
+  EdgeNodeOptions options = LiveOptions();
+  options.start_wall_ns = dds::WallClockNs() - 2'000'000'000;  // 100 periods ago, 30 frames
+  EdgeNode edge(options, testing::FrontCamera(), std::make_unique<StallingSource>(std::vector<int>{}, 0, &asked), nullptr);
+  const std::atomic<bool> stop{false};
+  const EdgeRunSummary s = edge.Run(stop);
+  ExpectEveryFrameAccountedFor(s);
+  EXPECT_EQ(s.frames_late_start, kFrames);
+  EXPECT_EQ(s.published, 0);
+  EXPECT_TRUE(asked.empty());
+}
+
 TEST(OverloadedEdge, AnEdgeThatKeepsUpLosesNothing) {
   std::vector<int> asked;
   EdgeNodeOptions options = LiveOptions();
