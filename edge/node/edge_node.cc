@@ -27,6 +27,7 @@ void EdgeNodeOptions::Validate() const {
   require(association_max_pixels > 0, "association_max_pixels must be > 0");
   require(mask_max_age >= 1, "mask_max_age must be >= 1");
   require(ack_timeout_s > 0, "ack_timeout_s must be > 0");
+  require(max_lag_ms >= 0, "max_lag_ms must be >= 0");
   bootstrap.Validate();
 }
 
@@ -123,8 +124,8 @@ class EdgeLoop {
   void ApplyMask(int frame, dds::DetectionsMessage* message, const ViewDetections& view);
   void PublishDetections(int frame, const ViewDetections& view);
   void BootstrapFrame(int frame);
-  /// Not paced: the frame to read instead of `frame`, the newest one due (counting those
-  /// skipped), capped at last_. `frame` itself while its successor is not due yet.
+  /// Not paced: the frame to read instead of `frame`: the newest one due (counting those
+  /// skipped, capped at last_) once the edge lags more than max_lag_ms, else `frame`.
   int64_t SkipToNewestDue(int64_t frame);
   /// Not paced, at the end: counts the frames after reached_ that were due and never read.
   void CountUnreachedFrames();
@@ -343,7 +344,8 @@ void EdgeLoop::BootstrapFrame(int frame) {
 
 int64_t EdgeLoop::SkipToNewestDue(int64_t frame) {
   const auto now = Clock::now();
-  if (now < start_ + (frame + 1 - first_) * period_) return frame;
+  const auto max_lag = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(options_.max_lag_ms));
+  if (now < start_ + (frame + 1 - first_) * period_ + max_lag) return frame;
   const int64_t newest = std::min<int64_t>(last_, first_ + (now - start_) / period_);
   summary_.frames_behind += newest - frame;
   return newest;

@@ -46,12 +46,16 @@ struct EdgeNodeOptions {
   /// schedule; the frames skipped are counted (EdgeRunSummary::frames_late_start).
   ///
   /// Overload policy (not paced): frame f is due at start + (f - first_frame) / fps, as a
-  /// live camera's would be, and the edge always publishes the newest frame due. When it
-  /// falls behind (frame f + 1 is already due before frame f is read) it skips to the
-  /// newest due frame; every frame skipped is counted (EdgeRunSummary::frames_behind), in
-  /// the summary, the health report (frames_lost and counters) and so in the metrics. A
-  /// run stopped while behind counts the due frames it did not reach too.
+  /// live camera's would be. An edge that falls behind publishes its frames late while the
+  /// lag stays within max_lag_ms (a camera's few buffered frames); past it (frame f + 1 has
+  /// been due for max_lag_ms when frame f comes to be read) it skips to the newest due
+  /// frame. Every frame skipped is counted (EdgeRunSummary::frames_behind), in the summary,
+  /// the health report (frames_lost and counters) and so in the metrics. A run stopped while
+  /// behind counts the due frames it did not reach too.
   int64_t start_wall_ns = 0;
+  /// Not paced: the lag behind the frame clock an edge may build up before it sheds frames
+  /// (ms, >= 0; 0: always the newest due frame).
+  double max_lag_ms = 500;
   /// How long to wait for the fusion node's reader before publishing anyway (s).
   double wait_for_fusion_s = 10.0;
   /// How long to wait at the end for the fusion node to acknowledge everything (s).

@@ -109,6 +109,7 @@ EdgeNodeOptions NodeOptions(const EdgeArgs& args, int index, PartMode mode) {
   options.skeleton_deadline_ms = args.skeleton_deadline_ms;
   options.paced = args.paced;
   options.ack_timeout_s = args.ack_timeout_s;
+  options.max_lag_ms = args.max_lag_ms;
   if (args.use_masks) options.apply_mask = OccupancyApplier(args.dump_masks);
   options.mask_max_age = args.mask_max_age;
   return options;

@@ -55,6 +55,7 @@ struct EdgeArgs {
   /// Recorded input under flow control (EdgeNodeOptions::paced; fusion runs --recorded).
   bool paced = false;
   double ack_timeout_s = 60;    ///< paced: EdgeNodeOptions::ack_timeout_s
+  double max_lag_ms = 500;      ///< not paced: EdgeNodeOptions::max_lag_ms
   DdsArgs dds;
 };
 

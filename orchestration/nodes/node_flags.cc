@@ -81,6 +81,10 @@ void AddEdgeRunFlags(CLI::App& app, EdgeArgs* args) {
                "frame t - 1; no frame is dropped for lateness");
   app.add_option("--ack-timeout", args->ack_timeout_s, "With --paced: longest wait for fusion's acknowledgement (s)")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-lag-ms", args->max_lag_ms,
+                 "Not paced: how far behind its frame clock the edge may fall before it skips to the newest due "
+                 "frame (ms; skipped frames are counted)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
 /// Calibration, output, assembly, recording, metrics and DDS.

@@ -47,6 +47,7 @@ EdgeNodeOptions LiveOptions() {
   options.fps = kFps;
   options.wait_for_fusion_s = 0;  // nobody listens: the schedule is what is tested
   options.linger_s = 0;
+  options.max_lag_ms = 0;  // shed at once: always the newest due frame
   return options;
 }
 
@@ -99,6 +100,19 @@ TEST(OverloadedEdge, AStartPastTheLastFrameLosesEveryFrameAndNoMore) {
   EXPECT_EQ(s.frames_late_start, kFrames);
   EXPECT_EQ(s.published, 0);
   EXPECT_TRUE(asked.empty());
+}
+
+TEST(OverloadedEdge, ALagWithinMaxLagIsPublishedLateNotSkipped) {
+  std::vector<int> asked;
+  EdgeNodeOptions options = LiveOptions();
+  options.max_lag_ms = 1000;  // a 70 ms stall is absorbed
+  EdgeNode edge(options, testing::FrontCamera(), std::make_unique<StallingSource>(std::vector<int>{5}, 70, &asked),
+                nullptr);
+  const std::atomic<bool> stop{false};
+  const EdgeRunSummary s = edge.Run(stop);
+  ExpectEveryFrameAccountedFor(s);
+  EXPECT_EQ(s.frames_lost, 0);
+  EXPECT_EQ(s.published, kFrames);
 }
 
 TEST(OverloadedEdge, AnEdgeThatKeepsUpLosesNothing) {
