@@ -13,6 +13,7 @@ add_subdirectory(sim)
 
 add_library(tcap_orchestration
   bench/bench_association.cc
+  bench/bench_association_grid.cc
   bench/bench_detectors.cc
   bench/bench_feedback.cc
   bench/bench_hands.cc
@@ -35,6 +36,7 @@ add_library(tcap_orchestration
   cli/report_command.cc
   cli/view_command.cc
   cluster/cluster_config.cc
+  cluster/cluster_losses.cc
   cluster/cluster_render.cc
   cluster/cluster_run.cc
   cluster/monitor.cc

@@ -116,6 +116,11 @@ struct FusionRunSummary {
   /// summed), and times most cameras agreed the rig's clock jumped (FrameAssembler::clock_jumps).
   int64_t out_of_window = 0, clock_jumps = 0;
   std::vector<CameraDelivery> cameras;
+  /// Frame ids of the run never assembled (FrameAccounting: with expected_frames, of 0 ..
+  /// expected_frames - 1), and per camera (rig order) the frames of the run without its
+  /// view: assembled without it (CameraDelivery::missing) or never assembled.
+  int64_t frames_lost = 0;
+  std::vector<int64_t> cameras_lost;
   /// Capture time to skeletons published.
   double end_to_end_p50_ms = 0, end_to_end_p90_ms = 0, end_to_end_p99_ms = 0, end_to_end_max_ms = 0;
   /// Association + tracking per frame.
