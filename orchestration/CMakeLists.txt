@@ -33,6 +33,7 @@ add_library(tcap_orchestration
   cli/models_command.cc
   cli/render_command.cc
   cli/report_command.cc
+  cli/security_command.cc
   cli/view_command.cc
   cluster/cluster_config.cc
   cluster/cluster_render.cc
@@ -45,7 +46,10 @@ add_library(tcap_orchestration
   process/progress.cc
   process/recorded_sequence.cc
   process/replay.cc
-  process/run_manifest.cc)
+  process/run_manifest.cc
+  security/documents.cc
+  security/pki.cc
+  security/security_init.cc)
 target_include_directories(tcap_orchestration PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tcap_orchestration
   PUBLIC tcap_node_commands tcap_sim_nodes tcap_recording tcap_fusion tcap_edge tcap_synthetic tcap_eval

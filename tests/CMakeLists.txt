@@ -49,7 +49,7 @@ tcap_tests(eval FOLDERS eval LIBS tcap_eval)
 tcap_tests(model_import FOLDERS tools/model_import LIBS tcap_model_import)
 tcap_tests(orchestration
   FOLDERS orchestration/bench orchestration/cli orchestration/cluster orchestration/nodes orchestration/process
-          orchestration/sim
+          orchestration/security orchestration/sim
   LIBS tcap_orchestration PkgConfig::LIBLO)
 tcap_tests(integration FOLDERS integration LIBS tcap_orchestration)
 

@@ -5,6 +5,8 @@
 
 #include "common/dds/config.h"
 #include "common/dds/error.h"
+#include "common/dds/qos.h"
+#include "common/dds/security.h"
 
 namespace tcap::dds {
 namespace {
@@ -60,8 +62,19 @@ void ReleaseDomain(dds_domainid_t id) noexcept {
   }
 }
 
-dds_entity_t CreateParticipant(dds_domainid_t id) {
-  return Check(dds_create_participant(id, nullptr, nullptr), "dds_create_participant", DomainName(id));
+dds_entity_t CreateParticipant(dds_domainid_t id, const std::string& security) {
+  if (security.empty())
+    return Check(dds_create_participant(id, nullptr, nullptr), "dds_create_participant", DomainName(id));
+  Qos qos;
+  AddSecurityProperties(LoadSecurityFiles(security), &qos);
+  const dds_entity_t p = dds_create_participant(id, qos.get(), nullptr);
+  if (p < 0)
+    throw DdsError("dds_create_participant", DomainName(id) + " with security '" + security + "'",
+                   std::string(dds_strretcode(p)) +
+                       ": Cyclone refused the identity or the permissions (its log line above says which; e.g. a "
+                       "certificate not signed by identity_ca.pem, a permissions grant for another subject or "
+                       "domain, or expired validity)");
+  return p;
 }
 
 }  // namespace
@@ -75,7 +88,7 @@ Participant::Participant(const ParticipantOptions& options) : domain_id_(options
     holds_domain_ = true;
   }
   try {
-    Adopt(CreateParticipant(domain_id_), "participant of " + DomainName(domain_id_));
+    Adopt(CreateParticipant(domain_id_, options.security), "participant of " + DomainName(domain_id_));
   } catch (...) {
     if (holds_domain_) ReleaseDomain(domain_id_);
     holds_domain_ = false;
@@ -84,7 +97,7 @@ Participant::Participant(const ParticipantOptions& options) : domain_id_(options
 }
 
 Participant::Participant(dds_domainid_t domain_id, std::string config)
-    : Participant(ParticipantOptions{domain_id, std::move(config)}) {}
+    : Participant(ParticipantOptions{domain_id, std::move(config), {}}) {}
 
 Participant::~Participant() { Release(); }
 

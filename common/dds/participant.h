@@ -23,6 +23,9 @@ struct ParticipantOptions {
   ///   which also fills the peer-list placeholder of lan-unicast.xml.
   /// A non-empty config replaces CYCLONEDDS_URI for this domain.
   std::string config;
+  /// DDS Security: a node folder written by `tcap security init` (common/dds/security.h),
+  /// whose identity, governance and permissions the participant uses. Empty: no security.
+  std::string security;
 };
 
 /// A domain participant: the root of every other entity. With a config it creates the
@@ -34,9 +37,10 @@ struct ParticipantOptions {
 /// throws instead of silently using the other configuration.
 class Participant : public Entity {
  public:
-  /// Joins `options.domain_id` with `options.config`.
+  /// Joins `options.domain_id` with `options.config`, secured with `options.security`.
   /// @throws DdsError naming dds_create_domain / dds_create_participant and the domain id
-  /// (invalid id, unreadable or invalid config, config conflict).
+  /// (invalid id, unreadable or invalid config, config conflict), or naming the security
+  /// file that is missing or whose signature does not verify (LoadSecurityFiles).
   explicit Participant(const ParticipantOptions& options);
   /// Shorthand for Participant(ParticipantOptions{domain_id, config}).
   explicit Participant(dds_domainid_t domain_id, std::string config = {});

@@ -24,6 +24,7 @@
 #include "orchestration/process/process_command.h"
 #include "orchestration/process/replay.h"
 #include "orchestration/cli/report_command.h"
+#include "orchestration/cli/security_command.h"
 #include "orchestration/cli/view_command.h"
 
 namespace tcap {
@@ -50,6 +51,7 @@ int RunCli(int argc, char** argv) {
   app.require_subcommand(1);
   // Every subcommand registers itself (command.h) and sets this when parsed.
   CommandAction action;
+  AddSecurityCommand(app, &action);
   AddProcessCommand(app, &action);
   AddReplayCommand(app, &action);
   AddRenderCommand(app, &action);

@@ -126,11 +126,11 @@ void CheckTopLevelKeys(const ConfigReader& r, const YAML::Node& root) {
   if (!root.IsMap()) r.Fail("(top level)", "expected a mapping with name, rig, cameras, fusion, dds");
   static const std::set<std::string> kKeys = {"name", "fps",   "frames", "rig",   "cameras",
                                               "fusion", "dds", "image",  "fit",   "parts",
-                                              "skeleton_deadline_ms", "detectors"};
+                                              "skeleton_deadline_ms", "detectors", "security"};
   for (const auto& kv : root)
     if (!kKeys.count(kv.first.as<std::string>()))
       r.Fail(kv.first.as<std::string>(), "unknown key (expected one of name, fps, frames, rig, cameras, fusion, dds, "
-                                         "image, fit, parts, skeleton_deadline_ms, detectors)");
+                                         "image, fit, parts, skeleton_deadline_ms, detectors, security)");
 }
 
 /// `rig:`: a calibration file, rig.synthetic or rig.synthetic_total.
@@ -298,6 +298,7 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     }
   }
   if (const YAML::Node dds = root["dds"]) ReadDds(r, dds, &c);
+  c.security = r.Resolve(r.Get<std::string>(root, "security", "", ""));
   return c;
 }
 

@@ -103,6 +103,9 @@ struct ClusterConfig {
   std::string dds_config = "loopback";     ///< "loopback", "lan-unicast" or an XML file
   std::vector<std::string> dds_peers;      ///< unicast peers for lan-unicast
   std::string image = "tcap";              ///< container image name prefix (render)
+  /// `security: DIR`: the folder `tcap security init` wrote for this rig; every node runs
+  /// with DDS Security from DIR/<node> (tcap-edge/tcap-fusion --security). Empty: off.
+  std::string security;
 
   /// Whether the rig is a generated world (no calibration or data files to bring).
   bool SyntheticWorld() const { return synthetic || synthetic_total; }

@@ -61,6 +61,12 @@ std::vector<std::string> CommonFlags(const ClusterConfig& c, long long frames) {
   return flags;
 }
 
+/// `--security DIR/<node>` for a secured rig, nothing otherwise.
+std::vector<std::string> SecurityFlags(const ClusterConfig& c, const std::string& node) {
+  if (c.security.empty()) return {};
+  return {"--security", NodeSecurity(c, node)};
+}
+
 /// A config that spreads the nodes over several hosts, run here: loopback carries the traffic.
 void RunLocally(ClusterConfig* config, std::ostream& out) {
   bool remote_hosts = config->fusion_host != "localhost";
@@ -83,7 +89,7 @@ void Supervise(const ClusterConfig& config, Supervisor& supervisor, const std::a
   std::optional<dds::Topic<tcap_NodeHealth>> health_topic;
   std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
   if (live_table) {
-    participant.emplace(ParticipantFrom(DdsArgs{config.dds_domain, config.dds_config, ""}));
+    participant.emplace(ParticipantFrom(DdsArgs{config.dds_domain, config.dds_config, "", NodeSecurity(config, "monitor")}));
     health_topic.emplace(*participant);
     health_reader.emplace(*participant, *health_topic);
   }
@@ -150,6 +156,10 @@ void PrintClusterSummary(const ClusterConfig& config, const Supervisor& supervis
 
 }  // namespace
 
+std::string NodeSecurity(const ClusterConfig& config, const std::string& node) {
+  return config.security.empty() ? std::string() : (std::filesystem::path(config.security) / node).string();
+}
+
 std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterRunArgs& args, long long start_wall_ns) {
   const std::filesystem::path out(args.out), logs = out / "logs";
   const std::string bin = BinDir(args);
@@ -161,6 +171,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
                                 fmt::format("{}", c.deadline_ms)},
                      (logs / "fusion.log").string(), true, {}};
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
+  for (auto& f : SecurityFlags(c, fusion.name)) fusion.argv.push_back(f);
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
   if (c.fit) fusion.argv.push_back("--fit");
   if (!c.vmc.empty()) fusion.argv.insert(fusion.argv.end(), {"--vmc", c.vmc});
@@ -177,6 +188,7 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
                       "--summary", (out / ("edge-" + cam.id + "_summary.json")).string()},
                      (logs / ("edge-" + cam.id + ".log")).string(), true, {}};
     if (frames > 0) edge.argv.insert(edge.argv.end(), {"--last-frame", std::to_string(frames - 1)});
+    for (auto& f : SecurityFlags(c, edge.name)) edge.argv.push_back(f);
     if (cam.source.kind == CameraSourceConfig::Kind::kReplay)
       edge.argv.insert(edge.argv.end(), {"--detections", cam.source.detections});
     if (cam.source.FromFrames()) {

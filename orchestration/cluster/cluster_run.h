@@ -20,6 +20,10 @@ struct ClusterRunArgs {
   std::string bin_dir;  ///< where tcap-edge and tcap-fusion are (default: next to this program)
 };
 
+/// The DDS Security folder of `node` ("fusion", "edge-<camera>", "monitor") in a secured
+/// rig (config.security/<node>); empty when the rig is not secured.
+std::string NodeSecurity(const ClusterConfig& config, const std::string& node);
+
 /// The command lines of the rig's nodes, fusion first (exposed for tests and for
 /// `tcap cluster render`, which starts the same programs in containers).
 std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& config, const ClusterRunArgs& args,

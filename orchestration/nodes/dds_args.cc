@@ -13,6 +13,7 @@ dds::ParticipantOptions ParticipantFrom(const DdsArgs& args) {
     o.config = dds::ConfigXmlByName(args.config, dds::ParsePeerList(args.peers));
   else
     o.config = args.config;
+  o.security = args.security;
   return o;
 }
 
@@ -20,6 +21,10 @@ void AddDdsFlags(CLI::App& app, DdsArgs* args) {
   app.add_option("--domain", args->domain, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", args->config, "loopback, lan-unicast or a Cyclone XML file")->capture_default_str();
   app.add_option("--peers", args->peers, "Unicast peers for lan-unicast (comma separated)");
+  app.add_option("--security", args->security,
+                 "DDS Security: this node's folder from `tcap security init` (DIR/<node>: identity, governance, "
+                 "permissions)")
+      ->check(CLI::ExistingDirectory);
 }
 
 namespace {
