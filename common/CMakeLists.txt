@@ -32,6 +32,7 @@ add_library(tcap_common
   io/calibration_toml.cc
   io/detection_io.cc
   io/host_port.cc
+  io/http_access.cc
   io/io_util.cc
   io/json_util.cc
   io/keypoints3d_io.cc

@@ -11,7 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libprotobuf-dev protobuf-compiler libonnx-dev
-  cyclonedds-dev cyclonedds-tools
+  cyclonedds-dev cyclonedds-tools libssl-dev
   libopenexr-dev prometheus-cpp-dev
   zlib1g-dev libpugixml-dev libtomlplusplus-dev liblo-dev libcivetweb-dev
   libtinygltf-dev libassimp-dev

@@ -7,6 +7,8 @@
 #include <regex>
 #include <set>
 
+#include "common/io/host_port.h"
+#include "common/io/http_access.h"
 #include "common/io/io_error.h"
 #include "fusion/export/vmc_sender.h"
 #include "synthetic/total_motion.h"
@@ -285,6 +287,16 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
     c.metrics = r.Get<std::string>(fusion, "metrics", "fusion.", c.metrics);
     c.vmc = r.Get<std::string>(fusion, "vmc", "fusion.", c.vmc);
     c.viewer = r.Get<std::string>(fusion, "viewer", "fusion.", c.viewer);
+    c.metrics_token_file = r.Resolve(r.Get<std::string>(fusion, "metrics_token_file", "fusion.", ""));
+    c.viewer_token_file = r.Resolve(r.Get<std::string>(fusion, "viewer_token_file", "fusion.", ""));
+    const std::optional<HostPort> metrics = ParseHostPort(c.metrics);
+    if (!c.metrics.empty() && !metrics) r.Fail("fusion.metrics", "expected HOST:PORT, found '" + c.metrics + "'");
+    if (metrics && metrics->port != 0 && c.metrics_token_file.empty() && !IsLoopbackAddress(c.metrics))
+      r.Fail("fusion.metrics", "'" + c.metrics + "' is reachable from the network: give fusion.metrics_token_file "
+                               "(a file with the scrape token) or bind to 127.0.0.1");
+    if (!c.viewer.empty() && c.viewer_token_file.empty() && !IsLoopbackAddress(c.viewer))
+      r.Fail("fusion.viewer", "'" + c.viewer + "' is reachable from the network: give fusion.viewer_token_file "
+                              "or bind to 127.0.0.1");
     if (!(c.deadline_ms >= 0)) r.Fail("fusion.deadline_ms", "must be >= 0");
   }
   if (const YAML::Node detectors = root["detectors"]) ReadDetectors(r, detectors, &c);

@@ -95,6 +95,12 @@ struct ClusterConfig {
   /// skeletons from fusion (tcap-edge --skeleton-deadline-ms). Default 40.
   double skeleton_deadline_ms = 40.0;
   std::string metrics = "127.0.0.1:9464";  ///< fusion's Prometheus endpoint ("" = off)
+  /// `fusion.metrics_token_file: FILE`: the token scrapes present (tcap-fusion
+  /// --metrics-token-file); required when `metrics` is off loopback.
+  std::string metrics_token_file;
+  /// `fusion.viewer_token_file: FILE`: the viewer's token (--viewer-token-file); required
+  /// when `viewer` is off loopback.
+  std::string viewer_token_file;
   /// `fusion.vmc: HOST:PORT`: fusion streams the fitted people with VMC (needs fit; "" = off).
   std::string vmc;
   /// `fusion.viewer: HOST:PORT`: fusion serves the live 3D web viewer there ("" = off).

@@ -173,6 +173,10 @@ std::vector<ProcessSpec> ClusterProcesses(const ClusterConfig& c, const ClusterR
   if (frames > 0) fusion.argv.insert(fusion.argv.end(), {"--frames", std::to_string(frames)});
   for (auto& f : SecurityFlags(c, fusion.name)) fusion.argv.push_back(f);
   if (!c.metrics.empty()) fusion.argv.insert(fusion.argv.end(), {"--metrics", c.metrics});
+  if (!c.metrics.empty() && !c.metrics_token_file.empty())
+    fusion.argv.insert(fusion.argv.end(), {"--metrics-token-file", c.metrics_token_file});
+  if (!c.viewer.empty() && !c.viewer_token_file.empty())
+    fusion.argv.insert(fusion.argv.end(), {"--viewer-token-file", c.viewer_token_file});
   if (c.fit) fusion.argv.push_back("--fit");
   if (!c.vmc.empty()) fusion.argv.insert(fusion.argv.end(), {"--vmc", c.vmc});
   if (!c.viewer.empty()) fusion.argv.insert(fusion.argv.end(), {"--viewer", c.viewer});

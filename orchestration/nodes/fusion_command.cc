@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/io/calibration_io.h"
+#include "common/io/http_access.h"
 #include "fusion/node/fusion_node.h"
 #include "orchestration/nodes/summary_table.h"
 
@@ -39,11 +40,13 @@ FusionNodeOptions FusionOptions(const FusionArgs& args) {
   options.vmc = args.vmc;
   options.viewer = args.viewer;
   if (!args.viewer_three.empty()) options.viewer_three_dir = args.viewer_three;
+  if (!args.viewer_token_file.empty()) options.viewer_token = ReadTokenFile(args.viewer_token_file);
   options.feedback = args.feedback;
   options.dump_masks = args.dump_masks;
   options.out = args.out;
   options.record = args.record;
   options.metrics_address = args.metrics;
+  if (!args.metrics_token_file.empty()) options.metrics_token = ReadTokenFile(args.metrics_token_file);
   options.expected_frames = args.frames;
   options.idle_timeout_s = args.idle_timeout_s;
   options.assembly.deadline_ms = args.deadline_ms;

@@ -69,12 +69,14 @@ struct FusionArgs {
   double fps = 25.0;         ///< the rig's frame rate (tracking time step)
   std::string record;        ///< write a tcap recording of the run here
   std::string metrics;       ///< serve Prometheus /metrics here, e.g. 127.0.0.1:9464 (empty: off)
+  std::string metrics_token_file;  ///< the token /metrics scrapes present (needed off loopback)
   bool fit = false;            ///< fit SMPL-X bodies with the part observations, write <out>/smpl
   bool feedback = false;       ///< with fit: publish every view's visibility mask of the fitted bodies
   std::string dump_masks;      ///< with feedback: write each mask as <dir>/<frame>_<camera>.exr
   std::string vmc;             ///< with fit: stream the fitted people with VMC to HOST:PORT
   std::string viewer;          ///< serve the live 3D web viewer on HOST:PORT ("": off)
   std::string viewer_three;    ///< with viewer: the npm folder of three.js ("": the build's)
+  std::string viewer_token_file;  ///< with viewer: the token file (needed off loopback)
   std::string summary;       ///< write the run's summary as JSON here
   /// Recorded sources under flow control (FusionNodeOptions::recorded): frames taken whole.
   bool recorded = false;

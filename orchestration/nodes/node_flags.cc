@@ -112,6 +112,10 @@ void AddFusionRunFlags(CLI::App& app, FusionArgs* args) {
                      std::string(kDefaultMetricsAddress) + "; port 0: off)")
       ->expected(0, 1)
       ->default_str(std::string(kDefaultMetricsAddress));
+  app.add_option("--metrics-token-file", args->metrics_token_file,
+                 "A file holding the token /metrics scrapes must give as basic-auth password (required when --metrics "
+                 "is not on loopback)")
+      ->check(CLI::ExistingFile);
   AddDdsFlags(app, &args->dds);
 }
 
@@ -130,6 +134,10 @@ void AddFusionFitFlags(CLI::App& app, FusionArgs* args) {
   app.add_option("--viewer", args->viewer,
                  "Serve the live 3D web viewer (skeletons, fitted bodies, cameras) on HOST:PORT, e.g. "
                  "127.0.0.1:8088 (port 0: a free one, printed)");
+  app.add_option("--viewer-token-file", args->viewer_token_file,
+                 "With --viewer: a file holding the token the browser gives once as ?token=... (required when --viewer "
+                 "is not on loopback)")
+      ->check(CLI::ExistingFile);
   app.add_option("--viewer-three", args->viewer_three,
                  "With --viewer: the npm folder of three.js (default: the build's build/npm/node_modules/three)");
   app.add_option("--summary", args->summary, "Write the run's summary as JSON to this file");

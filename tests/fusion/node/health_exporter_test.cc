@@ -67,13 +67,13 @@ std::unique_ptr<HealthExporter> ServeOnFreePort() {
 
 /// GET `path` from 127.0.0.1:`port` over HTTP/1.0; returns the whole response ("" when
 /// the connection failed).
-std::string HttpGet(int port, const std::string& path) {
+std::string HttpGet(int port, const std::string& path, const std::string& headers = {}) {
   Socket s;
   const timeval timeout{5, 0};
   setsockopt(s.fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
   sockaddr_in a = Loopback(port);
   if (connect(s.fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) return "";
-  const std::string request = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+  const std::string request = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n" + headers + "\r\n";
   if (send(s.fd, request.data(), request.size(), 0) != static_cast<ssize_t>(request.size())) return "";
   std::string response;
   char buffer[4096];
@@ -122,6 +122,28 @@ TEST(HealthExporterAddress, ParsesThePort) {
   EXPECT_EQ(MetricsPort(kDefaultMetricsAddress), 9464);
   for (const char* bad : {"", "host:", "host:x", "host:70000", "host:-1", "[::1]", "9464 "})
     EXPECT_THROW(MetricsPort(bad), std::invalid_argument) << bad;
+}
+
+TEST(HealthExporterServer, OffLoopbackWithoutATokenIsRefused) {
+  try {
+    HealthExporter exporter("0.0.0.0:" + std::to_string(FreePort()));
+    FAIL() << "metrics on every interface without a token";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--metrics-token-file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(HealthExporterServer, WithATokenAScrapeWithoutItIsUnauthorised) {
+  const std::string token = "0123456789abcdef0123";
+  const int port = FreePort();
+  HealthExporter exporter("0.0.0.0:" + std::to_string(port), std::chrono::seconds(3), token);
+  exporter.Update(FusionReport(), HealthExporter::Clock::now());
+  EXPECT_NE(HttpGet(port, "/metrics").find("401"), std::string::npos);
+  // Basic auth "tcap:<wrong>" and "tcap:<token>" (base64 of the user:password pair).
+  EXPECT_NE(HttpGet(port, "/metrics", "Authorization: Basic dGNhcDp3cm9uZw==\r\n").find("401"), std::string::npos);
+  const std::string ok = HttpGet(port, "/metrics", "Authorization: Basic dGNhcDowMTIzNDU2Nzg5YWJjZGVmMDEyMw==\r\n");
+  EXPECT_NE(ok.find("200 OK"), std::string::npos) << ok;
+  EXPECT_NE(ok.find("tcap_node_up"), std::string::npos);
 }
 
 TEST(HealthExporterServer, PortZeroServesNothing) {

@@ -102,6 +102,33 @@ TEST(ViewerServerOptions, ValidateNamesTheFieldAndTheFix) {
   }
 }
 
+TEST(ViewerServerOptions, OffLoopbackNeedsAToken) {
+  ViewerServerOptions options = Options();
+  options.address = "0.0.0.0:0";
+  EXPECT_THROW(options.Validate(), std::invalid_argument);
+  options.token = "0123456789abcdef";
+  EXPECT_NO_THROW(options.Validate());
+}
+
+TEST(ViewerServer, WithATokenOnlyTheTokenOrItsCookieGetsIn) {
+  ViewerServerOptions options = Options();
+  options.token = "0123456789abcdef";
+  const ViewerServer server(options, "{}");
+  EXPECT_EQ(Get(server.port(), "/").first, 401);
+  EXPECT_EQ(Get(server.port(), "/?token=wrong").first, 401);
+  EXPECT_EQ(Get(server.port(), "/three/build/three.module.js").first, 401);
+  EXPECT_EQ(Get(server.port(), "/?token=0123456789abcdef").first, 200);
+  Client refused(server.port());
+  EXPECT_EQ(refused.conn, nullptr) << "the WebSocket without the token";
+  char error[256] = "";
+  mg_connection* conn = mg_download("127.0.0.1", server.port(), 0, error, sizeof error,
+                                    "GET /viewer.js HTTP/1.0\r\nHost: 127.0.0.1\r\nCookie: tcap_viewer_token=%s\r\n\r\n",
+                                    options.token.c_str());
+  ASSERT_NE(conn, nullptr) << error;
+  EXPECT_EQ(mg_get_response_info(conn)->status_code, 200);
+  mg_close_connection(conn);
+}
+
 TEST(ViewerServer, ServesThePageAndThreeJsAndNothingElse) {
   const ViewerServer server(Options(), "{}");
   ASSERT_GT(server.port(), 0);

@@ -217,19 +217,45 @@ TEST(ClusterConfig, NamesHostsAndImagesCannotCarryQuotesOrNewlines) {
 TEST(ClusterConfig, VmcAndViewerReachTheFusionCommand) {
   const ClusterConfig c = LoadClusterConfig(Write(
       "live", "name: t\nrig: {synthetic_total: {scenario: gestures}}\nfit: true\n"
-              "fusion: {vmc: '10.0.0.7:39539', viewer: '0.0.0.0:8088', metrics: ''}\n"));
+              "fusion: {vmc: '10.0.0.7:39539', viewer: '0.0.0.0:8088', viewer_token_file: /etc/tcap/viewer_token, "
+              "metrics: ''}\n"));
   EXPECT_EQ(c.vmc, "10.0.0.7:39539");
   EXPECT_EQ(c.viewer, "0.0.0.0:8088");
   ClusterRunArgs args;
   args.out = "/tmp/out";
   args.bin_dir = "/opt/tcap/bin";
-  const auto& fusion = ClusterProcesses(c, args, 123)[0].argv;
+  const std::vector<std::string> fusion = ClusterProcesses(c, args, 123)[0].argv;  // a copy: the specs are a temporary
   const auto after = [&](const std::string& flag) {
     const auto it = std::find(fusion.begin(), fusion.end(), flag);
     return it == fusion.end() || it + 1 == fusion.end() ? std::string() : *(it + 1);
   };
   EXPECT_EQ(after("--vmc"), "10.0.0.7:39539");
   EXPECT_EQ(after("--viewer"), "0.0.0.0:8088");
+  EXPECT_EQ(after("--viewer-token-file"), "/etc/tcap/viewer_token");
+}
+
+// HTTP endpoints off loopback need a token file; `security:` secures every node.
+TEST(ClusterConfig, EndpointsOffLoopbackNeedATokenAndSecurityReachesEveryNode) {
+  const std::string rig = "name: t\nrig: {synthetic: {cameras: 2}}\n";
+  for (const std::string& fusion : {"{metrics: '0.0.0.0:9464'}", "{viewer: '10.0.0.2:8088'}"}) {
+    try {
+      LoadClusterConfig(Write("open", rig + "fusion: " + fusion + "\n"));
+      ADD_FAILURE() << "accepted " << fusion;
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("token_file"), std::string::npos) << e.what();
+    }
+  }
+  const ClusterConfig c = LoadClusterConfig(
+      Write("secured", rig + "security: sec\nfusion: {metrics: '0.0.0.0:9464', metrics_token_file: token}\n"));
+  const std::string dir = (std::filesystem::temp_directory_path() / "sec").string();
+  EXPECT_EQ(c.security, dir);  // resolved against the config's folder
+  ClusterRunArgs args;
+  args.out = "/tmp/out";
+  for (const ProcessSpec& p : ClusterProcesses(c, args, 0)) {
+    const auto it = std::find(p.argv.begin(), p.argv.end(), "--security");
+    ASSERT_NE(it, p.argv.end()) << p.name;
+    EXPECT_EQ(*(it + 1), dir + "/" + p.name);
+  }
 }
 
 }  // namespace

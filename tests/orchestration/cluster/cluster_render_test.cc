@@ -94,5 +94,62 @@ TEST(ClusterRender, PartsAndFitAreInTheContainerCommands) {
   EXPECT_EQ(edges, 6);
 }
 
+// Metrics listen on every interface inside a deployment, so scrapes need the token: a
+// compose secret Prometheus reads too, a Kubernetes Secret; a secured rig mounts each
+// node's folder and passes it to the node.
+TEST(ClusterRender, MetricsNeedTheTokenAndSecurityFoldersAreMounted) {
+  ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/synthetic-8.yaml");
+  c.security = "/srv/rig-security";
+  const YAML::Node compose = YAML::Load(RenderCompose(c));
+  const YAML::Node fusion = compose["services"]["fusion"];
+  const auto args = fusion["command"].as<std::vector<std::string>>();
+  auto after = [](const std::vector<std::string>& a, const std::string& flag) {
+    const auto it = std::find(a.begin(), a.end(), flag);
+    return it == a.end() || it + 1 == a.end() ? std::string() : *(it + 1);
+  };
+  EXPECT_EQ(after(args, "--metrics"), "0.0.0.0:9464");
+  EXPECT_EQ(after(args, "--metrics-token-file"), "/run/secrets/metrics_token");
+  EXPECT_EQ(after(args, "--security"), "/etc/tcap/security/fusion");
+  EXPECT_EQ(fusion["secrets"][0].as<std::string>(), "metrics_token");
+  EXPECT_EQ(compose["secrets"]["metrics_token"]["file"].as<std::string>(), "./secrets/metrics_token");
+  EXPECT_EQ(compose["services"]["prometheus"]["ports"][0].as<std::string>(), "127.0.0.1:9090:9090");
+  const YAML::Node prometheus = YAML::Load(compose["configs"]["prometheus"]["content"].as<std::string>());
+  EXPECT_EQ(prometheus["scrape_configs"][0]["basic_auth"]["password_file"].as<std::string>(),
+            "/run/secrets/metrics_token");
+  const auto edge_volumes = compose["services"]["edge-3"]["volumes"].as<std::vector<std::string>>();
+  EXPECT_NE(std::find(edge_volumes.begin(), edge_volumes.end(), "/srv/rig-security/edge-3:/etc/tcap/security/edge-3:ro"),
+            edge_volumes.end());
+
+  int secured = 0;
+  for (const YAML::Node& d : YAML::LoadAll(RenderKubernetes(c))) {
+    if (d["kind"].as<std::string>() != "Deployment") continue;
+    const YAML::Node pod = d["spec"]["template"]["spec"];
+    const auto command = pod["containers"][0]["command"].as<std::vector<std::string>>();
+    const std::string node = pod["containers"][0]["name"].as<std::string>();
+    EXPECT_EQ(after(command, "--security"), "/etc/tcap/security/" + node);
+    for (const YAML::Node& v : pod["volumes"])
+      if (v["name"].as<std::string>() == "security") {
+        EXPECT_EQ(v["secret"]["secretName"].as<std::string>(), "tcap-synthetic-8-security-" + node);
+        ++secured;
+      }
+    if (node == "fusion") EXPECT_EQ(after(command, "--metrics-token-file"), "/etc/tcap/metrics/token");
+  }
+  EXPECT_EQ(secured, 9);
+}
+
+// Paths are not plain tokens (they may hold quotes, spaces or newlines): the emitter
+// quotes them, so a path reaches the node command exactly and adds no key.
+TEST(ClusterRender, AHostilePathStaysOneQuotedArgument) {
+  ClusterConfig c = LoadClusterConfig(kRoot + "/orchestration/configs/shelf-replay.yaml");
+  const std::string hostile = "/data/x\"]\n    privileged: true\n    command: [\"sh";
+  c.cameras[0].source.detections = hostile;
+  const YAML::Node service = YAML::Load(RenderCompose(c))["services"]["edge-" + c.cameras[0].id];
+  EXPECT_FALSE(service["privileged"]);
+  const auto args = service["command"].as<std::vector<std::string>>();
+  EXPECT_NE(std::find(args.begin(), args.end(), hostile), args.end());
+  for (const YAML::Node& d : YAML::LoadAll(RenderKubernetes(c)))
+    if (d["kind"].as<std::string>() == "Deployment") EXPECT_FALSE(d["spec"]["template"]["spec"]["privileged"]);
+}
+
 }  // namespace
 }  // namespace tcap
