@@ -237,9 +237,9 @@ TEST(ClusterConfig, VmcAndViewerReachTheFusionCommand) {
 // HTTP endpoints off loopback need a token file; `security:` secures every node.
 TEST(ClusterConfig, EndpointsOffLoopbackNeedATokenAndSecurityReachesEveryNode) {
   const std::string rig = "name: t\nrig: {synthetic: {cameras: 2}}\n";
-  for (const std::string& fusion : {"{metrics: '0.0.0.0:9464'}", "{viewer: '10.0.0.2:8088'}"}) {
+  for (const char* fusion : {"{metrics: '0.0.0.0:9464'}", "{viewer: '10.0.0.2:8088'}"}) {
     try {
-      LoadClusterConfig(Write("open", rig + "fusion: " + fusion + "\n"));
+      LoadClusterConfig(Write("open", rig + "fusion: " + std::string(fusion) + "\n"));
       ADD_FAILURE() << "accepted " << fusion;
     } catch (const IoError& e) {
       EXPECT_NE(std::string(e.what()).find("token_file"), std::string::npos) << e.what();
