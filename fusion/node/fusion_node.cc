@@ -20,6 +20,7 @@
 #include "common/dds/error.h"
 #include "common/dds/topics.h"
 #include "common/dds/waitset.h"
+#include "common/io/http_access.h"
 #include "common/io/keypoints3d_io.h"
 #include "common/metrics/latency.h"
 #include "common/recording/recording_writer.h"
@@ -41,13 +42,15 @@ void FusionNodeOptions::Validate() const {
   if (fit && known != &Body25Layout())
     throw std::invalid_argument("FusionNodeOptions: fit needs layout BODY25, not " + layout);
   if (!(idle_timeout_s > 0)) throw std::invalid_argument("FusionNodeOptions: idle_timeout_s must be > 0");
-  if (!metrics_address.empty()) MetricsPort(metrics_address);  // throws naming a malformed address
+  if (!metrics_address.empty() && MetricsPort(metrics_address) != 0)  // throws naming a malformed address
+    RequireTokenOffLoopback("FusionNodeOptions: metrics_address", metrics_address, metrics_token,
+                            "set metrics_token (tcap-fusion --metrics-token-file FILE)");
   if (fit && out.empty()) throw std::invalid_argument("FusionNodeOptions: fit needs an output folder (out)");
   if (feedback && !fit) throw std::invalid_argument("FusionNodeOptions: feedback needs fit");
   if (!dump_masks.empty() && !feedback) throw std::invalid_argument("FusionNodeOptions: dump_masks needs feedback");
   if (!vmc.empty() && !fit) throw std::invalid_argument("FusionNodeOptions: vmc streams the fitted bodies: it needs fit");
   if (!vmc.empty()) exporter::ParseVmcAddress(vmc);  // throws naming a malformed address
-  if (!viewer.empty()) viewer::ViewerServerOptions{viewer, viewer_three_dir}.Validate();
+  if (!viewer.empty()) viewer::ViewerServerOptions{viewer, viewer_three_dir, viewer_token}.Validate();
   if (feedback) occupancy.Validate();
   if (!(final_parts_wait_ms >= 0)) throw std::invalid_argument("FusionNodeOptions: final_parts_wait_ms must be >= 0");
   if (!(late_warning_fraction > 0 && late_warning_fraction <= 1))
@@ -198,7 +201,8 @@ FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camer
       dds_(options),
       assembler_(options.assembly, layout_),
       pipeline_(BuiltinBodyModel(), cameras, PipelineOptions(options)) {
-  if (!options_.metrics_address.empty()) exporter_.emplace(options_.metrics_address);
+  if (!options_.metrics_address.empty())
+    exporter_.emplace(options_.metrics_address, std::chrono::nanoseconds(dds::kHealthDeadline), options_.metrics_token);
   if (options_.check_calibration && cameras_.size() >= 3) checker_.emplace(cameras_, options_.calibration_check);
   if (!options_.out.empty()) {
     keypoints_folder_ = std::filesystem::path(options_.out) / "keypoints3d";
@@ -209,7 +213,7 @@ FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camer
   if (!options_.record.empty()) recorder_.Open(options_.record, cameras_, layout_, RecordingWriterOptions{false});
   if (!options_.dump_masks.empty()) std::filesystem::create_directories(options_.dump_masks);
   if (!options_.viewer.empty()) {
-    viewer_.emplace(viewer::ViewerServerOptions{options_.viewer, options_.viewer_three_dir}, cameras_,
+    viewer_.emplace(viewer::ViewerServerOptions{options_.viewer, options_.viewer_three_dir, options_.viewer_token}, cameras_,
                     BuiltinBodyModel(), options_.node_id);
     std::cerr << "tcap-fusion: viewer at " << viewer_->server().url() << "\n";
   }

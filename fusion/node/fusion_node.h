@@ -61,6 +61,8 @@ struct FusionNodeOptions {
   std::string viewer;
   /// With viewer: the npm folder of three.js (ViewerServerOptions::three_dir).
   std::string viewer_three_dir = viewer::ViewerServerOptions::DefaultThreeDir();
+  /// With viewer: ViewerServerOptions::token (required when viewer is off loopback).
+  std::string viewer_token;
   /// At the end of a fitting run: how long to wait for the last frame's parts (ms); with
   /// `recorded` and `expect_parts`, at least assembly.stall_ms (every edge sends them).
   double final_parts_wait_ms = 300;
@@ -68,6 +70,8 @@ struct FusionNodeOptions {
   /// Prometheus metrics on this address, e.g. "127.0.0.1:9464" (see health_exporter.h).
   /// Empty, or port 0: no endpoint.
   std::string metrics_address;
+  /// The token scrapes of metrics_address present (HealthExporter); required off loopback.
+  std::string metrics_token;
   /// Stop once frame id expected_frames - 1 (the rig's last) was assembled (-1: run until
   /// idle or stopped). A restarted fusion node thus ends where the rig does.
   int64_t expected_frames = -1;

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "common/io/host_port.h"
+#include "common/io/http_access.h"
+
 namespace tcap {
 
 int MetricsPort(std::string_view address) {
@@ -83,17 +85,21 @@ std::optional<std::pair<std::string, std::string>> CameraCounter(const std::stri
 
 }  // namespace
 
-HealthExporter::HealthExporter(const std::string& bind_address, Clock::duration stale_after)
+HealthExporter::HealthExporter(const std::string& bind_address, Clock::duration stale_after, const std::string& token)
     : registry_(std::make_shared<prometheus::Registry>()),
       families_(std::make_unique<Families>(*registry_)),
       stale_after_(stale_after) {
   if (MetricsPort(bind_address) == 0) return;
+  RequireTokenOffLoopback("metrics address", bind_address, token, "give tcap-fusion --metrics-token-file FILE");
   try {
     // One thread serves scrapes; a second keeps /metrics answering while one is slow.
     exposer_ = std::make_unique<prometheus::Exposer>(bind_address, 2);
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot serve Prometheus metrics on " + bind_address + ": " + e.what());
   }
+  if (!token.empty())
+    exposer_->RegisterAuth([token](const std::string&, const std::string& password) { return TokenMatches(password, token); },
+                           "tcap metrics");
   exposer_->RegisterCollectable(registry_);
 }
 

@@ -72,11 +72,15 @@ class HealthExporter {
   /// Starts serving /metrics on `bind_address` (e.g. "127.0.0.1:9464", "0.0.0.0:9464"),
   /// unless its port is 0: then nothing listens and serving() is false, but the metrics
   /// are still kept. A node is stale after `stale_after` without a report (default: the
-  /// health topic's deadline).
-  /// @throws std::invalid_argument for a malformed address (MetricsPort);
-  /// std::runtime_error naming the address when it cannot be bound (e.g. port in use).
+  /// health topic's deadline). With a `token`, a scrape must present it as the HTTP basic
+  /// auth password (any user name; Prometheus' `basic_auth: {password_file: ...}`); an
+  /// address off loopback (common/io/http_access.h) must have one.
+  /// @throws std::invalid_argument for a malformed address (MetricsPort) or an address off
+  /// loopback without a token; std::runtime_error naming the address when it cannot be
+  /// bound (e.g. port in use).
   explicit HealthExporter(const std::string& bind_address = std::string(kDefaultMetricsAddress),
-                          Clock::duration stale_after = std::chrono::nanoseconds(dds::kHealthDeadline));
+                          Clock::duration stale_after = std::chrono::nanoseconds(dds::kHealthDeadline),
+                          const std::string& token = {});
   /// Stops the HTTP server. This can take up to 2 s: civetweb's listener notices the stop
   /// only at the end of its fixed 2 s poll interval.
   ~HealthExporter();

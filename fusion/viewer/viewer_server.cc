@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/io/host_port.h"
+#include "common/io/http_access.h"
 #include "fusion/viewer/thread_stack.h"
 #include "fusion/viewer/web_assets.h"
 
@@ -41,13 +42,29 @@ std::string ThreeFile(const std::string& three_dir, const std::string& uri) {
 
 /// Writes a whole response. The header is written with mg_write: Debian's civetweb 1.15
 /// crashes formatting headers in mg_printf (and so in mg_send_mime_file) on this build.
-int Respond(mg_connection* conn, int status, std::string_view mime, std::string_view body) {
-  const std::string header = "HTTP/1.1 " + std::to_string(status) + (status == 200 ? " OK" : " Not Found") +
-                             "\r\nContent-Type: " + std::string(mime) + "\r\nContent-Length: " +
-                             std::to_string(body.size()) + "\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n";
+int Respond(mg_connection* conn, int status, std::string_view mime, std::string_view body,
+            std::string_view extra_header = {}) {
+  const char* reason = status == 200 ? " OK" : status == 401 ? " Unauthorized" : " Not Found";
+  const std::string header = "HTTP/1.1 " + std::to_string(status) + reason + "\r\nContent-Type: " + std::string(mime) +
+                             "\r\nContent-Length: " + std::to_string(body.size()) + "\r\n" + std::string(extra_header) +
+                             "Cache-Control: no-cache\r\nConnection: close\r\n\r\n";
   mg_write(conn, header.data(), header.size());
   mg_write(conn, body.data(), body.size());
   return status;
+}
+
+constexpr const char* kTokenCookie = "tcap_viewer_token";
+
+/// The value of `name` in a query string or a Cookie header (civetweb's parsers), "" for none.
+std::string QueryValue(const char* query, const char* name) {
+  if (query == nullptr) return "";
+  char value[256] = {};
+  return mg_get_var(query, std::strlen(query), name, value, sizeof(value)) > 0 ? value : "";
+}
+std::string CookieValue(const char* cookies, const char* name) {
+  if (cookies == nullptr) return "";
+  char value[256] = {};
+  return mg_get_cookie(cookies, name, value, sizeof(value)) > 0 ? value : "";
 }
 
 }  // namespace
@@ -56,6 +73,8 @@ std::string ViewerServerOptions::DefaultThreeDir() { return TCAP_DEFAULT_THREE_D
 
 void ViewerServerOptions::Validate() const {
   SplitAddress(address);
+  RequireTokenOffLoopback("ViewerServerOptions.address", address, token,
+                          "set ViewerServerOptions.token (tcap-fusion --viewer-token-file FILE)");
   for (const char* file : kThreeFiles)
     if (!fs::is_regular_file(fs::path(three_dir) / file))
       throw std::invalid_argument("ViewerServerOptions.three_dir: " + (fs::path(three_dir) / file).string() +
@@ -136,10 +155,23 @@ void ViewerServer::Send(mg_connection* conn, const std::string& message) {
   mg_websocket_write(conn, MG_WEBSOCKET_OPCODE_TEXT, message.data(), message.size());
 }
 
+bool ViewerServer::Authorised(const mg_connection* conn) const {
+  if (options_.token.empty()) return true;
+  const mg_request_info* request = mg_get_request_info(conn);
+  return TokenMatches(QueryValue(request->query_string, "token"), options_.token) ||
+         TokenMatches(CookieValue(mg_get_header(conn, "Cookie"), kTokenCookie), options_.token);
+}
+
 int ViewerServer::HandleHttp(mg_connection* conn, void* self_ptr) {
   const auto* self = static_cast<ViewerServer*>(self_ptr);
+  if (!self->Authorised(conn))
+    return Respond(conn, 401, "text/plain", "this viewer needs its token: open http://HOST:PORT/?token=TOKEN\n");
   const std::string uri = mg_get_request_info(conn)->local_uri;
-  if (const WebAsset* asset = FindWebAsset(uri)) return Respond(conn, 200, asset->mime, asset->content);
+  // The page's own requests (scripts, the WebSocket) then carry the token as a cookie.
+  const std::string cookie = self->options_.token.empty() ? std::string()
+                             : std::string("Set-Cookie: ") + kTokenCookie + "=" + self->options_.token +
+                                   "; Path=/; HttpOnly; SameSite=Strict\r\n";
+  if (const WebAsset* asset = FindWebAsset(uri)) return Respond(conn, 200, asset->mime, asset->content, cookie);
   const std::string file = ThreeFile(self->options_.three_dir, uri);
   std::ifstream in(file, std::ios::binary);
   if (file.empty() || !in) return Respond(conn, 404, "text/plain", "not found\n");
@@ -147,7 +179,9 @@ int ViewerServer::HandleHttp(mg_connection* conn, void* self_ptr) {
   return Respond(conn, 200, "text/javascript; charset=utf-8", content);
 }
 
-int ViewerServer::HandleWsConnect(const mg_connection*, void*) { return 0; }
+int ViewerServer::HandleWsConnect(const mg_connection* conn, void* self_ptr) {
+  return static_cast<const ViewerServer*>(self_ptr)->Authorised(conn) ? 0 : 1;  // non-zero refuses
+}
 
 void ViewerServer::HandleWsReady(mg_connection* conn, void* self_ptr) {
   auto* self = static_cast<ViewerServer*>(self_ptr);

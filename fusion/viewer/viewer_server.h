@@ -26,11 +26,16 @@ struct ViewerServerOptions {
   /// OrbitControls.js); default: the build's build/npm/node_modules/three, which
   /// scripts/fetch_models.sh fills.
   std::string three_dir = DefaultThreeDir();
+  /// Required when `address` is off loopback (common/io/http_access.h): the browser opens
+  /// http://HOST:PORT/?token=TOKEN once, the answer sets a same-site cookie, and every
+  /// request and the WebSocket without the token or the cookie gets 401. Empty: no check.
+  std::string token;
 
   /// The build's three.js folder (see three_dir).
   static std::string DefaultThreeDir();
-  /// @throws std::invalid_argument naming the field: a malformed address, or a three_dir
-  /// without the three.js files (the message says to run scripts/fetch_models.sh).
+  /// @throws std::invalid_argument naming the field: a malformed address, an address off
+  /// loopback without a token, or a three_dir without the three.js files (the message says
+  /// to run scripts/fetch_models.sh).
   void Validate() const;
 };
 
@@ -54,7 +59,7 @@ class ViewerServer {
   void Broadcast(std::string message);
 
   int port() const { return port_; }  ///< the port listened on
-  std::string url() const;            ///< http://HOST:PORT/
+  std::string url() const;            ///< http://HOST:PORT/ (without the token)
   int clients() const;                ///< connected WebSocket clients
   long long sent() const;             ///< broadcast messages handed to the sender thread and sent
   long long skipped() const;          ///< broadcast messages replaced by a newer one before sending
@@ -62,6 +67,8 @@ class ViewerServer {
  private:
   static int HandleHttp(mg_connection* conn, void* self);
   static int HandleWsConnect(const mg_connection* conn, void* self);
+  /// Whether the request carries the token (query or cookie); true when there is none to check.
+  bool Authorised(const mg_connection* conn) const;
   static void HandleWsReady(mg_connection* conn, void* self);
   static int HandleWsData(mg_connection* conn, int bits, char* data, size_t size, void* self);
   static void HandleWsClose(const mg_connection* conn, void* self);
