@@ -74,7 +74,7 @@ std::string ViewerServerOptions::DefaultThreeDir() { return TCAP_DEFAULT_THREE_D
 void ViewerServerOptions::Validate() const {
   SplitAddress(address);
   RequireTokenOffLoopback("ViewerServerOptions.address", address, token,
-                          "set ViewerServerOptions.token (tcap-fusion --viewer-token-file FILE)");
+                          "set ViewerServerOptions.token (tcap-fusion --viewer-token-file FILE, tcap view --token-file FILE)");
   for (const char* file : kThreeFiles)
     if (!fs::is_regular_file(fs::path(three_dir) / file))
       throw std::invalid_argument("ViewerServerOptions.three_dir: " + (fs::path(three_dir) / file).string() +

@@ -14,6 +14,7 @@
 
 #include "common/body_model/builtin_model.h"
 #include "common/io/calibration_io.h"
+#include "common/io/http_access.h"
 #include "common/io/io_error.h"
 #include "fusion/export/run_outputs.h"
 #include "fusion/viewer/viewer_frame.h"
@@ -106,6 +107,7 @@ std::string AnswerRequest(const RunFrames& run, const std::string& message) {
 std::unique_ptr<viewer::ViewerServer> OpenRunViewer(const ViewArgs& args) {
   viewer::ViewerServerOptions options;
   options.address = args.address;
+  if (!args.token_file.empty()) options.token = ReadTokenFile(args.token_file);
   options.three_dir = args.three_dir;
   options.Validate();
   auto run = std::make_shared<RunFrames>(ReadRunFrames(args.run_dir));
@@ -151,6 +153,9 @@ void AddViewCommand(CLI::App& app, CommandAction* action) {
   cmd->add_option("--address", args->address, "HOST:PORT to serve on (port 0: a free one)")->capture_default_str();
   cmd->add_option("--three", args->three_dir, "npm folder of three.js (scripts/fetch_models.sh fills build/npm)")
       ->capture_default_str();
+  cmd->add_option("--token-file", args->token_file,
+                  "A file holding the token the browser gives once as ?token=... (required off loopback)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--calibration", args->calibration, "Calibration file (default: RUN/inputs.json's)");
   cmd->add_option("--fps", args->fps, "Playback rate (default: the run's, else 25)");
   cmd->add_option("--seconds", args->seconds, "Stop after this many seconds (default: until Ctrl-C)");

@@ -23,6 +23,7 @@ struct ViewArgs {
   std::string run_dir;             ///< the run folder (positional)
   std::string address = "127.0.0.1:8088";  ///< --address HOST:PORT (port 0: a free one)
   std::string three_dir = viewer::ViewerServerOptions::DefaultThreeDir();  ///< --three: npm folder of three
+  std::string token_file;          ///< --token-file: the viewer's token (needed off loopback)
   std::string calibration;         ///< --calibration: overrides RUN/inputs.json's
   double fps = 0;                  ///< --fps playback rate; 0: RUN/inputs.json's, else 25
   double seconds = 0;              ///< --seconds: stop after this long; 0: until Ctrl-C
