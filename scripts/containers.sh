@@ -110,6 +110,8 @@ check_images() {
 }
 
 # The rig's config with the frame count asked for; `hosts` maps every host to this machine.
+metrics_token() { head -c 32 /dev/urandom | od -An -tx1 | tr -d ' \n'; }
+
 config() {  # config NAME [localhost]
   local out="$work/config-$1.yaml"
   sed "s/^frames: .*/frames: $frames/" orchestration/configs/synthetic-8.yaml >"$out"
@@ -138,6 +140,8 @@ run_compose() {
   build/bin/tcap cluster --config "$(config compose)" render --compose >"$file"
   local pc=(podman-compose -p "$project" -f "$file")  # 1.0.3 ignores the file's name:
   "${pc[@]}" down -v >/dev/null 2>&1 || true
+  # The metrics token the rendered file reads as a secret (fusion's --metrics-token-file, Prometheus).
+  mkdir -p "$work/secrets" && metrics_token >"$work/secrets/metrics_token"
   t0=$(date +%s)
   TCAP_START_NS="$(start_ns)" "${pc[@]}" up -d >"$work/compose-up.log" 2>&1
   podman wait "${project}_fusion_1" >/dev/null
@@ -164,7 +168,11 @@ run_kube() {
   t0=$(date +%s)
   printf 'apiVersion: v1\nkind: ConfigMap\nmetadata: {name: tcap-synthetic-8-start}\ndata: {start_ns: "%s"}\n' \
     "$(start_ns)" >"$work/kubernetes-start.yaml"
-  podman kube play --configmap "$work/kubernetes-start.yaml" "$file" >"$work/kube-play.log" 2>&1
+  # The metrics token Secret the manifests mount into fusion.
+  printf 'apiVersion: v1\nkind: Secret\nmetadata: {name: tcap-synthetic-8-metrics-token}\nstringData: {token: "%s"}\n---\n' \
+    "$(metrics_token)" >"$work/kubernetes-play.yaml"
+  cat "$file" >>"$work/kubernetes-play.yaml"
+  podman kube play --configmap "$work/kubernetes-start.yaml" "$work/kubernetes-play.yaml" >"$work/kube-play.log" 2>&1
   # Deployments restart finished pods: take fusion's outputs as soon as its summary is whole.
   until python3 -c "import json; json.load(open('$dir/fusion_summary.json'))" 2>/dev/null; do
     [ $(($(date +%s) - t0)) -lt $((60 + frames)) ] || { echo "containers: kube rig wrote no summary" >&2; exit 1; }
@@ -172,7 +180,7 @@ run_kube() {
   done
   rm -rf "$out" && cp -a "$dir" "$out"
   podman logs tcap-synthetic-8-fusion-pod-0-fusion >"$out/fusion.log" 2>&1 || true
-  podman kube down "$file" >/dev/null 2>&1
+  podman kube down "$work/kubernetes-play.yaml" >/dev/null 2>&1
   note "kubernetes (podman kube play, host network, DDS unicast to localhost): $(seconds_since "$t0") s"
   check_run kube "$out"
 }
@@ -191,7 +199,7 @@ run_host() {
 # A run that stops half-way leaves no containers behind.
 cleanup() {
   if [ -f "$work/compose.yaml" ]; then podman-compose -p tcap-synthetic-8 -f "$work/compose.yaml" down -v >/dev/null 2>&1; fi
-  if [ -f "$work/kubernetes.yaml" ]; then podman kube down "$work/kubernetes.yaml" >/dev/null 2>&1; fi
+  if [ -f "$work/kubernetes-play.yaml" ]; then podman kube down "$work/kubernetes-play.yaml" >/dev/null 2>&1; fi
   return 0
 }
 trap cleanup EXIT

@@ -95,6 +95,12 @@ struct ClusterConfig {
   /// skeletons from fusion (tcap-edge --skeleton-deadline-ms). Default 40.
   double skeleton_deadline_ms = 40.0;
   std::string metrics = "127.0.0.1:9464";  ///< fusion's Prometheus endpoint ("" = off)
+  /// `fusion.metrics_token_file: FILE`: the token scrapes present (tcap-fusion
+  /// --metrics-token-file); required when `metrics` is off loopback.
+  std::string metrics_token_file;
+  /// `fusion.viewer_token_file: FILE`: the viewer's token (--viewer-token-file); required
+  /// when `viewer` is off loopback.
+  std::string viewer_token_file;
   /// `fusion.vmc: HOST:PORT`: fusion streams the fitted people with VMC (needs fit; "" = off).
   std::string vmc;
   /// `fusion.viewer: HOST:PORT`: fusion serves the live 3D web viewer there ("" = off).
@@ -103,6 +109,9 @@ struct ClusterConfig {
   std::string dds_config = "loopback";     ///< "loopback", "lan-unicast" or an XML file
   std::vector<std::string> dds_peers;      ///< unicast peers for lan-unicast
   std::string image = "tcap";              ///< container image name prefix (render)
+  /// `security: DIR`: the folder `tcap security init` wrote for this rig; every node runs
+  /// with DDS Security from DIR/<node> (tcap-edge/tcap-fusion --security). Empty: off.
+  std::string security;
 
   /// Whether the rig is a generated world (no calibration or data files to bring).
   bool SyntheticWorld() const { return synthetic || synthetic_total; }
