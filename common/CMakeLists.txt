@@ -30,11 +30,13 @@ add_library(tcap_common
   io/calibration_io.cc
   io/calibration_qualisys.cc
   io/calibration_toml.cc
+  io/camera_ranges.cc
   io/detection_io.cc
   io/host_port.cc
   io/io_util.cc
   io/json_util.cc
   io/keypoints3d_io.cc
+  io/nesting_guard.cc
   io/text_reader.cc
   metrics/latency.cc
   occupancy/mask_exr.cc

@@ -6,15 +6,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 
 #include "common/geometry/rotation.h"
 #include "common/io/calibration_qualisys.h"
+#include "common/io/camera_ranges.h"
 #include "common/io/calibration_toml.h"
 #include "common/io/io_error.h"
 #include "common/io/io_util.h"
 #include "common/io/json_util.h"
+#include "common/io/nesting_guard.h"
 
 namespace tcap {
 namespace {
@@ -162,6 +165,11 @@ class OpenCvSource {
 
  private:
   static void Open(const std::string& file, cv::FileStorage* fs) {
+    detail::RequireRegularFile(file, detail::kMaxCalibrationFileBytes, "calibration file");
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t first = text.find_first_not_of(" \t\r\n");
+    detail::RequireShallowNesting(text, first != std::string::npos && text[first] == '<', file);
     try {
       if (!fs->open(file, cv::FileStorage::READ)) throw IoError(file + ": cannot open the file for reading (does it exist?)");
     } catch (const cv::Exception& e) {
@@ -283,11 +291,12 @@ void SaveCalibration(const std::string& path, const std::vector<Camera>& cameras
 }
 
 std::vector<Camera> LoadCalibration4DA(const std::string& path) {
-  const nlohmann::json doc = detail::LoadJsonFile(path);
+  const nlohmann::json doc = detail::LoadJsonFile(path, detail::kMaxCalibrationFileBytes);
   if (!doc.is_object()) throw IoError(path + ": expected a JSON object keyed by camera name, found " + detail::JsonPreview(doc));
   if (doc.empty()) throw IoError(path + ": no cameras (the JSON object is empty)");
   std::vector<Camera> cameras;
   for (const auto& [name, cam] : doc.items()) cameras.push_back(ParseCamera4DA(path, name, cam));
+  CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;
 }
@@ -296,6 +305,7 @@ std::vector<Camera> LoadCalibrationOpenCv(const std::string& path) {
   const OpenCvSource src(path);
   std::vector<Camera> cameras;
   for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
+  CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;
 }

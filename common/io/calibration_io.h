@@ -32,8 +32,11 @@ std::string CalibrationFormatName(CalibrationFormat format);
 /// "cam2"), whatever their order in the file; this is the view order of the detection
 /// files.
 /// @throws IoError naming the file, the camera and the field for a missing or malformed
-/// field, a wrong value count, non-finite values, a non-positive image size or a matrix
-/// that is not a rotation; also for an unknown extension.
+/// field, a wrong value count, non-finite values, a value outside the physical ranges of
+/// CameraRanges (camera_ranges.h: image size, focal length, principal point, distortion,
+/// translation), a camera or JSON key defined twice, nesting deeper than any calibration
+/// file has, a file over 16 MiB or not a regular file, or a matrix that is not a rotation;
+/// also for an unknown extension.
 std::vector<Camera> LoadCalibration(const std::string& path);
 
 /// Writes `cameras` in the format of `path`'s extension: TOML (SaveCalibrationToml),

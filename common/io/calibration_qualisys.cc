@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/io/camera_ranges.h"
 #include "common/io/io_error.h"
 #include "common/io/io_util.h"
 
@@ -137,7 +138,7 @@ pugi::xml_node CamerasElement(const std::string& path, const pugi::xml_document&
 }  // namespace
 
 std::vector<Camera> LoadCalibrationQualisys(const std::string& path, std::vector<std::string>* skipped) {
-  if (!std::filesystem::is_regular_file(path)) throw IoError(path + ": cannot open the file for reading (does it exist?)");
+  detail::RequireRegularFile(path, detail::kMaxCalibrationFileBytes, "calibration file");
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
   if (!parsed) {
@@ -166,6 +167,7 @@ std::vector<Camera> LoadCalibrationQualisys(const std::string& path, std::vector
   if (cameras.empty()) {
     throw IoError(path + ": no video camera (kept: model absent, \"none\" or containing \"video\"; found " + models + ")");
   }
+  CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;
 }

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "common/geometry/rotation.h"
+#include "common/io/camera_ranges.h"
 #include "common/io/io_error.h"
 #include "common/io/io_util.h"
 
@@ -145,7 +146,7 @@ Camera ParseCamera(const CameraTable& cam) {
 }
 
 toml::table Parse(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw IoError(path + ": cannot open the file for reading (does it exist?)");
+  detail::RequireRegularFile(path, detail::kMaxCalibrationFileBytes, "calibration file");
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
@@ -192,6 +193,7 @@ std::vector<Camera> LoadCalibrationToml(const std::string& path) {
     }
   }
   if (cameras.empty()) throw IoError(path + ": no camera tables (expected one [table] per camera besides [metadata])");
+  CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;
 }

@@ -2,20 +2,44 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <set>
 
 #include "common/io/io_error.h"
 
 namespace tcap::detail {
 
-nlohmann::json LoadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open the file for reading (does it exist?)");
+nlohmann::json ParseJson(std::string_view text, const std::string& name) {
+  // The keys of every object being parsed, innermost last (arrays hold no entry).
+  std::vector<std::set<std::string>> keys;
+  const auto check = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if ((event == Event::object_start || event == Event::array_start) && depth >= kMaxJsonDepth) {
+      throw IoError(name + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                    " arrays/objects (no tcap format nests so deep; is it the right file?)");
+    }
+    if (event == Event::object_start) keys.emplace_back();
+    if (event == Event::object_end && !keys.empty()) keys.pop_back();
+    if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second) {
+      throw IoError(name + ": key \"" + parsed.get<std::string>() + "\" appears twice in one object (remove one)");
+    }
+    return true;
+  };
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text.begin(), text.end(), check);
   } catch (const nlohmann::json::exception& e) {
     // nlohmann's message carries the line and column of the syntax error.
-    throw IoError(path + ": invalid JSON: " + e.what());
+    throw IoError(name + ": invalid JSON: " + e.what());
   }
+}
+
+nlohmann::json LoadJsonFile(const std::string& path, std::uintmax_t max_bytes) {
+  RequireRegularFile(path, max_bytes, "JSON file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path + ": cannot open the file for reading (does it exist?)");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(path + ": read error");
+  return ParseJson(text, path);
 }
 
 std::string JsonPreview(const nlohmann::json& value) {

@@ -4,12 +4,26 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "common/io/io_util.h"
 
 namespace tcap::detail {
 
-/// Parses a whole JSON file. @throws IoError naming the file (and nlohmann's line/column).
-nlohmann::json LoadJsonFile(const std::string& path);
+/// Deepest nesting of arrays and objects a JSON input may have. tcap's formats nest at most
+/// 4 deep; the bound keeps every recursive walk of the value (dump, destruction, the
+/// readers) far from the stack's end on hostile input.
+inline constexpr int kMaxJsonDepth = 64;
+
+/// Parses JSON text, refusing nesting deeper than kMaxJsonDepth and an object that repeats
+/// a key (the JSON library would keep the last value silently). `name` names the input in
+/// messages (a file path). @throws IoError naming `name` (and nlohmann's line/column).
+nlohmann::json ParseJson(std::string_view text, const std::string& name);
+
+/// Parses a whole JSON file with ParseJson's checks, after RequireRegularFile(path,
+/// `max_bytes`). @throws IoError naming the file.
+nlohmann::json LoadJsonFile(const std::string& path, std::uintmax_t max_bytes = kMaxJsonFileBytes);
 
 /// A short, one-line rendering of a JSON value for "found ..." in error messages.
 std::string JsonPreview(const nlohmann::json& value);

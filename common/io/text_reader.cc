@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/io/io_error.h"
+#include "common/io/io_util.h"
 
 namespace tcap::detail {
 namespace {
@@ -22,6 +23,7 @@ std::string Quote(std::string_view token) {
 }  // namespace
 
 TokenReader::TokenReader(std::string path) : path_(std::move(path)) {
+  RequireRegularFile(path_, kMaxTextFileBytes, "text file");
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw IoError(path_ + ": cannot open the file for reading (does it exist?)");
   std::ostringstream ss;

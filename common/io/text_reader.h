@@ -14,7 +14,8 @@ namespace tcap::detail {
 /// Describe callbacks are invoked only on failure, so the hot path builds no strings.
 class TokenReader {
  public:
-  /// Loads `path`. @throws IoError when the file cannot be opened or read.
+  /// Loads `path`. @throws IoError when the file cannot be opened or read, or is not a
+  /// regular file of at most kMaxTextFileBytes (RequireRegularFile).
   explicit TokenReader(std::string path);
 
   /// The path as given, used as the prefix of every error message.

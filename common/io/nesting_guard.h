@@ -1,0 +1,21 @@
+#pragma once
+/// @file Internal helper of common/io: a pre-scan of YAML and XML text for nesting depth,
+/// run before the text reaches a recursive parser (OpenCV's FileStorage overflows the stack
+/// on 100k nested sequences; tcap's calibration files nest 3 deep).
+
+#include <string>
+#include <string_view>
+
+namespace tcap::detail {
+
+/// Deepest nesting RequireShallowNesting accepts (YAML flow brackets, block sequence
+/// dashes on one line, XML elements), and the widest YAML indentation in columns.
+inline constexpr int kMaxMarkupDepth = 64, kMaxYamlIndent = 256;
+
+/// Throws unless `text` (YAML when `xml` is false) nests at most kMaxMarkupDepth deep and
+/// indents at most kMaxYamlIndent columns. Conservative: quoted text and comments are
+/// skipped, anything else that opens a level counts. `path` names the file in messages.
+/// @throws IoError "<path>:<line>: nested deeper than ...".
+void RequireShallowNesting(std::string_view text, bool xml, const std::string& path);
+
+}  // namespace tcap::detail
