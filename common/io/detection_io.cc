@@ -1,9 +1,13 @@
 #include "common/io/detection_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
+
+#include <fmt/format.h>
 
 #include "common/io/io_error.h"
 #include "common/io/json_util.h"
@@ -114,6 +118,47 @@ bool IsKeypointsJson(const fs::path& p) {
   return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Sort key of an OpenPose file name: the text before its last digit run, that run's value
+// (frame numbers need not be zero-padded), then the whole name.
+using OpenPoseFrameKey = std::tuple<std::string, unsigned long long, std::string>;
+OpenPoseFrameKey FrameKey(const std::string& name) {
+  const std::string stem = name.substr(0, name.size() - std::string("_keypoints.json").size());
+  size_t end = stem.find_last_of("0123456789");
+  if (end == std::string::npos) return {stem, 0, name};
+  size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+  // More than 18 digits is no frame number; such names keep their text order.
+  const std::string digits = stem.substr(begin, end + 1 - begin);
+  const unsigned long long number = digits.size() > 18 ? 0 : std::stoull(digits);
+  return {stem.substr(0, begin), number, name};
+}
+
+// Keeps the kMaxCandidatesPerJoint most confident candidates of every joint of `view`,
+// updating each person's candidate index `index[p][j]` (-1 for a dropped one). Returns how
+// many candidates were dropped.
+int CapCandidates(ViewDetections* view, std::vector<std::vector<int>>* index) {
+  int dropped = 0;
+  for (size_t j = 0; j < view->candidates.size(); ++j) {
+    std::vector<JointCandidate>& cands = view->candidates[j];
+    if (cands.size() <= static_cast<size_t>(kMaxCandidatesPerJoint)) continue;
+    std::vector<int> order(cands.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cands[a].score > cands[b].score; });
+    std::vector<int> new_index(cands.size(), -1);
+    std::vector<JointCandidate> kept;
+    for (int k = 0; k < kMaxCandidatesPerJoint; ++k) {
+      new_index[order[k]] = k;
+      kept.push_back(cands[order[k]]);
+    }
+    dropped += static_cast<int>(cands.size()) - kMaxCandidatesPerJoint;
+    cands = std::move(kept);
+    for (std::vector<int>& person : *index) {
+      if (person[j] >= 0) person[j] = new_index[person[j]];
+    }
+  }
+  return dropped;
+}
+
 std::vector<ViewDetections> LoadOpenPoseFolder(const fs::path& folder) {
   std::vector<fs::path> files;
   std::error_code ec;
@@ -122,10 +167,24 @@ std::vector<ViewDetections> LoadOpenPoseFolder(const fs::path& folder) {
   }
   if (ec) throw IoError(folder.string() + ": cannot list the folder: " + ec.message());
   if (files.empty()) throw IoError(folder.string() + ": no OpenPose *_keypoints.json files in the folder");
-  std::sort(files.begin(), files.end());  // zero-padded frame numbers sort by name
+  // By frame number, not by name: "2_keypoints.json" comes before "10_keypoints.json".
+  std::vector<std::pair<OpenPoseFrameKey, fs::path>> keyed;
+  for (const auto& f : files) keyed.emplace_back(FrameKey(f.filename().string()), f);
+  std::sort(keyed.begin(), keyed.end());
   std::vector<ViewDetections> frames;
   frames.reserve(files.size());
-  for (const auto& f : files) frames.push_back(LoadOpenPoseJson(f.string(), Body25Layout()));
+  int dropped = 0, crowded_frames = 0;
+  for (const auto& [key, f] : keyed) {
+    int frame_dropped = 0;
+    frames.push_back(LoadOpenPoseJson(f.string(), Body25Layout(), &frame_dropped));
+    dropped += frame_dropped;
+    crowded_frames += frame_dropped > 0;
+  }
+  if (dropped > 0) {
+    fmt::print(stderr, "warning: {}: {} of {} frames have more than {} candidates of a joint; kept the {} most confident "
+               "of each, dropped {} candidates\n", folder.string(), crowded_frames, frames.size(), kMaxCandidatesPerJoint,
+               kMaxCandidatesPerJoint, dropped);
+  }
   return frames;
 }
 
@@ -150,7 +209,7 @@ std::vector<ViewDetections> LoadDetections4DA(const std::string& path, const Cam
   return out;
 }
 
-ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& layout) {
+ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& layout, int* dropped_candidates) {
   const nlohmann::json doc = detail::LoadJsonFile(path);
   if (!doc.is_object()) throw IoError(path + ": expected a JSON object with a \"people\" array, found " + detail::JsonPreview(doc));
   const auto people_it = doc.find("people");
@@ -186,6 +245,8 @@ ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& l
       view.candidates[j].push_back(JointCandidate{Eigen::Vector2d(v[3 * j], v[3 * j + 1]), c, {}});
     }
   }
+  const int dropped = CapCandidates(&view, &index);
+  if (dropped_candidates) *dropped_candidates = dropped;
   for (int k = 0; k < layout.limb_count(); ++k) {
     const auto [a, b] = layout.limbs[k];
     Eigen::MatrixXd& m = view.pafs[k];

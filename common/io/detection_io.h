@@ -33,16 +33,23 @@ std::vector<ViewDetections> LoadDetections4DA(const std::string& path, const Cam
 /// x, y, confidence in pixels). Every keypoint with confidence > 0 becomes a candidate.
 /// OpenPose has already grouped keypoints into people, so PAF(a, b) = 1 when candidates a
 /// and b belong to the same person (for every limb of `layout`) and 0 otherwise.
+/// A joint found in more than kMaxCandidatesPerJoint people keeps its kMaxCandidatesPerJoint
+/// most confident candidates (a crowd would make association cost explode); the number
+/// dropped goes to `*dropped_candidates` when given.
 /// @throws IoError naming the file and field for invalid JSON, a missing `people` or
 /// `pose_keypoints_2d`, a value count other than 3 J, non-finite values, or a confidence
 /// outside [0, 1].
-ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& layout);
+ViewDetections LoadOpenPoseJson(const std::string& path, const SkeletonLayout& layout,
+                                int* dropped_candidates = nullptr);
 
 /// Loads every camera's detections from `dir`, each camera's stream on its own: indexed
 /// [camera][frame], cameras in the order of `cameras`, frame counts as the files have them
 /// (unsynchronised recordings differ). Either `dir/<camera name>.txt` exists for every camera
 /// (4D-association text, see LoadDetections4DA) or `dir/<camera name>/` folders of OpenPose
-/// `*_keypoints.json` files (sorted by file name, one per frame, BODY25).
+/// `*_keypoints.json` files (one per frame, BODY25), in the order of the frame number in
+/// their names (the last digit run: "2_keypoints.json" before "10_keypoints.json"). Candidates
+/// an OpenPose frame has beyond kMaxCandidatesPerJoint are dropped with a warning on stderr
+/// that counts them.
 /// @throws IoError naming the expected file or folder for a missing camera; plus any error
 /// of the per-file readers.
 std::vector<std::vector<ViewDetections>> LoadDetectionStreams(const std::string& dir,

@@ -186,6 +186,56 @@ TEST(IoDetectionTest, OpenPoseJsonErrorsNameFileAndField) {
   EXPECT_IO_ERROR(load("nopeople.json", "{}"), HasSubstr("nopeople.json: missing field \"people\""));
 }
 
+// One person per view whose Nose x is `x`: tells frames apart after loading.
+std::string OnePersonJson(double x, int people = 1) {
+  nlohmann::json all = nlohmann::json::array();
+  for (int p = 0; p < people; ++p) {
+    std::vector<double> kp(75, 0.0);
+    kp[0] = x + p;
+    kp[1] = 10;
+    kp[2] = p == 0 ? 0.9 : 0.1 + 0.7 * p / people;  // person 0 is the most confident
+    kp[3] = x + p;  // Neck, as confident as the Nose, so both keep the same people
+    kp[4] = 20;
+    kp[5] = kp[2];
+    all.push_back({{"pose_keypoints_2d", kp}});
+  }
+  return nlohmann::json{{"people", all}}.dump();
+}
+
+// Issue 18: files named 0..19 without zero padding were read as 0, 1, 10, 11, ..., 2.
+TEST(IoDetectionTest, OpenPoseFramesAreOrderedByTheirNumber) {
+  ScratchDir dir;
+  for (int f = 0; f < 20; ++f) dir.Write("op/A/" + std::to_string(f) + "_keypoints.json", OnePersonJson(f));
+  const std::vector<std::vector<ViewDetections>> streams = LoadDetectionStreams(dir.Path("op"), {TestCamera("A")});
+  ASSERT_EQ(streams[0].size(), 20u);
+  for (int f = 0; f < 20; ++f) {
+    ASSERT_EQ(streams[0][f].candidates[0].size(), 1u);
+    EXPECT_EQ(streams[0][f].candidates[0][0].pixel.x(), f) << "frame " << f;
+  }
+}
+
+// Issue 18: 1000 people per view made association take 10 s a frame.
+TEST(IoDetectionTest, OpenPoseCandidatesPerJointAreCappedKeepingTheMostConfident) {
+  ScratchDir dir;
+  int dropped = -1;
+  const ViewDetections v = LoadOpenPoseJson(dir.Write("crowd_keypoints.json", OnePersonJson(0, 1000)), Body25Layout(), &dropped);
+  EXPECT_EQ(dropped, 2 * (1000 - kMaxCandidatesPerJoint));
+  ASSERT_EQ(v.candidates[0].size(), static_cast<size_t>(kMaxCandidatesPerJoint));
+  EXPECT_EQ(v.candidates[0][0].score, 0.9);  // the most confident first
+  for (const JointCandidate& c : v.candidates[0]) EXPECT_TRUE(c.score == 0.9 || c.score >= 0.1 + 0.7 * 936 / 1000.0);
+  // The kept candidates keep their person links: PAF Neck-Nose is the identity.
+  const int limb = [] {
+    for (int k = 0; k < Body25Layout().limb_count(); ++k)
+      if (Body25Layout().limbs[k] == std::pair<int, int>{1, 0}) return k;
+    return -1;
+  }();
+  ASSERT_GE(limb, 0);
+  EXPECT_TRUE(v.pafs[limb].isApprox(Eigen::MatrixXd::Identity(kMaxCandidatesPerJoint, kMaxCandidatesPerJoint)));
+  dropped = -1;
+  LoadOpenPoseJson(dir.Write("few_keypoints.json", OnePersonJson(0, 3)), Body25Layout(), &dropped);
+  EXPECT_EQ(dropped, 0);
+}
+
 TEST(IoDetectionTest, SequenceFromOpenPoseFoldersAndErrors) {
   ScratchDir dir;
   const std::vector<Camera> cams = {TestCamera("A"), TestCamera("B")};
