@@ -22,6 +22,22 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
+# libFuzzer harnesses (tests/fuzz, issue 18): clang only, in a build folder of their own
+# (scripts/fuzz.sh uses build-fuzz), every library instrumented for coverage and built with
+# AddressSanitizer and UndefinedBehaviorSanitizer (which aborts, so libFuzzer sees it).
+option(TCAP_FUZZ "Build the libFuzzer harnesses (needs clang; see scripts/fuzz.sh)" OFF)
+if(TCAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TCAP_FUZZ=ON needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  # toml++'s internal assertions are off, as in the release build: a malformed table name
+  # trips one (parse_key) that release builds skip to report the syntax error
+  # (tests/common/io/fuzz_regressions_test.cc checks that IoError).
+  add_compile_definitions("TOML_ASSERT(expr)=static_cast<void>(0)")
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
@@ -53,4 +69,7 @@ add_subdirectory(orchestration)
 option(TCAP_BUILD_TESTS "Build the tests" ON)
 if(TCAP_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(TCAP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

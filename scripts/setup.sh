@@ -19,8 +19,9 @@ packages=(
 # Test-only: real clients for the exports and the viewer (tests/fusion/export/
 # blender_import_test.cc imports tcap's BVH, GLB and FBX files in Blender, whose glTF
 # importer needs numpy; tests/orchestration/cli/view_command_test.cc opens `tcap view` in
-# headless Chromium).
-test_packages=(blender python3-numpy chromium)
+# headless Chromium); scripts/fuzz.sh builds the libFuzzer harnesses with clang-14 and its
+# sanitizer runtimes.
+test_packages=(blender python3-numpy chromium clang-14 libclang-rt-14-dev)
 if [ "${1:-}" = "--tests" ]; then packages+=("${test_packages[@]}"); fi
 
 missing=()

@@ -302,9 +302,14 @@ std::vector<Camera> LoadCalibration4DA(const std::string& path) {
 }
 
 std::vector<Camera> LoadCalibrationOpenCv(const std::string& path) {
-  const OpenCvSource src(path);
   std::vector<Camera> cameras;
-  for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
+  try {
+    const OpenCvSource src(path);
+    for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
+  } catch (const cv::Exception& e) {
+    // OpenCV asserts on shapes it cannot read (a top level that is no map, ...).
+    throw IoError(path + ": cannot read as OpenCV FileStorage (expected a map of keys, EasyMocap's layout): " + e.what());
+  }
   CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;

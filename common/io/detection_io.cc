@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr int kBody25SkelType = 4;
 constexpr double kMinNormalized = -0.05, kMaxNormalized = 1.05;
-constexpr double kMaxScore = 10.0;
+constexpr double kMaxScore = kMaxDetectionScore;
 
 // Skeleton type ids of the 4D-association code (FORMAT.md 1), to name what a file holds.
 std::string SkelTypeName(long long id) {
@@ -76,7 +76,8 @@ ViewDetections ReadFrame4DA(detail::TokenReader& r, int frame, const SkeletonLay
     }
   }
   for (int k = 0; k < layout.limb_count(); ++k) {
-    const auto [a, b] = layout.limbs[k];
+    // Not a structured binding: the lambdas below capture them (clang 14 cannot).
+    const int a = layout.limbs[k].first, b = layout.limbs[k].second;
     const int rows = static_cast<int>(view.candidates[a].size());
     const int cols = static_cast<int>(view.candidates[b].size());
     auto paf_ctx = [&] {

@@ -32,21 +32,26 @@ void ScanYaml(std::string_view text, const std::string& path) {
       size_t indent = 0;
       while (i < text.size() && text[i] == ' ') ++i, ++indent;
       if (indent > static_cast<size_t>(kMaxYamlIndent)) TooDeep(path, line, "indented more than " + std::to_string(kMaxYamlIndent) + " columns");
-      if (quote == 0 && LeadingDashes(text, &i) > kMaxMarkupDepth) {
+      if (LeadingDashes(text, &i) > kMaxMarkupDepth) {
         TooDeep(path, line, "more than " + std::to_string(kMaxMarkupDepth) + " nested sequences on one line");
       }
       if (i >= text.size()) break;
     }
     const char c = text[i];
+    // Quotes and comments open only at a token's start ("it's" is no quote, "a#b" no
+    // comment), and a quote ends with its line: wherever the scan and the parser could
+    // disagree, the scan counts more levels, never fewer.
+    const bool token_start = i == 0 || std::string_view(" \t:[{,-").find(text[i - 1]) != std::string_view::npos;
     if (c == '\n') {
       ++line;
       line_start = true;
+      quote = 0;
     } else if (quote != 0) {
       if (c == quote) quote = 0;
-      else if (c == '\\' && quote == '"') ++i;
-    } else if (c == '"' || c == '\'') {
+      else if (c == '\\' && quote == '"' && i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if ((c == '"' || c == '\'') && token_start) {
       quote = c;
-    } else if (c == '#') {
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxMarkupDepth) TooDeep(path, line, "nested deeper than " + std::to_string(kMaxMarkupDepth) + " [ ] / { } levels");

@@ -7,6 +7,6 @@ add_library(tcap_recording
   recording_writer.cc)
 target_include_directories(tcap_recording PUBLIC ${CMAKE_SOURCE_DIR})
 # PUBLIC: recording_format.h exposes the generated message types.
-target_link_libraries(tcap_recording PUBLIC tcap_common tcap_idl_proto)
+target_link_libraries(tcap_recording PUBLIC tcap_common tcap_idl_proto PRIVATE fmt::fmt)
 # The header records which tcap wrote a file.
 target_compile_definitions(tcap_recording PRIVATE TCAP_VERSION_STRING="${PROJECT_VERSION}")

@@ -64,6 +64,18 @@ Framing RecordFile::Read(std::uint64_t offset, recording::Record* record, std::s
            " MiB limit of a record (corrupt length)";
     return Framing::kCorrupt;
   }
+  // Only the index, the last record, may exceed a sample's size: a longer "sample" that runs
+  // past the end is a corrupt length in the middle of the file, not the cut last record.
+  constexpr char kIndexTag = (4 << 3) | 2;  // Record.index: field 4, length-delimited
+  if (length > kMaxSampleRecordBytes && prefix_bytes < avail) {
+    char tag = 0;
+    ReadAt(offset + prefix_bytes, 1, &tag);
+    if (tag != kIndexTag) {
+      *why = "its byte count " + std::to_string(length) + " exceeds the " + std::to_string(kMaxSampleRecordBytes >> 20) +
+             " MiB limit of a sample record (corrupt length)";
+      return Framing::kCorrupt;
+    }
+  }
   if (prefix_bytes + length > avail) {
     *why =
         "it needs " + std::to_string(prefix_bytes + length) + " bytes, the file has " + std::to_string(avail) + " left";

@@ -36,7 +36,9 @@ class RecordFile {
   /// @throws IoError naming the file and offset when the OS reports an error.
   std::size_t ReadAt(std::uint64_t offset, std::size_t n, char* out) const;
 
-  /// Frames and parses the record at `offset` (varint32 byte count, then a Record). `*end`
+  /// Frames and parses the record at `offset` (varint32 byte count, then a Record). A byte
+  /// count over kMaxSampleRecordBytes for anything but the index is kCorrupt, even when
+  /// the file ends before it. `*end`
   /// is the offset just past it as its byte count says (on kCorrupt too, where the count
   /// could be read; `offset` + 1 otherwise); on kTruncated or kCorrupt, `*why` says what
   /// is wrong, for an error or warning message.

@@ -1,7 +1,12 @@
 #include "common/recording/recording_format.h"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <stdexcept>
 
+#include "common/io/camera_ranges.h"
+#include "common/io/detection_io.h"
 #include "common/io/io_error.h"
 
 namespace tcap {
@@ -26,6 +31,9 @@ recording::PartKind PartToProto(BodyPart part) {
   }
   return recording::PART_FACE;  // unreachable: PartShapeError refuses unknown parts
 }
+
+// A number for messages ("nan", "inf" and all digits a double needs).
+std::string Num(double v) { return fmt::format("{:g}", v); }
 
 }  // namespace
 
@@ -56,7 +64,9 @@ Camera CameraFromProto(const recording::Camera& in, const std::string& where) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c) rt(r, c) = in.cam_from_world(4 * r + c);
   try {
-    return Camera(in.name(), K, rt, in.width(), in.height(), {in.distortion().begin(), in.distortion().end()});
+    Camera camera(in.name(), K, rt, in.width(), in.height(), {in.distortion().begin(), in.distortion().end()});
+    CheckCameraRanges(camera, where);
+    return camera;
   } catch (const std::invalid_argument& e) {
     throw IoError(ctx + ": " + e.what());
   }
@@ -86,6 +96,16 @@ SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& w
     layout.Validate();
   } catch (const std::invalid_argument& e) {
     throw IoError(where + ": layout '" + layout.name + "': " + e.what());
+  }
+  // Code keyed on a built-in layout's name assumes its joints (BODY25 indices, ...).
+  if (const SkeletonLayout* known = FindLayout(layout.name)) {
+    if (layout.joint_names != known->joint_names || layout.parents != known->parents || layout.limbs != known->limbs ||
+        layout.root != known->root) {
+      throw IoError(where + ": layout '" + layout.name + "' has " + Count(layout.joint_count()) + " joints and " +
+                    Count(layout.limb_count()) + " limbs, but the built-in " + known->name + " has " +
+                    Count(known->joint_count()) + " and " + Count(known->limb_count()) +
+                    " (a built-in name must carry the built-in layout)");
+    }
   }
   return layout;
 }
@@ -134,6 +154,14 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
     auto& dst = out.candidates[j];
     dst.resize(src.size());
     for (int i = 0; i < src.size(); ++i) {
+      // The text reader's bounds: finite pixels, scores in [0, kMaxDetectionScore].
+      const auto cand = [&] { return where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i); };
+      if (!std::isfinite(src[i].x()) || !std::isfinite(src[i].y())) {
+        throw IoError(cand() + " has pixel (" + Num(src[i].x()) + ", " + Num(src[i].y()) + "), not finite");
+      }
+      if (!(src[i].score() >= 0.0 && src[i].score() <= kMaxDetectionScore)) {
+        throw IoError(cand() + " has score " + Num(src[i].score()) + ", outside [0, " + Num(kMaxDetectionScore) + "]");
+      }
       dst[i].pixel = Eigen::Vector2d(src[i].x(), src[i].y());
       dst[i].score = src[i].score();
       // Occupancy priors in [0, 1]; their count is checked with the rest of the shape below.
@@ -158,9 +186,17 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
     }
     Eigen::MatrixXd& m = out.pafs[k];
     m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-    for (std::size_t r = 0; r < rows; ++r)
-      for (std::size_t c = 0; c < cols; ++c)
-        m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = paf.values(static_cast<int>(r * cols + c));
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t c = 0; c < cols; ++c) {
+        const double v = paf.values(static_cast<int>(r * cols + c));
+        if (!(v >= 0.0 && v <= kMaxDetectionScore)) {
+          throw IoError(where + ": PAF " + std::to_string(k) + " (" + layout.joint_names[a] + "-" + layout.joint_names[b] +
+                        ") entry (" + Count(r) + ", " + Count(c) + ") is " + Num(v) + ", outside [0, " +
+                        Num(kMaxDetectionScore) + "]");
+        }
+        m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v;
+      }
+    }
   }
   if (const auto error = DetectionsShapeError(out, layout)) throw IoError(where + ": " + *error);
   return out;

@@ -29,17 +29,29 @@ inline constexpr std::uint32_t kRecordingFormatVersion = 1;
 /// bound also lets a reader without an index tell a corrupt length from a cut file.
 inline constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{64} << 20;
 
+/// Largest sample record (detections, skeletons, part observations) a reader accepts: a
+/// sample is under 1 MiB even with kMaxCandidatesPerJoint candidates on every joint, so a
+/// larger byte count is a corrupt length. Only the index (written at close) may be larger, up
+/// to kMaxRecordBytes; the bound lets a scan tell a corrupt length in the middle of a file
+/// from the last record cut by a crash.
+inline constexpr std::uint64_t kMaxSampleRecordBytes = std::uint64_t{16} << 20;
+/// Frame ids a recording holds: 0 up to the largest int32 (the frame counters of the nodes;
+/// at 30 fps, two years of frames). Writers refuse and readers reject any other.
+inline constexpr std::int64_t kMaxRecordedFrameId = 2147483647;
+
 /// Copies a camera into its message; every double is copied, never recomputed.
 void CameraToProto(const Camera& camera, recording::Camera* out);
 /// Builds a Camera from its message.
 /// @throws IoError "<where>: camera 'name': <field> has n values, expected m" for a wrong
-/// value count, and with the Camera constructor's reason for an invalid K or rotation.
+/// value count, with the Camera constructor's reason for an invalid K or rotation, and as
+/// CheckCameraRanges for values outside physical ranges.
 Camera CameraFromProto(const recording::Camera& in, const std::string& where);
 
 /// Copies a skeleton layout into its message.
 void LayoutToProto(const SkeletonLayout& layout, recording::Layout* out);
 /// Builds a layout from its message. @throws IoError "<where>: layout 'name': <reason>"
-/// when the stored layout is inconsistent (SkeletonLayout::Validate()).
+/// when the stored layout is inconsistent (SkeletonLayout::Validate()) or carries the name
+/// of a built-in layout (FindLayout: "BODY25", ...) with other joints or limbs.
 SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& where);
 
 /// Fills `out`'s joints, pafs and occupancy priors (tau per candidate, tau_person_ids) from
@@ -47,14 +59,17 @@ SkeletonLayout LayoutFromProto(const recording::Layout& in, const std::string& w
 void ViewDetectionsToProto(const ViewDetections& detections, recording::BodyDetections* out);
 /// Builds ViewDetections from a message, checking its shape against `layout`.
 /// @throws IoError "<where>: <what is inconsistent>" for wrong joint, limb, row, column or
-/// value counts, tau values outside [0, 1], or any other DetectionsShapeError (a
-/// candidate whose tau count differs from tau_person_ids').
+/// value counts, non-finite pixels, scores or PAF entries outside [0, kMaxDetectionScore]
+/// (NaN included; the text reader's bounds), tau values outside [0, 1], or any other
+/// DetectionsShapeError (a candidate whose tau count differs from tau_person_ids').
 ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, const SkeletonLayout& layout,
                                        const std::string& where);
 
 /// Copies a 3D skeleton (id and per-joint x, y, z, confidence) into its message.
 void SkeletonToProto(const Skeleton3D& skeleton, recording::Person* out);
 /// Builds a 3D skeleton from its message (always well-formed: every joint has 4 values).
+/// Values are returned bit for bit, NaN included: skeletons are fusion's output, recorded
+/// as published, and no reader feeds them back into the algorithms.
 Skeleton3D SkeletonFromProto(const recording::Person& in);
 
 /// Why `part` cannot be recorded, or nothing: a BodyPart outside the enumeration, a
@@ -69,7 +84,8 @@ void PartObservationToProto(const PartObservation& part, recording::PartObservat
 /// Builds a part observation of view `view` from its message.
 /// @throws IoError "<where>: <field>: <what is wrong>" for an unknown part kind, a keypoint
 /// count that does not fit the part, a pose that is neither empty nor 45 values, or an
-/// orientation that is neither empty (read as zero) nor 3 values.
+/// orientation that is neither empty (read as zero) nor 3 values. Values are returned bit
+/// for bit (PartShapeError).
 PartObservation PartObservationFromProto(const recording::PartObservation& in, int view, const std::string& where);
 
 }  // namespace tcap

@@ -1,6 +1,7 @@
 #include "common/recording/recording_reader.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "common/io/io_error.h"
 #include "common/recording/record_file.h"
@@ -42,6 +43,19 @@ std::string KindName(const recording::Record& record) {
     default:
       return "record of no known type";
   }
+}
+
+// Why a sample record's frame id cannot be one (outside 0..kMaxRecordedFrameId), or nothing.
+std::optional<std::string> FrameIdError(const recording::Record& record) {
+  std::int64_t id = 0;
+  switch (record.body_case()) {
+    case recording::Record::kBodyDetections: id = record.body_detections().frame_id(); break;
+    case recording::Record::kSkeletons: id = record.skeletons().frame_id(); break;
+    case recording::Record::kPartObservations: id = record.part_observations().frame_id(); break;
+    default: return std::nullopt;
+  }
+  if (id >= 0 && id <= kMaxRecordedFrameId) return std::nullopt;
+  return "frame id " + std::to_string(id) + " is outside 0.." + std::to_string(kMaxRecordedFrameId);
 }
 
 std::string WholeSamples(std::size_t n) { return std::to_string(n) + (n == 1 ? " whole sample" : " whole samples"); }
@@ -137,6 +151,10 @@ bool RecordingReader::LoadIndex(RecordFile& file, std::uint64_t header_end) {
 
   std::vector<Entry> entries;
   for (const recording::FrameIndex& frame : record.index().frames()) {
+    if (frame.frame_id() < 0 || frame.frame_id() > kMaxRecordedFrameId) {
+      return unusable("it lists frame id " + std::to_string(frame.frame_id()) + ", outside 0.." +
+                      std::to_string(kMaxRecordedFrameId));
+    }
     for (std::uint64_t o : frame.detection_offsets())
       entries.push_back({o, 0, RecordedSampleKind::kBodyDetections, frame.frame_id()});
     for (std::uint64_t o : frame.skeleton_offsets())
@@ -187,6 +205,7 @@ void RecordingReader::Scan(RecordFile& file, std::uint64_t header_end) {
                           WholeSamples(entries_.size()) + " before it");
       return;
     }
+    if (const std::optional<std::string> bad = FrameIdError(record)) throw IoError(path_ + ": " + At(offset) + ": " + *bad);
     switch (record.body_case()) {
       case recording::Record::kBodyDetections:
         entries_.push_back({offset, end, RecordedSampleKind::kBodyDetections, record.body_detections().frame_id()});

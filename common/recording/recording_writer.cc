@@ -26,9 +26,11 @@ std::string Errno() { return std::strerror(errno); }
 /// Appends `record` to `out` in the file's framing: varint32 byte count, then the message.
 void AppendDelimited(const recording::Record& record, std::string* out) {
   const std::size_t size = record.ByteSizeLong();
-  if (size > kMaxRecordBytes) {
+  // Readers refuse a larger sample as a corrupt length (kMaxSampleRecordBytes).
+  const std::uint64_t limit = record.has_index() || record.has_header() ? kMaxRecordBytes : kMaxSampleRecordBytes;
+  if (size > limit) {
     throw std::invalid_argument("a recording record of " + std::to_string(size) + " bytes exceeds the " +
-                                std::to_string(kMaxRecordBytes >> 20) + " MiB limit");
+                                std::to_string(limit >> 20) + " MiB limit");
   }
   google::protobuf::io::StringOutputStream stream(out);
   if (!google::protobuf::util::SerializeDelimitedToZeroCopyStream(record, &stream)) {
@@ -112,6 +114,14 @@ void RecordingWriter::RequireCamera(int camera_index) const {
   }
 }
 
+void RecordingWriter::RequireFrameId(std::int64_t frame_id) const {
+  // Readers reject ids outside the range, so writing one would make the file unreadable.
+  if (frame_id < 0 || frame_id > kMaxRecordedFrameId) {
+    throw std::invalid_argument(path_ + ": frame id " + std::to_string(frame_id) + " is outside 0.." +
+                                std::to_string(kMaxRecordedFrameId));
+  }
+}
+
 void RecordingWriter::WriteBytes(const std::string& bytes) {
   const char* p = bytes.data();
   std::size_t left = bytes.size();
@@ -138,6 +148,7 @@ void RecordingWriter::Append(int camera_index, std::int64_t frame_id, std::int64
   std::lock_guard lock(mutex_);
   RequireOpen("Append");
   RequireCamera(camera_index);
+  RequireFrameId(frame_id);
   if (const auto error = DetectionsShapeError(detections, layout_)) throw std::invalid_argument(*error);
   recording::Record record;
   recording::BodyDetections* sample = record.mutable_body_detections();
@@ -160,6 +171,7 @@ void RecordingWriter::Append(std::int64_t frame_id, std::int64_t capture_time_ns
                              const std::vector<Skeleton3D>& people) {
   std::lock_guard lock(mutex_);
   RequireOpen("Append");
+  RequireFrameId(frame_id);
   recording::Record record;
   recording::Skeletons* sample = record.mutable_skeletons();
   sample->set_frame_id(frame_id);
@@ -179,6 +191,7 @@ void RecordingWriter::AppendPartObservations(int camera_index, std::int64_t fram
   std::lock_guard lock(mutex_);
   RequireOpen("AppendPartObservations");
   RequireCamera(camera_index);
+  RequireFrameId(frame_id);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string what = path_ + ": part " + std::to_string(i) + " of camera " + std::to_string(camera_index);
     if (parts[i].view != camera_index) {

@@ -74,5 +74,13 @@ TEST(IoShelfGtTest, ErrorsNameFileAndLine) {
                   AllOf(HasSubstr("noid.txt:3: frame 0, person 0: expected the actor id (an integer)"), HasSubstr("found 'x'")));
 }
 
+// Issue 18: `eval --gt /dev/zero` read 1 GB; a folder where a file belongs aborted.
+TEST(IoShelfGtTest, DevicesAndFoldersAreRefusedBeforeReading) {
+  ScratchDir dir;
+  EXPECT_IO_ERROR(LoadShelfGroundTruth("/dev/zero"), AllOf(HasSubstr("/dev/zero"), HasSubstr("not a regular file")));
+  std::filesystem::create_directories(dir.Path("gt.txt"));
+  EXPECT_IO_ERROR(LoadShelfGroundTruth(dir.Path("gt.txt")), AllOf(HasSubstr("gt.txt"), HasSubstr("is a folder")));
+}
+
 }  // namespace
 }  // namespace tcap

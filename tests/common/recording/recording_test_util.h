@@ -3,6 +3,8 @@
 /// once, recordings written from it, byte-level file surgery and bit-exact comparisons.
 
 #include "tests/support/io_test_util.h"
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <google/protobuf/util/delimited_message_util.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,12 +14,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <iterator>
 #include <string>
 #include <vector>
 
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
+#include "common/recording/recording_format.h"
 #include "common/recording/recording_reader.h"
 #include "common/recording/recording_writer.h"
 
@@ -118,6 +123,48 @@ inline void ExpectSamePeople(const std::vector<Skeleton3D>& a, const std::vector
     for (Eigen::Index i = 0; i < a[p].joints.size(); ++i)
       ASSERT_EQ(Bits(a[p].joints.data()[i]), Bits(b[p].joints.data()[i])) << what << " person " << p << " value " << i;
   }
+}
+
+/// The records of a recording's bytes, in file order (header, samples, index).
+inline std::vector<recording::Record> RecordsOf(const std::string& bytes) {
+  google::protobuf::io::ArrayInputStream in(
+      bytes.data() + kRecordingMagic.size(),
+      static_cast<int>(bytes.size() - kRecordingMagic.size() - kRecordingFooterBytes));
+  std::vector<recording::Record> records;
+  // ParseDelimited* merges into the message, hence a fresh one per record.
+  for (recording::Record r; google::protobuf::util::ParseDelimitedFromZeroCopyStream(&r, &in, nullptr); r.Clear()) {
+    records.push_back(r);
+  }
+  return records;
+}
+
+/// A recording made of `records` (header and samples) with an index computed from them,
+/// then passed through `tamper`, and the footer: a way to forge files the writer refuses
+/// to make. Returns the bytes and, in `offsets`, where each sample record starts.
+inline std::string Forge(const std::vector<recording::Record>& records, std::vector<std::uint64_t>* offsets,
+                  const std::function<void(recording::Index*)>& tamper = {}) {
+  std::string b(kRecordingMagic);
+  recording::Record index;
+  std::map<std::int64_t, recording::FrameIndex> frames;
+  for (const recording::Record& r : records) {
+    const std::uint64_t at = b.size();
+    google::protobuf::io::StringOutputStream out(&b);
+    google::protobuf::util::SerializeDelimitedToZeroCopyStream(r, &out);
+    if (r.has_header()) continue;
+    offsets->push_back(at);
+    const bool det = r.has_body_detections();
+    const std::int64_t id = det ? r.body_detections().frame_id() : r.skeletons().frame_id();
+    frames[id].set_frame_id(id);
+    det ? frames[id].add_detection_offsets(at) : frames[id].add_skeleton_offsets(at);
+  }
+  for (const auto& [id, f] : frames) *index.mutable_index()->add_frames() = f;
+  index.mutable_index()->set_sample_count(offsets->size());
+  if (tamper) tamper(index.mutable_index());
+  const std::uint64_t index_at = b.size();
+  google::protobuf::io::StringOutputStream out(&b);
+  google::protobuf::util::SerializeDelimitedToZeroCopyStream(index, &out);
+  for (int i = 0; i < 8; ++i) b.push_back(static_cast<char>((index_at >> (8 * i)) & 0xff));
+  return b + std::string(kRecordingFooterMagic);
 }
 
 }  // namespace tcap::testing_rec

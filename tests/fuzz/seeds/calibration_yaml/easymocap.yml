@@ -1,0 +1,49 @@
+%YAML:1.0
+---
+names:
+   - "1"
+   - "2"
+K_1: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 1000., 0., 320., 0., 1000., 240., 0., 0., 1. ]
+dist_1: !!opencv-matrix
+   rows: 1
+   cols: 5
+   dt: d
+   data: [ 0.1, -0.01, 0., 0., 0.001 ]
+W_1: 640
+H_1: 480
+R_1: !!opencv-matrix
+   rows: 3
+   cols: 1
+   dt: d
+   data: [ 0., 0., 0. ]
+Rot_1: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]
+T_1: !!opencv-matrix
+   rows: 3
+   cols: 1
+   dt: d
+   data: [ 0.1, 0.2, 3. ]
+K_2: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 900., 0., 300., 0., 900., 200., 0., 0., 1. ]
+W_2: 600
+H_2: 400
+R_2: !!opencv-matrix
+   rows: 1
+   cols: 3
+   dt: d
+   data: [ 0., 0., 1.5707963 ]
+T_2: !!opencv-matrix
+   rows: 3
+   cols: 1
+   dt: d
+   data: [ 1., 2., 3. ]
