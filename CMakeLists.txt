@@ -32,10 +32,6 @@ if(TCAP_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
-  # toml++'s internal assertions are off, as in the release build: a malformed table name
-  # trips one (parse_key) that release builds skip to report the syntax error
-  # (tests/common/io/fuzz_regressions_test.cc checks that IoError).
-  add_compile_definitions("TOML_ASSERT(expr)=static_cast<void>(0)")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -5,6 +5,11 @@
 # builds fuzz_NAME from NAME_fuzz.cc; scripts/fuzz.sh seeds its corpus from seeds/NAME/ and
 # runs every fuzz_* it finds. Target tcap_fuzzers builds them all.
 add_custom_target(tcap_fuzzers)
+# toml++'s internal assertions are off, as in the release build: a malformed table name
+# trips one (parse_key) that release builds skip to report the syntax error
+# (tests/common/io/fuzz_regressions_test.cc checks that IoError).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/common/io/calibration_toml.cc DIRECTORY ${CMAKE_SOURCE_DIR}/common
+  PROPERTIES COMPILE_DEFINITIONS "TOML_ASSERT(expr)=static_cast<void>(0)")
 function(tcap_fuzzer name)
   cmake_parse_arguments(F "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(fuzz_${name} ${name}_fuzz.cc ${F_SOURCES})
