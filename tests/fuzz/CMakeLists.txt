@@ -9,7 +9,7 @@ add_custom_target(tcap_fuzzers)
 # trips one (parse_key) that release builds skip to report the syntax error
 # (tests/common/io/fuzz_regressions_test.cc checks that IoError).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/common/io/calibration_toml.cc DIRECTORY ${CMAKE_SOURCE_DIR}/common
-  PROPERTIES COMPILE_DEFINITIONS "TOML_ASSERT(expr)=static_cast<void>(0)")
+  PROPERTIES COMPILE_OPTIONS "-DTOML_ASSERT(expr)=static_cast<void>(0)")
 function(tcap_fuzzer name)
   cmake_parse_arguments(F "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(fuzz_${name} ${name}_fuzz.cc ${F_SOURCES})
@@ -34,6 +34,4 @@ tcap_fuzzer(recording LIBS tcap_recording)
 set(model_import ${CMAKE_SOURCE_DIR}/tools/model_import)
 tcap_fuzzer(tfjs_model LIBS tcap_common nlohmann_json::nlohmann_json opencv_core
   SOURCES ${model_import}/tfjs_graph_model.cc ${model_import}/tfjs_weights.cc ${model_import}/tensor.cc)
-#tcap_fuzzer(cluster_yaml LIBS tcap_common yaml-cpp PkgConfig::LIBLO
-#  SOURCES ${CMAKE_SOURCE_DIR}/orchestration/cluster/cluster_config.cc ${CMAKE_SOURCE_DIR}/fusion/export/vmc_sender.cc)
 tcap_fuzzer(mask_rle LIBS tcap_dds)

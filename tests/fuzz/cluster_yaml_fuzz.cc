@@ -1,9 +1,0 @@
-// libFuzzer harness: the cluster config YAML reader (see tests/fuzz/CMakeLists.txt).
-#include "orchestration/cluster/cluster_config.h"
-#include "tests/fuzz/fuzz_input.h"
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = tcap::fuzz::WriteInput(tcap::fuzz::Bytes(data, size), "cluster.yaml");
-  tcap::fuzz::ExpectOnlyReaderErrors([&] { tcap::LoadClusterConfig(path); });
-  return 0;
-}
