@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/io/io_error.h"
+#include "common/io/io_util.h"
 #include "fusion/export/vmc_sender.h"
 #include "synthetic/total_motion.h"
 
@@ -252,17 +253,8 @@ void ReadDds(const ConfigReader& r, const YAML::Node& dds, ClusterConfig* config
     r.Fail("dds.peers", "lan-unicast needs the peers (every host of the cluster)");
 }
 
-}  // namespace
-
-ClusterConfig LoadClusterConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw IoError(path + ": cannot open the cluster config");
-  } catch (const YAML::Exception& e) {
-    throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+// The checks of LoadClusterConfig on the parsed document.
+ClusterConfig ReadClusterConfig(const std::string& path, const YAML::Node& root) {
   const ConfigReader r(path);
   CheckTopLevelKeys(r, root);
 
@@ -299,6 +291,21 @@ ClusterConfig LoadClusterConfig(const std::string& path) {
   }
   if (const YAML::Node dds = root["dds"]) ReadDds(r, dds, &c);
   return c;
+}
+
+}  // namespace
+
+ClusterConfig LoadClusterConfig(const std::string& path) {
+  // A folder or a device (/dev/zero) would be read forever; no cluster config is 1 MiB.
+  detail::RequireRegularFile(path, std::uintmax_t{1} << 20, "cluster config");
+  try {
+    return ReadClusterConfig(path, YAML::LoadFile(path));
+  } catch (const YAML::BadFile&) {
+    throw IoError(path + ": cannot open the cluster config");
+  } catch (const YAML::Exception& e) {
+    // Syntax, and a key or value of the wrong YAML kind (a list where a name belongs).
+    throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML for a cluster config: " + e.msg);
+  }
 }
 
 }  // namespace tcap

@@ -69,6 +69,25 @@ TEST(ClusterConfig, ProcessesAreFusionThenOneEdgePerCamera) {
   EXPECT_NE(std::find(e.begin(), e.end(), c.cameras[2].source.detections), e.end());
 }
 
+// Issue 18: a key that is a list (yaml-cpp's conversion exception escaped the reader), a
+// device or folder given as the config.
+TEST(ClusterConfig, HostileFilesEndInIoErrors) {
+  const auto message = [](const std::string& path) {
+    try {
+      LoadClusterConfig(path);
+    } catch (const IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string list_key = Write("list_key", "name: a\n? [x, y]\n: 1\n");
+  EXPECT_NE(message(list_key).find(list_key + ":"), std::string::npos) << message(list_key);
+  EXPECT_NE(message("/dev/zero").find("/dev/zero: is not a regular file"), std::string::npos) << message("/dev/zero");
+  const auto folder = std::filesystem::temp_directory_path() / "tcap_cfg_folder.yaml";
+  std::filesystem::create_directories(folder);
+  EXPECT_NE(message(folder.string()).find("is a folder"), std::string::npos) << message(folder.string());
+}
+
 TEST(ClusterConfig, ErrorsNameTheFileAndTheKey) {
   auto expect_error = [](const std::string& text, const std::string& needle) {
     const std::string path = Write("bad", text);
