@@ -123,6 +123,11 @@ class OpenCvSource {
     if (n.isNone()) Missing(key, meaning);
     cv::Mat m;
     if (n.isMap()) {
+      // OpenCV allocates rows x cols before reading the data: bound them first (a corrupt
+      // "rows" made it ask for 16 GiB).
+      const cv::FileNode rows = n["rows"], cols = n["cols"];
+      const auto small = [](const cv::FileNode& v) { return v.isInt() && static_cast<int>(v) >= 1 && static_cast<int>(v) <= 16; };
+      if (!small(rows) || !small(cols)) Fail("key \"" + key + "\": \"rows\" and \"cols\" must be integers in 1..16 (" + meaning + ")");
       try {
         n >> m;
       } catch (const cv::Exception& e) {

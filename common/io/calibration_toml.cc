@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -145,10 +146,40 @@ Camera ParseCamera(const CameraTable& cam) {
   }
 }
 
+// Refuses a byte >= 0x80 outside strings and comments, where TOML allows none. toml++ 3.3
+// reaches __builtin_unreachable classifying such a character as whitespace (found by
+// tests/fuzz), so it must never see one there.
+void RequireAsciiOutsideStrings(const std::string& text, const std::string& path) {
+  int line = 1;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      // A string, one-line or multi-line (three quotes); only basic strings have escapes.
+      const std::string close(text.compare(i, 3, std::string(3, c)) == 0 ? 3 : 1, c);
+      for (i += close.size(); i < text.size() && text.compare(i, close.size(), close) != 0; ++i) {
+        if (close.size() == 1 && text[i] == '\n') break;  // unterminated: the parser reports it
+        if (text[i] == '\n') ++line;
+        if (c == '"' && text[i] == '\\' && i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      }
+      if (i < text.size() && text[i] == '\n') --i;  // the loop counts this line break
+      else i += close.size() - 1;
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      throw IoError(path + ":" + std::to_string(line) +
+                    ": not valid TOML: a non-ASCII character outside a string or comment");
+    }
+  }
+}
+
 toml::table Parse(const std::string& path) {
   detail::RequireRegularFile(path, detail::kMaxCalibrationFileBytes, "calibration file");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  RequireAsciiOutsideStrings(text, path);
   try {
-    return toml::parse_file(path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const toml::source_position pos = e.source().begin;
     throw IoError(path + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) +

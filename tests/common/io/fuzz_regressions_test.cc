@@ -11,6 +11,7 @@ namespace {
 using testing_io::ScratchDir;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // fuzz_calibration_yaml: a top level that is no map made OpenCV's FileNode::operator[]
 // assert (cv::Exception escaped the reader).
@@ -27,6 +28,27 @@ TEST(FuzzRegressionsTest, CalibrationTomlControlCharacterInTableName) {
   ScratchDir dir;
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.toml", "[\x1d" "am_01]\nname = \"cam_01\"\n")),
                   AllOf(HasSubstr("c.toml:1"), HasSubstr("not valid TOML")));
+}
+
+// fuzz_calibration_toml: a non-ASCII character where whitespace may stand ("\xc2\xa1",
+// U+00A1) made toml++ 3.3 reach __builtin_unreachable (UBSan: "execution reached an
+// unreachable program point"). Refused before toml++ sees it; in strings and comments it
+// stays valid.
+TEST(FuzzRegressionsTest, CalibrationTomlNonAsciiOutsideStrings) {
+  ScratchDir dir;
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("u.toml", "[cam_01]\nname = \"cam_01\"\xc2\xa1\n")),
+                  AllOf(HasSubstr("u.toml:2"), HasSubstr("non-ASCII character outside a string")));
+  const std::string ok = "# caf\xc3\xa9\n[cam_01]\nname = \"caf\xc3\xa9 \\\" '''\"\nnote = '''\nl\xc3\xa9\n'''\n";
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("ok.toml", ok)), AllOf(HasSubstr("ok.toml"), Not(HasSubstr("non-ASCII"))));
+}
+
+// fuzz_calibration_yaml: a corrupt "rows" made OpenCV allocate 16 GiB for one matrix.
+TEST(FuzzRegressionsTest, CalibrationYamlMatrixSizeIsBoundedBeforeOpenCvAllocates) {
+  ScratchDir dir;
+  const std::string yml = "%YAML:1.0\n---\nnames:\n   - \"1\"\nK_1: !!opencv-matrix\n   rows:`3\n   cols: 3\n   dt: d\n"
+                          "   data: [ 1000., 0., 320., 0., 1000., 240., 0., 0., 1. ]\n";
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("m.yml", yml)),
+                  AllOf(HasSubstr("m.yml"), HasSubstr("key \"K_1\": \"rows\" and \"cols\" must be integers in 1..16")));
 }
 
 }  // namespace
