@@ -314,6 +314,9 @@ std::vector<Camera> LoadCalibrationOpenCv(const std::string& path) {
   } catch (const cv::Exception& e) {
     // OpenCV asserts on shapes it cannot read (a top level that is no map, ...).
     throw IoError(path + ": cannot read as OpenCV FileStorage (expected a map of keys, EasyMocap's layout): " + e.what());
+  } catch (const std::length_error& e) {
+    // A corrupt string node: OpenCV sizes the std::string from the damaged bytes.
+    throw IoError(path + ": cannot read as OpenCV FileStorage (a corrupt string): " + e.what());
   }
   CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);

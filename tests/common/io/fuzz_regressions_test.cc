@@ -51,5 +51,12 @@ TEST(FuzzRegressionsTest, CalibrationYamlMatrixSizeIsBoundedBeforeOpenCvAllocate
                   AllOf(HasSubstr("m.yml"), HasSubstr("key \"K_1\": \"rows\" and \"cols\" must be integers in 1..16")));
 }
 
+// fuzz_calibration_yaml: a corrupt string node made OpenCV build a std::string of an
+// impossible length (std::length_error escaped). The input as found, in tests/common/io/data.
+TEST(FuzzRegressionsTest, CalibrationYamlCorruptStringNode) {
+  const std::string crash = TCAP_SOURCE_DIR "/tests/common/io/data/fuzz_calibration_yaml_length_error.yml";
+  EXPECT_IO_ERROR(LoadCalibration(crash), HasSubstr("fuzz_calibration_yaml_length_error.yml"));
+}
+
 }  // namespace
 }  // namespace tcap
