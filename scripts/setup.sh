@@ -20,8 +20,9 @@ packages=(
 # Test-only: real clients for the exports and the viewer (tests/fusion/export/
 # blender_import_test.cc imports tcap's BVH, GLB and FBX files in Blender, whose glTF
 # importer needs numpy; tests/orchestration/cli/view_command_test.cc opens `tcap view` in
-# headless Chromium).
-test_packages=(blender python3-numpy chromium)
+# headless Chromium); scripts/fuzz.sh builds the libFuzzer harnesses with clang-14 and its
+# sanitizer runtimes.
+test_packages=(blender python3-numpy chromium clang-14 libclang-rt-14-dev)
 # Container images and rigs (scripts/containers.sh): Podman with runc (crun refuses hybrid
 # cgroups), compose files, and debootstrap for the debian:12 base image without a registry.
 container_packages=(podman podman-compose runc debootstrap)

@@ -6,15 +6,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 
 #include "common/geometry/rotation.h"
 #include "common/io/calibration_qualisys.h"
+#include "common/io/camera_ranges.h"
 #include "common/io/calibration_toml.h"
 #include "common/io/io_error.h"
 #include "common/io/io_util.h"
 #include "common/io/json_util.h"
+#include "common/io/nesting_guard.h"
 
 namespace tcap {
 namespace {
@@ -120,6 +123,11 @@ class OpenCvSource {
     if (n.isNone()) Missing(key, meaning);
     cv::Mat m;
     if (n.isMap()) {
+      // OpenCV allocates rows x cols before reading the data: bound them first (a corrupt
+      // "rows" made it ask for 16 GiB).
+      const cv::FileNode rows = n["rows"], cols = n["cols"];
+      const auto small = [](const cv::FileNode& v) { return v.isInt() && static_cast<int>(v) >= 1 && static_cast<int>(v) <= 16; };
+      if (!small(rows) || !small(cols)) Fail("key \"" + key + "\": \"rows\" and \"cols\" must be integers in 1..16 (" + meaning + ")");
       try {
         n >> m;
       } catch (const cv::Exception& e) {
@@ -162,6 +170,11 @@ class OpenCvSource {
 
  private:
   static void Open(const std::string& file, cv::FileStorage* fs) {
+    detail::RequireRegularFile(file, detail::kMaxCalibrationFileBytes, "calibration file");
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t first = text.find_first_not_of(" \t\r\n");
+    detail::RequireShallowNesting(text, first != std::string::npos && text[first] == '<', file);
     try {
       if (!fs->open(file, cv::FileStorage::READ)) throw IoError(file + ": cannot open the file for reading (does it exist?)");
     } catch (const cv::Exception& e) {
@@ -283,19 +296,29 @@ void SaveCalibration(const std::string& path, const std::vector<Camera>& cameras
 }
 
 std::vector<Camera> LoadCalibration4DA(const std::string& path) {
-  const nlohmann::json doc = detail::LoadJsonFile(path);
+  const nlohmann::json doc = detail::LoadJsonFile(path, detail::kMaxCalibrationFileBytes);
   if (!doc.is_object()) throw IoError(path + ": expected a JSON object keyed by camera name, found " + detail::JsonPreview(doc));
   if (doc.empty()) throw IoError(path + ": no cameras (the JSON object is empty)");
   std::vector<Camera> cameras;
   for (const auto& [name, cam] : doc.items()) cameras.push_back(ParseCamera4DA(path, name, cam));
+  CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;
 }
 
 std::vector<Camera> LoadCalibrationOpenCv(const std::string& path) {
-  const OpenCvSource src(path);
   std::vector<Camera> cameras;
-  for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
+  try {
+    const OpenCvSource src(path);
+    for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
+  } catch (const cv::Exception& e) {
+    // OpenCV asserts on shapes it cannot read (a top level that is no map, ...).
+    throw IoError(path + ": cannot read as OpenCV FileStorage (expected a map of keys, EasyMocap's layout): " + e.what());
+  } catch (const std::length_error& e) {
+    // A corrupt string node: OpenCV sizes the std::string from the damaged bytes.
+    throw IoError(path + ": cannot read as OpenCV FileStorage (a corrupt string): " + e.what());
+  }
+  CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);
   return cameras;
 }
