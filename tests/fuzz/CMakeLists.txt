@@ -35,3 +35,6 @@ set(model_import ${CMAKE_SOURCE_DIR}/tools/model_import)
 tcap_fuzzer(tfjs_model LIBS tcap_common nlohmann_json::nlohmann_json opencv_core
   SOURCES ${model_import}/tfjs_graph_model.cc ${model_import}/tfjs_weights.cc ${model_import}/tensor.cc)
 tcap_fuzzer(mask_rle LIBS tcap_dds)
+# DDS sample validation (issue 18): a BodyDetections sample off the wire, then frame assembly.
+tcap_fuzzer(dds_detections LIBS tcap_dds
+  SOURCES ${CMAKE_SOURCE_DIR}/fusion/assembly/frame_assembler.cc ${CMAKE_SOURCE_DIR}/fusion/assembly/frame_id_guard.cc)
