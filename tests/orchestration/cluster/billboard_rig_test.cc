@@ -149,6 +149,9 @@ class BillboardRig : public ::testing::Test {
         eo.camera_index = i;
         eo.dds = po;
         eo.fps = fps;
+        // Four edges share two cores: detection runs behind the frame rate, and every frame
+        // must still go out (the overload policy would skip the frames fallen behind).
+        eo.max_lag_ms = 60000;
         eo.linger_s = 3;
         eo.parts = parts;
         EdgeNode edge(eo, rig_[i], std::move(source), std::move(part_source));
