@@ -83,6 +83,11 @@ void ScanXml(std::string_view text, const std::string& path) {
 }  // namespace
 
 void RequireShallowNesting(std::string_view text, bool xml, const std::string& path) {
+  // OpenCV's readers walk C strings: a NUL inside the text derails them (a fuzzed XML file
+  // crashed FileStorage::open), and no YAML or XML calibration holds one.
+  if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw IoError(path + ": byte " + std::to_string(nul) + " is a NUL character: not a " + (xml ? "XML" : "YAML") +
+                  " text file (is it the right file?)");
   if (xml) ScanXml(text, path);
   else ScanYaml(text, path);
 }

@@ -58,5 +58,23 @@ TEST(FuzzRegressionsTest, CalibrationYamlCorruptStringNode) {
   EXPECT_IO_ERROR(LoadCalibration(crash), HasSubstr("fuzz_calibration_yaml_length_error.yml"));
 }
 
+// A fuzzed XML calibration with NUL bytes inside its data made OpenCV's FileStorage::open
+// read through a null pointer (SEGV; found by a 5 s CI run). Text with a NUL is refused first.
+TEST(FuzzRegressionsTest, CalibrationXmlWithNulBytesIsRefusedBeforeOpenCv) {
+  ScratchDir dir;
+  const std::string crash(
+      "<?xml version=\"1.0\"?>\n<opencv_storage>\n<names>\n  \"1\"</names>\n<K_1 type_id=\"opencv-matri"
+      "x\">\n  <rows>3</rows>\n  <cols>3</cols>\n  <dt>d</dt>\n  <data>\n    1000. 0. 320. 0. 1000.<?xm"
+      "l version=\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00"""
+      "\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00"""
+      "\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00"""
+      "\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00"""
+      "\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\x00""\"1.0"
+      "\"?>\xff""\xff""~\xff""\xd8"".\xb4""\xb4""_storage>\n<names>\n  \"1\"</names>\n<K_1 type_id=\"op"
+      "encv 2-mat",
+      337);
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.xml", crash)), AllOf(HasSubstr("c.xml"), HasSubstr("NUL character")));
+}
+
 }  // namespace
 }  // namespace tcap
