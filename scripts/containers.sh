@@ -162,16 +162,18 @@ print(r["data"]["result"][0]["value"][1] if r["data"]["result"] else 0)' 2>/dev/
 
 run_kube() {
   local file="$work/kubernetes.yaml" dir=/var/lib/tcap/synthetic-8 out="$work/kube-out" t0
-  build/bin/tcap cluster --config "$(config kube localhost)" render --kubernetes >"$file"
+  local cfg
+  cfg="$(config kube localhost)"
+  sed -i 's/^  metrics:.*/  metrics: ""/' "$cfg"  # off: no metrics Secret (see below)
+  build/bin/tcap cluster --config "$cfg" render --kubernetes >"$file"
   podman kube down "$file" >/dev/null 2>&1 || true
   rm -rf "$dir" && mkdir -p "$dir" && chown 10001 "$dir"  # the hostPath the pods write as uid 10001
   t0=$(date +%s)
   printf 'apiVersion: v1\nkind: ConfigMap\nmetadata: {name: tcap-synthetic-8-start}\ndata: {start_ns: "%s"}\n' \
     "$(start_ns)" >"$work/kubernetes-start.yaml"
-  # The metrics token Secret the manifests mount into fusion.
-  printf 'apiVersion: v1\nkind: Secret\nmetadata: {name: tcap-synthetic-8-metrics-token}\nstringData: {token: "%s"}\n---\n' \
-    "$(metrics_token)" >"$work/kubernetes-play.yaml"
-  cat "$file" >>"$work/kubernetes-play.yaml"
+  # Without metrics: Podman 4.3's kube play panics on a Secret volume (the metrics token), and
+  # the compose run already checks the scrape.
+  cp "$file" "$work/kubernetes-play.yaml"
   podman kube play --configmap "$work/kubernetes-start.yaml" "$work/kubernetes-play.yaml" >"$work/kube-play.log" 2>&1
   # Deployments restart finished pods: take fusion's outputs as soon as its summary is whole.
   until python3 -c "import json; json.load(open('$dir/fusion_summary.json'))" 2>/dev/null; do
