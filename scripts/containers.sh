@@ -200,8 +200,8 @@ run_host() {
 
 # A run that stops half-way leaves no containers behind.
 cleanup() {
-  if [ -f "$work/compose.yaml" ]; then podman-compose -p tcap-synthetic-8 -f "$work/compose.yaml" down -v >/dev/null 2>&1; fi
-  if [ -f "$work/kubernetes-play.yaml" ]; then podman kube down "$work/kubernetes-play.yaml" >/dev/null 2>&1; fi
+  if [ -f "$work/compose.yaml" ]; then podman-compose -p tcap-synthetic-8 -f "$work/compose.yaml" down -v >/dev/null 2>&1 || true; fi
+  if [ -f "$work/kubernetes-play.yaml" ]; then podman kube down "$work/kubernetes-play.yaml" >/dev/null 2>&1 || true; fi
   return 0
 }
 trap cleanup EXIT
