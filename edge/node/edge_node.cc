@@ -313,12 +313,8 @@ void EdgeLoop::PublishDetections(int frame, const ViewDetections& view) {
   message.view = view;
   if (options_.apply_mask) ApplyMask(frame, &message, view);
   auto wire = dds::ToWire(message);
-  if (dds_.detections_writer.WriteStamped(*wire)) {
-    ++summary_.published;
-  } else {
-    ++summary_.dropped;
-    ++summary_.frames_refused;
-  }
+  if (dds_.detections_writer.WriteStamped(*wire)) ++summary_.published;
+  else ++summary_.dropped;
   published_ = Clock::now();
   publish_.Add(std::chrono::duration<double, std::milli>(published_ - t0).count());
   frame_header_ = message.header;
@@ -421,7 +417,7 @@ void EdgeLoop::CountFrames() {
   const DetectionSkips skips = pipeline_.skips();
   const int64_t unpublished_skips = options_.paced ? 0 : skips.failed + skips.wrong_size;
   summary_.frames_lost = summary_.frames_behind + summary_.frames_late_start + summary_.frames_skipped +
-                         summary_.frames_refused + unpublished_skips;
+                         summary_.dropped + unpublished_skips;
 }
 
 void EdgeLoop::ReportHealth(uint64_t frame_id) {

@@ -133,12 +133,11 @@ struct EdgeRunSummary {
   /// Where the frames went (see the overload policy of EdgeNodeOptions::start_wall_ns):
   /// frames_offered, from first_frame up to the last frame read or due before the end, is
   /// published + frames_lost; frames_lost is the sum of frames_behind, frames_late_start,
-  /// frames_skipped, frames_refused and (not paced: nothing is published for them)
+  /// frames_skipped, dropped (refused by the transport) and (not paced: nothing is published for them)
   /// frames_failed + frames_wrong_size.
   int64_t frames_offered = 0, frames_lost = 0;
   int64_t frames_behind = 0;      ///< not paced: skipped because the newest due frame was later
   int64_t frames_late_start = 0;  ///< not paced: already due when the edge started (start_wall_ns)
-  int64_t frames_refused = 0;     ///< detection samples the transport refused (also in dropped)
 };
 
 /// Publishes one camera's detections frame by frame at `fps` (capture time = start +

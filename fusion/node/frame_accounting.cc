@@ -4,16 +4,14 @@
 
 namespace tcap {
 
-FrameAccounting::FrameAccounting(int camera_count, int64_t expected_frames)
-    : expected_frames_(expected_frames), missing_(static_cast<size_t>(std::max(camera_count, 0)), 0) {}
+FrameAccounting::FrameAccounting(int64_t expected_frames) : expected_frames_(expected_frames) {}
 
-void FrameAccounting::Assembled(int64_t frame_id, const std::vector<bool>& present) {
+void FrameAccounting::Assembled(int64_t frame_id) {
   // Before the first frame: with a known frame count the run starts at 0.
   const int64_t previous = any_ ? last_ : (expected_frames_ > 0 ? -1 : frame_id - 1);
   if (frame_id > previous + 1) frames_lost_ += frame_id - previous - 1;
   last_ = std::max(last_, frame_id);
   any_ = true;
-  for (size_t c = 0; c < missing_.size() && c < present.size(); ++c) missing_[c] += !present[c];
 }
 
 void FrameAccounting::Finish() {
@@ -24,10 +22,10 @@ void FrameAccounting::Finish() {
 }
 
 void AddFrameAccounting(const FrameAccounting& accounting, const std::vector<Camera>& cameras,
-                        dds::HealthReport* report) {
+                        const std::vector<CameraDelivery>& deliveries, dds::HealthReport* report) {
   report->frames_lost = static_cast<uint64_t>(accounting.frames_lost());
-  for (size_t c = 0; c < cameras.size(); ++c)
-    report->counters.push_back({"lost_" + cameras[c].name(), static_cast<uint64_t>(accounting.CameraLost(static_cast<int>(c)))});
+  for (size_t c = 0; c < cameras.size() && c < deliveries.size(); ++c)
+    report->counters.push_back({"lost_" + cameras[c].name(), static_cast<uint64_t>(accounting.CameraLost(deliveries[c]))});
 }
 
 }  // namespace tcap

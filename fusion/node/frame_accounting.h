@@ -8,40 +8,42 @@
 
 #include "common/dds/convert.h"
 #include "common/geometry/camera.h"
+#include "fusion/assembly/frame_assembler.h"
 
 namespace tcap {
 
-/// Counts the frames a fusion run never completed. The run's frames are 0 ..
+/// Counts the frame ids a fusion run never assembled. The run's frames are 0 ..
 /// expected_frames - 1 when the rig's frame count is known (a frame id the edges never
-/// sent is lost however early), else the first to the last frame assembled.
+/// sent is lost however early), else the first to the last frame assembled. The frames
+/// assembled without a camera's view are the assembler's (CameraDelivery::missing).
 class FrameAccounting {
  public:
   /// `expected_frames` <= 0: unknown.
-  FrameAccounting(int camera_count, int64_t expected_frames);
+  explicit FrameAccounting(int64_t expected_frames);
 
-  /// Frame `frame_id` was assembled with the views `present` (one flag per camera). Frame
-  /// ids come in increasing order; the ids skipped since the previous one are lost.
-  void Assembled(int64_t frame_id, const std::vector<bool>& present);
+  /// Frame `frame_id` was assembled. Frame ids come in increasing order; the ids skipped
+  /// since the previous one are lost.
+  void Assembled(int64_t frame_id);
   /// The frame ids of the run after the last assembled one are lost too (once, at the end).
   void Finish();
 
   /// Frame ids of the run never assembled.
   int64_t frames_lost() const { return frames_lost_; }
-  /// Frames of the run without camera `camera`'s view: assembled without it, or never
-  /// assembled at all.
-  int64_t CameraLost(int camera) const { return missing_[static_cast<size_t>(camera)] + frames_lost_; }
+  /// Frames of the run without the view of the camera delivering `delivery`: assembled
+  /// without it, or never assembled at all.
+  int64_t CameraLost(const CameraDelivery& delivery) const { return delivery.missing + frames_lost_; }
 
  private:
   int64_t expected_frames_;
   int64_t last_ = -1;  ///< last frame id assembled (-1: none yet)
   bool any_ = false;
   int64_t frames_lost_ = 0;
-  std::vector<int64_t> missing_;  ///< per camera: frames assembled without it
 };
 
-/// Adds `accounting` to a fusion health report: frames_lost, and per camera a counter
-/// "lost_<camera name>" (CameraLost; exported per camera as outcome "lost").
+/// Adds `accounting` to a fusion health report: frames_lost, and per camera (`deliveries`
+/// in camera order) a counter "lost_<camera name>" (CameraLost; exported per camera as
+/// outcome "lost").
 void AddFrameAccounting(const FrameAccounting& accounting, const std::vector<Camera>& cameras,
-                        dds::HealthReport* report);
+                        const std::vector<CameraDelivery>& deliveries, dds::HealthReport* report);
 
 }  // namespace tcap

@@ -172,7 +172,7 @@ class FusionLoop {
   std::filesystem::path keypoints_folder_;
   RecordingWriter recorder_;
   FusionRunSummary summary_;
-  FrameAccounting accounting_{static_cast<int>(cameras_.size()), options_.expected_frames};
+  FrameAccounting accounting_{options_.expected_frames};
   LatencyWindow end_to_end_{100000}, processing_{100000};
   std::map<int64_t, int64_t> capture_ns_of_frame_;  ///< earliest capture time per waiting frame
   /// Part observations by frame until the frame is fitted, and the cameras that sent them.
@@ -337,7 +337,7 @@ void FusionLoop::Process(std::vector<AssembledFrame> frames) {
     if (viewer_) viewer_->ShowFrame(frame.frame_id, people, MsSince(t0));
     CheckCalibration(frame, people);
     ++summary_.frames;
-    accounting_.Assembled(frame.frame_id, frame.present);
+    accounting_.Assembled(frame.frame_id);
     summary_.complete_frames += frame.complete;
     summary_.frames_with_people += !people.empty();
     const int64_t missing = std::count(frame.present.begin(), frame.present.end(), false);
@@ -477,7 +477,7 @@ void FusionLoop::ReportHealth() {
     report.counters.push_back({"out_of_window_" + cameras_[c].name(), static_cast<uint64_t>(d.out_of_window)});
   }
   report.dropped = static_cast<uint64_t>(summary_.malformed);
-  AddFrameAccounting(accounting_, cameras_, &report);
+  AddFrameAccounting(accounting_, cameras_, assembler_.delivery(), &report);
   report.counters.push_back({"parts_received", static_cast<uint64_t>(summary_.parts_received)});
   report.counters.push_back({"parts_malformed", static_cast<uint64_t>(summary_.parts_malformed)});
   report.counters.push_back({"parts_out_of_window", static_cast<uint64_t>(summary_.parts_out_of_window)});
@@ -549,7 +549,7 @@ void FusionLoop::Finish() {
   for (const CameraDelivery& d : summary_.cameras) summary_.out_of_window += d.out_of_window;
   summary_.clock_jumps = assembler_.clock_jumps();
   summary_.frames_lost = accounting_.frames_lost();
-  for (size_t c = 0; c < cameras_.size(); ++c) summary_.cameras_lost.push_back(accounting_.CameraLost(static_cast<int>(c)));
+  for (const CameraDelivery& d : summary_.cameras) summary_.cameras_lost.push_back(accounting_.CameraLost(d));
   const LatencySummary p = processing_.Summary();
   summary_.processing_p50_ms = p.p50;
   summary_.processing_p99_ms = p.p99;

@@ -130,7 +130,7 @@ SummaryTable EdgeSummary(const EdgeArgs& args, const EdgeRunSummary& s, bool fro
       {"frames", true,
        {{"frames_offered", s.frames_offered}, {"frames_published", s.published}, {"frames_lost", s.frames_lost},
         {"frames_behind", s.frames_behind}, {"frames_late_start", s.frames_late_start},
-        {"frames_refused", s.frames_refused}}},
+        {"frames_refused", s.dropped}}},
       {"detection", from_camera,
        {{"detect_p50_ms", s.detect_p50_ms, 1}, {"detect_max_ms", s.detect_max_ms, 1},
         {"frames_failed", s.frames_failed}, {"frames_wrong_size", s.frames_wrong_size}}},

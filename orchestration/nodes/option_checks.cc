@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <ostream>
@@ -13,15 +14,11 @@ namespace tcap {
 namespace {
 
 /// The number in `text`, or nothing when it is not a number at all (CLI11 reports that).
+/// strtod, unlike a stream, reads "nan" and "inf", as CLI11's conversion does.
 std::optional<double> NumberOf(const std::string& text) {
-  std::istringstream in(text);
-  double value = 0;
-  if (!(in >> value)) {
-    // Streams do not read "nan"/"inf"; strtod does, and CLI11's conversion accepts them.
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str()) return std::nullopt;
-  }
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str()) return std::nullopt;
   return value;
 }
 
@@ -38,30 +35,27 @@ std::string RangeText(double lo, double hi) {
   return "a finite number in [" + Bound(lo) + ", " + Bound(hi) + "]";
 }
 
-}  // namespace
-
-CLI::Validator FiniteRange(double lo, double hi) {
-  const std::string range = RangeText(lo, hi);
+/// A validator passing finite numbers for which `inside` holds; `range` ("a finite number
+/// ...") is its description and the message's end.
+CLI::Validator FiniteValidator(std::function<bool(double)> inside, const std::string& range) {
   return CLI::Validator(
-      [lo, hi, range](std::string& text) -> std::string {
+      [inside = std::move(inside), range](std::string& text) -> std::string {
         const std::optional<double> v = NumberOf(text);
         if (!v) return {};  // not a number: CLI11's conversion names it
-        if (!std::isfinite(*v) || *v < lo || *v > hi) return "'" + text + "' is not " + range;
+        if (!std::isfinite(*v) || !inside(*v)) return "'" + text + "' is not " + range;
         return {};
       },
       range.substr(2));
 }
 
+}  // namespace
+
+CLI::Validator FiniteRange(double lo, double hi) {
+  return FiniteValidator([lo, hi](double v) { return v >= lo && v <= hi; }, RangeText(lo, hi));
+}
+
 CLI::Validator FiniteAbove(double lo) {
-  const std::string range = "a finite number > " + Bound(lo);
-  return CLI::Validator(
-      [lo, range](std::string& text) -> std::string {
-        const std::optional<double> v = NumberOf(text);
-        if (!v) return {};
-        if (!std::isfinite(*v) || *v <= lo) return "'" + text + "' is not " + range;
-        return {};
-      },
-      range.substr(2));
+  return FiniteValidator([lo](double v) { return v > lo; }, "a finite number > " + Bound(lo));
 }
 
 void RefuseNonFiniteNumbers(CLI::App& app) {
@@ -112,17 +106,12 @@ void RequireTwoCameras(const std::string& source, size_t cameras) {
 int RunGuarded(const std::string& program, const std::function<int()>& command, std::ostream& err) {
   try {
     return command();
-  } catch (const std::invalid_argument& e) {
-    err << program << ": error: " << e.what() << "\n";
-  } catch (const std::out_of_range& e) {
-    err << program << ": error: " << e.what() << "\n";
-  } catch (const std::filesystem::filesystem_error& e) {
-    err << program << ": error: " << e.what() << "\n";
   } catch (const std::exception& e) {
     err << program << ": error: " << e.what() << "\n";
-    return 1;
+    const bool bad_input = dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const std::out_of_range*>(&e) ||
+                           dynamic_cast<const std::filesystem::filesystem_error*>(&e);
+    return bad_input ? 2 : 1;
   }
-  return 2;
 }
 
 }  // namespace tcap

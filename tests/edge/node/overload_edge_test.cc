@@ -54,7 +54,7 @@ EdgeNodeOptions LiveOptions() {
 void ExpectEveryFrameAccountedFor(const EdgeRunSummary& s) {
   EXPECT_EQ(s.frames_offered, kFrames);
   EXPECT_EQ(s.published + s.frames_lost, s.frames_offered);
-  EXPECT_EQ(s.frames_lost, s.frames_behind + s.frames_late_start + s.frames_skipped + s.frames_refused +
+  EXPECT_EQ(s.frames_lost, s.frames_behind + s.frames_late_start + s.frames_skipped + s.dropped +
                                s.frames_failed + s.frames_wrong_size);
 }
 

@@ -1,5 +1,6 @@
 // Fusion's frame accounting: frame ids never assembled are lost for every camera, frames
-// assembled without a camera are lost for that camera; the health report carries both.
+// assembled without a camera (the assembler's count) are lost for that camera; the health
+// report carries both.
 #include "fusion/node/frame_accounting.h"
 
 #include <gtest/gtest.h>
@@ -18,42 +19,49 @@
 namespace tcap {
 namespace {
 
+/// A camera's delivery counts with `missing` frames assembled without its view.
+CameraDelivery Missing(int64_t missing) {
+  CameraDelivery d;
+  d.missing = missing;
+  return d;
+}
+
 TEST(FrameAccounting, GapsHeadAndTailOfAKnownRunAreLost) {
-  FrameAccounting a(2, 10);  // frames 0..9
-  a.Assembled(2, {true, true});    // 0, 1 never came
-  a.Assembled(3, {true, false});
-  a.Assembled(6, {false, true});   // 4, 5 never came
-  a.Finish();                      // 7, 8, 9 never came
+  FrameAccounting a(10);  // frames 0..9
+  a.Assembled(2);         // 0, 1 never came
+  a.Assembled(3);         // without camera 1
+  a.Assembled(6);         // 4, 5 never came; without camera 0
+  a.Finish();             // 7, 8, 9 never came
   EXPECT_EQ(a.frames_lost(), 7);
-  EXPECT_EQ(a.CameraLost(0), 7 + 1);
-  EXPECT_EQ(a.CameraLost(1), 7 + 1);
+  EXPECT_EQ(a.CameraLost(Missing(1)), 7 + 1);
+  EXPECT_EQ(a.CameraLost(Missing(1)), 7 + 1);
   a.Finish();
   EXPECT_EQ(a.frames_lost(), 7) << "the tail is counted once";
 }
 
 TEST(FrameAccounting, AnUnknownRunStartsAtItsFirstFrame) {
-  FrameAccounting a(1, -1);
-  a.Assembled(40, {true});
-  a.Assembled(41, {true});
-  a.Assembled(45, {false});
+  FrameAccounting a(-1);
+  a.Assembled(40);
+  a.Assembled(41);
+  a.Assembled(45);  // without the camera
   a.Finish();
   EXPECT_EQ(a.frames_lost(), 3);
-  EXPECT_EQ(a.CameraLost(0), 4);
+  EXPECT_EQ(a.CameraLost(Missing(1)), 4);
 }
 
 TEST(FrameAccounting, ARunThatAssembledNothingLostEveryFrame) {
-  FrameAccounting a(3, 150);
+  FrameAccounting a(150);
   a.Finish();
   EXPECT_EQ(a.frames_lost(), 150);
-  EXPECT_EQ(a.CameraLost(2), 150);
+  EXPECT_EQ(a.CameraLost(Missing(0)), 150);
 }
 
 TEST(FrameAccounting, TheHealthReportCarriesTheLostFramesPerCamera) {
-  FrameAccounting a(1, 5);
-  a.Assembled(1, {false});
+  FrameAccounting a(5);
+  a.Assembled(1);  // without the camera
   a.Finish();
   dds::HealthReport report;
-  AddFrameAccounting(a, {testing::FrontCamera()}, &report);
+  AddFrameAccounting(a, {testing::FrontCamera()}, {Missing(1)}, &report);
   EXPECT_EQ(report.frames_lost, 4u);
   ASSERT_EQ(report.counters.size(), 1u);
   EXPECT_EQ(report.counters[0].first, "lost_front");
