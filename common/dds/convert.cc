@@ -44,7 +44,7 @@ void ToWire(const Header& header, tcap_SampleHeader* out) {
 }
 
 Header FromWire(const tcap_SampleHeader& header) {
-  if (header.frame_id > kMaxFrameId)
+  if (header.frame_id > static_cast<uint64_t>(kMaxFrameId))
     Malformed("SampleHeader (camera " + std::to_string(header.camera_id) + ")",
               "frame id " + std::to_string(header.frame_id) + " is beyond " + std::to_string(kMaxFrameId));
   return Header{header.camera_id, header.frame_id, header.capture_time_ns, header.send_time_ns,

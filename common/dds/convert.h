@@ -22,9 +22,6 @@
 
 namespace tcap::dds {
 
-/// The largest frame id a sample may carry (2^31 - 1: 828 days at 30 Hz).
-inline constexpr uint64_t kMaxFrameId = 2147483647;
-
 /// C++ form of tcap::SampleHeader (see the IDL for the meaning of each field).
 struct Header {
   int camera_id = -1;

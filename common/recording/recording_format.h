@@ -35,9 +35,6 @@ inline constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{64} << 20;
 /// to kMaxRecordBytes; the bound lets a scan tell a corrupt length in the middle of a file
 /// from the last record cut by a crash.
 inline constexpr std::uint64_t kMaxSampleRecordBytes = std::uint64_t{16} << 20;
-/// Frame ids a recording holds: 0 up to the largest int32 (the frame counters of the nodes;
-/// at 30 fps, two years of frames). Writers refuse and readers reject any other.
-inline constexpr std::int64_t kMaxRecordedFrameId = 2147483647;
 
 /// Copies a camera into its message; every double is copied, never recomputed.
 void CameraToProto(const Camera& camera, recording::Camera* out);

@@ -45,7 +45,7 @@ std::string KindName(const recording::Record& record) {
   }
 }
 
-// Why a sample record's frame id cannot be one (outside 0..kMaxRecordedFrameId), or nothing.
+// Why a sample record's frame id cannot be one (outside 0..kMaxFrameId), or nothing.
 std::optional<std::string> FrameIdError(const recording::Record& record) {
   std::int64_t id = 0;
   switch (record.body_case()) {
@@ -54,8 +54,8 @@ std::optional<std::string> FrameIdError(const recording::Record& record) {
     case recording::Record::kPartObservations: id = record.part_observations().frame_id(); break;
     default: return std::nullopt;
   }
-  if (id >= 0 && id <= kMaxRecordedFrameId) return std::nullopt;
-  return "frame id " + std::to_string(id) + " is outside 0.." + std::to_string(kMaxRecordedFrameId);
+  if (id >= 0 && id <= kMaxFrameId) return std::nullopt;
+  return "frame id " + std::to_string(id) + " is outside 0.." + std::to_string(kMaxFrameId);
 }
 
 std::string WholeSamples(std::size_t n) { return std::to_string(n) + (n == 1 ? " whole sample" : " whole samples"); }
@@ -151,9 +151,9 @@ bool RecordingReader::LoadIndex(RecordFile& file, std::uint64_t header_end) {
 
   std::vector<Entry> entries;
   for (const recording::FrameIndex& frame : record.index().frames()) {
-    if (frame.frame_id() < 0 || frame.frame_id() > kMaxRecordedFrameId) {
+    if (frame.frame_id() < 0 || frame.frame_id() > kMaxFrameId) {
       return unusable("it lists frame id " + std::to_string(frame.frame_id()) + ", outside 0.." +
-                      std::to_string(kMaxRecordedFrameId));
+                      std::to_string(kMaxFrameId));
     }
     for (std::uint64_t o : frame.detection_offsets())
       entries.push_back({o, 0, RecordedSampleKind::kBodyDetections, frame.frame_id()});

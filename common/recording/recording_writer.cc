@@ -120,9 +120,9 @@ void RecordingWriter::RequireCamera(int camera_index) const {
 
 void RecordingWriter::RequireFrameId(std::int64_t frame_id) const {
   // Readers reject ids outside the range, so writing one would make the file unreadable.
-  if (frame_id < 0 || frame_id > kMaxRecordedFrameId) {
+  if (frame_id < 0 || frame_id > kMaxFrameId) {
     throw std::invalid_argument(path_ + ": frame id " + std::to_string(frame_id) + " is outside 0.." +
-                                std::to_string(kMaxRecordedFrameId));
+                                std::to_string(kMaxFrameId));
   }
 }
 

@@ -56,7 +56,7 @@ class RecordingWriter {
   /// Appends the body detections of camera `camera_index` for frame `frame_id`, captured
   /// at `capture_time_ns` and sent by the edge at `send_time_ns` (ns since the Unix epoch).
   /// @throws std::invalid_argument (nothing written) for a camera index outside the rig, a
-  /// frame id outside 0..kMaxRecordedFrameId, or detections not shaped for the layout
+  /// frame id outside 0..kMaxFrameId, or detections not shaped for the layout
   /// (DetectionsShapeError); std::logic_error
   /// when no file is open; IoError when the write fails (the writer then refuses further
   /// appends: the file ends with at most one partial record, which readers skip).
@@ -66,7 +66,7 @@ class RecordingWriter {
   /// Appends the 3D skeletons fusion published for frame `frame_id` (made from images
   /// captured at `capture_time_ns`, published at `publish_time_ns`, ns since the epoch).
   /// @throws std::invalid_argument (nothing written) for a frame id outside
-  /// 0..kMaxRecordedFrameId; std::logic_error when no file is open; IoError when the write
+  /// 0..kMaxFrameId; std::logic_error when no file is open; IoError when the write
   /// fails.
   void Append(std::int64_t frame_id, std::int64_t capture_time_ns, std::int64_t publish_time_ns,
               const std::vector<Skeleton3D>& people);
@@ -76,7 +76,7 @@ class RecordingWriter {
   /// epoch); an empty `parts` is still a sample (the edge saw no hand or face). Values are
   /// stored bit for bit; every part's `view` must be `camera_index`.
   /// @throws std::invalid_argument (nothing written) for a camera index outside the rig, a
-  /// frame id outside 0..kMaxRecordedFrameId, or a part, named by its index, of another view or with a PartShapeError
+  /// frame id outside 0..kMaxFrameId, or a part, named by its index, of another view or with a PartShapeError
   /// (recording_format.h); std::logic_error when no file is open; IoError when the write
   /// fails (as for the detections Append).
   void AppendPartObservations(int camera_index, std::int64_t frame_id, std::int64_t capture_time_ns,

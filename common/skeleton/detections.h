@@ -2,6 +2,7 @@
 /// @file 2D body detections of one frame: per-joint candidates and limb (PAF) scores.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,11 @@
 #include "common/skeleton/layout.h"
 
 namespace tcap {
+
+/// The largest frame id anywhere in tcap: frames are numbered in 32-bit signed ints (the
+/// nodes' frame counters, keypoints3d file names); 2^31 - 1 is 828 days at 30 Hz. Samples
+/// off the wire and recordings with a larger (or negative) id are refused.
+inline constexpr std::int64_t kMaxFrameId = 2147483647;
 
 /// One 2D candidate of a joint in one view: a measured pixel and the detector's confidence.
 struct JointCandidate {

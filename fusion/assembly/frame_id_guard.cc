@@ -20,7 +20,7 @@ FrameIdGuard::FrameIdGuard(int camera_count, const FrameIdGuardOptions& options)
 
 bool FrameIdGuard::Near(int64_t frame_id, int64_t current) const {
   if (current < 0) return true;
-  // Ids are bounded on the wire (dds::kMaxFrameId), so the differences cannot overflow.
+  // Ids are bounded on the wire (kMaxFrameId), so the differences cannot overflow.
   return frame_id <= current + options_.max_frames_away && frame_id >= current - options_.max_frames_away;
 }
 

@@ -1,5 +1,5 @@
 // Hostile values in recordings (issue 18): a built-in layout name on other joints, frame ids
-// outside 0..kMaxRecordedFrameId, non-finite or negative numbers, a huge byte count in the
+// outside 0..kMaxFrameId, non-finite or negative numbers, a huge byte count in the
 // middle of the file. Each ends in an IoError naming the file and the record's offset.
 #include <cmath>
 #include <functional>
