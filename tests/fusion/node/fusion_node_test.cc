@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <thread>
 
@@ -39,28 +40,59 @@ FusionNodeOptions TestNode(int frames, int base, double deadline_ms) {
   return options;
 }
 
-TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
-  const SyntheticWorld world = OnePerson(2, 12);
-  const FusionNodeOptions options = TestNode(12, 160, 50);
-  const dds::ParticipantOptions po = options.dds;
-  FusionNode node(options, world.cameras());
-  std::atomic<bool> stop{false};
-  FusionRunSummary summary;
-  std::thread fusion([&] { summary = node.Run(stop); });
-
-  dds::Participant participant(po);
-  dds::Topic<tcap_BodyDetections> topic(participant);
-  dds::Writer<tcap_BodyDetections> writer(participant, topic);
-  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
-  auto send = [&](int camera, int frame, bool break_paf) {
+/// A fusion node run on a thread of its own, fed by a test writer of detections on its
+/// domain (a participant that other test readers may join).
+class NodeUnderTest {
+ public:
+  NodeUnderTest(const FusionNodeOptions& options, const std::vector<Camera>& cameras)
+      : node_(options, cameras), participant_(options.dds), topic_(participant_), writer_(participant_, topic_) {}
+  ~NodeUnderTest() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  /// Starts the run; true once the node's reader matched the test writer.
+  bool Start() {
+    thread_ = std::thread([this] { summary_ = node_.Run(stop_); });
+    return writer_.WaitForReaders(1, std::chrono::seconds(10));
+  }
+  /// Publishes `view` as camera `camera`'s frame `frame`; `tamper` may change the wire sample.
+  void Send(int camera, uint64_t frame, const ViewDetections& view,
+            const std::function<void(tcap_BodyDetections&)>& tamper = {}) {
     dds::DetectionsMessage m;
     m.header.camera_id = camera;
-    m.header.frame_id = static_cast<uint64_t>(frame);
+    m.header.frame_id = frame;
     m.header.node_id = "test";
-    m.view = world.Frame(frame).detections[std::max(0, std::min(camera, 1))];
+    m.view = view;
     auto wire = dds::ToWire(m);
-    if (break_paf) wire->pafs._buffer[0].rows += 3;  // sizes no longer match the candidates
-    writer.WriteStamped(*wire);
+    if (tamper) tamper(*wire);
+    writer_.WriteStamped(*wire);
+  }
+  /// Waits for the end of the run (its expected frames, or the idle timeout).
+  FusionRunSummary Finish() {
+    thread_.join();
+    return summary_;
+  }
+  dds::Participant& participant() { return participant_; }
+
+ private:
+  FusionNode node_;
+  std::atomic<bool> stop_{false};
+  FusionRunSummary summary_;
+  std::thread thread_;
+  dds::Participant participant_;
+  dds::Topic<tcap_BodyDetections> topic_;
+  dds::Writer<tcap_BodyDetections> writer_;
+};
+
+TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
+  const SyntheticWorld world = OnePerson(2, 12);
+  NodeUnderTest rig(TestNode(12, 160, 50), world.cameras());
+  ASSERT_TRUE(rig.Start());
+  auto send = [&](int camera, int frame, bool break_paf) {
+    rig.Send(camera, static_cast<uint64_t>(frame), world.Frame(frame).detections[std::max(0, std::min(camera, 1))],
+             [&](tcap_BodyDetections& wire) {
+               if (break_paf) wire.pafs._buffer[0].rows += 3;  // sizes no longer match the candidates
+             });
   };
   for (int f = 0; f < 12; ++f) {
     send(0, f, false);
@@ -70,7 +102,7 @@ TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
     if (f == 8) send(1, 2, false);  // long done: out of order
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
   }
-  fusion.join();
+  const FusionRunSummary summary = rig.Finish();
   EXPECT_EQ(summary.frames, 12);
   EXPECT_EQ(summary.malformed, 2);
   ASSERT_EQ(summary.cameras.size(), 2u);
@@ -87,23 +119,10 @@ TEST(FusionNodeDds, ForgedFrameIdsAreRefusedAndCountedAndEveryRealFrameComesOut)
   FusionNodeOptions options = TestNode(12, 140, 50);
   const std::string folder = ::testing::TempDir() + "/forged_ids_" + std::to_string(getpid());
   options.out = folder;
-  const dds::ParticipantOptions po = options.dds;
-  FusionNode node(options, world.cameras());
-  std::atomic<bool> stop{false};
-  FusionRunSummary summary;
-  std::thread fusion([&] { summary = node.Run(stop); });
-
-  dds::Participant participant(po);
-  dds::Topic<tcap_BodyDetections> topic(participant);
-  dds::Writer<tcap_BodyDetections> writer(participant, topic);
-  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  NodeUnderTest rig(options, world.cameras());
+  ASSERT_TRUE(rig.Start());
   auto send = [&](int camera, uint64_t frame, int source_frame) {
-    dds::DetectionsMessage m;
-    m.header.camera_id = camera;
-    m.header.frame_id = frame;
-    m.header.node_id = "test";
-    m.view = world.Frame(source_frame).detections[camera];
-    writer.WriteStamped(*dds::ToWire(m));
+    rig.Send(camera, frame, world.Frame(source_frame).detections[camera]);
   };
   for (int f = 0; f < 12; ++f) {
     send(0, static_cast<uint64_t>(f), f);
@@ -113,7 +132,7 @@ TEST(FusionNodeDds, ForgedFrameIdsAreRefusedAndCountedAndEveryRealFrameComesOut)
     if (f == 7) send(0, uint64_t{1} << 32, f);        // was written as frame 0
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
   }
-  fusion.join();
+  const FusionRunSummary summary = rig.Finish();
   EXPECT_EQ(summary.frames, 12);
   EXPECT_EQ(summary.malformed, 2);
   EXPECT_EQ(summary.out_of_window, 3);
@@ -133,25 +152,14 @@ TEST(FusionNodeDds, MostViewsLateIsCountedAndWarned) {
   const SyntheticWorld world = OnePerson(3, 10);
   FusionNodeOptions options = TestNode(10, 180, 20);
   options.late_window_s = 0.2;
-  const dds::ParticipantOptions po = options.dds;
-  FusionNode node(options, world.cameras());
-  std::atomic<bool> stop{false};
-  FusionRunSummary summary;
-  std::thread fusion([&] { summary = node.Run(stop); });
-  dds::Participant participant(po);
-  dds::Topic<tcap_BodyDetections> topic(participant);
-  dds::Writer<tcap_BodyDetections> writer(participant, topic);
-  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  NodeUnderTest rig(options, world.cameras());
+  ASSERT_TRUE(rig.Start());
   for (int f = 0; f < 10; ++f) {
-    dds::DetectionsMessage m;  // only camera 0 ever delivers: two views of three are missing
-    m.header.camera_id = 0;
-    m.header.frame_id = static_cast<uint64_t>(f);
-    m.header.node_id = "test";
-    m.view = world.Frame(f).detections[0];
-    writer.WriteStamped(*dds::ToWire(m));
+    // Only camera 0 ever delivers: two views of three are missing.
+    rig.Send(0, static_cast<uint64_t>(f), world.Frame(f).detections[0]);
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
   }
-  fusion.join();
+  const FusionRunSummary summary = rig.Finish();
   EXPECT_EQ(summary.frames, 10);
   EXPECT_EQ(summary.views_expected, 30);
   EXPECT_EQ(summary.views_missing, 20);
@@ -168,17 +176,10 @@ TEST(FusionNodeDds, ACameraThatTurnsIsFlaggedInTheHealthReport) {
   options.calibration_check.window_frames = 10;
   options.calibration_check.min_samples = 50;
   options.calibration_check.baseline_windows = 2;
-  const dds::ParticipantOptions po = options.dds;
-  FusionNode node(options, world.cameras());
-  dds::Participant participant(po);
-  dds::Topic<tcap_NodeHealth> health_topic(participant);
-  dds::Reader<tcap_NodeHealth> health(participant, health_topic);
-  std::atomic<bool> stop{false};
-  FusionRunSummary summary;
-  std::thread fusion([&] { summary = node.Run(stop); });
-  dds::Topic<tcap_BodyDetections> topic(participant);
-  dds::Writer<tcap_BodyDetections> writer(participant, topic);
-  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  NodeUnderTest rig(options, world.cameras());
+  dds::Topic<tcap_NodeHealth> health_topic(rig.participant());
+  dds::Reader<tcap_NodeHealth> health(rig.participant(), health_topic);
+  ASSERT_TRUE(rig.Start());
   const Camera& turned = world.cameras()[2];
   const Eigen::Matrix3d H =
       turned.K() * Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d(0.3, 1, 0).normalized()).toRotationMatrix() *
@@ -186,19 +187,15 @@ TEST(FusionNodeDds, ACameraThatTurnsIsFlaggedInTheHealthReport) {
   for (int f = 0; f < 90; ++f) {
     const FrameDetections views = world.Frame(f).detections;
     for (int c = 0; c < 4; ++c) {
-      dds::DetectionsMessage m;
-      m.header.camera_id = c;
-      m.header.frame_id = static_cast<uint64_t>(f);
-      m.header.node_id = "test";
-      m.view = views[c];
+      ViewDetections view = views[c];
       if (c == 2 && f >= 40)
-        for (auto& joint : m.view.candidates)
+        for (auto& joint : view.candidates)
           for (JointCandidate& k : joint) k.pixel = (H * k.pixel.homogeneous()).hnormalized();
-      writer.WriteStamped(*dds::ToWire(m));
+      rig.Send(c, static_cast<uint64_t>(f), view);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(40));
   }
-  fusion.join();
+  const FusionRunSummary summary = rig.Finish();
   ASSERT_EQ(summary.calibration.size(), 4u);
   for (size_t c = 0; c < 4; ++c) EXPECT_EQ(summary.calibration[c].moved, c == 2) << c;
   EXPECT_NEAR(static_cast<double>(summary.calibration[2].moved_at_frame), 40, 3);
