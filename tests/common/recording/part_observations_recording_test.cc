@@ -25,6 +25,7 @@ using testing_rec::Bits;
 using testing_rec::CaptureNs;
 using testing_rec::ExpectSamePeople;
 using testing_rec::ExpectSameView;
+using testing_rec::Forge;
 using testing_rec::ScratchDir;
 using testing_rec::Shelf;
 
@@ -117,10 +118,7 @@ void WriteMixed(const std::string& path, int frames) {
   writer.Close();
 }
 
-template <typename F>
-std::string IoErrorOf(F&& f) {
-  return tcap::testing::ErrorMessage<IoError>(f);
-}
+using testing_rec::IoErrorOf;
 
 /// Checks everything a reader of the 4-frame WriteMixed file returns.
 void ExpectMixed(const RecordingReader& reader, const std::string& what) {
@@ -269,38 +267,6 @@ TEST(PartObservationsRecording, EveryCutKeepsTheWholePartSamplesBeforeIt) {
       ADD_FAILURE() << what << " threw: " << e.what();
     }
   }
-}
-
-/// A recording of `records` (header first, then samples) with a computed index and the
-/// footer: a way to forge files the writer refuses to write. `offsets` gets each sample's
-/// byte offset.
-std::string Forge(const std::vector<recording::Record>& records, std::vector<std::uint64_t>* offsets) {
-  std::string b(kRecordingMagic);
-  std::map<std::int64_t, recording::FrameIndex> frames;
-  for (const recording::Record& r : records) {
-    const std::uint64_t at = b.size();
-    google::protobuf::io::StringOutputStream out(&b);
-    google::protobuf::util::SerializeDelimitedToZeroCopyStream(r, &out);
-    if (r.has_header()) continue;
-    offsets->push_back(at);
-    std::int64_t id = 0;
-    if (r.has_body_detections()) id = r.body_detections().frame_id();
-    if (r.has_skeletons()) id = r.skeletons().frame_id();
-    if (r.has_part_observations()) id = r.part_observations().frame_id();
-    recording::FrameIndex& f = frames[id];
-    f.set_frame_id(id);
-    if (r.has_body_detections()) f.add_detection_offsets(at);
-    if (r.has_skeletons()) f.add_skeleton_offsets(at);
-    if (r.has_part_observations()) f.add_part_offsets(at);
-  }
-  recording::Record index;
-  for (const auto& [id, f] : frames) *index.mutable_index()->add_frames() = f;
-  index.mutable_index()->set_sample_count(offsets->size());
-  const std::uint64_t index_at = b.size();
-  google::protobuf::io::StringOutputStream out(&b);
-  google::protobuf::util::SerializeDelimitedToZeroCopyStream(index, &out);
-  for (int i = 0; i < 8; ++i) b.push_back(static_cast<char>((index_at >> (8 * i)) & 0xff));
-  return b + std::string(kRecordingFooterMagic);
 }
 
 TEST(PartObservationsRecording, MisshapenPartSamplesNameOffsetAndField) {

@@ -20,10 +20,7 @@ using testing_rec::RecordsOf;
 using testing_rec::ScratchDir;
 using testing_rec::Shelf;
 
-template <typename F>
-std::string IoErrorOf(F&& f) {
-  return tcap::testing::ErrorMessage<IoError>(f);
-}
+using testing_rec::IoErrorOf;
 
 class RecordingErrors : public ::testing::Test {
  protected:

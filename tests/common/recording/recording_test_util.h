@@ -22,11 +22,19 @@
 
 #include "common/io/calibration_io.h"
 #include "common/io/detection_io.h"
+#include "common/io/io_error.h"
 #include "common/recording/recording_format.h"
 #include "common/recording/recording_reader.h"
 #include "common/recording/recording_writer.h"
+#include "tests/support/error_message.h"
 
 namespace tcap::testing_rec {
+
+/// The message of the IoError `f` throws ("" when it throws none).
+template <typename F>
+std::string IoErrorOf(F&& f) {
+  return tcap::testing::ErrorMessage<IoError>(f);
+}
 
 /// Scratch folders: the one helper of the I/O tests.
 using testing_io::ScratchDir;
@@ -152,10 +160,15 @@ inline std::string Forge(const std::vector<recording::Record>& records, std::vec
     google::protobuf::util::SerializeDelimitedToZeroCopyStream(r, &out);
     if (r.has_header()) continue;
     offsets->push_back(at);
-    const bool det = r.has_body_detections();
-    const std::int64_t id = det ? r.body_detections().frame_id() : r.skeletons().frame_id();
-    frames[id].set_frame_id(id);
-    det ? frames[id].add_detection_offsets(at) : frames[id].add_skeleton_offsets(at);
+    std::int64_t id = 0;
+    if (r.has_body_detections()) id = r.body_detections().frame_id();
+    if (r.has_skeletons()) id = r.skeletons().frame_id();
+    if (r.has_part_observations()) id = r.part_observations().frame_id();
+    recording::FrameIndex& f = frames[id];
+    f.set_frame_id(id);
+    if (r.has_body_detections()) f.add_detection_offsets(at);
+    if (r.has_skeletons()) f.add_skeleton_offsets(at);
+    if (r.has_part_observations()) f.add_part_offsets(at);
   }
   for (const auto& [id, f] : frames) *index.mutable_index()->add_frames() = f;
   index.mutable_index()->set_sample_count(offsets->size());

@@ -18,10 +18,7 @@ using testing_rec::Forge;
 using testing_rec::RecordsOf;
 using testing_rec::ScratchDir;
 
-template <typename F>
-std::string IoErrorOf(F&& f) {
-  return tcap::testing::ErrorMessage<IoError>(f);
-}
+using testing_rec::IoErrorOf;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
