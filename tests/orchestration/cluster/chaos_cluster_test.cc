@@ -67,7 +67,9 @@ FusionRun ReadRun(const std::filesystem::path& path) {
       run.detection_frames.insert(s.frame_id);
       ++run.detections_per_camera[s.camera_index];
     }
+    // Every payload decodes, not only the index.
     EXPECT_EQ(reader.Skeletons().size(), run.skeleton_frames.size()) << path << ": a frame's skeletons recorded twice";
+    EXPECT_EQ(reader.DetectionsByFrame().size(), run.detection_frames.size()) << path;
   } catch (const std::exception& e) {
     ADD_FAILURE() << "a fusion run's recording does not open: " << e.what();
   }
