@@ -5,7 +5,8 @@
 # build-fuzz/fuzz-findings/NAME/ (add each as a regression test). Prints one line per harness:
 # executions, coverage (libFuzzer's cov:) and findings; exits 1 when anything was found.
 #   bash scripts/fuzz.sh [SECONDS] [NAME...]     NAME: only these harnesses (e.g. recording)
-# Environment: TCAP_FUZZ_JOBS build parallelism (default nproc).
+# Environment: TCAP_FUZZ_JOBS build parallelism (default nproc); TCAP_FUZZ_PARALLEL harnesses
+# run at a time (default 1; a 10-minute round of every harness on 2 cores: 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-10}"
@@ -27,23 +28,35 @@ if [ ${#names[@]} -eq 0 ]; then
 fi
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-status=0
-printf '%-22s %12s %8s %9s\n' harness executions cov findings
-for name in "${names[@]}"; do
-  corpus="$build/fuzz-corpus/$name" findings="$build/fuzz-findings/$name" log="$build/fuzz-logs/$name.log"
+# One harness: its run, then its line of the table (into $build/fuzz-logs/NAME.line).
+run_one() {
+  local name=$1 corpus="$build/fuzz-corpus/$1" findings="$build/fuzz-findings/$1" log="$build/fuzz-logs/$1.log"
   mkdir -p "$corpus" "$findings" "$(dirname "$log")"
-  seeds=()
+  local seeds=()
   [ -d "tests/fuzz/seeds/$name" ] && seeds=("tests/fuzz/seeds/$name")
   # -timeout: an input taking 10 s is a hang; -rss_limit_mb: 2 GiB is an out-of-memory.
   "$build/bin/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$findings/" "$corpus" "${seeds[@]}" >"$log" 2>&1 || true
+  local execs cov found
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | sed 's/cov: //')
   found=$(find "$findings" -type f | wc -l)
-  printf '%-22s %12s %8s %9s\n' "$name" "${execs:-?}" "${cov:-?}" "$found"
-  if [ "$found" -gt 0 ] || ! grep -q '^stat::number_of_executed_units' "$log"; then
+  printf '%-22s %12s %8s %9s\n' "$name" "${execs:-?}" "${cov:-?}" "$found" > "$build/fuzz-logs/$name.line"
+}
+parallel=${TCAP_FUZZ_PARALLEL:-1}
+for name in "${names[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$parallel" ]; do wait -n || true; done
+  run_one "$name" &
+done
+wait
+status=0
+printf '%-22s %12s %8s %9s\n' harness executions cov findings
+for name in "${names[@]}"; do
+  cat "$build/fuzz-logs/$name.line"
+  log="$build/fuzz-logs/$name.log"
+  if [ -n "$(find "$build/fuzz-findings/$name" -type f)" ] || ! grep -q '^stat::number_of_executed_units' "$log"; then
     status=1
-    echo "fuzz: $name: see $log and $findings/" >&2
+    echo "fuzz: $name: see $log and $build/fuzz-findings/$name/" >&2
   fi
 done
 exit $status

@@ -69,6 +69,12 @@ while kill -0 "$cluster" 2>/dev/null; do
     if [[ "$cmd" == *tcap-fusion* ]]; then node=fusion; else node="edge-$(sed -E 's/.*--camera ([^ ]+).*/\1/' <<< "$cmd")"; fi
     rss=$(awk '/^VmRSS/ {print $2}' "/proc/$pid/status" 2>/dev/null) || continue
     [ -n "$rss" ] && echo "$t,rss_kb:$node,$rss" >> "$out/soak.csv"
+    # Fusion's resident memory by mapping: heap (brk), anon (mmap'd: malloc arenas of the
+    # threads, large blocks, stacks), file (code, libraries): where a growth lives.
+    if [[ "$node" == fusion ]]; then awk -v t="$t" '
+      /^[0-9a-f]+-[0-9a-f]+ / { kind = $6 == "[heap]" ? "heap" : ($6 == "" ? "anon" : ($6 ~ /^\[/ ? "other" : "file")) }
+      /^Rss:/ { kb[kind] += $2 }
+      END { for (k in kb) print t ",rss_kb:fusion/" k "," kb[k] }' "/proc/$pid/smaps" >> "$out/soak.csv" 2>/dev/null || true; fi
   done
   scrape | awk -v t="$t" '
     /^tcap_node_queue_depth\{/ && /node="fusion/ { match($0, /queue="[^"]*"/); q = substr($0, RSTART + 7, RLENGTH - 8); print t ",queue:" q "," $NF }

@@ -76,5 +76,15 @@ TEST(FuzzRegressionsTest, CalibrationXmlWithNulBytesIsRefusedBeforeOpenCv) {
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.xml", crash)), AllOf(HasSubstr("c.xml"), HasSubstr("NUL character")));
 }
 
+// A 68-byte fuzzed YAML calibration with a NUL in its first line kept OpenCV's
+// FileStorage::open busy for more than 12 s (the same bytes without the NUL fail at once):
+// the NUL refusal answers it before OpenCV sees it.
+TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvIsRefusedForItsNulByte) {
+  ScratchDir dir;
+  const std::string hang(
+      "%YAML:1.0\x99""\xf9""\x00""--\nnames:\n   - \"1\"\n\"1\"\n   - \"2\"\nK \xdb"". ]_!_1: !ecmv\x90""po:-at", 68);
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", hang)), AllOf(HasSubstr("c.yml"), HasSubstr("byte 11 is a NUL character")));
+}
+
 }  // namespace
 }  // namespace tcap

@@ -32,12 +32,15 @@ TEST_F(NetnsCluster, EightEdgesOnTheirOwnHostsOverUnicastSurviveALinkCut) {
                                      (dir_ / "fusion.json").string()};
   fusion.insert(fusion.end(), rig.begin(), rig.end());
   const pid_t fusion_pid = SpawnIn(0, fusion, (dir_ / "fusion.log").string());
-  const auto start = std::chrono::system_clock::now() + std::chrono::seconds(4);
+  // Time for nine processes to start and discover each other on a loaded machine.
+  const auto start = std::chrono::system_clock::now() + std::chrono::seconds(8);
   const std::string start_ns =
       std::to_string(std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count());
   std::vector<pid_t> edges;
   for (int c = 0; c < kEdges; ++c) {
-    std::vector<std::string> edge = {kBin + "/tcap-edge-sim", "--camera", std::to_string(c), "--start-at-ns", start_ns};
+    // No overload shedding (--max-lag-ms): on a loaded machine only the cut may cost frames.
+    std::vector<std::string> edge = {kBin + "/tcap-edge-sim", "--camera", std::to_string(c), "--start-at-ns", start_ns,
+                                     "--max-lag-ms", "60000"};
     edge.insert(edge.end(), rig.begin(), rig.end());
     edges.push_back(SpawnIn(c + 1, edge, (dir_ / ("edge" + std::to_string(c) + ".log")).string()));
   }
