@@ -3,8 +3,10 @@
 # memory, fusion's queue depths and every reported stage's p99 latency are sampled every
 # SOAK_INTERVAL seconds into OUT/soak.csv, and each series' slope is printed (least squares
 # over the run after its first minute, so start-up allocations do not count). Exits 1 when
-# fusion's memory grows faster than SOAK_LIMIT_KB_PER_MIN (hours of running must change
-# nothing), 2 on a usage error or a run that did not start.
+# fusion's steady memory (its resident memory without Cyclone's receive buffers, whose
+# fill-and-replace sawtooth of up to 1 MiB is no growth) grows faster than
+# SOAK_LIMIT_KB_PER_MIN (hours of running must change nothing), 2 on a usage error or a run
+# that did not start.
 #   bash scripts/soak.sh [MINUTES (default 10)] [CAMERAS (default 12)]
 # Environment: SOAK_PEOPLE (6), SOAK_FPS (15), SOAK_INTERVAL (10 s), SOAK_OUT (build/soak),
 # SOAK_LIMIT_KB_PER_MIN (64: 0.6 MB over 10 minutes), TCAP_BIN_DIR (build/bin).
@@ -70,11 +72,16 @@ while kill -0 "$cluster" 2>/dev/null; do
     rss=$(awk '/^VmRSS/ {print $2}' "/proc/$pid/status" 2>/dev/null) || continue
     [ -n "$rss" ] && echo "$t,rss_kb:$node,$rss" >> "$out/soak.csv"
     # Fusion's resident memory by mapping: heap (brk), anon (mmap'd: malloc arenas of the
-    # threads, large blocks, stacks), file (code, libraries): where a growth lives.
+    # threads, large blocks, stacks), file (code, libraries), and dds_rbuf: Cyclone's
+    # receive buffers (anonymous 1 MiB + 4 KiB mappings, Sizing/ReceiveBufferSize), which
+    # fill as messages arrive and are unmapped when a fresh one takes over, a sawtooth of
+    # up to 1 MiB each. "steady" is the rest, the memory that must not grow.
     if [[ "$node" == fusion ]]; then awk -v t="$t" '
       /^[0-9a-f]+-[0-9a-f]+ / { kind = $6 == "[heap]" ? "heap" : ($6 == "" ? "anon" : ($6 ~ /^\[/ ? "other" : "file")) }
-      /^Rss:/ { kb[kind] += $2 }
-      END { for (k in kb) print t ",rss_kb:fusion/" k "," kb[k] }' "/proc/$pid/smaps" >> "$out/soak.csv" 2>/dev/null || true; fi
+      /^Size:/ { if (kind == "anon" && $2 % 1028 == 0) kind = "dds_rbuf" }  # adjacent ones merge
+      /^Rss:/ { kb[kind] += $2; if (kind != "dds_rbuf") steady += $2 }
+      END { for (k in kb) print t ",rss_kb:fusion/" k "," kb[k]; print t ",rss_kb:fusion/steady," steady }' \
+      "/proc/$pid/smaps" >> "$out/soak.csv" 2>/dev/null || true; fi
   done
   scrape | awk -v t="$t" '
     /^tcap_node_queue_depth\{/ && /node="fusion/ { match($0, /queue="[^"]*"/); q = substr($0, RSTART + 7, RLENGTH - 8); print t ",queue:" q "," $NF }
@@ -97,11 +104,11 @@ awk -F, -v limit="$limit" '
       d = n[k] * stt[k] - st[k] * st[k]
       slope = d > 0 ? 60 * (n[k] * stv[k] - st[k] * sv[k]) / d : 0
       printf "%-40s %8d %12.1f %12.1f %14.2f\n", k, n[k], first[k], last[k], slope
-      if (k == "rss_kb:fusion") { seen = 1; if (slope > limit) bad = 1 }
+      if (k == "rss_kb:fusion/steady") { seen = 1; if (slope > limit) bad = 1 }
     }
     if (!seen) { print "soak: no fusion memory samples after the first minute (run too short?)"; exit 2 }
-    if (bad) { printf "soak: FAIL: fusion memory grows faster than %d KB/min\n", limit; exit 1 }
-    printf "soak: fusion memory slope within %d KB/min\n", limit
+    if (bad) { printf "soak: FAIL: fusion steady memory grows faster than %d KB/min\n", limit; exit 1 }
+    printf "soak: fusion steady memory slope within %d KB/min\n", limit
   }' "$out/soak.csv" > "$out/slopes.txt" && status=0 || status=$?
 printf "%-40s %8s %12s %12s %14s\n" series samples first last slope/min
 grep -v '^soak:' "$out/slopes.txt" | sort || true

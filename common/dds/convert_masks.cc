@@ -45,6 +45,11 @@ std::vector<uint8_t> EncodeMaskRle(const std::vector<uint8_t>& labels) {
 
 std::vector<uint8_t> DecodeMaskRle(const uint8_t* bytes, size_t count, size_t expected, const std::string& type) {
   if (count % 2 != 0) Malformed(type, "labels: " + std::to_string(count) + " RLE bytes, expected (value, run) pairs");
+  // Each pair decodes to at most 255 labels: a size the bytes cannot fill is refused before
+  // anything is allocated for it (a forged 65535 x 65535 mask would ask for 4 GiB).
+  if (expected > count / 2 * 255)
+    Malformed(type, "labels: " + std::to_string(count / 2) + " RLE pairs decode to at most " +
+                        std::to_string(count / 2 * 255) + " labels, expected width * height = " + std::to_string(expected));
   std::vector<uint8_t> out;
   out.reserve(expected);
   for (size_t i = 0; i < count; i += 2) {

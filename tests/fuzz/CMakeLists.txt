@@ -38,3 +38,8 @@ tcap_fuzzer(mask_rle LIBS tcap_dds)
 # DDS sample validation (issue 18): a BodyDetections sample off the wire, then frame assembly.
 tcap_fuzzer(dds_detections LIBS tcap_dds
   SOURCES ${CMAKE_SOURCE_DIR}/fusion/assembly/frame_assembler.cc ${CMAKE_SOURCE_DIR}/fusion/assembly/frame_id_guard.cc)
+# Every topic a node reads, from serialized bytes: Cyclone's CDR validation, then FromWire.
+tcap_fuzzer(dds_samples LIBS tcap_dds)
+# The cluster config (orchestration/cluster): YAML, ids, hosts, sources, synthetic rigs.
+tcap_fuzzer(cluster_yaml LIBS tcap_synthetic tcap_export yaml-cpp
+  SOURCES ${CMAKE_SOURCE_DIR}/orchestration/cluster/cluster_config.cc)

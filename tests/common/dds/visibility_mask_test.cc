@@ -145,6 +145,16 @@ TEST(DdsVisibilityMaskTest, MalformedReceivedSamplesNameTheirField) {
   }
 }
 
+// Found by the dds_samples fuzz harness: a forged 65535 x 65535 mask made the decoder
+// reserve 4 GiB for labels its few RLE bytes could never fill.
+TEST(DdsVisibilityMaskTest, AMaskLargerThanItsRleBytesCanFillIsRefusedBeforeAllocating) {
+  auto wire = ToWire(RealisticMask());
+  wire->width = wire->height = 65535;
+  wire->scale = 1;
+  const std::string error = MalformedOf([&] { FromWire(*wire); });
+  EXPECT_THAT(error, AllOf(HasSubstr("labels:"), HasSubstr("decode to at most"), HasSubstr("4294836225")));
+}
+
 TEST(DdsVisibilityMaskTest, RawMasksAreRead) {
   MaskMessage m = RealisticMask();
   auto wire = ToWire(m);
