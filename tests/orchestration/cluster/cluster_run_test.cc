@@ -122,11 +122,20 @@ TEST(ClusterRun, SyntheticTotalConfigBootstrapsPartsAndFits) {
   replace("domain: 0", "domain: " + std::to_string(domain));
   replace("metrics: 127.0.0.1:9464", "metrics: ''");  // parallel tests would race for the port
   std::ofstream(dir / "rig.yaml") << text;
+  // The out folder holds an earlier run's recordings (a fusion restart's too) and a file of
+  // the user's: the run replaces the recordings and keeps the rest.
+  std::filesystem::create_directories(dir / "out");
+  for (const char* stale : {"run.tcaprec", "run.1.tcaprec", "run.1.tcaprec.index-part"}) std::ofstream(dir / "out" / stale) << "old";
+  std::ofstream(dir / "out" / "notes.txt") << "mine";
   const pid_t pid = testing_process::SpawnLogged({kBin + "/tcap", "cluster", "--config", (dir / "rig.yaml").string(),
                                                   "--out", (dir / "out").string(), "--frames", "20"},
                                                  (dir / "cluster.log").string());
   ASSERT_GT(pid, 0);
   ASSERT_EQ(testing_process::WaitExit(pid, std::chrono::seconds(90)), 0) << (dir / "cluster.log");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "run.1.tcaprec"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "run.1.tcaprec.index-part"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "notes.txt"));
+  EXPECT_GT(std::filesystem::file_size(dir / "out" / "run.tcaprec"), 100u);  // this run's, not the old 3 bytes
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
   const nlohmann::json& fusion = summary["fusion"];
