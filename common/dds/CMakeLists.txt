@@ -41,6 +41,7 @@ add_library(tcap_dds
   qos.cc
   security.cc
   topic.cc
+  topics.cc
   waitset.cc
   ${CMAKE_CURRENT_BINARY_DIR}/config_files.cc)
 target_include_directories(tcap_dds PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,8 +1,17 @@
 #pragma once
 /// @file The tcap topics: for each generated type (idl/dds/tcap.idl) its topic name and
-/// QoS preset. Including this header makes Topic<T>, Writer<T> and Reader<T> usable with
-/// the tcap types.
+/// QoS preset, and the camera partitions. Including this header makes Topic<T>, Writer<T>
+/// and Reader<T> usable with the tcap types.
+///
+/// Per-camera data travels in the DDS partition of its camera (CameraPartition): an edge
+/// writes its detections, part observations and calibration, and reads its visibility
+/// masks, in its own camera's partition only; fusion reads and writes each camera's in that
+/// camera's partition, one reader or writer per camera, so it knows which camera a sample
+/// came through. Skeletons, body models and health stay in the default partition. DDS
+/// Security permissions name the partitions (orchestration/security), so an edge identity
+/// cannot write as, nor read the masks of, another camera.
 
+#include <string>
 #include <string_view>
 
 #include "common/dds/qos.h"
@@ -21,6 +30,17 @@ inline constexpr std::string_view kVisibilityMasks = "tcap_visibility_masks";  /
 inline constexpr std::string_view kBodyModels = "tcap_body_models";  ///< BodyModels
 inline constexpr std::string_view kHealth = "tcap_health";  ///< NodeHealth
 }  // namespace topic_names
+
+/// The partition of camera `camera` (its name in the rig's calibration): "camera_" and the
+/// name, where any character but letters, digits, '.', '_' and '-' is written "%XX" (hex)
+/// so that no name reaches a partition as a wildcard ('*', '?') or XML, and two names never
+/// share a partition. The one place that maps a camera to its partition.
+std::string CameraPartition(std::string_view camera);
+
+/// The QoS of T's preset in camera `camera`'s partition (CameraPartition), for the writers
+/// and readers of per-camera topics.
+template <TopicType T>
+Qos CameraQos(std::string_view camera);
 
 // One specialisation per topic type: descriptor, default name, preset.
 #define TCAP_DDS_TOPIC_TRAITS(Type, Name, Preset)                                   \
@@ -47,5 +67,15 @@ TCAP_DDS_TOPIC_TRAITS(tcap_BodyModels, topic_names::kBodyModels, QosPreset::kBod
 TCAP_DDS_TOPIC_TRAITS(tcap_NodeHealth, topic_names::kHealth, QosPreset::kHealth);
 
 #undef TCAP_DDS_TOPIC_TRAITS
+
+/// Sets the partition of `qos` to CameraPartition(`camera`).
+void SetCameraPartition(std::string_view camera, Qos* qos);
+
+template <TopicType T>
+Qos CameraQos(std::string_view camera) {
+  Qos qos = MakeQos(TopicTraits<T>::kQos);
+  SetCameraPartition(camera, &qos);
+  return qos;
+}
 
 }  // namespace tcap::dds

@@ -68,9 +68,10 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-/// The node's DDS endpoints.
+/// The node's DDS endpoints: what is this camera's in its partition (dds::CameraPartition),
+/// the rest in the default one.
 struct EdgeEndpoints {
-  EdgeEndpoints(const dds::ParticipantOptions& options, bool paced)
+  EdgeEndpoints(const dds::ParticipantOptions& options, const std::string& camera, bool paced)
       : participant(options),
         calibration_topic(participant),
         detections_topic(participant),
@@ -78,12 +79,12 @@ struct EdgeEndpoints {
         health_topic(participant),
         masks_topic(participant),
         parts_topic(participant),
-        calibration_writer(participant, calibration_topic),
-        detections_writer(participant, detections_topic),
+        calibration_writer(participant, calibration_topic, dds::CameraQos<tcap_CameraCalibration>(camera)),
+        detections_writer(participant, detections_topic, dds::CameraQos<tcap_BodyDetections>(camera)),
         health_writer(participant, health_topic),
         skeletons_reader(participant, skeletons_topic),
-        masks_reader(participant, masks_topic),
-        parts_writer(participant, parts_topic),
+        masks_reader(participant, masks_topic, dds::CameraQos<tcap_VisibilityMask>(camera)),
+        parts_writer(participant, parts_topic, dds::CameraQos<tcap_PartObservations>(camera)),
         feedback_ready(skeletons_reader),
         masks_ready(masks_reader),
         waitset(participant) {
@@ -114,7 +115,7 @@ struct EdgeEndpoints {
 class EdgeLoop {
  public:
   EdgeLoop(const EdgeNodeOptions& options, EdgePipeline& pipeline, const std::atomic<bool>& stop)
-      : options_(options), pipeline_(pipeline), stop_(stop), dds_(options.dds, options.paced) {}
+      : options_(options), pipeline_(pipeline), stop_(stop), dds_(options.dds, pipeline.camera().name(), options.paced) {}
   EdgeRunSummary Run();
 
  private:
@@ -174,7 +175,11 @@ void EdgeLoop::TakeFeedback() {
   });
   summary_.skeletons_received += static_cast<int64_t>(taken);
   dds_.masks_reader.Take([&](const tcap_VisibilityMask& mask, const dds_sample_info_t&) {
-    if (mask.header.camera_id != options_.camera_index) return;
+    // Only this camera's partition reaches the reader: a mask claiming another camera is forged.
+    if (mask.header.camera_id != options_.camera_index) {
+      ++summary_.malformed_masks;
+      return;
+    }
     ++summary_.masks_received;
     if (!options_.apply_mask) return;
     try {

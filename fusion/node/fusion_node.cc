@@ -77,27 +77,35 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-/// The node's DDS endpoints.
+/// The node's DDS endpoints: per camera of the rig, a detections reader, a part
+/// observations reader and (feedback) a masks writer in that camera's partition
+/// (dds::CameraPartition), so a sample's camera is the one it came through; the rest in the
+/// default partition.
 struct FusionEndpoints {
-  explicit FusionEndpoints(const FusionNodeOptions& options)
+  FusionEndpoints(const FusionNodeOptions& options, const std::vector<Camera>& cameras)
       : participant(options.dds),
         detections_topic(participant),
         skeletons_topic(participant),
         health_topic(participant),
         parts_topic(participant),
-        detections_reader(participant, detections_topic),
         skeletons_writer(participant, skeletons_topic),
         health_writer(participant, health_topic),
-        parts_reader(participant, parts_topic),
-        data(detections_reader),
         waitset(participant) {
-    waitset.Attach(data, 1);
+    detections_readers.reserve(cameras.size());
+    data.reserve(cameras.size());
+    for (const Camera& camera : cameras) {
+      detections_readers.emplace_back(participant, detections_topic, dds::CameraQos<tcap_BodyDetections>(camera.name()));
+      parts_readers.emplace_back(participant, parts_topic, dds::CameraQos<tcap_PartObservations>(camera.name()));
+      data.emplace_back(detections_readers.back());
+      waitset.Attach(data.back(), 1);
+    }
     // The health reader is not on the waitset: the loop wakes at least every 100 ms anyway,
     // soon enough for 1 Hz reports, and detections keep the wake-ups they had.
     if (!options.metrics_address.empty()) health_reader.emplace(participant, health_topic);
     if (options.feedback) {
       masks_topic.emplace(participant);
-      masks_writer.emplace(participant, *masks_topic);
+      for (const Camera& camera : cameras)
+        masks_writers.emplace_back(participant, *masks_topic, dds::CameraQos<tcap_VisibilityMask>(camera.name()));
     }
   }
   dds::Participant participant;
@@ -105,15 +113,15 @@ struct FusionEndpoints {
   dds::Topic<tcap_Skeletons> skeletons_topic;
   dds::Topic<tcap_NodeHealth> health_topic;
   dds::Topic<tcap_PartObservations> parts_topic;
-  dds::Reader<tcap_BodyDetections> detections_reader;
   dds::Writer<tcap_Skeletons> skeletons_writer;
   dds::Writer<tcap_NodeHealth> health_writer;
-  dds::Reader<tcap_PartObservations> parts_reader;
-  dds::ReadCondition data;
+  std::vector<dds::Reader<tcap_BodyDetections>> detections_readers;  ///< by camera index
+  std::vector<dds::Reader<tcap_PartObservations>> parts_readers;     ///< by camera index
+  std::vector<dds::ReadCondition> data;  ///< of detections_readers (reserved: never moved once attached)
   dds::WaitSet waitset;
   std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
   std::optional<dds::Topic<tcap_VisibilityMask>> masks_topic;
-  std::optional<dds::Writer<tcap_VisibilityMask>> masks_writer;
+  std::vector<dds::Writer<tcap_VisibilityMask>> masks_writers;  ///< by camera index (feedback)
 };
 
 FusionPipelineOptions PipelineOptions(const FusionNodeOptions& options) {
@@ -145,8 +153,12 @@ class FusionLoop {
  private:
   bool Finished() const;
   void TakeDetections();
-  void AcceptDetections(dds::DetectionsMessage message);
+  /// Throws MalformedSample when `camera` (a sample's header.camera_id) is not
+  /// `partition_camera`, the camera whose partition the sample came through.
+  void RequireCameraOfPartition(int partition_camera, int camera) const;
+  void AcceptDetections(int partition_camera, dds::DetectionsMessage message);
   void TakeParts();
+  void AcceptParts(int partition_camera, dds::PartObservationsMessage message);
   void Process(std::vector<AssembledFrame> frames);
   void PublishSkeletons(const AssembledFrame& frame, const std::vector<Skeleton3D>& people);
   void CheckCalibration(const AssembledFrame& frame, const std::vector<Skeleton3D>& people);
@@ -200,7 +212,7 @@ FusionLoop::FusionLoop(const FusionNodeOptions& options, const std::vector<Camer
     : options_(options),
       cameras_(cameras),
       layout_(*FindLayout(options.layout)),
-      dds_(options),
+      dds_(options, cameras),
       assembler_(options.assembly, layout_),
       pipeline_(BuiltinBodyModel(), cameras, PipelineOptions(options)) {
   if (!options_.metrics_address.empty())
@@ -264,27 +276,37 @@ FusionRunSummary FusionLoop::Run(const std::atomic<bool>& stop) {
 }
 
 void FusionLoop::TakeDetections() {
-  dds_.detections_reader.Take([&](const tcap_BodyDetections& sample, const dds_sample_info_t&) {
-    try {
-      AcceptDetections(dds::FromWire(sample));
-    } catch (const dds::MalformedSample&) {
-      ++summary_.malformed;
-    }
-    any_sample_ = true;
-    last_sample_ = Clock::now();
-  });
+  for (size_t c = 0; c < cameras_.size(); ++c) {
+    dds_.detections_readers[c].Take([&](const tcap_BodyDetections& sample, const dds_sample_info_t&) {
+      try {
+        AcceptDetections(static_cast<int>(c), dds::FromWire(sample));
+      } catch (const dds::MalformedSample&) {
+        ++summary_.malformed;
+      }
+      any_sample_ = true;
+      last_sample_ = Clock::now();
+    });
+  }
 }
 
-void FusionLoop::AcceptDetections(dds::DetectionsMessage message) {
+void FusionLoop::RequireCameraOfPartition(int partition_camera, int camera) const {
+  // With security on, only that camera's edge may write in its partition; with it off, a
+  // sample claiming another camera is a mis-set or forging edge either way.
+  if (camera != partition_camera)
+    throw dds::MalformedSample("a sample claiming camera " + std::to_string(camera) + " in the partition of camera " +
+                               cameras_[static_cast<size_t>(partition_camera)].name());
+}
+
+void FusionLoop::AcceptDetections(int partition_camera, dds::DetectionsMessage message) {
   // An edge of another backend (or a mis-set rig): its joints are not this layout's.
   if (FindLayout(message.layout) != &layout_) throw dds::MalformedSample("detections in layout " + message.layout);
+  RequireCameraOfPartition(partition_camera, message.header.camera_id);
   const int64_t capture_ns = message.header.capture_time_ns;
   const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
   const int camera = message.header.camera_id;
   if (!message.view.tau_person_ids.empty()) ++summary_.views_with_tau;
   // Only what assembly may take is recorded: a corrupt or forged frame id stays out of the file.
-  if (recorder_.is_open() && camera >= 0 && camera < static_cast<int>(cameras_.size()) &&
-      frame_id > assembler_.last_assembled() && assembler_.InWindow(frame_id))
+  if (recorder_.is_open() && frame_id > assembler_.last_assembled() && assembler_.InWindow(frame_id))
     recorder_.Append(camera, frame_id, capture_ns, message.header.send_time_ns, message.view);
   const SampleVerdict verdict = assembler_.Add(camera, frame_id, std::move(message.view), Clock::now());
   if (verdict == SampleVerdict::kBadCamera) ++summary_.malformed;  // no camera to count it against
@@ -295,37 +317,37 @@ void FusionLoop::AcceptDetections(dds::DetectionsMessage message) {
 }
 
 void FusionLoop::TakeParts() {
-  dds_.parts_reader.Take([&](const tcap_PartObservations& sample, const dds_sample_info_t&) {
-    try {
-      dds::PartObservationsMessage message = dds::FromWire(sample);
-      const int camera = message.header.camera_id;
-      const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
-      if (camera < 0 || camera >= static_cast<int>(cameras_.size())) {
+  for (size_t c = 0; c < cameras_.size(); ++c)
+    dds_.parts_readers[c].Take([&](const tcap_PartObservations& sample, const dds_sample_info_t&) {
+      try {
+        AcceptParts(static_cast<int>(c), dds::FromWire(sample));
+      } catch (const dds::MalformedSample&) {
         ++summary_.parts_malformed;
-        return;
       }
-      if (!assembler_.InWindow(frame_id)) {
-        ++summary_.parts_out_of_window;
-        return;
-      }
-      ++summary_.part_samples;
-      summary_.parts_received += static_cast<int64_t>(message.parts.size());
-      if (recorder_.is_open())
-        recorder_.AppendPartObservations(camera, frame_id, message.header.capture_time_ns,
-                                         message.header.send_time_ns, message.parts);
-      if (!fitter_) return;
-      if (frame_id <= last_fitted_) {
-        summary_.parts_after_fit += static_cast<int64_t>(message.parts.size());
-        return;
-      }
-      part_cameras_of_frame_[frame_id].insert(camera);
-      auto& parts = parts_of_frame_[frame_id];
-      parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()),
-                   std::make_move_iterator(message.parts.end()));
-    } catch (const dds::MalformedSample&) {
-      ++summary_.parts_malformed;
-    }
-  });
+    });
+}
+
+void FusionLoop::AcceptParts(int partition_camera, dds::PartObservationsMessage message) {
+  RequireCameraOfPartition(partition_camera, message.header.camera_id);
+  const int camera = message.header.camera_id;
+  const int64_t frame_id = static_cast<int64_t>(message.header.frame_id);
+  if (!assembler_.InWindow(frame_id)) {
+    ++summary_.parts_out_of_window;
+    return;
+  }
+  ++summary_.part_samples;
+  summary_.parts_received += static_cast<int64_t>(message.parts.size());
+  if (recorder_.is_open())
+    recorder_.AppendPartObservations(camera, frame_id, message.header.capture_time_ns, message.header.send_time_ns,
+                                     message.parts);
+  if (!fitter_) return;
+  if (frame_id <= last_fitted_) {
+    summary_.parts_after_fit += static_cast<int64_t>(message.parts.size());
+    return;
+  }
+  part_cameras_of_frame_[frame_id].insert(camera);
+  auto& parts = parts_of_frame_[frame_id];
+  parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()), std::make_move_iterator(message.parts.end()));
 }
 
 void FusionLoop::Process(std::vector<AssembledFrame> frames) {
@@ -424,7 +446,7 @@ void FusionLoop::PublishMasks(const FittedFrame& fitted) {
     header.node_id = options_.node_id;
     header.capture_time_ns = dds::WallClockNs();
     auto wire = dds::ToWire(MaskFromOccupancy(fitted.maps[c], cameras_[c], header));
-    if (dds_.masks_writer->WriteStamped(*wire)) ++masks_published_;
+    if (dds_.masks_writers[c].WriteStamped(*wire)) ++masks_published_;
     if (!options_.dump_masks.empty()) {
       WriteMaskExr(MaskExrPath(options_.dump_masks, fitted.frame, static_cast<int>(c)), fitted.maps[c]);
       ++masks_dumped_;
@@ -540,7 +562,7 @@ void FusionLoop::Finish() {
     summary_.mask_p50_ms = m.p50;
     summary_.mask_max_ms = m.max;
     // The last frame's masks go to edges that may still be running (or gone: best effort).
-    if (dds_.masks_writer) dds_.masks_writer->WaitForAcks(std::chrono::milliseconds(200));
+    for (const auto& writer : dds_.masks_writers) writer.WaitForAcks(std::chrono::milliseconds(200));
   }
   summary_.joints_refined = pipeline_.joints_refined();
   if (checker_) summary_.calibration = checker_->Finish();

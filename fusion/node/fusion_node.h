@@ -115,7 +115,9 @@ struct FusionRunSummary {
   /// frame rate; such a run says so in its log and summary.
   int64_t views_missing = 0, views_expected = 0;
   int64_t late_warnings = 0;     ///< log lines saying most views were late
-  int64_t malformed = 0;         ///< samples rejected before assembly (bad wire data, unknown camera)
+  /// Samples rejected before assembly: bad wire data, or a camera other than the one whose
+  /// partition the sample came through (dds::CameraPartition).
+  int64_t malformed = 0;
   /// Detection samples refused for a frame id far from the rig's (CameraDelivery::out_of_window
   /// summed), and times most cameras agreed the rig's clock jumped (FrameAssembler::clock_jumps).
   int64_t out_of_window = 0, clock_jumps = 0;
@@ -134,7 +136,7 @@ struct FusionRunSummary {
   int max_pending_frames = 0;
   int64_t part_samples = 0;      ///< part observation samples received and accepted
   int64_t parts_received = 0;    ///< part observations in them
-  int64_t parts_malformed = 0;   ///< part samples rejected (bad wire data, unknown camera)
+  int64_t parts_malformed = 0;   ///< part samples rejected, as `malformed`
   int64_t parts_out_of_window = 0;  ///< part samples refused for a frame id far from the rig's
   int64_t parts_after_fit = 0;   ///< observations of frames already fitted (not used)
   int64_t smpl_frames = 0;       ///< SMPL-X frames written (fit)

@@ -9,9 +9,21 @@ namespace {
 
 namespace t = dds::topic_names;
 
-std::string TopicList(const std::vector<std::string>& topics) {
+// One <publish> or <subscribe> rule per grant (DDS Security 1.1, 9.4.1.3.2.3).
+std::string Rules(const char* kind, const std::vector<TopicGrant>& grants) {
   std::string out;
-  for (const auto& topic : topics) out += fmt::format("            <topic>{}</topic>\n", topic);
+  for (const TopicGrant& grant : grants) {
+    out += fmt::format("        <{}>\n          <topics>\n", kind);
+    for (const auto& topic : grant.topics) out += fmt::format("            <topic>{}</topic>\n", topic);
+    out += "          </topics>\n";
+    if (!grant.partitions.empty()) {
+      out += "          <partitions>\n";
+      for (const auto& partition : grant.partitions)
+        out += fmt::format("            <partition>{}</partition>\n", partition);
+      out += "          </partitions>\n";
+    }
+    out += fmt::format("        </{}>\n", kind);
+  }
   return out;
 }
 
@@ -19,15 +31,22 @@ std::string TopicList(const std::vector<std::string>& topics) {
 
 std::vector<NodeGrant> RigGrants(const ClusterConfig& config) {
   auto s = [](std::string_view v) { return std::string(v); };
+  const std::vector<std::string> from_edge = {s(t::kBodyDetections), s(t::kPartObservations), s(t::kCalibration)};
+  // Fusion serves every camera of its calibration, which may have more than the config
+  // lists: a pattern (permissions match partitions with fnmatch) that every camera's
+  // partition matches, and no other ('*' in a camera name is escaped).
+  const std::vector<std::string> every_camera = {dds::CameraPartition("") + "*"};
   std::vector<NodeGrant> grants;
   grants.push_back({"fusion",
-                    {s(t::kSkeletons), s(t::kVisibilityMasks), s(t::kHealth)},
-                    {s(t::kBodyDetections), s(t::kPartObservations), s(t::kHealth)}});
-  for (const CameraNodeConfig& cam : config.cameras)
+                    {{{s(t::kSkeletons), s(t::kHealth)}, {}}, {{s(t::kVisibilityMasks)}, every_camera}},
+                    {{{s(t::kHealth)}, {}}, {{s(t::kBodyDetections), s(t::kPartObservations)}, every_camera}}});
+  for (const CameraNodeConfig& cam : config.cameras) {
+    const std::vector<std::string> own = {dds::CameraPartition(cam.id)};
     grants.push_back({"edge-" + cam.id,
-                      {s(t::kBodyDetections), s(t::kPartObservations), s(t::kCalibration), s(t::kHealth)},
-                      {s(t::kSkeletons), s(t::kVisibilityMasks), s(t::kHealth)}});
-  grants.push_back({"monitor", {}, {s(t::kHealth)}});
+                      {{{s(t::kHealth)}, {}}, {from_edge, own}},
+                      {{{s(t::kSkeletons), s(t::kHealth)}, {}}, {{s(t::kVisibilityMasks)}, own}}});
+  }
+  grants.push_back({"monitor", {}, {{{s(t::kHealth)}, {}}}});
   return grants;
 }
 
@@ -66,12 +85,7 @@ std::string GovernanceXml(int domain) {
 
 std::string PermissionsXml(const NodeGrant& grant, const std::string& subject, int domain,
                            const std::string& not_before, const std::string& not_after) {
-  std::string rules;
-  if (!grant.publish.empty())
-    rules += "        <publish>\n          <topics>\n" + TopicList(grant.publish) + "          </topics>\n        </publish>\n";
-  if (!grant.subscribe.empty())
-    rules += "        <subscribe>\n          <topics>\n" + TopicList(grant.subscribe) +
-             "          </topics>\n        </subscribe>\n";
+  const std::string rules = Rules("publish", grant.publish) + Rules("subscribe", grant.subscribe);
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- tcap: the permissions of node '{0}', written and signed by `tcap security init`. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"

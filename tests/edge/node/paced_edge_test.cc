@@ -29,7 +29,8 @@ TEST(PacedEdge, StartsAfterTheFramesFusionAssembledAndAdvancesOnItsAcknowledgeme
     dds::Topic<tcap_BodyDetections> detections_topic(participant);
     dds::Topic<tcap_Skeletons> skeletons_topic(participant);
     dds::Topic<tcap_NodeHealth> health_topic(participant);
-    dds::Reader<tcap_BodyDetections> detections(participant, detections_topic);
+    dds::Reader<tcap_BodyDetections> detections(participant, detections_topic,
+                                                dds::CameraQos<tcap_BodyDetections>(testing::FrontCamera().name()));
     dds::Writer<tcap_Skeletons> skeletons(participant, skeletons_topic);
     dds::Writer<tcap_NodeHealth> health(participant, health_topic);
     dds::HealthReport report;

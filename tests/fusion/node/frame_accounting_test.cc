@@ -88,8 +88,10 @@ TEST(FrameAccountingDds, TheFusionSummaryCountsFramesNoCameraSentAndPerCamera) {
   std::thread fusion([&] { summary = node.Run(stop); });
   dds::Participant participant(options.dds);
   dds::Topic<tcap_BodyDetections> topic(participant);
-  dds::Writer<tcap_BodyDetections> writer(participant, topic);
-  ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
+  std::vector<dds::Writer<tcap_BodyDetections>> writers;  // one per camera, in its partition
+  for (const Camera& camera : world.cameras())
+    writers.emplace_back(participant, topic, dds::CameraQos<tcap_BodyDetections>(camera.name()));
+  for (const auto& writer : writers) ASSERT_TRUE(writer.WaitForReaders(1, std::chrono::seconds(10)));
   for (int f = 0; f < 12; ++f) {
     for (int camera = 0; camera < 2; ++camera) {
       if (f == 4 || f == 5 || (f == 8 && camera == 1)) continue;
@@ -98,7 +100,7 @@ TEST(FrameAccountingDds, TheFusionSummaryCountsFramesNoCameraSentAndPerCamera) {
       m.header.frame_id = static_cast<uint64_t>(f);
       m.header.node_id = "test";
       m.view = world.Frame(f).detections[camera];
-      writer.WriteStamped(*dds::ToWire(m));
+      writers[static_cast<size_t>(camera)].WriteStamped(*dds::ToWire(m));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
   }

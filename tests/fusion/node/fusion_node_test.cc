@@ -40,24 +40,32 @@ FusionNodeOptions TestNode(int frames, int base, double deadline_ms) {
   return options;
 }
 
-/// A fusion node run on a thread of its own, fed by a test writer of detections on its
-/// domain (a participant that other test readers may join).
+/// A fusion node run on a thread of its own, fed by test writers of detections on its
+/// domain, one per camera in that camera's partition (a participant that other test
+/// readers may join).
 class NodeUnderTest {
  public:
   NodeUnderTest(const FusionNodeOptions& options, const std::vector<Camera>& cameras)
-      : node_(options, cameras), participant_(options.dds), topic_(participant_), writer_(participant_, topic_) {}
+      : node_(options, cameras), participant_(options.dds), topic_(participant_) {
+    writers_.reserve(cameras.size());
+    for (const Camera& camera : cameras)
+      writers_.emplace_back(participant_, topic_, dds::CameraQos<tcap_BodyDetections>(camera.name()));
+  }
   ~NodeUnderTest() {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
   }
-  /// Starts the run; true once the node's reader matched the test writer.
+  /// Starts the run; true once the node's readers matched every test writer.
   bool Start() {
     thread_ = std::thread([this] { summary_ = node_.Run(stop_); });
-    return writer_.WaitForReaders(1, std::chrono::seconds(10));
+    for (const auto& writer : writers_)
+      if (!writer.WaitForReaders(1, std::chrono::seconds(10))) return false;
+    return true;
   }
-  /// Publishes `view` as camera `camera`'s frame `frame`; `tamper` may change the wire sample.
+  /// Publishes `view` as camera `camera`'s frame `frame` in camera `through`'s partition
+  /// (`camera`'s own when negative); `tamper` may change the wire sample.
   void Send(int camera, uint64_t frame, const ViewDetections& view,
-            const std::function<void(tcap_BodyDetections&)>& tamper = {}) {
+            const std::function<void(tcap_BodyDetections&)>& tamper = {}, int through = -1) {
     dds::DetectionsMessage m;
     m.header.camera_id = camera;
     m.header.frame_id = frame;
@@ -65,7 +73,7 @@ class NodeUnderTest {
     m.view = view;
     auto wire = dds::ToWire(m);
     if (tamper) tamper(*wire);
-    writer_.WriteStamped(*wire);
+    writers_.at(static_cast<size_t>(through < 0 ? camera : through)).WriteStamped(*wire);
   }
   /// Waits for the end of the run (its expected frames, or the idle timeout).
   FusionRunSummary Finish() {
@@ -81,7 +89,7 @@ class NodeUnderTest {
   std::thread thread_;
   dds::Participant participant_;
   dds::Topic<tcap_BodyDetections> topic_;
-  dds::Writer<tcap_BodyDetections> writer_;
+  std::vector<dds::Writer<tcap_BodyDetections>> writers_;  ///< by camera
 };
 
 TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
@@ -89,16 +97,18 @@ TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
   NodeUnderTest rig(TestNode(12, 160, 50), world.cameras());
   ASSERT_TRUE(rig.Start());
   auto send = [&](int camera, int frame, bool break_paf) {
-    rig.Send(camera, static_cast<uint64_t>(frame), world.Frame(frame).detections[std::max(0, std::min(camera, 1))],
-             [&](tcap_BodyDetections& wire) {
-               if (break_paf) wire.pafs._buffer[0].rows += 3;  // sizes no longer match the candidates
-             });
+    rig.Send(
+        camera, static_cast<uint64_t>(frame), world.Frame(frame).detections[std::max(0, std::min(camera, 1))],
+        [&](tcap_BodyDetections& wire) {
+          if (break_paf) wire.pafs._buffer[0].rows += 3;  // sizes no longer match the candidates
+        },
+        std::min(camera, 1));
   };
   for (int f = 0; f < 12; ++f) {
     send(0, f, false);
     send(1, f, false);
     if (f == 3) send(0, 4, true);   // malformed
-    if (f == 5) send(7, 5, false);  // a camera the rig does not have
+    if (f == 5) send(7, 5, false);  // a camera the rig does not have (in camera 1's partition)
     if (f == 8) send(1, 2, false);  // long done: out of order
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
   }
@@ -144,6 +154,33 @@ TEST(FusionNodeDds, ForgedFrameIdsAreRefusedAndCountedAndEveryRealFrameComesOut)
   EXPECT_TRUE(std::filesystem::exists(folder + "/keypoints3d/000011.json"));
   EXPECT_FALSE(std::filesystem::exists(folder + "/keypoints3d/2147483647.json"));
   std::filesystem::remove_all(folder);
+}
+
+// Issue 18: an edge claiming another camera's views. Camera 1 never sends frames 4 to 6;
+// samples claiming them come through camera 0's partition. Fusion refuses and counts each,
+// assembles none of them (camera 1's views of 4..6 stay missing), and every real frame
+// comes out. Security off: the check is fusion's own.
+TEST(FusionNodeDds, ASampleClaimingAnotherCameraThanItsPartitionsIsRefused) {
+  const SyntheticWorld world = OnePerson(2, 12);
+  NodeUnderTest rig(TestNode(12, 100, 50), world.cameras());
+  ASSERT_TRUE(rig.Start());
+  for (int f = 0; f < 12; ++f) {
+    const FrameDetections views = world.Frame(f).detections;
+    rig.Send(0, static_cast<uint64_t>(f), views[0]);
+    if (f >= 4 && f <= 6)
+      rig.Send(1, static_cast<uint64_t>(f), views[1], {}, 0);  // forged: camera 1 through camera 0
+    else
+      rig.Send(1, static_cast<uint64_t>(f), views[1]);
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  const FusionRunSummary summary = rig.Finish();
+  EXPECT_EQ(summary.frames, 12);
+  EXPECT_EQ(summary.malformed, 3);
+  ASSERT_EQ(summary.cameras.size(), 2u);
+  EXPECT_EQ(summary.cameras[0].received, 12);
+  EXPECT_EQ(summary.cameras[1].received, 9);
+  EXPECT_EQ(summary.cameras[1].missing, 3);
+  EXPECT_EQ(summary.views_missing, 3);
 }
 
 // Live: a camera whose views always miss the deadline is counted, view by view, in the

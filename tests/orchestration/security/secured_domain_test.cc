@@ -38,12 +38,16 @@ constexpr auto kChildRun = std::chrono::seconds(8);
 
 dds_domainid_t TestDomain() { return static_cast<dds_domainid_t>(150 + getpid() % 40); }
 
-// The rig's legitimate roles plus an identity that may only read health.
+// The grants of a two-camera rig (cameras "0" and "1"): its edges, fusion and the monitor,
+// an identity that may only read health.
 std::vector<security::NodeGrant> TestGrants() {
-  return {{"edge-0", {std::string(names::kBodyDetections)}, {}},
-          {"fusion", {}, {std::string(names::kBodyDetections)}},
-          {"monitor", {}, {std::string(names::kHealth)}}};
+  ClusterConfig rig;
+  rig.cameras = {{"0"}, {"1"}};
+  return security::RigGrants(rig);
 }
+
+// The detections QoS in camera `camera`'s partition, where edge-`camera` writes them.
+dds::Qos DetectionsOf(const std::string& camera) { return dds::CameraQos<tcap_BodyDetections>(camera); }
 
 void WriteDetection(dds::Writer<tcap_BodyDetections>& writer, const std::string& node, uint64_t frame) {
   dds::Owned<tcap_BodyDetections> sample;
@@ -61,14 +65,14 @@ int ChildRun(const std::string& dir, dds_domainid_t domain, const std::string& r
   dds::Topic<tcap_BodyDetections> topic(participant);
   const auto end = std::chrono::steady_clock::now() + kChildRun;
   if (role == "edge-0") {
-    dds::Writer<tcap_BodyDetections> writer(participant, topic);
+    dds::Writer<tcap_BodyDetections> writer(participant, topic, DetectionsOf("0"));
     for (uint64_t frame = 0; std::chrono::steady_clock::now() < end; ++frame) {
       WriteDetection(writer, "legit", frame);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return 0;
   }
-  dds::Reader<tcap_BodyDetections> reader(participant, topic);
+  dds::Reader<tcap_BodyDetections> reader(participant, topic, DetectionsOf("0"));
   int legit = 0, foreign = 0;
   while (std::chrono::steady_clock::now() < end) {
     reader.Take([&](const tcap_BodyDetections& s, const dds_sample_info_t&) {
@@ -147,8 +151,8 @@ TEST_F(SecuredDomain, AParticipantWithoutCertificatesNeitherReadsNorWrites) {
   {
     dds::Participant outsider(TestDomain(), dds::LoopbackConfigXml());
     dds::Topic<tcap_BodyDetections> topic(outsider);
-    dds::Writer<tcap_BodyDetections> writer(outsider, topic);
-    dds::Reader<tcap_BodyDetections> reader(outsider, topic);
+    dds::Writer<tcap_BodyDetections> writer(outsider, topic, DetectionsOf("0"));
+    dds::Reader<tcap_BodyDetections> reader(outsider, topic, DetectionsOf("0"));
     const auto end = std::chrono::steady_clock::now() + kChildRun - std::chrono::seconds(1);
     for (uint64_t frame = 0; std::chrono::steady_clock::now() < end; ++frame) {
       WriteDetection(writer, "outsider", frame);
@@ -181,8 +185,8 @@ TEST_F(SecuredDomain, AValidIdentityWithoutPermissionForTheTopicNeitherReadsNorW
       EXPECT_EQ(e.rc(), DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) << e.what();
     }
     if (topic) {
-      EXPECT_THROW({ dds::Writer<tcap_BodyDetections> w(monitor, *topic); }, dds::DdsError);
-      EXPECT_THROW({ dds::Reader<tcap_BodyDetections> r(monitor, *topic); }, dds::DdsError);
+      EXPECT_THROW({ dds::Writer<tcap_BodyDetections> w(monitor, *topic, DetectionsOf("0")); }, dds::DdsError);
+      EXPECT_THROW({ dds::Reader<tcap_BodyDetections> r(monitor, *topic, DetectionsOf("0")); }, dds::DdsError);
     }
   }
   {
@@ -190,10 +194,67 @@ TEST_F(SecuredDomain, AValidIdentityWithoutPermissionForTheTopicNeitherReadsNorW
     // domain instance: the monitor's is deleted with it).
     dds::Participant edge({TestDomain(), dds::LoopbackConfigXml(), (dir_ / "edge-0").string()});
     dds::Topic<tcap_BodyDetections> edge_topic(edge);
-    EXPECT_NO_THROW({ dds::Writer<tcap_BodyDetections> w(edge, edge_topic); });
-    EXPECT_THROW({ dds::Reader<tcap_BodyDetections> r(edge, edge_topic); }, dds::DdsError);
+    EXPECT_NO_THROW({ dds::Writer<tcap_BodyDetections> w(edge, edge_topic, DetectionsOf("0")); });
+    EXPECT_THROW({ dds::Reader<tcap_BodyDetections> r(edge, edge_topic, DetectionsOf("0")); }, dds::DdsError);
   }
   EXPECT_EQ(RigVerdict(), 0) << ReaderLog();
+}
+
+// Creates a T writer (or reader) in camera `camera`'s partition, or in the default one when
+// `camera` is empty; Cyclone's verdict: 0 when created, else its return code.
+template <typename T, bool kWriter>
+dds_return_t Create(const dds::Participant& p, const dds::Topic<T>& topic, const std::string& camera) {
+  const dds::Qos qos = camera.empty() ? dds::MakeQos(dds::TopicTraits<T>::kQos) : dds::CameraQos<T>(camera);
+  try {
+    if constexpr (kWriter) {
+      dds::Writer<T> writer(p, topic, qos);
+    } else {
+      dds::Reader<T> reader(p, topic, qos);
+    }
+    return 0;
+  } catch (const dds::DdsError& e) {
+    return e.rc();
+  }
+}
+
+// Issue 18: an edge with valid certificates wrote detections claiming another camera. Its
+// permissions now name its own camera's partition: Cyclone refuses it a writer in any other
+// (or in the default partition), for detections, part observations and calibration alike.
+TEST_F(SecuredDomain, AnEdgeMayWriteOnlyInItsOwnCamerasPartition) {
+  dds::Participant edge({TestDomain(), dds::LoopbackConfigXml(), (dir_ / "edge-0").string()});
+  dds::Topic<tcap_BodyDetections> detections(edge);
+  dds::Topic<tcap_PartObservations> parts(edge);
+  dds::Topic<tcap_CameraCalibration> calibration(edge);
+  constexpr dds_return_t kRefused = DDS_RETCODE_NOT_ALLOWED_BY_SECURITY;
+  EXPECT_EQ((Create<tcap_BodyDetections, true>(edge, detections, "0")), 0);
+  EXPECT_EQ((Create<tcap_BodyDetections, true>(edge, detections, "1")), kRefused);
+  EXPECT_EQ((Create<tcap_BodyDetections, true>(edge, detections, "")), kRefused);
+  EXPECT_EQ((Create<tcap_PartObservations, true>(edge, parts, "0")), 0);
+  EXPECT_EQ((Create<tcap_PartObservations, true>(edge, parts, "1")), kRefused);
+  EXPECT_EQ((Create<tcap_CameraCalibration, true>(edge, calibration, "0")), 0);
+  EXPECT_EQ((Create<tcap_CameraCalibration, true>(edge, calibration, "1")), kRefused);
+}
+
+// An edge reads its own camera's masks only; fusion reads every camera's detections and
+// writes every camera's masks, those of a camera the rig's config does not list ("7") too.
+TEST_F(SecuredDomain, AnEdgeReadsOnlyItsOwnCamerasMasksAndFusionServesEveryCamera) {
+  constexpr dds_return_t kRefused = DDS_RETCODE_NOT_ALLOWED_BY_SECURITY;
+  {
+    dds::Participant edge({TestDomain(), dds::LoopbackConfigXml(), (dir_ / "edge-0").string()});
+    dds::Topic<tcap_VisibilityMask> masks(edge);
+    EXPECT_EQ((Create<tcap_VisibilityMask, false>(edge, masks, "0")), 0);
+    EXPECT_EQ((Create<tcap_VisibilityMask, false>(edge, masks, "1")), kRefused);
+    EXPECT_EQ((Create<tcap_VisibilityMask, false>(edge, masks, "")), kRefused);
+    EXPECT_EQ((Create<tcap_VisibilityMask, true>(edge, masks, "0")), kRefused);  // nor forge its own
+  }
+  dds::Participant fusion({TestDomain(), dds::LoopbackConfigXml(), (dir_ / "fusion").string()});
+  dds::Topic<tcap_BodyDetections> detections(fusion);
+  dds::Topic<tcap_VisibilityMask> masks(fusion);
+  for (const std::string camera : {"0", "1", "7"}) {
+    EXPECT_EQ((Create<tcap_BodyDetections, false>(fusion, detections, camera)), 0) << camera;
+    EXPECT_EQ((Create<tcap_VisibilityMask, true>(fusion, masks, camera)), 0) << camera;
+    EXPECT_EQ((Create<tcap_BodyDetections, true>(fusion, detections, camera)), kRefused) << camera;
+  }
 }
 
 // Changes one character of the signed text of `file` (inside the XML, after signing).
