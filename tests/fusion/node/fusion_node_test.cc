@@ -162,7 +162,7 @@ TEST(FusionNodeDds, ForgedFrameIdsAreRefusedAndCountedAndEveryRealFrameComesOut)
 // comes out. Security off: the check is fusion's own.
 TEST(FusionNodeDds, ASampleClaimingAnotherCameraThanItsPartitionsIsRefused) {
   const SyntheticWorld world = OnePerson(2, 12);
-  NodeUnderTest rig(TestNode(12, 100, 50), world.cameras());
+  NodeUnderTest rig(TestNode(12, 60, 50), world.cameras());  // 60..79
   ASSERT_TRUE(rig.Start());
   for (int f = 0; f < 12; ++f) {
     const FrameDetections views = world.Frame(f).detections;
