@@ -115,7 +115,10 @@ struct EdgeEndpoints {
 class EdgeLoop {
  public:
   EdgeLoop(const EdgeNodeOptions& options, EdgePipeline& pipeline, const std::atomic<bool>& stop)
-      : options_(options), pipeline_(pipeline), stop_(stop), dds_(options.dds, pipeline.camera().name(), options.paced) {}
+      : options_(options),
+        pipeline_(pipeline),
+        stop_(stop),
+        dds_(options.dds, pipeline.camera().name(), options.paced) {}
   EdgeRunSummary Run();
 
  private:

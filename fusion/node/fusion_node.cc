@@ -94,7 +94,8 @@ struct FusionEndpoints {
     detections_readers.reserve(cameras.size());
     data.reserve(cameras.size());
     for (const Camera& camera : cameras) {
-      detections_readers.emplace_back(participant, detections_topic, dds::CameraQos<tcap_BodyDetections>(camera.name()));
+      detections_readers.emplace_back(participant, detections_topic,
+                                      dds::CameraQos<tcap_BodyDetections>(camera.name()));
       parts_readers.emplace_back(participant, parts_topic, dds::CameraQos<tcap_PartObservations>(camera.name()));
       data.emplace_back(detections_readers.back());
       waitset.Attach(data.back(), 1);
@@ -347,7 +348,8 @@ void FusionLoop::AcceptParts(int partition_camera, dds::PartObservationsMessage 
   }
   part_cameras_of_frame_[frame_id].insert(camera);
   auto& parts = parts_of_frame_[frame_id];
-  parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()), std::make_move_iterator(message.parts.end()));
+  parts.insert(parts.end(), std::make_move_iterator(message.parts.begin()),
+               std::make_move_iterator(message.parts.end()));
 }
 
 void FusionLoop::Process(std::vector<AssembledFrame> frames) {

@@ -52,7 +52,8 @@ TEST(EdgeMasks, OnlyItsOwnCamerasPartitionReachesItAndAForeignCameraThereIsMalfo
   options.dds = po;
   options.fps = 25;
   options.linger_s = 0.5;
-  std::vector<ViewDetections> frames(25, ViewDetections::Empty(Body25Layout().joint_count(), Body25Layout().limb_count()));
+  const ViewDetections empty = ViewDetections::Empty(Body25Layout().joint_count(), Body25Layout().limb_count());
+  std::vector<ViewDetections> frames(25, empty);
   EdgeNode edge(options, camera, std::move(frames));
   const std::atomic<bool> stop{false};
   const EdgeRunSummary s = edge.Run(stop);
