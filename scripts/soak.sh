@@ -3,8 +3,9 @@
 # memory, fusion's queue depths and every reported stage's p99 latency are sampled every
 # SOAK_INTERVAL seconds into OUT/soak.csv, and each series' slope is printed (least squares
 # over the run after its first minute, so start-up allocations do not count). Exits 1 when
-# fusion's steady memory (its resident memory without Cyclone's receive buffers, whose
-# fill-and-replace sawtooth of up to 1 MiB is no growth) grows faster than
+# fusion's steady memory (resident memory, with large blocks such as Cyclone's receive
+# buffers counted at their full size: their pages are touched as they fill, which is no
+# growth) grows faster than
 # SOAK_LIMIT_KB_PER_MIN (hours of running must change nothing), 2 on a usage error or a run
 # that did not start.
 #   bash scripts/soak.sh [MINUTES (default 10)] [CAMERAS (default 12)]
@@ -71,16 +72,22 @@ while kill -0 "$cluster" 2>/dev/null; do
     if [[ "$cmd" == *tcap-fusion* ]]; then node=fusion; else node="edge-$(sed -E 's/.*--camera ([^ ]+).*/\1/' <<< "$cmd")"; fi
     rss=$(awk '/^VmRSS/ {print $2}' "/proc/$pid/status" 2>/dev/null) || continue
     [ -n "$rss" ] && echo "$t,rss_kb:$node,$rss" >> "$out/soak.csv"
-    # Fusion's resident memory by mapping: heap (brk), anon (mmap'd: malloc arenas of the
-    # threads, large blocks, stacks), file (code, libraries), and dds_rbuf: Cyclone's
-    # receive buffers (anonymous 1 MiB + 4 KiB mappings, Sizing/ReceiveBufferSize), which
-    # fill as messages arrive and are unmapped when a fresh one takes over, a sawtooth of
-    # up to 1 MiB each. "steady" is the rest, the memory that must not grow.
+    # Fusion's resident memory by mapping: heap (brk), anon (malloc arenas of the threads),
+    # file (code, libraries), and blocks: anonymous mappings of 1 MiB or more outside the
+    # 64 MiB-aligned arenas, i.e. large malloc blocks (Cyclone's receive buffers) and thread
+    # stacks, whose pages are first touched as they fill (a receive buffer's high-water mark
+    # rises over minutes). "steady" counts each block at its full size instead: flat for a
+    # buffer allocated once, growing for one that keeps being reallocated larger (a measure
+    # of growth, not of use: 8 MiB stacks count whole).
     if [[ "$node" == fusion ]]; then awk -v t="$t" '
-      /^[0-9a-f]+-[0-9a-f]+ / { kind = $6 == "[heap]" ? "heap" : ($6 == "" ? "anon" : ($6 ~ /^\[/ ? "other" : "file")) }
-      /^Size:/ { if (kind == "anon" && $2 % 1028 == 0) kind = "dds_rbuf" }  # adjacent ones merge
-      /^Rss:/ { kb[kind] += $2; if (kind != "dds_rbuf") steady += $2 }
-      END { for (k in kb) print t ",rss_kb:fusion/" k "," kb[k]; print t ",rss_kb:fusion/steady," steady }' \
+      /^[0-9a-f]+-[0-9a-f]+ / {
+        kind = $6 == "[heap]" ? "heap" : ($6 == "" ? "anon" : ($6 ~ /^\[/ ? "other" : "file"))
+        start = substr($1, 1, index($1, "-") - 1)
+        arena = substr(start, length(start) - 5) == "000000" && substr(start, length(start) - 6, 1) ~ /[048c]/
+        writable = $2 ~ /^rw/ }
+      /^Size:/ { size = $2; if (kind == "anon" && writable && size >= 1024 && !arena) kind = "blocks" }
+      /^Rss:/ { kb[kind] += $2; steady += kind == "blocks" ? size : $2 }
+      END { for (k in kb) print t ",rss_kb:fusion/" k "," kb[k]; print t ",steady_kb:fusion," steady }' \
       "/proc/$pid/smaps" >> "$out/soak.csv" 2>/dev/null || true; fi
   done
   scrape | awk -v t="$t" '
@@ -104,7 +111,7 @@ awk -F, -v limit="$limit" '
       d = n[k] * stt[k] - st[k] * st[k]
       slope = d > 0 ? 60 * (n[k] * stv[k] - st[k] * sv[k]) / d : 0
       printf "%-40s %8d %12.1f %12.1f %14.2f\n", k, n[k], first[k], last[k], slope
-      if (k == "rss_kb:fusion/steady") { seen = 1; if (slope > limit) bad = 1 }
+      if (k == "steady_kb:fusion") { seen = 1; if (slope > limit) bad = 1 }
     }
     if (!seen) { print "soak: no fusion memory samples after the first minute (run too short?)"; exit 2 }
     if (bad) { printf "soak: FAIL: fusion steady memory grows faster than %d KB/min\n", limit; exit 1 }

@@ -9,6 +9,7 @@ add_library(tcap_fusion_node
   check_worker.cc
   fit_worker.cc
   frame_accounting.cc
+  fusion_endpoints.cc
   fusion_node.cc
   health_exporter.cc)
 target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_calibration tcap_dds tcap_recording tcap_viewer PRIVATE tcap_export

@@ -32,6 +32,7 @@
 #include "fusion/viewer/live_viewer.h"
 #include "fusion/node/fit_worker.h"
 #include "fusion/node/frame_accounting.h"
+#include "fusion/node/fusion_endpoints.h"
 #include "fusion/node/health_exporter.h"
 #include "fusion/pipeline/fusion_pipeline.h"
 
@@ -76,54 +77,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-/// The node's DDS endpoints: per camera of the rig, a detections reader, a part
-/// observations reader and (feedback) a masks writer in that camera's partition
-/// (dds::CameraPartition), so a sample's camera is the one it came through; the rest in the
-/// default partition.
-struct FusionEndpoints {
-  FusionEndpoints(const FusionNodeOptions& options, const std::vector<Camera>& cameras)
-      : participant(options.dds),
-        detections_topic(participant),
-        skeletons_topic(participant),
-        health_topic(participant),
-        parts_topic(participant),
-        skeletons_writer(participant, skeletons_topic),
-        health_writer(participant, health_topic),
-        waitset(participant) {
-    detections_readers.reserve(cameras.size());
-    data.reserve(cameras.size());
-    for (const Camera& camera : cameras) {
-      detections_readers.emplace_back(participant, detections_topic,
-                                      dds::CameraQos<tcap_BodyDetections>(camera.name()));
-      parts_readers.emplace_back(participant, parts_topic, dds::CameraQos<tcap_PartObservations>(camera.name()));
-      data.emplace_back(detections_readers.back());
-      waitset.Attach(data.back(), 1);
-    }
-    // The health reader is not on the waitset: the loop wakes at least every 100 ms anyway,
-    // soon enough for 1 Hz reports, and detections keep the wake-ups they had.
-    if (!options.metrics_address.empty()) health_reader.emplace(participant, health_topic);
-    if (options.feedback) {
-      masks_topic.emplace(participant);
-      for (const Camera& camera : cameras)
-        masks_writers.emplace_back(participant, *masks_topic, dds::CameraQos<tcap_VisibilityMask>(camera.name()));
-    }
-  }
-  dds::Participant participant;
-  dds::Topic<tcap_BodyDetections> detections_topic;
-  dds::Topic<tcap_Skeletons> skeletons_topic;
-  dds::Topic<tcap_NodeHealth> health_topic;
-  dds::Topic<tcap_PartObservations> parts_topic;
-  dds::Writer<tcap_Skeletons> skeletons_writer;
-  dds::Writer<tcap_NodeHealth> health_writer;
-  std::vector<dds::Reader<tcap_BodyDetections>> detections_readers;  ///< by camera index
-  std::vector<dds::Reader<tcap_PartObservations>> parts_readers;     ///< by camera index
-  std::vector<dds::ReadCondition> data;  ///< of detections_readers (reserved: never moved once attached)
-  dds::WaitSet waitset;
-  std::optional<dds::Reader<tcap_NodeHealth>> health_reader;
-  std::optional<dds::Topic<tcap_VisibilityMask>> masks_topic;
-  std::vector<dds::Writer<tcap_VisibilityMask>> masks_writers;  ///< by camera index (feedback)
-};
 
 FusionPipelineOptions PipelineOptions(const FusionNodeOptions& options) {
   FusionPipelineOptions p;
