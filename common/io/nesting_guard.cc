@@ -1,5 +1,6 @@
 #include "common/io/nesting_guard.h"
 
+#include <algorithm>
 #include <cctype>
 
 #include "common/io/io_error.h"
@@ -61,24 +62,101 @@ void ScanYaml(std::string_view text, const std::string& path) {
   }
 }
 
-void ScanXml(std::string_view text, const std::string& path) {
-  int depth = 0, line = 1;
-  bool in_start_tag = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
-    if (c == '\n') ++line;
-    if (in_start_tag && c == '/' && next == '>') --depth;  // an empty element (<a/>) closes at once
-    if (c == '>') in_start_tag = false;
-    if (c != '<') continue;
-    if (next == '/') {
-      if (depth > 0) --depth;
-    } else if (std::isalpha(static_cast<unsigned char>(next)) || next == '_' || next == ':') {
-      in_start_tag = true;
-      if (++depth > kMaxMarkupDepth) TooDeep(path, line, "XML elements nested deeper than " + std::to_string(kMaxMarkupDepth));
+/// XML markup as OpenCV's FileStorage reader needs it to be safe: every tag, declaration,
+/// comment and CDATA section closed, names where names belong, attribute values quoted,
+/// elements nested at most kMaxMarkupDepth deep. OpenCV's own parser crashed on malformed
+/// markup found by fuzzing (a 16-byte "<?xml versionp= ": SEGV).
+class XmlScanner {
+ public:
+  XmlScanner(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+
+  void Run() {
+    while (i_ < text_.size()) {
+      if (text_[i_] != '<') {
+        ++i_;
+      } else if (Starts("<!--")) {
+        SkipPast("-->", "a comment");
+      } else if (Starts("<![CDATA[")) {
+        SkipPast("]]>", "a CDATA section");
+      } else if (Starts("<!")) {
+        SkipPast(">", "a <! declaration");
+      } else if (Starts("<?")) {
+        i_ += 2;
+        Name("a <? declaration");
+        Attributes("a <? declaration");
+        Expect("?>", "a <? declaration");
+      } else if (Starts("</")) {
+        i_ += 2;
+        Name("an end tag");
+        Spaces();
+        Expect(">", "an end tag");
+        if (depth_ > 0) --depth_;
+      } else {
+        StartTag();
+      }
     }
   }
-}
+
+ private:
+  void StartTag() {
+    ++i_;
+    Name("a start tag");
+    Attributes("a start tag");
+    if (Starts("/>")) {
+      i_ += 2;
+      return;
+    }
+    Expect(">", "a start tag");
+    if (++depth_ > kMaxMarkupDepth) TooDeep(path_, Line(), "XML elements nested deeper than " + std::to_string(kMaxMarkupDepth));
+  }
+  /// Attributes up to the tag's end ('>', "/>" or "?>"), each name="value" or name='value'.
+  void Attributes(const char* where) {
+    for (;;) {
+      Spaces();
+      if (i_ >= text_.size()) Fail(std::string(where) + " is not closed");
+      if (text_[i_] == '>' || Starts("/>") || Starts("?>")) return;
+      Name(where);
+      Spaces();
+      Expect("=", "an attribute");
+      Spaces();
+      const char quote = i_ < text_.size() ? text_[i_] : '\0';
+      if (quote != '"' && quote != '\'') Fail("an attribute value in " + std::string(where) + " is not quoted");
+      const size_t end = text_.find(quote, i_ + 1);
+      if (end == std::string_view::npos || text_.substr(i_, end - i_).find('<') != std::string_view::npos)
+        Fail("an attribute value in " + std::string(where) + " is not closed");
+      i_ = end + 1;
+    }
+  }
+  void Name(const char* where) {
+    auto start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; };
+    if (i_ >= text_.size() || !start(text_[i_])) Fail(std::string(where) + " has no name where one belongs");
+    while (i_ < text_.size() && (start(text_[i_]) || std::isdigit(static_cast<unsigned char>(text_[i_])) ||
+                                 text_[i_] == '-' || text_[i_] == '.'))
+      ++i_;
+  }
+  void Spaces() {
+    while (i_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[i_]))) ++i_;
+  }
+  bool Starts(std::string_view s) const { return text_.substr(i_, s.size()) == s; }
+  void Expect(std::string_view s, const char* where) {
+    if (!Starts(s)) Fail(std::string(where) + " lacks its '" + std::string(s) + "'");
+    i_ += s.size();
+  }
+  void SkipPast(std::string_view end, const char* what) {
+    const size_t at = text_.find(end, i_ + 2);
+    if (at == std::string_view::npos) Fail(std::string(what) + " is not closed");
+    i_ = at + end.size();
+  }
+  int Line() const { return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(i_), '\n')); }
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw IoError(path_ + ":" + std::to_string(Line()) + ": not well-formed XML: " + what + " (is it the right file?)");
+  }
+
+  std::string_view text_;
+  const std::string& path_;
+  size_t i_ = 0;
+  int depth_ = 0;
+};
 
 }  // namespace
 
@@ -88,7 +166,7 @@ void RequireShallowNesting(std::string_view text, bool xml, const std::string& p
   if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
     throw IoError(path + ": byte " + std::to_string(nul) + " is a NUL character: not a " + (xml ? "XML" : "YAML") +
                   " text file (is it the right file?)");
-  if (xml) ScanXml(text, path);
+  if (xml) XmlScanner(text, path).Run();
   else ScanYaml(text, path);
 }
 

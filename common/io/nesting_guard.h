@@ -1,7 +1,8 @@
 #pragma once
-/// @file Internal helper of common/io: a pre-scan of YAML and XML text for nesting depth,
-/// run before the text reaches a recursive parser (OpenCV's FileStorage overflows the stack
-/// on 100k nested sequences; tcap's calibration files nest 3 deep).
+/// @file Internal helper of common/io: a pre-scan of YAML and XML text for nesting depth
+/// and (XML) well-formed markup, run before the text reaches OpenCV's FileStorage (which
+/// overflows the stack on 100k nested sequences and crashed on malformed XML found by
+/// fuzzing; tcap's calibration files nest 3 deep).
 
 #include <string>
 #include <string_view>
@@ -12,10 +13,13 @@ namespace tcap::detail {
 /// dashes on one line, XML elements), and the widest YAML indentation in columns.
 inline constexpr int kMaxMarkupDepth = 64, kMaxYamlIndent = 256;
 
-/// Throws unless `text` (YAML when `xml` is false) nests at most kMaxMarkupDepth deep and
-/// indents at most kMaxYamlIndent columns. Conservative: quoted text and comments are
-/// skipped, anything else that opens a level counts. `path` names the file in messages.
-/// @throws IoError "<path>:<line>: nested deeper than ...".
+/// Throws unless `text` (YAML when `xml` is false) holds no NUL, nests at most
+/// kMaxMarkupDepth deep and indents at most kMaxYamlIndent columns; XML must also be
+/// well-formed markup (every tag, declaration, comment and CDATA section closed, names
+/// where names belong, attribute values quoted), which OpenCV's XML parser needs not to
+/// crash. Conservative: quoted YAML text and comments are skipped, anything else that opens
+/// a level counts. `path` names the file in messages.
+/// @throws IoError "<path>:<line>: nested deeper than ..." or "...: not well-formed XML: ...".
 void RequireShallowNesting(std::string_view text, bool xml, const std::string& path);
 
 }  // namespace tcap::detail

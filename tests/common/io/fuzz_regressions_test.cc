@@ -86,5 +86,14 @@ TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvIsRefusedForItsNulByte) {
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", hang)), AllOf(HasSubstr("c.yml"), HasSubstr("byte 11 is a NUL character")));
 }
 
+// A 16-byte fuzzed XML calibration, a declaration cut off after an attribute name, made
+// OpenCV's FileStorage::open read through a bad pointer (SEGV; a 10-minute fuzz run):
+// malformed markup is refused before OpenCV sees it.
+TEST(FuzzRegressionsTest, CalibrationXmlWithAnUnclosedDeclarationIsRefusedBeforeOpenCv) {
+  ScratchDir dir;
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.xml", "<?xml versionp= ")),
+                  AllOf(HasSubstr("c.xml:1"), HasSubstr("not well-formed XML"), HasSubstr("not quoted")));
+}
+
 }  // namespace
 }  // namespace tcap

@@ -1,5 +1,9 @@
 #include "common/io/nesting_guard.h"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "common/io/calibration_io.h"
 #include "tests/support/io_test_util.h"
 
@@ -37,6 +41,35 @@ TEST(NestingGuardTest, ShallowTextWithBracketsInQuotesAndCommentsPasses) {
   std::string siblings;
   for (int i = 0; i < 1000; ++i) siblings += "<m/>";
   EXPECT_NO_THROW(detail::RequireShallowNesting("<r>" + siblings + "</r>", true, "x.xml"));
+}
+
+// Malformed XML never reaches OpenCV (its parser crashed on such markup); each case
+// names what is wrong.
+TEST(NestingGuardTest, MalformedXmlMarkupIsRefusedNamingWhatIsWrong) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"<?xml version=\"1.0\"", "is not closed"},
+      {"<?xml version=1.0?>", "not quoted"},
+      {"<?xml version=\"1.0?>", "not closed"},
+      {"<a><!-- comment", "a comment is not closed"},
+      {"<a><![CDATA[x", "CDATA section is not closed"},
+      {"<a b=\"1\"", "a start tag is not closed"},
+      {"<a>< b/>", "has no name"},
+      {"<a></a", "an end tag lacks its '>'"},
+      {"<a b>", "lacks its '='"},
+  };
+  for (const auto& [text, message] : cases) {
+    try {
+      detail::RequireShallowNesting(text, true, "x.xml");
+      ADD_FAILURE() << text << ": accepted";
+    } catch (const IoError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("x.xml:1: not well-formed XML"), HasSubstr(message))) << text;
+    }
+  }
+  const std::string opencv =
+      "<?xml version=\"1.0\"?>\n<!-- written by OpenCV -->\n<opencv_storage>\n<K_1 type_id='opencv-matrix'>\n"
+      "  <rows>3</rows><cols>3</cols><dt>d</dt>\n  <data>1. 0. 2. 0. 1. 2. 0. 0. 1.</data></K_1>\n<e/><![CDATA[<x>]]>\n"
+      "</opencv_storage>\n";
+  EXPECT_NO_THROW(detail::RequireShallowNesting(opencv, true, "x.xml"));
 }
 
 }  // namespace
