@@ -51,7 +51,7 @@ target_include_directories(tcap_common SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR
 target_link_libraries(tcap_common
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_calib3d fmt::fmt ZLIB::ZLIB pugixml::static
-          OpenEXR::OpenEXR)
+          OpenEXR::OpenEXR yaml-cpp)
 
 add_subdirectory(dds)
 add_subdirectory(recording)

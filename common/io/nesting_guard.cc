@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cctype>
 
+#include <pugixml.hpp>
+#include <yaml-cpp/yaml.h>
+
 #include "common/io/io_error.h"
 
 namespace tcap::detail {
@@ -23,6 +26,15 @@ int LeadingDashes(std::string_view text, size_t* i) {
   return dashes;
 }
 
+/// A line starting "---" or "..." glued to more text ("---L:0") is plain text in YAML,
+/// but OpenCV's YAML parser loops forever on it (fuzzing found "---L:0\n-  -"): refused.
+void RequireStandaloneMarker(std::string_view text, size_t i, const std::string& path, int line) {
+  const std::string_view rest = text.substr(i, 4);
+  if (rest.size() == 4 && (rest.substr(0, 3) == "---" || rest.substr(0, 3) == "...") && !std::isspace(static_cast<unsigned char>(rest[3])))
+    throw IoError(path + ":" + std::to_string(line) + ": '" + std::string(rest.substr(0, 3)) +
+                  "' glued to text: a document marker stands alone on its line (is it the right file?)");
+}
+
 void ScanYaml(std::string_view text, const std::string& path) {
   int depth = 0, line = 1;
   char quote = 0;
@@ -30,6 +42,7 @@ void ScanYaml(std::string_view text, const std::string& path) {
   for (size_t i = 0; i < text.size(); ++i) {
     if (line_start) {
       line_start = false;
+      RequireStandaloneMarker(text, i, path, line);
       size_t indent = 0;
       while (i < text.size() && text[i] == ' ') ++i, ++indent;
       if (indent > static_cast<size_t>(kMaxYamlIndent)) TooDeep(path, line, "indented more than " + std::to_string(kMaxYamlIndent) + " columns");
@@ -62,101 +75,48 @@ void ScanYaml(std::string_view text, const std::string& path) {
   }
 }
 
-/// XML markup as OpenCV's FileStorage reader needs it to be safe: every tag, declaration,
-/// comment and CDATA section closed, names where names belong, attribute values quoted,
-/// elements nested at most kMaxMarkupDepth deep. OpenCV's own parser crashed on malformed
-/// markup found by fuzzing (a 16-byte "<?xml versionp= ": SEGV).
-class XmlScanner {
+int LineOf(std::string_view text, std::ptrdiff_t offset) {
+  offset = std::clamp<std::ptrdiff_t>(offset, 0, static_cast<std::ptrdiff_t>(text.size()));
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+/// The deepest element of a parsed XML document (pugixml walks it without recursion).
+class DeepestElement : public pugi::xml_tree_walker {
  public:
-  XmlScanner(std::string_view text, const std::string& path) : text_(text), path_(path) {}
-
-  void Run() {
-    while (i_ < text_.size()) {
-      if (text_[i_] != '<') {
-        ++i_;
-      } else if (Starts("<!--")) {
-        SkipPast("-->", "a comment");
-      } else if (Starts("<![CDATA[")) {
-        SkipPast("]]>", "a CDATA section");
-      } else if (Starts("<!")) {
-        SkipPast(">", "a <! declaration");
-      } else if (Starts("<?")) {
-        i_ += 2;
-        Name("a <? declaration");
-        Attributes("a <? declaration");
-        Expect("?>", "a <? declaration");
-      } else if (Starts("</")) {
-        i_ += 2;
-        Name("an end tag");
-        Spaces();
-        Expect(">", "an end tag");
-        if (depth_ > 0) --depth_;
-      } else {
-        StartTag();
-      }
-    }
+  bool for_each(pugi::xml_node& node) override {
+    if (node.type() == pugi::node_element && depth() + 1 > depth_) depth_ = depth() + 1, node_ = node;
+    return depth_ <= kMaxMarkupDepth;
   }
-
- private:
-  void StartTag() {
-    ++i_;
-    Name("a start tag");
-    Attributes("a start tag");
-    if (Starts("/>")) {
-      i_ += 2;
-      return;
-    }
-    Expect(">", "a start tag");
-    if (++depth_ > kMaxMarkupDepth) TooDeep(path_, Line(), "XML elements nested deeper than " + std::to_string(kMaxMarkupDepth));
-  }
-  /// Attributes up to the tag's end ('>', "/>" or "?>"), each name="value" or name='value'.
-  void Attributes(const char* where) {
-    for (;;) {
-      Spaces();
-      if (i_ >= text_.size()) Fail(std::string(where) + " is not closed");
-      if (text_[i_] == '>' || Starts("/>") || Starts("?>")) return;
-      Name(where);
-      Spaces();
-      Expect("=", "an attribute");
-      Spaces();
-      const char quote = i_ < text_.size() ? text_[i_] : '\0';
-      if (quote != '"' && quote != '\'') Fail("an attribute value in " + std::string(where) + " is not quoted");
-      const size_t end = text_.find(quote, i_ + 1);
-      if (end == std::string_view::npos || text_.substr(i_, end - i_).find('<') != std::string_view::npos)
-        Fail("an attribute value in " + std::string(where) + " is not closed");
-      i_ = end + 1;
-    }
-  }
-  void Name(const char* where) {
-    auto start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; };
-    if (i_ >= text_.size() || !start(text_[i_])) Fail(std::string(where) + " has no name where one belongs");
-    while (i_ < text_.size() && (start(text_[i_]) || std::isdigit(static_cast<unsigned char>(text_[i_])) ||
-                                 text_[i_] == '-' || text_[i_] == '.'))
-      ++i_;
-  }
-  void Spaces() {
-    while (i_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[i_]))) ++i_;
-  }
-  bool Starts(std::string_view s) const { return text_.substr(i_, s.size()) == s; }
-  void Expect(std::string_view s, const char* where) {
-    if (!Starts(s)) Fail(std::string(where) + " lacks its '" + std::string(s) + "'");
-    i_ += s.size();
-  }
-  void SkipPast(std::string_view end, const char* what) {
-    const size_t at = text_.find(end, i_ + 2);
-    if (at == std::string_view::npos) Fail(std::string(what) + " is not closed");
-    i_ = at + end.size();
-  }
-  int Line() const { return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(i_), '\n')); }
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw IoError(path_ + ":" + std::to_string(Line()) + ": not well-formed XML: " + what + " (is it the right file?)");
-  }
-
-  std::string_view text_;
-  const std::string& path_;
-  size_t i_ = 0;
   int depth_ = 0;
+  pugi::xml_node node_;
 };
+
+/// OpenCV's XML parser crashed on malformed markup found by fuzzing (a 16-byte
+/// "<?xml versionp= ": SEGV), so the text must first parse as XML (pugixml: tags,
+/// declarations, comments, attributes), and nest at most kMaxMarkupDepth elements deep.
+void CheckXml(std::string_view text, const std::string& path) {
+  pugi::xml_document doc;
+  const unsigned options = pugi::parse_default | pugi::parse_declaration | pugi::parse_pi | pugi::parse_doctype;
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size(), options);
+  if (!parsed)
+    throw IoError(path + ":" + std::to_string(LineOf(text, parsed.offset)) + ": not well-formed XML: " + parsed.description() +
+                  " (is it the right file?)");
+  DeepestElement deepest;
+  doc.traverse(deepest);
+  if (deepest.depth_ > kMaxMarkupDepth)
+    TooDeep(path, LineOf(text, deepest.node_.offset_debug()), "XML elements nested deeper than " + std::to_string(kMaxMarkupDepth));
+}
+
+/// OpenCV's YAML parser hung on malformed YAML found by fuzzing (21 bytes,
+/// "%YAML:1.\n---L:0\n-  -\n": no end after a minute), so the text must first parse as
+/// YAML (yaml-cpp; OpenCV's "%YAML:1.0" line is a directive yaml-cpp ignores).
+void CheckYaml(std::string_view text, const std::string& path) {
+  try {
+    YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not well-formed YAML: " + e.msg + " (is it the right file?)");
+  }
+}
 
 }  // namespace
 
@@ -166,8 +126,12 @@ void RequireShallowNesting(std::string_view text, bool xml, const std::string& p
   if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
     throw IoError(path + ": byte " + std::to_string(nul) + " is a NUL character: not a " + (xml ? "XML" : "YAML") +
                   " text file (is it the right file?)");
-  if (xml) XmlScanner(text, path).Run();
-  else ScanYaml(text, path);
+  if (xml) {
+    CheckXml(text, path);
+  } else {
+    ScanYaml(text, path);  // before yaml-cpp, which recurses per level
+    CheckYaml(text, path);
+  }
 }
 
 }  // namespace tcap::detail

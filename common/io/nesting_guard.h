@@ -1,7 +1,7 @@
 #pragma once
-/// @file Internal helper of common/io: a pre-scan of YAML and XML text for nesting depth
-/// and (XML) well-formed markup, run before the text reaches OpenCV's FileStorage (which
-/// overflows the stack on 100k nested sequences and crashed on malformed XML found by
+/// @file Internal helper of common/io: a pre-check of YAML and XML text for nesting depth
+/// and well-formedness, run before the text reaches OpenCV's FileStorage (which overflows
+/// the stack on 100k nested sequences, and hung or crashed on malformed text found by
 /// fuzzing; tcap's calibration files nest 3 deep).
 
 #include <string>
@@ -14,12 +14,11 @@ namespace tcap::detail {
 inline constexpr int kMaxMarkupDepth = 64, kMaxYamlIndent = 256;
 
 /// Throws unless `text` (YAML when `xml` is false) holds no NUL, nests at most
-/// kMaxMarkupDepth deep and indents at most kMaxYamlIndent columns; XML must also be
-/// well-formed markup (every tag, declaration, comment and CDATA section closed, names
-/// where names belong, attribute values quoted), which OpenCV's XML parser needs not to
-/// crash. Conservative: quoted YAML text and comments are skipped, anything else that opens
-/// a level counts. `path` names the file in messages.
-/// @throws IoError "<path>:<line>: nested deeper than ..." or "...: not well-formed XML: ...".
+/// kMaxMarkupDepth deep and indents at most kMaxYamlIndent columns (YAML), and parses as
+/// YAML (yaml-cpp) or XML (pugixml): OpenCV's parsers hung or crashed on malformed text.
+/// Conservative: quoted YAML text and comments are skipped, anything else that opens a
+/// level counts. `path` names the file in messages.
+/// @throws IoError "<path>:<line>: nested deeper than ..." or "...: not well-formed XML|YAML: ...".
 void RequireShallowNesting(std::string_view text, bool xml, const std::string& path);
 
 }  // namespace tcap::detail

@@ -186,7 +186,7 @@ TEST(IoCalibrationTest, OpenCvErrorsNameFileAndKey) {
   ASSERT_EQ(load("ok.yml", whole).size(), 1u);
   EXPECT_IO_ERROR(load("nosize.yml", ReplaceOnce(ReplaceOnce(whole, "W_1: 640\n", ""), "H_1: 480\n", "")),
                   AllOf(HasSubstr("nosize.yml"), HasSubstr("W_1"), HasSubstr("H_1"), HasSubstr("add")));
-  EXPECT_IO_ERROR(load("trunc.yml", whole.substr(0, whole.find("0., 1. ]") + 3)), AllOf(HasSubstr("trunc.yml"), HasSubstr("FileStorage")));
+  EXPECT_IO_ERROR(load("trunc.yml", whole.substr(0, whole.find("0., 1. ]") + 3)), AllOf(HasSubstr("trunc.yml:"), HasSubstr("not well-formed YAML")));
   EXPECT_IO_ERROR(load("count.yml", ReplaceOnce(ReplaceOnce(whole, "cols: 3\n", "cols: 2\n"), "240., 0., 0., 1. ]", "240. ]")),
                   AllOf(HasSubstr("count.yml"), HasSubstr("\"K_1\""), HasSubstr("3x3"), HasSubstr("found 3x2")));
   EXPECT_IO_ERROR(load("nan.yml", ReplaceOnce(whole, "[ 1., 2., 3. ]", "[ 1., .nan, 3. ]")),

@@ -14,11 +14,14 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 // fuzz_calibration_yaml: a top level that is no map made OpenCV's FileNode::operator[]
-// assert (cv::Exception escaped the reader).
+// assert (cv::Exception escaped the reader). The fuzzed file is refused before OpenCV now
+// ("----"); a valid YAML sequence still reaches OpenCV and is refused by the reader.
 TEST(FuzzRegressionsTest, CalibrationYamlTopLevelThatIsNoMap) {
   ScratchDir dir;
   const std::string crash = "%YAML:1.0 `%YAML:1-.0\n----\n";
-  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", crash)), AllOf(HasSubstr("c.yml"), HasSubstr("OpenCV FileStorage")));
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", crash)), HasSubstr("c.yml:2"));
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("s.yml", "%YAML:1.0\n---\n- 1\n- 2\n")),
+                  AllOf(HasSubstr("s.yml"), HasSubstr("OpenCV FileStorage")));
 }
 
 // fuzz_calibration_toml: a control character opening a table name ("[\x1d...") trips an
@@ -45,7 +48,7 @@ TEST(FuzzRegressionsTest, CalibrationTomlNonAsciiOutsideStrings) {
 // fuzz_calibration_yaml: a corrupt "rows" made OpenCV allocate 16 GiB for one matrix.
 TEST(FuzzRegressionsTest, CalibrationYamlMatrixSizeIsBoundedBeforeOpenCvAllocates) {
   ScratchDir dir;
-  const std::string yml = "%YAML:1.0\n---\nnames:\n   - \"1\"\nK_1: !!opencv-matrix\n   rows:`3\n   cols: 3\n   dt: d\n"
+  const std::string yml = "%YAML:1.0\n---\nnames:\n   - \"1\"\nK_1: !!opencv-matrix\n   rows: 400000000\n   cols: 3\n   dt: d\n"
                           "   data: [ 1000., 0., 320., 0., 1000., 240., 0., 0., 1. ]\n";
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("m.yml", yml)),
                   AllOf(HasSubstr("m.yml"), HasSubstr("key \"K_1\": \"rows\" and \"cols\" must be integers in 1..16")));
@@ -92,7 +95,16 @@ TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvIsRefusedForItsNulByte) {
 TEST(FuzzRegressionsTest, CalibrationXmlWithAnUnclosedDeclarationIsRefusedBeforeOpenCv) {
   ScratchDir dir;
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.xml", "<?xml versionp= ")),
-                  AllOf(HasSubstr("c.xml:1"), HasSubstr("not well-formed XML"), HasSubstr("not quoted")));
+                  AllOf(HasSubstr("c.xml:1"), HasSubstr("not well-formed XML")));
+}
+
+// A 21-byte YAML calibration (minimized from a 10-minute fuzz run's find) kept OpenCV's
+// FileStorage::open busy for more than a minute (yaml-cpp takes it as valid YAML): a
+// document marker glued to text is refused before OpenCV sees it.
+TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvForAMinuteIsRefusedBeforeOpenCv) {
+  ScratchDir dir;
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", "%YAML:1.\n---L:0\n-  -\n")),
+                  AllOf(HasSubstr("c.yml:2"), HasSubstr("'---' glued to text")));
 }
 
 }  // namespace

@@ -31,6 +31,8 @@ TEST(NestingGuardTest, DeepYamlAndXmlCalibrationsAreRefusedBeforeOpenCv) {
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("indent.yml", indent)), HasSubstr("indented more than 256"));
   std::string xml = "<?xml version=\"1.0\"?>\n<opencv_storage>";
   for (int i = 0; i < n; ++i) xml += "<a>";
+  for (int i = 0; i < n; ++i) xml += "</a>";
+  xml += "</opencv_storage>\n";
   EXPECT_IO_ERROR(LoadCalibration(dir.Write("deep.xml", xml)), AllOf(HasSubstr("deep.xml"), HasSubstr("XML elements")));
 }
 
@@ -43,33 +45,34 @@ TEST(NestingGuardTest, ShallowTextWithBracketsInQuotesAndCommentsPasses) {
   EXPECT_NO_THROW(detail::RequireShallowNesting("<r>" + siblings + "</r>", true, "x.xml"));
 }
 
-// Malformed XML never reaches OpenCV (its parser crashed on such markup); each case
-// names what is wrong.
-TEST(NestingGuardTest, MalformedXmlMarkupIsRefusedNamingWhatIsWrong) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"<?xml version=\"1.0\"", "is not closed"},
-      {"<?xml version=1.0?>", "not quoted"},
-      {"<?xml version=\"1.0?>", "not closed"},
-      {"<a><!-- comment", "a comment is not closed"},
-      {"<a><![CDATA[x", "CDATA section is not closed"},
-      {"<a b=\"1\"", "a start tag is not closed"},
-      {"<a>< b/>", "has no name"},
-      {"<a></a", "an end tag lacks its '>'"},
-      {"<a b>", "lacks its '='"},
-  };
-  for (const auto& [text, message] : cases) {
+// Malformed XML and YAML never reach OpenCV (its parsers crashed or hung on such text).
+TEST(NestingGuardTest, MalformedXmlAndYamlAreRefusedNamingFileAndLine) {
+  for (const std::string text : {"<?xml version=\"1.0\"", "<?xml version=1.0?>", "<a><!-- comment", "<a><![CDATA[x",
+                                 "<a b=\"1\"", "<a>< b/>", "<a></b>", "<a b>"}) {
     try {
       detail::RequireShallowNesting(text, true, "x.xml");
       ADD_FAILURE() << text << ": accepted";
     } catch (const IoError& e) {
-      EXPECT_THAT(e.what(), AllOf(HasSubstr("x.xml:1: not well-formed XML"), HasSubstr(message))) << text;
+      EXPECT_THAT(e.what(), HasSubstr("x.xml:1: not well-formed XML")) << text;
     }
   }
-  const std::string opencv =
+  for (const std::string text : {"%YAML:1.0\na: [1, 2\n", "%YAML:1.0\na: 1\n- b\n", "%YAML:1.0\na: b: c\n"}) {
+    try {
+      detail::RequireShallowNesting(text, false, "x.yml");
+      ADD_FAILURE() << text << ": accepted";
+    } catch (const IoError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("x.yml:"), HasSubstr("not well-formed YAML"))) << text;
+    }
+  }
+  const std::string opencv_xml =
       "<?xml version=\"1.0\"?>\n<!-- written by OpenCV -->\n<opencv_storage>\n<K_1 type_id='opencv-matrix'>\n"
       "  <rows>3</rows><cols>3</cols><dt>d</dt>\n  <data>1. 0. 2. 0. 1. 2. 0. 0. 1.</data></K_1>\n<e/><![CDATA[<x>]]>\n"
       "</opencv_storage>\n";
-  EXPECT_NO_THROW(detail::RequireShallowNesting(opencv, true, "x.xml"));
+  EXPECT_NO_THROW(detail::RequireShallowNesting(opencv_xml, true, "x.xml"));
+  const std::string opencv_yaml =
+      "%YAML:1.0\n---\nnames:\n   - \"1\"\nK_1: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+      "   data: [ 1., 0., 2., 0., 1., 2., 0., 0., 1. ]\n";
+  EXPECT_NO_THROW(detail::RequireShallowNesting(opencv_yaml, false, "x.yml"));
 }
 
 }  // namespace
