@@ -112,7 +112,7 @@ void CheckXml(std::string_view text, const std::string& path) {
 /// YAML (yaml-cpp; OpenCV's "%YAML:1.0" line is a directive yaml-cpp ignores).
 void CheckYaml(std::string_view text, const std::string& path) {
   try {
-    YAML::LoadAll(std::string(text));
+    YAML::Load(std::string(text));  // not LoadAll: yaml-cpp 0.7 loops forever on " ," there
   } catch (const YAML::Exception& e) {
     throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not well-formed YAML: " + e.msg + " (is it the right file?)");
   }

@@ -107,5 +107,13 @@ TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvForAMinuteIsRefusedBefore
                   AllOf(HasSubstr("c.yml:2"), HasSubstr("'---' glued to text")));
 }
 
+// Two fuzzed calibrations of 2 and 6 bytes (" ," and ",0[\xb7[p") made the YAML check's
+// yaml-cpp LoadAll create nodes until memory ran out; the check loads one document.
+TEST(FuzzRegressionsTest, TinyCalibrationsThatExhaustedYamlCppAreRefused) {
+  ScratchDir dir;
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.xml", " ,")), HasSubstr("c.xml"));
+  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", ",0[\xb7[p")), HasSubstr("c.yml"));
+}
+
 }  // namespace
 }  // namespace tcap
