@@ -174,7 +174,7 @@ class OpenCvSource {
     std::ifstream in(file, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const size_t first = text.find_first_not_of(" \t\r\n");
-    detail::RequireShallowNesting(text, first != std::string::npos && text[first] == '<', file);
+    detail::RequireSafeMarkup(text, first != std::string::npos && text[first] == '<', file);
     try {
       if (!fs->open(file, cv::FileStorage::READ)) throw IoError(file + ": cannot open the file for reading (does it exist?)");
     } catch (const cv::Exception& e) {

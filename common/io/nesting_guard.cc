@@ -107,9 +107,10 @@ void CheckXml(std::string_view text, const std::string& path) {
     TooDeep(path, LineOf(text, deepest.node_.offset_debug()), "XML elements nested deeper than " + std::to_string(kMaxMarkupDepth));
 }
 
-/// OpenCV's YAML parser hung on malformed YAML found by fuzzing (21 bytes,
-/// "%YAML:1.\n---L:0\n-  -\n": no end after a minute), so the text must first parse as
-/// YAML (yaml-cpp; OpenCV's "%YAML:1.0" line is a directive yaml-cpp ignores).
+/// OpenCV's YAML parser is less robust than yaml-cpp, so the text must first parse as YAML
+/// (yaml-cpp; OpenCV's "%YAML:1.0" line is a directive yaml-cpp ignores). Not enough on its
+/// own: the 21-byte "%YAML:1.\n---L:0\n-  -\n" that hung OpenCV is valid YAML, refused by
+/// ScanYaml's marker rule instead.
 void CheckYaml(std::string_view text, const std::string& path) {
   try {
     YAML::Load(std::string(text));  // not LoadAll: yaml-cpp 0.7 loops forever on " ," there
@@ -120,7 +121,7 @@ void CheckYaml(std::string_view text, const std::string& path) {
 
 }  // namespace
 
-void RequireShallowNesting(std::string_view text, bool xml, const std::string& path) {
+void RequireSafeMarkup(std::string_view text, bool xml, const std::string& path) {
   // OpenCV's readers walk C strings: a NUL inside the text derails them (a fuzzed XML file
   // crashed FileStorage::open), and no YAML or XML calibration holds one.
   if (const size_t nul = text.find('\0'); nul != std::string_view::npos)

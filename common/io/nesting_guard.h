@@ -9,7 +9,7 @@
 
 namespace tcap::detail {
 
-/// Deepest nesting RequireShallowNesting accepts (YAML flow brackets, block sequence
+/// Deepest nesting RequireSafeMarkup accepts (YAML flow brackets, block sequence
 /// dashes on one line, XML elements), and the widest YAML indentation in columns.
 inline constexpr int kMaxMarkupDepth = 64, kMaxYamlIndent = 256;
 
@@ -19,6 +19,6 @@ inline constexpr int kMaxMarkupDepth = 64, kMaxYamlIndent = 256;
 /// Conservative: quoted YAML text and comments are skipped, anything else that opens a
 /// level counts. `path` names the file in messages.
 /// @throws IoError "<path>:<line>: nested deeper than ..." or "...: not well-formed XML|YAML: ...".
-void RequireShallowNesting(std::string_view text, bool xml, const std::string& path);
+void RequireSafeMarkup(std::string_view text, bool xml, const std::string& path);
 
 }  // namespace tcap::detail

@@ -38,11 +38,11 @@ TEST(NestingGuardTest, DeepYamlAndXmlCalibrationsAreRefusedBeforeOpenCv) {
 
 TEST(NestingGuardTest, ShallowTextWithBracketsInQuotesAndCommentsPasses) {
   const std::string deep_in_text = "a: \"" + std::string(1000, '[') + "\" # " + std::string(1000, '{') + "\nb: [1, [2]]\n";
-  EXPECT_NO_THROW(detail::RequireShallowNesting(deep_in_text, false, "x.yml"));
-  EXPECT_NO_THROW(detail::RequireShallowNesting("<a><b/><b/><c>1</c></a>" + std::string(), true, "x.xml"));
+  EXPECT_NO_THROW(detail::RequireSafeMarkup(deep_in_text, false, "x.yml"));
+  EXPECT_NO_THROW(detail::RequireSafeMarkup("<a><b/><b/><c>1</c></a>" + std::string(), true, "x.xml"));
   std::string siblings;
   for (int i = 0; i < 1000; ++i) siblings += "<m/>";
-  EXPECT_NO_THROW(detail::RequireShallowNesting("<r>" + siblings + "</r>", true, "x.xml"));
+  EXPECT_NO_THROW(detail::RequireSafeMarkup("<r>" + siblings + "</r>", true, "x.xml"));
 }
 
 // Malformed XML and YAML never reach OpenCV (its parsers crashed or hung on such text).
@@ -50,7 +50,7 @@ TEST(NestingGuardTest, MalformedXmlAndYamlAreRefusedNamingFileAndLine) {
   for (const std::string text : {"<?xml version=\"1.0\"", "<?xml version=1.0?>", "<a><!-- comment", "<a><![CDATA[x",
                                  "<a b=\"1\"", "<a>< b/>", "<a></b>", "<a b>"}) {
     try {
-      detail::RequireShallowNesting(text, true, "x.xml");
+      detail::RequireSafeMarkup(text, true, "x.xml");
       ADD_FAILURE() << text << ": accepted";
     } catch (const IoError& e) {
       EXPECT_THAT(e.what(), HasSubstr("x.xml:1: not well-formed XML")) << text;
@@ -58,7 +58,7 @@ TEST(NestingGuardTest, MalformedXmlAndYamlAreRefusedNamingFileAndLine) {
   }
   for (const std::string text : {"%YAML:1.0\na: [1, 2\n", "%YAML:1.0\na: 1\n- b\n", "%YAML:1.0\na: b: c\n"}) {
     try {
-      detail::RequireShallowNesting(text, false, "x.yml");
+      detail::RequireSafeMarkup(text, false, "x.yml");
       ADD_FAILURE() << text << ": accepted";
     } catch (const IoError& e) {
       EXPECT_THAT(e.what(), AllOf(HasSubstr("x.yml:"), HasSubstr("not well-formed YAML"))) << text;
@@ -68,11 +68,11 @@ TEST(NestingGuardTest, MalformedXmlAndYamlAreRefusedNamingFileAndLine) {
       "<?xml version=\"1.0\"?>\n<!-- written by OpenCV -->\n<opencv_storage>\n<K_1 type_id='opencv-matrix'>\n"
       "  <rows>3</rows><cols>3</cols><dt>d</dt>\n  <data>1. 0. 2. 0. 1. 2. 0. 0. 1.</data></K_1>\n<e/><![CDATA[<x>]]>\n"
       "</opencv_storage>\n";
-  EXPECT_NO_THROW(detail::RequireShallowNesting(opencv_xml, true, "x.xml"));
+  EXPECT_NO_THROW(detail::RequireSafeMarkup(opencv_xml, true, "x.xml"));
   const std::string opencv_yaml =
       "%YAML:1.0\n---\nnames:\n   - \"1\"\nK_1: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
       "   data: [ 1., 0., 2., 0., 1., 2., 0., 0., 1. ]\n";
-  EXPECT_NO_THROW(detail::RequireShallowNesting(opencv_yaml, false, "x.yml"));
+  EXPECT_NO_THROW(detail::RequireSafeMarkup(opencv_yaml, false, "x.yml"));
 }
 
 }  // namespace
