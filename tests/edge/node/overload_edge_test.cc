@@ -84,9 +84,10 @@ TEST(OverloadedEdge, AStartPastTheRigScheduleCountsTheFramesAlreadyDue) {
   const std::atomic<bool> stop{false};
   const EdgeRunSummary s = edge.Run(stop);
   ExpectEveryFrameAccountedFor(s);
-  EXPECT_EQ(s.frames_late_start, 11);
+  // At least 11; more when the node itself takes a while to start (a loaded machine).
+  EXPECT_GE(s.frames_late_start, 11);
   ASSERT_FALSE(asked.empty());
-  EXPECT_GE(asked.front(), 11);
+  EXPECT_EQ(asked.front(), s.frames_late_start) << "the first frame read is the first not already gone";
 }
 
 TEST(OverloadedEdge, AStartPastTheLastFrameLosesEveryFrameAndNoMore) {
