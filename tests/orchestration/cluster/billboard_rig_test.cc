@@ -105,7 +105,10 @@ class BillboardRig : public ::testing::Test {
 
   // Four camera edges (MoveNet 384x640 in `layout`, with the real hand and face backends
   // when `parts` is not off) and a fusion node (fitting with `fit`), over DDS on loopback.
-  RigRun Run(const std::string& layout, PartMode parts, bool fit, double fps) {
+  // `recorded`: under flow control, as `tcap cluster run` runs image folders (the edges
+  // advance on fusion's acknowledgements, so frame t's parts always have frame t - 1's
+  // skeletons); otherwise live at `fps`.
+  RigRun Run(const std::string& layout, PartMode parts, bool fit, bool recorded, double fps) {
     dds::ParticipantOptions po;
     // 150..159, the two layouts' runs on different ones, so that the two tests of this
     // file, run side by side, never hear each other.
@@ -121,6 +124,9 @@ class BillboardRig : public ::testing::Test {
     fo.record = run.recording;
     fo.dds = po;
     fo.fit = fit;
+    fo.recorded = recorded;
+    fo.expected_frames = kFrames;  // recorded: no idle wait of assembly.stall_ms at the end
+    fo.expect_parts = recorded && fit && parts != PartMode::kOff;
     if (fit) fo.out = run.out.string();
     FusionNode fusion(fo, rig_);
     std::atomic<bool> stop{false};
@@ -149,8 +155,9 @@ class BillboardRig : public ::testing::Test {
         eo.camera_index = i;
         eo.dds = po;
         eo.fps = fps;
-        // Four edges share two cores: detection runs behind the frame rate, and every frame
-        // must still go out (the overload policy would skip the frames fallen behind).
+        eo.paced = recorded;
+        // Live, four edges share two cores: detection runs behind the frame rate, and every
+        // frame must still go out (the overload policy would skip the frames fallen behind).
         eo.max_lag_ms = 60000;
         eo.linger_s = 3;
         eo.parts = parts;
@@ -211,7 +218,7 @@ class BillboardRig : public ::testing::Test {
 };
 
 TEST_F(BillboardRig, FourCameraEdgesAndFusionTriangulateThePeopleOnThePlane) {
-  const RigRun run = Run("COCO17", PartMode::kOff, false, 2);
+  const RigRun run = Run("COCO17", PartMode::kOff, false, false, 2);
   for (int i = 0; i < kViews; ++i) EXPECT_EQ(run.edges[i].published, kFrames) << run.edge_logs[i];
   EXPECT_EQ(run.fusion.malformed, 0);
   EXPECT_EQ(run.fusion.complete_frames, kFrames);
@@ -219,9 +226,11 @@ TEST_F(BillboardRig, FourCameraEdgesAndFusionTriangulateThePeopleOnThePlane) {
 }
 
 TEST_F(BillboardRig, HandsFacesAndTheTwoStageFitRunOnRealFrames) {
-  const RigRun run = Run("BODY25", PartMode::kPipelined, true, 1);
+  const RigRun run = Run("BODY25", PartMode::kPipelined, true, true, 1);
   for (int i = 0; i < kViews; ++i) {
     EXPECT_EQ(run.edges[i].published, kFrames) << run.edge_logs[i];
+    // Frame 0 has no frame -1 to be bootstrapped from; every later frame is.
+    EXPECT_EQ(run.edges[i].frames_bootstrapped, kFrames - 1) << run.edge_logs[i];
     EXPECT_GT(run.edges[i].parts_published, 0) << run.edge_logs[i];
   }
   EXPECT_EQ(run.fusion.malformed + run.fusion.parts_malformed, 0);
