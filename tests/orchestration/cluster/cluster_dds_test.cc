@@ -83,6 +83,9 @@ Cluster StartCluster(const std::string& name, int domain_base, double fps, doubl
                                      start_ns, "--domain", domain};
     for (auto& f : SecurityFlags(security, "edge-" + std::to_string(cam))) args.push_back(f);
     if (secured) args.push_back("--paced");
+    // Live: an edge that a loaded machine stalls sends its frames late instead of shedding
+    // them (the overload policy has tests of its own); the deadline then decides.
+    else args.insert(args.end(), {"--max-lag-ms", "60000"});
     c.edges.push_back(SpawnLogged(args, (c.dir / ("edge" + std::to_string(cam) + ".log")).string()));
   }
   return c;
@@ -125,7 +128,8 @@ std::vector<std::vector<Skeleton3D>> FinishedOutput(const Cluster& c) {
 }
 
 TEST(ClusterDds, ShelfOverDdsEqualsTheOfflinePipelineAndItsRecordingReplaysExactly) {
-  Cluster c = StartCluster("equal", 201, 100, 1000);
+  // 30 fps: keep-last 4 per camera covers a fusion stalled 130 ms by a loaded machine.
+  Cluster c = StartCluster("equal", 201, 30, 5000);
   ASSERT_GT(c.fusion, 0);
   // Every frame, and the offline pipeline's result on the same detections. Samples travel
   // as float on the wire, so positions agree to the JSON's precision, not bit for bit.
