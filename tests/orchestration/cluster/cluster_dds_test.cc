@@ -159,9 +159,9 @@ TEST(ClusterDds, SecuredShelfOverDdsGivesTheSameOutput) {
 }
 
 TEST(ClusterDds, AKilledEdgeCostsOnlyItsViewsAndEveryFrameStillComesOut) {
-  Cluster c = StartCluster("kill", 216, 50, 100);
+  Cluster c = StartCluster("kill", 216, 30, 100);  // 30 fps, as the equality test
   ASSERT_GT(c.fusion, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(8));  // 6 s to the common start, then ~100 frames
+  std::this_thread::sleep_for(std::chrono::seconds(8));  // 6 s to the common start, then ~60 frames
   kill(c.edges[2], SIGKILL);
   for (size_t e = 0; e < c.edges.size(); ++e) {
     const int rc = WaitExit(c.edges[e], std::chrono::seconds(60));
