@@ -19,8 +19,9 @@ struct AssociationOptions {
   /// Weight of the tracking term against the parsing term when a candidate is scored for
   /// a tracked person.
   double track_weight = 1.0;
-  /// Weight tracking edges by the candidates' occupancy priors, z tau_k / sum_i tau_i
-  /// (Zhang et al., ICCV 2021, Eq. 6), where the detections carry them (feedback).
+  /// Weight tracking edges by the candidates' occupancy priors (Zhang et al., ICCV 2021,
+  /// Eq. 6), shared among the people whose joint could be the candidate (see
+  /// AssignToTrackedPeople), where the detections carry them (feedback).
   bool use_occupancy = true;
 
   // --- Parsing edges: PAF scores (after the loader's ^0.2) between candidates of one view.

@@ -11,19 +11,53 @@ struct Scored {
   int candidate;
 };
 
-// Eq. 6's factor tau_k(c) / sum_i tau_i(c): the share of the candidate's pixel that the
-// masks give person `id`. 1 (no change) without priors, for a person the masks do not
-// know, or where no mask reaches.
-double OccupancyShare(const CandidateGraph& graph, int view, const CandidateNode& node, int id) {
+// The tracking edge z_t of a person's predicted joint to a candidate's ray.
+double TrackingEdge(const Eigen::Vector3d& joint, const CandidateNode& node, double track_distance) {
+  return std::max(0.0, 1.0 - PointRayDistance(joint, node.ray) / track_distance);
+}
+
+// Index of each person among the view's mask ids (-1: the masks do not know them).
+std::vector<int> TauIndices(const CandidateGraph& graph, int view, const std::vector<PersonPrediction>& people) {
   const std::vector<int>& ids = graph.TauPersonIds(view);
-  if (!node.tau || node.tau->empty() || ids.empty()) return 1.0;
-  double total = 0.0, own = -1.0;
-  for (size_t i = 0; i < ids.size(); ++i) {
-    total += (*node.tau)[i];
-    if (ids[i] == id) own = (*node.tau)[i];
+  std::vector<int> index(people.size(), -1);
+  for (size_t k = 0; k < people.size(); ++k) {
+    const auto it = std::find(ids.begin(), ids.end(), people[k].id);
+    if (it != ids.end()) index[k] = static_cast<int>(it - ids.begin());
   }
-  if (own < 0 || total <= 0) return 1.0;
-  return own / total;
+  return index;
+}
+
+// tau of the person at `index` of the view's mask ids, or -1 where the candidate carries
+// none for them (no masks, a person the masks do not know).
+double TauAt(const CandidateNode& node, int index) {
+  if (index < 0 || !node.tau || static_cast<size_t>(index) >= node.tau->size()) return -1.0;
+  return (*node.tau)[index];
+}
+
+// Eq. 6's denominator over the people who could own the candidate: sum_i tau_i w_i over the
+// tracked people the masks know, w_i the person's tracking edge to the candidate (1 for a
+// person who lost this joint: it could be any candidate).
+double ContestedOccupancy(const CandidateNode& node, int j, const std::vector<PersonPrediction>& people,
+                          const std::vector<int>& tau_index, double track_distance) {
+  double total = 0.0;
+  for (size_t i = 0; i < people.size(); ++i) {
+    const double tau = TauAt(node, tau_index[i]);
+    if (tau <= 0) continue;
+    total += tau * (people[i].known[j] ? TrackingEdge(people[i].joints.col(j), node, track_distance) : 1.0);
+  }
+  return total;
+}
+
+// Eq. 6's factor for person k with tau `own` and tracking edge z: tau_k / (tau_k +
+// sum_{i != k} tau_i w_i), the masks arbitrating between the people whose joint could be
+// this candidate (Zhang et al. divide by every person's tau; a wrist seen against its
+// partner's body then lost most of its tracking edge to a partner whose own wrist was
+// nowhere near: a hug, a hand on a shoulder). 1 where the masks do not know the person
+// or reach no contender.
+double OccupancyShare(double own, double z, double contest) {
+  if (own < 0) return 1.0;
+  const double others = std::max(0.0, contest - own * z);
+  return own + others > 0 ? own / (own + others) : 1.0;
 }
 
 }  // namespace
@@ -35,6 +69,8 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
   std::vector<ViewAssignment> result(graph.view_count(),
                                      ViewAssignment(people.size(), std::vector<int>(joint_count, -1)));
   std::vector<Scored> scored;
+  std::vector<double> contest;  // per candidate of the joint being assigned (Eq. 6)
+  std::vector<int> tau_index;   // per person, in the view being assigned
   std::vector<std::vector<bool>> taken(joint_count);  // [joint][candidate], this view
   // Scores joint j's untaken candidates for the people still without one (only_lost: and
   // without a prediction of it), then takes the best pairs greedily.
@@ -45,6 +81,10 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
   const auto assign_joint = [&](int v, int j, bool only_lost, ViewAssignment& assignment) {
     const auto& candidates = graph.Candidates(v, j);
     scored.clear();
+    contest.clear();
+    if (options.use_occupancy && !graph.TauPersonIds(v).empty())
+      for (const CandidateNode& node : candidates)
+        contest.push_back(ContestedOccupancy(node, j, people, tau_index, options.track_distance));
     for (size_t k = 0; k < people.size(); ++k) {
       const PersonPrediction& person = people[k];
       if (assignment[k][j] >= 0 || (only_lost && person.known[j])) continue;
@@ -52,9 +92,9 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
         if (taken[j][c]) continue;
         double sum = 0, weight = 0;
         if (person.known[j]) {
-          const double d = PointRayDistance(person.joints.col(j), candidates[c].ray);
-          const double occupancy = options.use_occupancy ? OccupancyShare(graph, v, candidates[c], person.id) : 1.0;
-          sum += options.track_weight * occupancy * std::max(0.0, 1.0 - d / options.track_distance);
+          const double z = TrackingEdge(person.joints.col(j), candidates[c], options.track_distance);
+          const double share = contest.empty() ? 1.0 : OccupancyShare(TauAt(candidates[c], tau_index[k]), z, contest[c]);
+          sum += options.track_weight * share * z;
           weight += options.track_weight;
         }
         double paf_sum = 0;
@@ -83,6 +123,7 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
   };
   for (int v = 0; v < graph.view_count(); ++v) {
     ViewAssignment& assignment = result[v];
+    tau_index = TauIndices(graph, v, people);
     for (int j = 0; j < joint_count; ++j) taken[j].assign(graph.Candidates(v, j).size(), false);
     for (int j : limbs.order) assign_joint(v, j, false, assignment);
     // Second sweep, extremities first, for joints the prediction lost: with no tracking edge

@@ -25,8 +25,10 @@ using ViewAssignment = std::vector<std::vector<int>>;
 /// weighted mean of the terms that exist:
 ///   tracking  z_t = max(0, 1 - d(X_kj, ray_c) / track_distance)       (point-to-ray edge),
 ///             with occupancy priors (options.use_occupancy, Zhang et al., ICCV 2021,
-///             Eq. 6) z_t * tau_k(c) / sum_i tau_i(c) where the candidate carries them
-///             and some tau is positive;
+///             Eq. 6) z_t * tau_k(c) / (tau_k(c) + sum_{i != k} tau_i(c) w_i(c)) where the
+///             candidate carries them: the masks arbitrate between the people who could
+///             own c, w_i being person i's tracking edge to c (1 where i lost the joint);
+///             unchanged where no contender's mask reaches c;
 ///   parsing   z_p = mean PAF between c and k's already assigned neighbours in this view.
 /// Pairs scoring above min_assignment_score are taken greedily, best first, each candidate
 /// and each person's joint at most once. This is the tracking-edge part of 4D association

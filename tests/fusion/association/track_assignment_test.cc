@@ -263,5 +263,44 @@ TEST(TrackAssignment, OccupancyPriorsDecideBetweenPeoplePredictedAtTheSameJoint)
   EXPECT_EQ(owner(frame, options), 10);
 }
 
+// The masks arbitrate between the people who could own a candidate: a wrist seen against its
+// partner's body (a hug, the synthetic bench's failure with feedback at 5 views) keeps its
+// tracking edge when the partner's own wrist is nowhere near; the same masks decide it when
+// the partner's wrist is predicted there too, or when the partner lost that joint.
+TEST(TrackAssignment, OnlyThePeopleWhoseJointCouldBeTheCandidateShareItsPixel) {
+  const std::vector<Camera> cameras = unit::Rig(1);
+  const SkeletonLayout& layout = Body25Layout();
+  const Eigen::Matrix3Xd person = unit::Person(0.0, 0.0, 0.0);
+  unit::ViewBuilder b(layout);
+  b.Add(unit::kRWrist, unit::ProjectOrDie(cameras[0], person.col(unit::kRWrist)), 0);
+  FrameDetections frame = {b.Build([](int, int, int) { return 0.0; })};
+  frame[0].tau_person_ids = {10, 11};
+  frame[0].candidates[unit::kRWrist][0].tau = {0.25f, 1.0f};  // inside 11's mask, at the edge of 10's
+  std::vector<PersonPrediction> predictions(2);
+  for (int k = 0; k < 2; ++k) {
+    predictions[k].joints = person;
+    predictions[k].known.assign(layout.joint_count(), false);
+    predictions[k].known[unit::kRWrist] = true;
+    predictions[k].id = 10 + k;
+  }
+  predictions[0].joints.col(unit::kRWrist) += Eigen::Vector3d(0.01, 0, 0);
+  const LimbGraph limbs(layout);
+  const auto owner = [&]() {
+    const CandidateGraph graph(cameras, layout, frame);
+    const std::vector<ViewAssignment> a = AssignToTrackedPeople(graph, limbs, predictions, AssociationOptions());
+    return a[0][0][unit::kRWrist] == 0 ? 10 : a[0][1][unit::kRWrist] == 0 ? 11 : -1;
+  };
+  predictions[1].joints.col(unit::kRWrist) += Eigen::Vector3d(0.6, 0, 0);  // 11's wrist is elsewhere
+  EXPECT_EQ(owner(), 10);
+  predictions[1].joints.col(unit::kRWrist) = person.col(unit::kRWrist) + Eigen::Vector3d(0.02, 0, 0);
+  EXPECT_EQ(owner(), 11) << "both wrists predicted there: the masks decide";
+  predictions[1].known[unit::kRWrist] = false;  // 11 lost the wrist: it could be this one
+  EXPECT_EQ(owner(), -1) << "10's share is too small to take it";
+  frame[0].candidates[unit::kRWrist][0].tau = {0.0f, 1.0f};
+  predictions[1].known[unit::kRWrist] = true;
+  predictions[1].joints.col(unit::kRWrist) += Eigen::Vector3d(0.6, 0, 0);
+  EXPECT_EQ(owner(), 10) << "no contender's joint reaches it: the masks carry no information about it";
+}
+
 }  // namespace
 }  // namespace tcap

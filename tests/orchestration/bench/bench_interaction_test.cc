@@ -50,5 +50,21 @@ TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
   EXPECT_LT(wrong_on, 0.5 * wrong_off) << "feedback should remove most wrong limbs";
 }
 
+// Feedback is never worse than without (the paper's claim), on scenes association already
+// gets right at Shelf's five views: a hug (wrists seen against the partner's back) and the
+// crowd. Masks that divided every candidate among all the people around it took wrists from
+// their own tracks there (hug 0.23 % wrong limbs against 0, crowd 2.7 % against 1.7 %).
+TEST(BenchInteraction, FeedbackIsNoWorseWhereAssociationIsAlreadyRight) {
+  const std::vector<InteractionAblationRow> rows =
+      RunInteractionAblation(BuiltinBodyModel(), {"hug", "crowd"}, {5}, 60, 1, CloseInteractionDetector());
+  for (const InteractionAblationRow& row : rows) {
+    SCOPED_TRACE(row.scenario + " with " + std::to_string(row.views) + " views");
+    EXPECT_LE(row.on.identity_switches, row.off.identity_switches);
+    EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.001);  // a limb of noise
+    EXPECT_LT(row.on.joint_mm, row.off.joint_mm + 0.5);
+    EXPECT_EQ(row.on.missed, 0);
+  }
+}
+
 }  // namespace
 }  // namespace tcap
