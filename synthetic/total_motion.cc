@@ -67,7 +67,7 @@ const char* GestureName(Gesture gesture) {
 }
 
 std::vector<std::string> TotalScenarioNames() {
-  return {"gestures", "interaction", "crowd", "handshake", "clap", "cross", "small", "hug"};
+  return {"gestures", "interaction", "crowd", "handshake", "clap", "cross", "small", "hug", "enter"};
 }
 
 std::vector<std::string> HandScenarioNames() { return {"handshake", "clap", "cross", "small"}; }
@@ -194,6 +194,20 @@ TotalScenario HugScene(ActorMaker& actor) {
   return s;
 }
 
+/// "enter": Shelf's five cameras; a person walks in and stops beside another, reaches next
+/// to their face across their crossed arms, then shakes hands; a third claps nearby.
+TotalScenario EnterScene(ActorMaker& actor) {
+  TotalScenario s;
+  s.camera_count = 5;
+  s.actors = {actor(0.0, 0.2, 1), actor(-0.45, 0.1, 0), actor(0.9, -0.6, -1)};
+  s.actors[1].path = {{0.0, Eigen::Vector2d(-2.6, -1.0)}, {2.5, Eigen::Vector2d(-0.45, 0.1)}};
+  s.actors[1].path_period = 1000.0;  // walks in once, then stays
+  s.actors[0].gestures = {{0.3, 2.5, G::kGrasp}, {2.8, 5.5, G::kCrossArms}, {6.0, 9.0, G::kHandshake, 1}};
+  s.actors[1].gestures = {{2.8, 5.5, G::kTouchFace, 0}, {6.0, 9.0, G::kHandshake, 0}};
+  s.actors[2].gestures = {{0.3, 4.0, G::kClap}, {4.4, 6.0, G::kGrasp}, {6.4, 9.0, G::kClap}};
+  return s;
+}
+
 /// "small": the "gestures" people on a far rig with a short lens, so hands are small.
 TotalScenario SmallScene(uint64_t seed) {
   TotalScenario s = MakeTotalScenario("gestures", seed);
@@ -228,6 +242,8 @@ TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed) {
     s = CrossScene(actor);
   } else if (name == "hug") {
     s = HugScene(actor);
+  } else if (name == "enter") {
+    s = EnterScene(actor);
   } else if (name == "small") {
     s = SmallScene(seed);
   } else {

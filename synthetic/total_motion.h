@@ -72,6 +72,9 @@ struct TotalScenario {
 /// and close interaction for the feedback ablation (tcap bench interaction):
 ///  - "hug": 2 people 0.4 m apart, face to face, hugging (arms around each other's back)
 ///    between handshakes, 6 cameras.
+///  - "enter": 3 people, 5 cameras (Shelf's count); one walks in from outside the group and
+///    stops 0.45 m beside another, reaches next to their face across their crossed arms,
+///    then shakes hands; a third claps nearby.
 /// Shapes are drawn from `seed` (betas in [-1.5, 1.5]).
 /// @throws std::invalid_argument for an unknown name (the message lists the known ones).
 TotalScenario MakeTotalScenario(const std::string& name, uint64_t seed);

@@ -85,7 +85,7 @@ DetectorErrorModel CloseInteractionDetector() {
   return d;
 }
 
-std::vector<std::string> InteractionAblationScenarios() { return {"hug", "interaction", "handshake", "crowd", "cross"}; }
+std::vector<std::string> InteractionAblationScenarios() { return {"hug", "interaction", "handshake", "crowd", "cross", "enter"}; }
 
 std::vector<InteractionAblationRow> RunInteractionAblation(const BodyModel& model,
                                                            const std::vector<std::string>& scenarios,
@@ -156,7 +156,7 @@ void AddBenchInteractionCommand(CLI::App& bench, CommandAction* action) {
   auto args = std::make_shared<BenchInteractionArgs>();
   CLI::App* cmd = bench.add_subcommand(
       "interaction", "Feedback ablation: association with and without visibility masks on close interaction");
-  cmd->add_option("--scenario", args->scenario, "all (hug, interaction, handshake, crowd, cross) or a total-capture scenario")
+  cmd->add_option("--scenario", args->scenario, "all (hug, interaction, handshake, crowd, cross, enter) or a total-capture scenario")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed")->capture_default_str();
   cmd->add_option("--frames", args->frames, "Frames")->capture_default_str()->check(CLI::PositiveNumber);

@@ -52,6 +52,19 @@ TEST(TotalWorld, HandshakeBringsTheRightHandsTogetherAndClapTheHandsOfOnePerson)
   EXPECT_LT(closest, 0.12);  // the clapping hands meet
 }
 
+TEST(TotalWorld, EnterWalksInBesideThePartnerAndReachesToTheirFace) {
+  const TotalWorld world(BuiltinBodyModel(), Options("enter", 110));
+  EXPECT_EQ(world.person_count(), 3);
+  const auto apart = [&](int t) {
+    const std::vector<TotalTruth> truth = world.Truth(t);
+    return (truth[0].body25.col(8) - truth[1].body25.col(8)).head<2>().norm();
+  };
+  EXPECT_GT(apart(0), 2.0);              // starts outside the group
+  EXPECT_NEAR(apart(100), 0.45, 0.05);   // stands beside person 0
+  const std::vector<TotalTruth> truth = world.Truth(105);  // t = 4.2 s: mid touch-face
+  EXPECT_LT((truth[1].body25.col(4) - truth[0].body25.col(0)).norm(), 0.3) << "right wrist next to the partner's nose";
+}
+
 TEST(TotalWorld, PartObservationsAreScoredAndFramesAreReproducible) {
   const TotalWorld world(BuiltinBodyModel(), Options("gestures", 30));
   const TotalFrame a = world.Frame(20), b = world.Frame(20);

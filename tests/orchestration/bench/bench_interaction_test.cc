@@ -54,9 +54,13 @@ TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
 // gets right at Shelf's five views: a hug (wrists seen against the partner's back) and the
 // crowd. Masks that divided every candidate among all the people around it took wrists from
 // their own tracks there (hug 0.23 % wrong limbs against 0, crowd 2.7 % against 1.7 %).
+// "enter" (150 frames: a person walks in beside another and reaches across them) as well.
 TEST(BenchInteraction, FeedbackIsNoWorseWhereAssociationIsAlreadyRight) {
-  const std::vector<InteractionAblationRow> rows =
+  std::vector<InteractionAblationRow> rows =
       RunInteractionAblation(BuiltinBodyModel(), {"hug", "crowd"}, {5}, 60, 1, CloseInteractionDetector());
+  for (const InteractionAblationRow& row :
+       RunInteractionAblation(BuiltinBodyModel(), {"enter"}, {5}, 150, 1, CloseInteractionDetector()))
+    rows.push_back(row);
   for (const InteractionAblationRow& row : rows) {
     SCOPED_TRACE(row.scenario + " with " + std::to_string(row.views) + " views");
     EXPECT_LE(row.on.identity_switches, row.off.identity_switches);
