@@ -15,6 +15,7 @@
 #include "common/dds/config.h"
 #include "common/dds/convert.h"
 #include "common/dds/topics.h"
+#include "common/parts/part_observation.h"
 #include "synthetic/world.h"
 
 namespace tcap {
@@ -40,16 +41,19 @@ FusionNodeOptions TestNode(int frames, int base, double deadline_ms) {
   return options;
 }
 
-/// A fusion node run on a thread of its own, fed by test writers of detections on its
-/// domain, one per camera in that camera's partition (a participant that other test
-/// readers may join).
+/// A fusion node run on a thread of its own, fed by test writers of detections and part
+/// observations on its domain, one per camera in that camera's partition (a participant
+/// that other test readers may join).
 class NodeUnderTest {
  public:
   NodeUnderTest(const FusionNodeOptions& options, const std::vector<Camera>& cameras)
-      : node_(options, cameras), participant_(options.dds), topic_(participant_) {
+      : node_(options, cameras), participant_(options.dds), topic_(participant_), parts_topic_(participant_) {
     writers_.reserve(cameras.size());
-    for (const Camera& camera : cameras)
+    parts_writers_.reserve(cameras.size());
+    for (const Camera& camera : cameras) {
       writers_.emplace_back(participant_, topic_, dds::CameraQos<tcap_BodyDetections>(camera.name()));
+      parts_writers_.emplace_back(participant_, parts_topic_, dds::CameraQos<tcap_PartObservations>(camera.name()));
+    }
   }
   ~NodeUnderTest() {
     stop_ = true;
@@ -59,6 +63,8 @@ class NodeUnderTest {
   bool Start() {
     thread_ = std::thread([this] { summary_ = node_.Run(stop_); });
     for (const auto& writer : writers_)
+      if (!writer.WaitForReaders(1, std::chrono::seconds(10))) return false;
+    for (const auto& writer : parts_writers_)
       if (!writer.WaitForReaders(1, std::chrono::seconds(10))) return false;
     return true;
   }
@@ -75,6 +81,22 @@ class NodeUnderTest {
     if (tamper) tamper(*wire);
     writers_.at(static_cast<size_t>(through < 0 ? camera : through)).WriteStamped(*wire);
   }
+  /// Publishes one face observation as camera `camera`'s parts of frame `frame`, in camera
+  /// `through`'s partition (`camera`'s own when negative).
+  void SendParts(int camera, uint64_t frame, int through = -1) {
+    dds::PartObservationsMessage m;
+    m.header.camera_id = camera;
+    m.header.frame_id = frame;
+    m.header.node_id = "test";
+    PartObservation face;
+    face.view = camera;
+    face.person_id = 0;
+    face.part = BodyPart::kFace;
+    face.box = {100, 100, 40, 40};
+    face.keypoints = Eigen::Matrix3Xd::Constant(3, BodyPartKeypointCount(BodyPart::kFace), 0.5);
+    m.parts = {face};
+    parts_writers_.at(static_cast<size_t>(through < 0 ? camera : through)).WriteStamped(*dds::ToWire(m));
+  }
   /// Waits for the end of the run (its expected frames, or the idle timeout).
   FusionRunSummary Finish() {
     thread_.join();
@@ -90,6 +112,8 @@ class NodeUnderTest {
   dds::Participant participant_;
   dds::Topic<tcap_BodyDetections> topic_;
   std::vector<dds::Writer<tcap_BodyDetections>> writers_;  ///< by camera
+  dds::Topic<tcap_PartObservations> parts_topic_;
+  std::vector<dds::Writer<tcap_PartObservations>> parts_writers_;  ///< by camera
 };
 
 TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
@@ -181,6 +205,27 @@ TEST(FusionNodeDds, ASampleClaimingAnotherCameraThanItsPartitionsIsRefused) {
   EXPECT_EQ(summary.cameras[1].received, 9);
   EXPECT_EQ(summary.cameras[1].missing, 3);
   EXPECT_EQ(summary.views_missing, 3);
+}
+
+// The same for part observations: parts claiming camera 1 that come through camera 0's
+// partition are refused and counted, camera 1's own are taken.
+TEST(FusionNodeDds, PartsClaimingAnotherCameraThanTheirPartitionsAreRefused) {
+  const SyntheticWorld world = OnePerson(2, 8);
+  NodeUnderTest rig(TestNode(8, 100, 50), world.cameras());  // 100..119
+  ASSERT_TRUE(rig.Start());
+  for (int f = 0; f < 8; ++f) {
+    const FrameDetections views = world.Frame(f).detections;
+    rig.Send(0, static_cast<uint64_t>(f), views[0]);
+    rig.Send(1, static_cast<uint64_t>(f), views[1]);
+    rig.SendParts(1, static_cast<uint64_t>(f), f % 2 == 0 ? 0 : -1);  // even frames forged
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  const FusionRunSummary summary = rig.Finish();
+  EXPECT_EQ(summary.frames, 8);
+  EXPECT_EQ(summary.parts_malformed, 4);
+  EXPECT_EQ(summary.part_samples, 4);
+  EXPECT_EQ(summary.parts_received, 4);
+  EXPECT_EQ(summary.malformed, 0);
 }
 
 // Live: a camera whose views always miss the deadline is counted, view by view, in the
