@@ -60,18 +60,9 @@ void ValidateDetections(const DetectionsMessage& m) {
   const auto& cands = m.view.candidates;
   if (const auto error = DetectionsShapeError(m.view, layout)) Malformed(type, *error);
   if (m.view.tau_person_ids.size() > kMaxPersons) Malformed(type, "tau_person_ids: too many persons");
-  for (size_t j = 0; j < cands.size(); ++j) {
+  for (size_t j = 0; j < cands.size(); ++j)
     if (cands[j].size() > kMaxCandidates) Malformed(type, Where("joint", j) + ": too many candidates");
-    for (size_t c = 0; c < cands[j].size(); ++c) {
-      const std::string field = Where("joint", j) + Where(" candidate", c);
-      CheckFinite(cands[j][c].pixel.x(), type, field + " x");
-      CheckFinite(cands[j][c].pixel.y(), type, field + " y");
-      CheckFinite(cands[j][c].score, type, field + " score");
-      for (const float t : cands[j][c].tau) CheckFinite(t, type, field + " tau");
-    }
-  }
-  for (size_t k = 0; k < m.view.pafs.size(); ++k)
-    if (!m.view.pafs[k].allFinite()) Malformed(type, Where("paf", k) + " has non-finite values");
+  if (const auto error = DetectionsValueError(m.view, layout)) Malformed(type, *error);
 }
 
 Owned<tcap_BodyDetections> ToWire(const DetectionsMessage& m) {

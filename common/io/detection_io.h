@@ -15,10 +15,6 @@ namespace tcap {
 /// at most a handful, so anything larger means a corrupt or misaligned file.
 constexpr int kMaxCandidatesPerJoint = 64;
 
-/// Largest detection score or PAF entry accepted from a file (text or recording); NaN and
-/// negative values are refused too.
-constexpr double kMaxDetectionScore = 10.0;
-
 /// Exponent applied to every PAF score on load (FORMAT.md 2: the reference reader raises
 /// PAF entries to the power 0.2, and all thresholds downstream assume it).
 constexpr double kPafExponent = 0.2;

@@ -154,24 +154,10 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
     auto& dst = out.candidates[j];
     dst.resize(src.size());
     for (int i = 0; i < src.size(); ++i) {
-      // The text reader's bounds: finite pixels, scores in [0, kMaxDetectionScore].
-      const auto cand = [&] { return where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i); };
-      if (!std::isfinite(src[i].x()) || !std::isfinite(src[i].y())) {
-        throw IoError(cand() + " has pixel (" + Num(src[i].x()) + ", " + Num(src[i].y()) + "), not finite");
-      }
-      if (!(src[i].score() >= 0.0 && src[i].score() <= kMaxDetectionScore)) {
-        throw IoError(cand() + " has score " + Num(src[i].score()) + ", outside [0, " + Num(kMaxDetectionScore) + "]");
-      }
       dst[i].pixel = Eigen::Vector2d(src[i].x(), src[i].y());
       dst[i].score = src[i].score();
-      // Occupancy priors in [0, 1]; their count is checked with the rest of the shape below.
-      for (double t : src[i].tau()) {
-        if (!(t >= 0.0 && t <= 1.0)) {
-          throw IoError(where + ": joint " + layout.joint_names[j] + " candidate " + std::to_string(i) +
-                        " has tau " + std::to_string(t) + ", outside [0, 1]");
-        }
-        dst[i].tau.push_back(static_cast<float>(t));
-      }
+      // float, as on the wire; the range [0, 1] is checked with the other values below.
+      for (double t : src[i].tau()) dst[i].tau.push_back(static_cast<float>(t));
     }
   }
   for (int k = 0; k < layout.limb_count(); ++k) {
@@ -186,19 +172,12 @@ ViewDetections ViewDetectionsFromProto(const recording::BodyDetections& in, cons
     }
     Eigen::MatrixXd& m = out.pafs[k];
     m.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-    for (std::size_t r = 0; r < rows; ++r) {
-      for (std::size_t c = 0; c < cols; ++c) {
-        const double v = paf.values(static_cast<int>(r * cols + c));
-        if (!(v >= 0.0 && v <= kMaxDetectionScore)) {
-          throw IoError(where + ": PAF " + std::to_string(k) + " (" + layout.joint_names[a] + "-" + layout.joint_names[b] +
-                        ") entry (" + Count(r) + ", " + Count(c) + ") is " + Num(v) + ", outside [0, " +
-                        Num(kMaxDetectionScore) + "]");
-        }
-        m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v;
-      }
-    }
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t c = 0; c < cols; ++c)
+        m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = paf.values(static_cast<int>(r * cols + c));
   }
   if (const auto error = DetectionsShapeError(out, layout)) throw IoError(where + ": " + *error);
+  if (const auto error = DetectionsValueError(out, layout)) throw IoError(where + ": " + *error);
   return out;
 }
 

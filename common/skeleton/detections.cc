@@ -1,5 +1,7 @@
 #include "common/skeleton/detections.h"
 
+#include <fmt/format.h>
+
 namespace tcap {
 
 std::optional<std::string> DetectionsShapeError(const ViewDetections& d, const SkeletonLayout& layout) {
@@ -26,6 +28,32 @@ std::optional<std::string> DetectionsShapeError(const ViewDetections& d, const S
         return "candidate " + std::to_string(c) + " of " + layout.joint_names[j] + " has " + std::to_string(n) +
                " occupancy priors (tau) but the view names " + std::to_string(d.tau_person_ids.size()) + " persons";
     }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> DetectionsValueError(const ViewDetections& d, const SkeletonLayout& layout) {
+  const auto num = [](double v) { return fmt::format("{:g}", v); };
+  const std::string score_range = ", outside [0, " + num(kMaxDetectionScore) + "]";
+  for (int j = 0; j < layout.joint_count(); ++j) {
+    for (size_t c = 0; c < d.candidates[j].size(); ++c) {
+      const JointCandidate& cand = d.candidates[j][c];
+      const std::string name = "joint " + layout.joint_names[j] + " candidate " + std::to_string(c);
+      if (!cand.pixel.allFinite())
+        return name + " has pixel (" + num(cand.pixel.x()) + ", " + num(cand.pixel.y()) + "), not finite";
+      if (!(cand.score >= 0.0 && cand.score <= kMaxDetectionScore)) return name + " has score " + num(cand.score) + score_range;
+      for (float t : cand.tau)
+        if (!(t >= 0.0f && t <= 1.0f)) return name + " has tau " + num(t) + ", outside [0, 1]";
+    }
+  }
+  for (int k = 0; k < layout.limb_count(); ++k) {
+    const Eigen::MatrixXd& m = d.pafs[k];
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      for (Eigen::Index c = 0; c < m.cols(); ++c)
+        if (!(m(r, c) >= 0.0 && m(r, c) <= kMaxDetectionScore))
+          return "PAF " + std::to_string(k) + " (" + layout.joint_names[layout.limbs[k].first] + "-" +
+                 layout.joint_names[layout.limbs[k].second] + ") entry (" + std::to_string(r) + ", " +
+                 std::to_string(c) + ") is " + num(m(r, c)) + score_range;
   }
   return std::nullopt;
 }

@@ -50,6 +50,17 @@ struct ViewDetections {
 /// shape check of detections: the association graph, frame assembly and recordings use it.
 std::optional<std::string> DetectionsShapeError(const ViewDetections& detections, const SkeletonLayout& layout);
 
+/// Largest detection score or PAF entry accepted from outside (a file, a recording, a
+/// sample off the wire); NaN and negative values are refused too.
+inline constexpr double kMaxDetectionScore = 10.0;
+
+/// The first value of `detections` outside what a detector gives, or nothing when all are
+/// in range: a pixel that is not finite, a score or PAF entry outside [0,
+/// kMaxDetectionScore], an occupancy prior outside [0, 1]. The one value check of detections
+/// from outside: recordings and DDS samples use it (the text and OpenPose readers check as
+/// they parse, to name the line). Call DetectionsShapeError first.
+std::optional<std::string> DetectionsValueError(const ViewDetections& detections, const SkeletonLayout& layout);
+
 /// All views of one frame, indexed like the camera rig.
 using FrameDetections = std::vector<ViewDetections>;
 

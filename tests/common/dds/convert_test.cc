@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "common/dds/convert.h"
@@ -63,6 +64,31 @@ TEST(DdsConvertTest, InconsistentDetectionsAreMalformed) {
   Owned<tcap_BodyDetections> short_joints = ToWire(TwoCandidateMessage());
   short_joints->joints._length = 3;  // Owned frees by _maximum, so no leak
   EXPECT_THROW(FromWire(*short_joints), MalformedSample);
+}
+
+// A sample off the wire gets the recordings' value check (DetectionsValueError): a forged
+// negative score or PAF, or a prior outside [0, 1], is refused naming the value, not only
+// NaN and inf.
+TEST(DdsConvertTest, ReceivedValuesOutsideTheirRangesAreMalformed) {
+  const auto refused = [](const std::function<void(tcap_BodyDetections&)>& forge, const std::string& expected) {
+    DetectionsMessage m = TwoCandidateMessage();
+    m.view.tau_person_ids = {1};
+    for (auto& joint : m.view.candidates) joint[0].tau = {0.5f};
+    Owned<tcap_BodyDetections> wire = ToWire(m);
+    forge(*wire);
+    try {
+      FromWire(*wire);
+      ADD_FAILURE() << "accepted; expected " << expected;
+    } catch (const MalformedSample& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused([](auto& w) { w.joints._buffer[2].candidates._buffer[0].score = -0.25f; }, "score -0.25, outside [0, 10]");
+  refused([](auto& w) { w.pafs._buffer[7].values._buffer[0] = -0.5f; }, "entry (0, 0) is -0.5, outside [0, 10]");
+  refused([](auto& w) { w.pafs._buffer[7].values._buffer[0] = 11.0f; }, "is 11, outside [0, 10]");
+  refused([](auto& w) { w.joints._buffer[4].candidates._buffer[0].tau._buffer[0] = 1.5f; }, "tau 1.5, outside [0, 1]");
+  refused([](auto& w) { w.joints._buffer[4].candidates._buffer[0].x = std::numeric_limits<float>::infinity(); },
+          "not finite");
 }
 
 TEST(DdsConvertTest, LongIdsAreRefusedNotTruncated) {

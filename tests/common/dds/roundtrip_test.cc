@@ -45,14 +45,14 @@ const ShelfFrame& Shelf() {
   return shelf;
 }
 
-// Distinct, non-trivial priors: tau[j][c][k] depends on all three indices.
-// Distinct occupancy priors for every candidate of `v` and each of `persons`.
+// Distinct occupancy priors in [0, 1) for every candidate of `v` and each of `persons`:
+// tau[j][c][k] depends on all three indices (and the view).
 void SetTau(ViewDetections* v, size_t persons, int view) {
   for (size_t j = 0; j < v->candidates.size(); ++j)
     for (size_t c = 0; c < v->candidates[j].size(); ++c) {
       std::vector<float>& t = v->candidates[j][c].tau;
       t.clear();
-      for (size_t k = 0; k < persons; ++k) t.push_back(0.001f * static_cast<float>(view * 10000 + j * 100 + c * 10 + k));
+      for (size_t k = 0; k < persons; ++k) t.push_back(1e-5f * static_cast<float>(view * 10000 + j * 100 + c * 10 + k));
     }
 }
 
