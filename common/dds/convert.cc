@@ -1,6 +1,5 @@
 #include "common/dds/convert.h"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "common/skeleton/layout.h"
@@ -17,10 +16,6 @@ constexpr size_t kMaxPersons = 1024;
 }
 
 std::string Where(const char* what, size_t index) { return std::string(what) + " " + std::to_string(index); }
-
-void CheckFinite(double v, const std::string& type, const std::string& field) {
-  if (!std::isfinite(v)) Malformed(type, field + " is not finite");
-}
 
 const SkeletonLayout& RequireLayout(const std::string& name, const std::string& type) {
   const SkeletonLayout* layout = FindLayout(name);

@@ -1,12 +1,8 @@
 #include "common/recording/recording_format.h"
 
-#include <fmt/format.h>
-
-#include <cmath>
 #include <stdexcept>
 
 #include "common/io/camera_ranges.h"
-#include "common/io/detection_io.h"
 #include "common/io/io_error.h"
 
 namespace tcap {
@@ -31,9 +27,6 @@ recording::PartKind PartToProto(BodyPart part) {
   }
   return recording::PART_FACE;  // unreachable: PartShapeError refuses unknown parts
 }
-
-// A number for messages ("nan", "inf" and all digits a double needs).
-std::string Num(double v) { return fmt::format("{:g}", v); }
 
 }  // namespace
 

@@ -34,16 +34,17 @@ std::optional<std::string> DetectionsShapeError(const ViewDetections& d, const S
 
 std::optional<std::string> DetectionsValueError(const ViewDetections& d, const SkeletonLayout& layout) {
   const auto num = [](double v) { return fmt::format("{:g}", v); };
-  const std::string score_range = ", outside [0, " + num(kMaxDetectionScore) + "]";
   for (int j = 0; j < layout.joint_count(); ++j) {
     for (size_t c = 0; c < d.candidates[j].size(); ++c) {
       const JointCandidate& cand = d.candidates[j][c];
-      const std::string name = "joint " + layout.joint_names[j] + " candidate " + std::to_string(c);
+      // Named only for a message: this runs on every sample and recorded view.
+      const auto name = [&] { return "joint " + layout.joint_names[j] + " candidate " + std::to_string(c); };
       if (!cand.pixel.allFinite())
-        return name + " has pixel (" + num(cand.pixel.x()) + ", " + num(cand.pixel.y()) + "), not finite";
-      if (!(cand.score >= 0.0 && cand.score <= kMaxDetectionScore)) return name + " has score " + num(cand.score) + score_range;
+        return name() + " has pixel (" + num(cand.pixel.x()) + ", " + num(cand.pixel.y()) + "), not finite";
+      if (!(cand.score >= 0.0 && cand.score <= kMaxDetectionScore))
+        return name() + " has score " + num(cand.score) + ", outside [0, " + num(kMaxDetectionScore) + "]";
       for (float t : cand.tau)
-        if (!(t >= 0.0f && t <= 1.0f)) return name + " has tau " + num(t) + ", outside [0, 1]";
+        if (!(t >= 0.0f && t <= 1.0f)) return name() + " has tau " + num(t) + ", outside [0, 1]";
     }
   }
   for (int k = 0; k < layout.limb_count(); ++k) {
@@ -53,7 +54,7 @@ std::optional<std::string> DetectionsValueError(const ViewDetections& d, const S
         if (!(m(r, c) >= 0.0 && m(r, c) <= kMaxDetectionScore))
           return "PAF " + std::to_string(k) + " (" + layout.joint_names[layout.limbs[k].first] + "-" +
                  layout.joint_names[layout.limbs[k].second] + ") entry (" + std::to_string(r) + ", " +
-                 std::to_string(c) + ") is " + num(m(r, c)) + score_range;
+                 std::to_string(c) + ") is " + num(m(r, c)) + ", outside [0, " + num(kMaxDetectionScore) + "]";
   }
   return std::nullopt;
 }

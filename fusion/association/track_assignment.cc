@@ -34,18 +34,29 @@ double TauAt(const CandidateNode& node, int index) {
   return (*node.tau)[index];
 }
 
-// Eq. 6's denominator over the people who could own the candidate: sum_i tau_i w_i over the
-// tracked people the masks know, w_i the person's tracking edge to the candidate (1 for a
-// person who lost this joint: it could be any candidate).
-double ContestedOccupancy(const CandidateNode& node, int j, const std::vector<PersonPrediction>& people,
-                          const std::vector<int>& tau_index, double track_distance) {
-  double total = 0.0;
-  for (size_t i = 0; i < people.size(); ++i) {
-    const double tau = TauAt(node, tau_index[i]);
-    if (tau <= 0) continue;
-    total += tau * (people[i].known[j] ? TrackingEdge(people[i].joints.col(j), node, track_distance) : 1.0);
+// Joint j's tracking terms in one view, each tracking edge computed once: edge[k * n + c]
+// (0 where person k does not predict the joint) and, with masks, each candidate's Eq. 6
+// denominator sum_i tau_i w_i over the tracked people the masks know, w_i the person's
+// tracking edge to the candidate (1 for a person who lost this joint: it could be any).
+struct TrackingTerms {
+  std::vector<double> edge;
+  std::vector<double> contest;  ///< empty without masks
+};
+
+void ScoreTrackingEdges(const std::vector<CandidateNode>& candidates, int j, const std::vector<PersonPrediction>& people,
+                        const std::vector<int>& tau_index, bool masks, double track_distance, TrackingTerms* out) {
+  const size_t n = candidates.size();
+  out->edge.assign(people.size() * n, 0.0);
+  out->contest.assign(masks ? n : 0, 0.0);
+  for (size_t k = 0; k < people.size(); ++k) {
+    const bool known = people[k].known[j];
+    for (size_t c = 0; c < n; ++c) {
+      const double z = known ? TrackingEdge(people[k].joints.col(j), candidates[c], track_distance) : 0.0;
+      out->edge[k * n + c] = z;
+      const double tau = masks ? TauAt(candidates[c], tau_index[k]) : -1.0;
+      if (tau > 0) out->contest[c] += tau * (known ? z : 1.0);
+    }
   }
-  return total;
 }
 
 // Eq. 6's factor for person k with tau `own` and tracking edge z: tau_k / (tau_k +
@@ -69,7 +80,7 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
   std::vector<ViewAssignment> result(graph.view_count(),
                                      ViewAssignment(people.size(), std::vector<int>(joint_count, -1)));
   std::vector<Scored> scored;
-  std::vector<double> contest;  // per candidate of the joint being assigned (Eq. 6)
+  TrackingTerms terms;          // of the joint being assigned (first sweep)
   std::vector<int> tau_index;   // per person, in the view being assigned
   std::vector<std::vector<bool>> taken(joint_count);  // [joint][candidate], this view
   // Scores joint j's untaken candidates for the people still without one (only_lost: and
@@ -81,10 +92,10 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
   const auto assign_joint = [&](int v, int j, bool only_lost, ViewAssignment& assignment) {
     const auto& candidates = graph.Candidates(v, j);
     scored.clear();
-    contest.clear();
-    if (options.use_occupancy && !graph.TauPersonIds(v).empty())
-      for (const CandidateNode& node : candidates)
-        contest.push_back(ContestedOccupancy(node, j, people, tau_index, options.track_distance));
+    // The second sweep scores only people without a prediction of j: no tracking term.
+    if (!only_lost)
+      ScoreTrackingEdges(candidates, j, people, tau_index, options.use_occupancy && !graph.TauPersonIds(v).empty(),
+                         options.track_distance, &terms);
     for (size_t k = 0; k < people.size(); ++k) {
       const PersonPrediction& person = people[k];
       if (assignment[k][j] >= 0 || (only_lost && person.known[j])) continue;
@@ -92,8 +103,9 @@ std::vector<ViewAssignment> AssignToTrackedPeople(const CandidateGraph& graph, c
         if (taken[j][c]) continue;
         double sum = 0, weight = 0;
         if (person.known[j]) {
-          const double z = TrackingEdge(person.joints.col(j), candidates[c], options.track_distance);
-          const double share = contest.empty() ? 1.0 : OccupancyShare(TauAt(candidates[c], tau_index[k]), z, contest[c]);
+          const double z = terms.edge[k * candidates.size() + c];
+          const double share =
+              terms.contest.empty() ? 1.0 : OccupancyShare(TauAt(candidates[c], tau_index[k]), z, terms.contest[c]);
           sum += options.track_weight * share * z;
           weight += options.track_weight;
         }
