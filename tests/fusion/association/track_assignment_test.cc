@@ -227,40 +227,55 @@ TEST(UnitTrackAssignment, NoCandidateGoesToTwoPeople) {
 namespace tcap {
 namespace {
 
-// Eq. 6 (Zhang et al., ICCV 2021): the tracking edge of person k to candidate c is scaled by
-// tau_k(c) / sum_i tau_i(c), so the visibility masks decide between two people predicted
-// equally close to one candidate.
-TEST(TrackAssignment, OccupancyPriorsDecideBetweenPeoplePredictedAtTheSameJoint) {
-  const std::vector<Camera> cameras = unit::Rig(1);
-  const SkeletonLayout& layout = Body25Layout();
-  const Eigen::Matrix3Xd person = unit::Person(0.0, 0.0, 0.0);
-  unit::ViewBuilder b(layout);
-  b.Add(unit::kNose, unit::ProjectOrDie(cameras[0], person.col(unit::kNose)), 0);
-  FrameDetections frame = {b.Build([](int, int, int) { return 0.0; })};
-  std::vector<PersonPrediction> predictions(2);
-  for (int k = 0; k < 2; ++k) {
-    predictions[k].joints = person;
-    predictions[k].joints.col(unit::kNose) += Eigen::Vector3d(0.01 * (k + 1), 0, 0);  // person 10 is nearer
-    predictions[k].known.assign(layout.joint_count(), false);
-    predictions[k].known[unit::kNose] = true;
-    predictions[k].id = 10 + k;
+/// One camera, one candidate of `joint` at a standing person's projection, and two tracked
+/// people (ids 10 and 11) predicting only that joint, both exactly there.
+struct OneCandidateScene {
+  explicit OneCandidateScene(int joint) : joint(joint), predictions(2) {
+    unit::ViewBuilder b(layout);
+    b.Add(joint, unit::ProjectOrDie(cameras[0], person.col(joint)), 0);
+    frame = {b.Build([](int, int, int) { return 0.0; })};
+    for (int k = 0; k < 2; ++k) {
+      predictions[k].joints = person;
+      predictions[k].known.assign(layout.joint_count(), false);
+      predictions[k].known[joint] = true;
+      predictions[k].id = 10 + k;
+    }
   }
-  const LimbGraph limbs(layout);
-  const auto owner = [&](const FrameDetections& f, const AssociationOptions& options) {
-    const CandidateGraph graph(cameras, layout, f);
-    const std::vector<ViewAssignment> a = AssignToTrackedPeople(graph, limbs, predictions, options);
-    return a[0][0][unit::kNose] == 0 ? 10 : a[0][1][unit::kNose] == 0 ? 11 : -1;
-  };
+  /// The candidate's tau of people 10 and 11.
+  void SetTau(float tau_10, float tau_11) {
+    frame[0].tau_person_ids = {10, 11};
+    frame[0].candidates[joint][0].tau = {tau_10, tau_11};
+  }
+  /// The id of the person the candidate goes to (10 or 11), -1 for nobody.
+  int Owner(const AssociationOptions& options = AssociationOptions()) const {
+    const CandidateGraph graph(cameras, layout, frame);
+    const std::vector<ViewAssignment> a = AssignToTrackedPeople(graph, LimbGraph(layout), predictions, options);
+    return a[0][0][joint] == 0 ? 10 : a[0][1][joint] == 0 ? 11 : -1;
+  }
+
+  int joint;
+  std::vector<Camera> cameras = unit::Rig(1);
+  const SkeletonLayout& layout = Body25Layout();
+  Eigen::Matrix3Xd person = unit::Person(0.0, 0.0, 0.0);
+  FrameDetections frame;
+  std::vector<PersonPrediction> predictions;
+};
+
+// Eq. 6 (Zhang et al., ICCV 2021): the visibility masks decide between two people whose
+// predictions are about equally close to one candidate.
+TEST(TrackAssignment, OccupancyPriorsDecideBetweenPeoplePredictedAtTheSameJoint) {
+  OneCandidateScene scene(unit::kNose);
+  for (int k = 0; k < 2; ++k)
+    scene.predictions[k].joints.col(unit::kNose) += Eigen::Vector3d(0.01 * (k + 1), 0, 0);  // person 10 is nearer
   AssociationOptions options;
-  EXPECT_EQ(owner(frame, options), 10);  // no masks: the nearer prediction
-  frame[0].tau_person_ids = {10, 11};
-  frame[0].candidates[unit::kNose][0].tau = {0.1f, 0.9f};  // the masks say the pixel is person 11's
-  EXPECT_EQ(owner(frame, options), 11);
+  EXPECT_EQ(scene.Owner(options), 10);  // no masks: the nearer prediction
+  scene.SetTau(0.1f, 0.9f);             // the masks say the pixel is person 11's
+  EXPECT_EQ(scene.Owner(options), 11);
   options.use_occupancy = false;
-  EXPECT_EQ(owner(frame, options), 10);  // switched off
+  EXPECT_EQ(scene.Owner(options), 10);  // switched off
   options.use_occupancy = true;
-  frame[0].candidates[unit::kNose][0].tau = {0.0f, 0.0f};  // outside every mask: no information
-  EXPECT_EQ(owner(frame, options), 10);
+  scene.SetTau(0.0f, 0.0f);  // outside every mask: no information
+  EXPECT_EQ(scene.Owner(options), 10);
 }
 
 // The masks arbitrate between the people who could own a candidate: a wrist seen against its
@@ -268,38 +283,20 @@ TEST(TrackAssignment, OccupancyPriorsDecideBetweenPeoplePredictedAtTheSameJoint)
 // tracking edge when the partner's own wrist is nowhere near; the same masks decide it when
 // the partner's wrist is predicted there too, or when the partner lost that joint.
 TEST(TrackAssignment, OnlyThePeopleWhoseJointCouldBeTheCandidateShareItsPixel) {
-  const std::vector<Camera> cameras = unit::Rig(1);
-  const SkeletonLayout& layout = Body25Layout();
-  const Eigen::Matrix3Xd person = unit::Person(0.0, 0.0, 0.0);
-  unit::ViewBuilder b(layout);
-  b.Add(unit::kRWrist, unit::ProjectOrDie(cameras[0], person.col(unit::kRWrist)), 0);
-  FrameDetections frame = {b.Build([](int, int, int) { return 0.0; })};
-  frame[0].tau_person_ids = {10, 11};
-  frame[0].candidates[unit::kRWrist][0].tau = {0.25f, 1.0f};  // inside 11's mask, at the edge of 10's
-  std::vector<PersonPrediction> predictions(2);
-  for (int k = 0; k < 2; ++k) {
-    predictions[k].joints = person;
-    predictions[k].known.assign(layout.joint_count(), false);
-    predictions[k].known[unit::kRWrist] = true;
-    predictions[k].id = 10 + k;
-  }
+  OneCandidateScene scene(unit::kRWrist);
+  scene.SetTau(0.25f, 1.0f);  // inside 11's mask, at the edge of 10's
+  std::vector<PersonPrediction>& predictions = scene.predictions;
   predictions[0].joints.col(unit::kRWrist) += Eigen::Vector3d(0.01, 0, 0);
-  const LimbGraph limbs(layout);
-  const auto owner = [&]() {
-    const CandidateGraph graph(cameras, layout, frame);
-    const std::vector<ViewAssignment> a = AssignToTrackedPeople(graph, limbs, predictions, AssociationOptions());
-    return a[0][0][unit::kRWrist] == 0 ? 10 : a[0][1][unit::kRWrist] == 0 ? 11 : -1;
-  };
   predictions[1].joints.col(unit::kRWrist) += Eigen::Vector3d(0.6, 0, 0);  // 11's wrist is elsewhere
-  EXPECT_EQ(owner(), 10);
-  predictions[1].joints.col(unit::kRWrist) = person.col(unit::kRWrist) + Eigen::Vector3d(0.02, 0, 0);
-  EXPECT_EQ(owner(), 11) << "both wrists predicted there: the masks decide";
+  EXPECT_EQ(scene.Owner(), 10);
+  predictions[1].joints.col(unit::kRWrist) = scene.person.col(unit::kRWrist) + Eigen::Vector3d(0.02, 0, 0);
+  EXPECT_EQ(scene.Owner(), 11) << "both wrists predicted there: the masks decide";
   predictions[1].known[unit::kRWrist] = false;  // 11 lost the wrist: it could be this one
-  EXPECT_EQ(owner(), -1) << "10's share is too small to take it";
-  frame[0].candidates[unit::kRWrist][0].tau = {0.0f, 1.0f};
+  EXPECT_EQ(scene.Owner(), -1) << "10's share is too small to take it";
+  scene.SetTau(0.0f, 1.0f);
   predictions[1].known[unit::kRWrist] = true;
   predictions[1].joints.col(unit::kRWrist) += Eigen::Vector3d(0.6, 0, 0);
-  EXPECT_EQ(owner(), 10) << "no contender's joint reaches it: the masks carry no information about it";
+  EXPECT_EQ(scene.Owner(), 10) << "no contender's joint reaches it: the masks carry no information about it";
 }
 
 }  // namespace

@@ -97,8 +97,14 @@ class NodeUnderTest {
     m.parts = {face};
     parts_writers_.at(static_cast<size_t>(through < 0 ? camera : through)).WriteStamped(*dds::ToWire(m));
   }
-  /// Waits for the end of the run (its expected frames, or the idle timeout).
-  FusionRunSummary Finish() {
+  /// Sends frames 0 .. frames - 1 with `send(f)`, `period` apart (a live rig's pace), and
+  /// waits for the end of the run (its expected frames, or the idle timeout).
+  FusionRunSummary Play(int frames, const std::function<void(int)>& send,
+                        std::chrono::milliseconds period = std::chrono::milliseconds(60)) {
+    for (int f = 0; f < frames; ++f) {
+      send(f);
+      std::this_thread::sleep_for(period);
+    }
     thread_.join();
     return summary_;
   }
@@ -128,15 +134,13 @@ TEST(FusionNodeDds, RejectsAndCountsBadSamplesAndKeepsGoing) {
         },
         std::min(camera, 1));
   };
-  for (int f = 0; f < 12; ++f) {
+  const FusionRunSummary summary = rig.Play(12, [&](int f) {
     send(0, f, false);
     send(1, f, false);
     if (f == 3) send(0, 4, true);   // malformed
     if (f == 5) send(7, 5, false);  // a camera the rig does not have (in camera 1's partition)
     if (f == 8) send(1, 2, false);  // long done: out of order
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
-  }
-  const FusionRunSummary summary = rig.Finish();
+  });
   EXPECT_EQ(summary.frames, 12);
   EXPECT_EQ(summary.malformed, 2);
   ASSERT_EQ(summary.cameras.size(), 2u);
@@ -158,15 +162,13 @@ TEST(FusionNodeDds, ForgedFrameIdsAreRefusedAndCountedAndEveryRealFrameComesOut)
   auto send = [&](int camera, uint64_t frame, int source_frame) {
     rig.Send(camera, frame, world.Frame(source_frame).detections[camera]);
   };
-  for (int f = 0; f < 12; ++f) {
+  const FusionRunSummary summary = rig.Play(12, [&](int f) {
     send(0, static_cast<uint64_t>(f), f);
     send(1, static_cast<uint64_t>(f), f);
     if (f >= 3 && f <= 5) send(1, 2147483647u, f);  // far ahead: out of the window
     if (f == 6) send(0, uint64_t{1} << 31, f);        // beyond any frame id: malformed
     if (f == 7) send(0, uint64_t{1} << 32, f);        // was written as frame 0
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
-  }
-  const FusionRunSummary summary = rig.Finish();
+  });
   EXPECT_EQ(summary.frames, 12);
   EXPECT_EQ(summary.malformed, 2);
   EXPECT_EQ(summary.out_of_window, 3);
@@ -188,16 +190,14 @@ TEST(FusionNodeDds, ASampleClaimingAnotherCameraThanItsPartitionsIsRefused) {
   const SyntheticWorld world = OnePerson(2, 12);
   NodeUnderTest rig(TestNode(12, 60, 50), world.cameras());  // 60..79
   ASSERT_TRUE(rig.Start());
-  for (int f = 0; f < 12; ++f) {
+  const FusionRunSummary summary = rig.Play(12, [&](int f) {
     const FrameDetections views = world.Frame(f).detections;
     rig.Send(0, static_cast<uint64_t>(f), views[0]);
     if (f >= 4 && f <= 6)
       rig.Send(1, static_cast<uint64_t>(f), views[1], {}, 0);  // forged: camera 1 through camera 0
     else
       rig.Send(1, static_cast<uint64_t>(f), views[1]);
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
-  }
-  const FusionRunSummary summary = rig.Finish();
+  });
   EXPECT_EQ(summary.frames, 12);
   EXPECT_EQ(summary.malformed, 3);
   ASSERT_EQ(summary.cameras.size(), 2u);
@@ -213,14 +213,12 @@ TEST(FusionNodeDds, PartsClaimingAnotherCameraThanTheirPartitionsAreRefused) {
   const SyntheticWorld world = OnePerson(2, 8);
   NodeUnderTest rig(TestNode(8, 100, 50), world.cameras());  // 100..119
   ASSERT_TRUE(rig.Start());
-  for (int f = 0; f < 8; ++f) {
+  const FusionRunSummary summary = rig.Play(8, [&](int f) {
     const FrameDetections views = world.Frame(f).detections;
     rig.Send(0, static_cast<uint64_t>(f), views[0]);
     rig.Send(1, static_cast<uint64_t>(f), views[1]);
     rig.SendParts(1, static_cast<uint64_t>(f), f % 2 == 0 ? 0 : -1);  // even frames forged
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
-  }
-  const FusionRunSummary summary = rig.Finish();
+  });
   EXPECT_EQ(summary.frames, 8);
   EXPECT_EQ(summary.parts_malformed, 4);
   EXPECT_EQ(summary.part_samples, 4);
@@ -236,12 +234,9 @@ TEST(FusionNodeDds, MostViewsLateIsCountedAndWarned) {
   options.late_window_s = 0.2;
   NodeUnderTest rig(options, world.cameras());
   ASSERT_TRUE(rig.Start());
-  for (int f = 0; f < 10; ++f) {
-    // Only camera 0 ever delivers: two views of three are missing.
-    rig.Send(0, static_cast<uint64_t>(f), world.Frame(f).detections[0]);
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
-  }
-  const FusionRunSummary summary = rig.Finish();
+  // Only camera 0 ever delivers: two views of three are missing.
+  const FusionRunSummary summary =
+      rig.Play(10, [&](int f) { rig.Send(0, static_cast<uint64_t>(f), world.Frame(f).detections[0]); });
   EXPECT_EQ(summary.frames, 10);
   EXPECT_EQ(summary.views_expected, 30);
   EXPECT_EQ(summary.views_missing, 20);
@@ -266,18 +261,19 @@ TEST(FusionNodeDds, ACameraThatTurnsIsFlaggedInTheHealthReport) {
   const Eigen::Matrix3d H =
       turned.K() * Eigen::AngleAxisd(2 * M_PI / 180, Eigen::Vector3d(0.3, 1, 0).normalized()).toRotationMatrix() *
       turned.K().inverse();
-  for (int f = 0; f < 90; ++f) {
-    const FrameDetections views = world.Frame(f).detections;
-    for (int c = 0; c < 4; ++c) {
-      ViewDetections view = views[c];
-      if (c == 2 && f >= 40)
-        for (auto& joint : view.candidates)
-          for (JointCandidate& k : joint) k.pixel = (H * k.pixel.homogeneous()).hnormalized();
-      rig.Send(c, static_cast<uint64_t>(f), view);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
-  }
-  const FusionRunSummary summary = rig.Finish();
+  const FusionRunSummary summary = rig.Play(
+      90,
+      [&](int f) {
+        const FrameDetections views = world.Frame(f).detections;
+        for (int c = 0; c < 4; ++c) {
+          ViewDetections view = views[c];
+          if (c == 2 && f >= 40)
+            for (auto& joint : view.candidates)
+              for (JointCandidate& k : joint) k.pixel = (H * k.pixel.homogeneous()).hnormalized();
+          rig.Send(c, static_cast<uint64_t>(f), view);
+        }
+      },
+      std::chrono::milliseconds(40));
   ASSERT_EQ(summary.calibration.size(), 4u);
   for (size_t c = 0; c < 4; ++c) EXPECT_EQ(summary.calibration[c].moved, c == 2) << c;
   EXPECT_NEAR(static_cast<double>(summary.calibration[2].moved_at_frame), 40, 3);
