@@ -1,5 +1,6 @@
 #include "fusion/association/bone_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -45,6 +46,29 @@ bool RepairByDroppingAView(const std::vector<Camera>& cameras, const CandidateGr
 
 }  // namespace
 
+double BoneTolerance(double length, const AssociationOptions& options) {
+  return std::max(options.bone_tolerance_min, options.bone_tolerance_fraction * length);
+}
+
+bool ContradictsBody(const PersonTrack& track, const TriangulatedSkeleton& skeleton, const std::vector<int>& parents,
+                     const AssociationOptions& options) {
+  int contradicted = 0;
+  double compared_length = 0, contradicted_length = 0;
+  for (size_t j = 0; j < parents.size(); ++j) {
+    const int p = parents[j];
+    if (p < 0 || !skeleton.valid[j] || !skeleton.valid[p]) continue;
+    if (InlierViews(skeleton, static_cast<int>(j)) < 2 || InlierViews(skeleton, p) < 2) continue;
+    const std::optional<double> learnt = track.bones().Expected(static_cast<int>(j));
+    if (!learnt) continue;
+    compared_length += *learnt;
+    const double length = (skeleton.position.col(j) - skeleton.position.col(p)).norm();
+    if (std::abs(length - *learnt) <= BoneTolerance(*learnt, options)) continue;
+    ++contradicted;
+    contradicted_length += *learnt;
+  }
+  return contradicted >= 2 && 2 * contradicted_length > compared_length;
+}
+
 void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                         const std::vector<std::vector<int>>& choice, const std::vector<int>& kinematic_order,
                         const std::vector<int>& parents, PersonTrack* track, const AssociationOptions& options,
@@ -59,8 +83,7 @@ void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph
     // Before the person's own length is learnt, only the longest plausible limb bounds it.
     const std::optional<double> learnt = track->bones().Expected(j);
     const double expected = learnt ? *learnt : 0.0;
-    const double tolerance = learnt ? std::max(options.bone_tolerance_min, options.bone_tolerance_fraction * expected)
-                                    : options.max_limb_length;
+    const double tolerance = learnt ? BoneTolerance(expected, options) : options.max_limb_length;
     if (BoneDeviation(*observed, j, parent, expected) <= tolerance) continue;
     if (RepairByDroppingAView(cameras, graph, choice, j, parent, expected, tolerance, options, observed)) continue;
     const bool multi_view = observed->valid[p] && InlierViews(*observed, j) >= 2 && InlierViews(*observed, p) >= 2;

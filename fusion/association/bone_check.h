@@ -11,9 +11,23 @@
 
 namespace tcap {
 
+/// How far a bone may deviate from its learnt `length` (metres):
+/// max(bone_tolerance_min, bone_tolerance_fraction * length).
+double BoneTolerance(double length, const AssociationOptions& options);
+
+/// True when `skeleton` (a newborn's first triangulation) has another body than the one
+/// learnt for `track`: of the bones measured from two or more views at both ends that the
+/// track has learnt, at least two deviate beyond BoneTolerance and they make more than half
+/// of the compared bones' learnt length (the short bones of the face and feet, inside the
+/// tolerance's floor whoever they belong to, say little about a body). People do not change
+/// size, so such a newborn is somebody else (or the track learnt a ghost's body), whatever
+/// their position says; one odd bone is this frame's association error.
+bool ContradictsBody(const PersonTrack& track, const TriangulatedSkeleton& skeleton, const std::vector<int>& parents,
+                     const AssociationOptions& options);
+
 /// Visits joints parents-first (`kinematic_order`). A joint whose bone to its parent (this
 /// frame's estimate, else the track's) deviates from the track's learnt length by more than
-/// max(bone_tolerance_min, bone_tolerance_fraction * length) is re-triangulated leaving out
+/// BoneTolerance is re-triangulated leaving out
 /// each of its views in turn; the consistent result closest to the learnt length is kept,
 /// and when there is none the joint is dropped for this frame (the track holds it).
 /// Until a bone's length is learnt, it only has to be shorter than max_limb_length.

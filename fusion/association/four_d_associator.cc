@@ -201,19 +201,26 @@ void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std
   }
 }
 
-void FourDAssociator::AssignIdentity(PersonTrack* born, AssociationStats* stats) {
+void FourDAssociator::AssignIdentity(PersonTrack* born, const TriangulatedSkeleton& birth, AssociationStats* stats) {
   // Re-identification: the nearest person missed or lost recently enough, close to where
-  // they were last seen. A track missed for a frame or two is still the person: a newborn
-  // next to it (it moved fast, or its views changed) continues it instead of a new id.
+  // they were last seen, and with the newborn's body. A track missed for a frame or two is
+  // still the person: a newborn next to it (it moved fast, or its views changed) continues
+  // it instead of a new id. A newborn whose bones contradict the candidate's learnt ones is
+  // somebody else; taking that identity would also give them bones that reject their joints.
+  const auto may_be = [&](const PersonTrack& track) {
+    if (!ContradictsBody(track, birth, layout_.parents, options_)) return true;
+    ++stats->reid_refused;
+    return false;
+  };
   int missed = -1, lost = -1;
   double missed_margin = 0, lost_margin = 0;
   for (size_t i = 0; i < tracks_.size(); ++i) {
     const double margin = tracks_[i].missed_frames() > 0 ? ReidMargin(tracks_[i], 0, *born, options_) : 0;
-    if (margin > missed_margin) missed = static_cast<int>(i), missed_margin = margin;
+    if (margin > missed_margin && may_be(tracks_[i])) missed = static_cast<int>(i), missed_margin = margin;
   }
   for (size_t i = 0; i < lost_.size(); ++i) {
     const double margin = ReidMargin(lost_[i].track, lost_[i].frames_lost, *born, options_);
-    if (margin > lost_margin) lost = static_cast<int>(i), lost_margin = margin;
+    if (margin > lost_margin && may_be(lost_[i].track)) lost = static_cast<int>(i), lost_margin = margin;
   }
   if (missed >= 0 && missed_margin >= lost_margin) {
     born->TakeIdentity(tracks_[missed]);
@@ -263,7 +270,7 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
-    AssignIdentity(&born, stats);
+    AssignIdentity(&born, skeleton, stats);
     RecordUsedCandidates(born.id(), proposal.candidate, skeleton);
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);

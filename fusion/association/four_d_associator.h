@@ -22,6 +22,7 @@ struct AssociationStats {
   int tracked = 0;    ///< people carried in from the previous frame
   int born = 0;       ///< new ids this frame
   int reidentified = 0;
+  int reid_refused = 0;  ///< re-identifications refused: the newborn's bones contradict the person's
   int lost = 0;       ///< people dropped from the output this frame
   double association_ms = 0;    ///< graph building, assignment, parsing, matching
   double triangulation_ms = 0;  ///< every person-joint triangulation
@@ -35,7 +36,8 @@ struct AssociationStats {
 ///     edges (AssignToTrackedPeople) and triangulates each person robustly;
 ///  3. parses the unclaimed candidates into 2D people, matches them across views through
 ///     matching edges (MatchAcrossViews) and triangulates new people;
-///  4. births new ids, re-identifies people who come back near where they were lost,
+///  4. births new ids, re-identifies people who come back near where they were lost (with
+///     the bones learnt for them),
 ///     drops people whose evidence ran out, and smooths the joints over time.
 /// Not thread-safe; one instance per sequence.
 class FourDAssociator {
@@ -76,8 +78,10 @@ class FourDAssociator {
   /// Proposes, checks and births (or re-identifies) people from the free candidates.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
   /// Gives a newborn the id of the unseen person it most likely is (a track missed for a
-  /// few frames, or a person lost recently, within re-identification reach), else a new id.
-  void AssignIdentity(PersonTrack* born, AssociationStats* stats);
+  /// few frames, or a person lost recently, within re-identification reach) and whose
+  /// learnt body `birth`, its first triangulation, does not contradict (ContradictsBody),
+  /// else a new id.
+  void AssignIdentity(PersonTrack* born, const TriangulatedSkeleton& birth, AssociationStats* stats);
   /// Retires people whose evidence ran out and forgets those lost too long ago.
   void RetireLostPeople(AssociationStats* stats);
 

@@ -159,5 +159,31 @@ TEST(UnitBoneCheck, AnUnlearntBoneOnlyHasToBeShorterThanMaxLimbLength) {
   }
 }
 
+TEST(UnitBoneCheck, ABodyIsContradictedByItsLongBonesNotByOneOddBoneOrTheFace) {
+  const Scene scene;
+  const AssociationOptions o = Options();
+  const PersonTrack track = scene.LearntTrack(o);
+  const auto contradicts = [&](const Eigen::Matrix3Xd& detected) {
+    const FrameDetections frame = scene.Project(detected);
+    const CandidateGraph graph(scene.cameras, scene.layout, frame);
+    return ContradictsBody(track, TriangulateSkeleton(scene.cameras, graph, scene.choice, o.triangulation),
+                           scene.layout.parents, o);
+  };
+  EXPECT_FALSE(contradicts(scene.X));
+  // One wrist 0.2 m past its forearm: this frame's association error, not another body.
+  Eigen::Matrix3Xd odd = scene.X;
+  odd.col(kRWrist) += 0.2 * (scene.X.col(kRWrist) - scene.X.col(kRElbow)).normalized();
+  EXPECT_FALSE(contradicts(odd));
+  // Eyes and ears 0.15 m above the nose: two short bones, a small share of the body.
+  Eigen::Matrix3Xd face = scene.X;
+  for (const char* name : {"REye", "LEye", "REar", "LEar"}) face(2, scene.layout.JointIndex(name)) += 0.15;
+  EXPECT_FALSE(contradicts(face));
+  // A child (1.10 m) where the track learnt an adult (1.75 m).
+  BodyState child;
+  child.position = Eigen::Vector2d(0.2, 0.1);
+  child.heading = 0.4;
+  EXPECT_TRUE(contradicts(PoseBody25(1.10, child)));
+}
+
 }  // namespace
 }  // namespace tcap

@@ -1,5 +1,6 @@
 // FourDAssociator on hand-made frames: a person the tracker missed for a few frames keeps
-// their id when they reappear away from where the track expected them; a bone length learnt
+// their id when they reappear away from where the track expected them, unless their body is
+// another (a child where an adult was); a bone length learnt
 // from a wrong start is relearnt instead of rejecting the right joint for good.
 #include "fusion/association/four_d_associator.h"
 
@@ -46,6 +47,45 @@ TEST(UnitFourDAssociator, APersonMissedForAFewFramesKeepsTheirIdWhereverTheyReap
   EXPECT_EQ(stats.reidentified, 1);
   // And only once: the missed track became the newborn, there is no second copy of them.
   EXPECT_EQ(associator.Process(Seen(cameras, 0.45, 0.45)).size(), 1u);
+}
+
+TEST(UnitFourDAssociator, SomebodyWithAnotherBodyWhereAPersonWasMissedGetsANewIdAndKeepsTheirJoints) {
+  // Shelf's feedback run (frames 89-146): a ghost track learnt a torso 0.25 m short and was
+  // lost; a real person walked in 0.8 m away, took its id and its bones, and every neck and
+  // shoulder of theirs stretched those bones and was dropped. Here an adult is tracked and
+  // missed, and a child (1.10 m against 1.75 m) appears where the adult would be.
+  const std::vector<Camera> cameras = unit::Rig(4);
+  AssociationOptions options;
+  options.smoothing = false;
+  FourDAssociator associator(cameras, Body25Layout(), options);
+  const auto frame = [&](const Eigen::Matrix3Xd& X) {
+    return unit::ProjectPeople(cameras, Body25Layout(), {X}, unit::OwnerPaf(0.9, 0.05)).frame;
+  };
+  int adult = -1;
+  for (int t = 0; t < 10; ++t) adult = associator.Process(Seen(cameras, 0.0, 0.0)).at(0).id;
+  for (int t = 0; t < 3; ++t) associator.Process(Unseen(cameras));
+  BodyState state;
+  state.position = Eigen::Vector2d(0.45, 0.45);
+  const Eigen::Matrix3Xd child = PoseBody25(1.10, state);
+  AssociationStats stats;
+  const std::vector<Skeleton3D> first = associator.Process(frame(child), &stats);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_NE(first[0].id, adult);
+  EXPECT_EQ(stats.born, 1);
+  EXPECT_EQ(stats.reidentified, 0);
+  EXPECT_EQ(stats.reid_refused, 1);
+  // Judged by their own bones, every joint of theirs is triangulated as they walk on (judged
+  // by the adult's, the torso and legs would be dropped and only held, at half confidence).
+  for (int t = 1; t <= 5; ++t) {
+    state.position.x() += 0.03;
+    const Eigen::Matrix3Xd walked = PoseBody25(1.10, state);
+    const std::vector<Skeleton3D> people = associator.Process(frame(walked));
+    ASSERT_EQ(people.size(), 1u);
+    for (int j = 0; j < Body25Layout().joint_count(); ++j) {
+      EXPECT_GT(people[0].joints(3, j), 0.75) << "frame " << t << " joint " << j;
+      EXPECT_LT((people[0].joints.col(j).head<3>() - walked.col(j)).norm(), 0.01) << "frame " << t << " joint " << j;
+    }
+  }
 }
 
 TEST(UnitFourDAssociator, SomebodyNewFarFromAMissedPersonGetsANewId) {
