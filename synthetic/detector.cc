@@ -142,6 +142,8 @@ bool Occluded(const std::vector<ViewOfPerson>& views, int p, int j, const Occlud
 struct ViewScene {
   std::vector<ViewOfPerson> views;
   std::vector<std::vector<int>> source;
+  /// hidden[p][label]: the joint was visible but missed because another person hid it.
+  std::vector<std::vector<bool>> hidden;
 
   /// 2D distance between the joints two people's detections label `label` (true
   /// positions, so confusion does not depend on whether the joint was detected).
@@ -160,6 +162,7 @@ ViewScene LookAtScene(const Camera& camera, const std::vector<Eigen::Matrix3Xd>&
   scene.views.reserve(P);
   for (const Eigen::Matrix3Xd& joints : people) scene.views.push_back(Look(camera, joints));
   scene.source.assign(P, std::vector<int>(J));
+  scene.hidden.assign(P, std::vector<bool>(J, false));
   for (int p = 0; p < P; ++p) {
     const bool flip = model.left_right_flip_rate > 0 && rng.Bernoulli(model.left_right_flip_rate);
     for (int j = 0; j < J; ++j) scene.source[p][j] = flip ? mirror[j] : j;
@@ -169,15 +172,17 @@ ViewScene LookAtScene(const Camera& camera, const std::vector<Eigen::Matrix3Xd>&
 
 /// Appends a candidate labelled `label` for every person whose labelled joint is visible,
 /// unless missed (hidden by another person, or by chance); pixels get noise and scores.
-void AddTrueCandidates(const ViewScene& scene, const Camera& cam, int label, const Occluders& occluders,
+void AddTrueCandidates(ViewScene& scene, const Camera& cam, int label, const Occluders& occluders,
                        const DetectorErrorModel& model, SyntheticRng& rng, std::vector<JointCandidate>* cands,
                        std::vector<int>* owner) {
   for (int p = 0; p < static_cast<int>(scene.views.size()); ++p) {
     const int j = scene.source[p][label];
     if (!scene.views[p].visible[j]) continue;
     if (model.occlusion_miss_rate > 0 && Occluded(scene.views, p, j, occluders, model) &&
-        rng.Bernoulli(model.occlusion_miss_rate))
+        rng.Bernoulli(model.occlusion_miss_rate)) {
+      scene.hidden[p][label] = true;
       continue;
+    }
     if (rng.Bernoulli(model.miss_rate)) continue;
     JointCandidate cand;
     cand.pixel = scene.views[p].pixel.col(j);
@@ -215,8 +220,18 @@ void Shuffle(SyntheticRng& rng, std::vector<JointCandidate>* cands, std::vector<
   }
 }
 
-/// The PAF scores of every limb: high between one person's candidates, medium between two
-/// people's whose joints lie closer than the confusion distance, 0 otherwise.
+/// Whether the limb from person `from`'s joint `kept` to its hidden joint `lost` is continued
+/// onto person `onto`'s joint `lost` (hidden_limb_takeover_rate; file comment of detector.h).
+bool TakesOverHiddenLimb(const ViewScene& scene, int from, int onto, int lost, const DetectorErrorModel& model,
+                         SyntheticRng& rng) {
+  return model.hidden_limb_takeover_rate > 0 && scene.hidden[from][lost] &&
+         scene.LabelledDistance(from, onto, lost) < model.paf_confusion_distance_px &&
+         rng.Bernoulli(model.hidden_limb_takeover_rate);
+}
+
+/// The PAF scores of every limb: high between one person's candidates (and where a hidden
+/// limb is continued onto somebody else), medium between two people's whose joints lie
+/// closer than the confusion distance, 0 otherwise.
 void ScorePafs(const ViewScene& scene, const SkeletonLayout& layout, const std::vector<std::vector<int>>& owner,
                const DetectorErrorModel& model, SyntheticRng& rng, std::vector<Eigen::MatrixXd>* pafs) {
   for (int k = 0; k < layout.limb_count(); ++k) {
@@ -229,7 +244,8 @@ void ScorePafs(const ViewScene& scene, const SkeletonLayout& layout, const std::
       for (size_t b = 0; b < cols.size(); ++b) {
         const int pa = rows[a], pb = cols[b];
         if (pa < 0 || pb < 0) continue;
-        if (pa == pb) {
+        if (pa == pb || TakesOverHiddenLimb(scene, pa, pb, B, model, rng) ||
+            TakesOverHiddenLimb(scene, pb, pa, A, model, rng)) {
           paf(a, b) = rng.Uniform(kPafTrueMin, kPafTrueMax);
         } else if (scene.LabelledDistance(pa, pb, A) < model.paf_confusion_distance_px ||
                    scene.LabelledDistance(pa, pb, B) < model.paf_confusion_distance_px) {
@@ -262,6 +278,7 @@ void DetectorErrorModel::Validate() const {
         "must be >= 0");
   Check(IsProbability(occlusion_miss_rate), "occlusion_miss_rate", "must lie in [0, 1]");
   Check(IsProbability(left_right_flip_rate), "left_right_flip_rate", "must lie in [0, 1]");
+  Check(IsProbability(hidden_limb_takeover_rate), "hidden_limb_takeover_rate", "must lie in [0, 1]");
 }
 
 LabelledDetections SimulateDetections(const std::vector<Camera>& cameras, const SkeletonLayout& layout,
@@ -287,7 +304,7 @@ ViewDetections SimulateViewDetections(const std::vector<Camera>& cameras, int ca
   const Occluders occluders = MakeOccluders(layout);
   const Camera& cam = cameras[static_cast<size_t>(camera)];
   SyntheticRng rng(MixSeed(seed, static_cast<uint64_t>(camera)));  // per camera: views do not depend on each other
-  const ViewScene scene = LookAtScene(cam, people, mirror, model, rng);
+  ViewScene scene = LookAtScene(cam, people, mirror, model, rng);
   ViewDetections view = ViewDetections::Empty(J, L);
   std::vector<std::vector<int>> owner(J);
   for (int label = 0; label < J; ++label) {

@@ -26,6 +26,13 @@
 ///     - U(0.3, 0.7) when they come from different people p, q whose joints A, or whose
 ///       joints B, project closer than `paf_confusion_distance_px` (the limb fields of
 ///       close people overlap, so the network links across them);
+///     - U(0.6, 0.95) as well, with probability `hidden_limb_takeover_rate`, from a's
+///       person's joint A to another person's candidate b when a's person's own joint B
+///       was hidden (missed by occlusion, step 3) and the other's B projects closer than
+///       `paf_confusion_distance_px` to where it would be (and likewise from the B side):
+///       the network continues a limb it cannot see onto the nearest matching joint, as
+///       OpenPose does in close interaction (Shelf: a wrist behind somebody linked, as
+///       strongly as a real forearm, to another person's wrist 100 px away);
 ///     - 0 otherwise, including every entry that involves a false positive.
 ///     These ranges match OpenPose PAF scores after the 4D-association x^0.2 transform.
 /// Random draws come from one deterministic stream per view derived from `seed`.
@@ -50,6 +57,9 @@ struct DetectorErrorModel {
   double occlusion_depth_margin = 0.1;     ///< m; the segment must be this much nearer to occlude
   double occlusion_miss_rate = 0.8;        ///< probability that an occluded joint is missed
   double left_right_flip_rate = 0.0;       ///< probability per person and view of a whole-body L/R swap
+  /// Probability that a limb whose end was hidden by occlusion is continued, with a real
+  /// limb's PAF, onto another person's joint nearby (PAF rules in the file comment).
+  double hidden_limb_takeover_rate = 0.0;
 
   /// @throws std::invalid_argument naming the first out-of-range field.
   void Validate() const;

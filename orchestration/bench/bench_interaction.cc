@@ -122,9 +122,10 @@ int RunBenchInteraction(const BenchInteractionArgs& args, std::ostream& out, std
   }
   out << fmt::format(
       "bench interaction: seed {}, {} frames per scene; association with and without feedback; detector: PAF "
-      "confusion {} px, noise {} px, misses {:.0f} %, false positives {} per joint and view\n",
+      "confusion {} px, noise {} px, misses {:.0f} %, false positives {} per joint and view, hidden limbs taken "
+      "over {:.0f} %\n",
       args.seed, args.frames, args.detector.paf_confusion_distance_px, args.detector.pixel_noise_sigma,
-      100 * args.detector.miss_rate, args.detector.false_positive_rate);
+      100 * args.detector.miss_rate, args.detector.false_positive_rate, 100 * args.detector.hidden_limb_takeover_rate);
   out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9} {:>11} {:>12}\n", "scenario", "views", "feedback",
                      "switches", "missed", "joint mm", "wrong limbs", "feedback ms");
   try {
@@ -167,6 +168,11 @@ void AddBenchInteractionCommand(CLI::App& bench, CommandAction* action) {
   cmd->add_option("--miss-rate", args->detector.miss_rate, "Detector: miss rate")->capture_default_str();
   cmd->add_option("--false-positives", args->detector.false_positive_rate,
                   "Detector: false positives per joint type and view")->capture_default_str();
+  cmd->add_option("--hidden-limb-takeover", args->detector.hidden_limb_takeover_rate,
+                  "Detector: probability that a limb whose end another person hides is continued, with a real "
+                  "limb's PAF, onto that person's joint nearby")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   cmd->callback([action, args] { *action = [args] { return RunBenchInteraction(*args, std::cout, std::cerr); }; });
 }
 

@@ -112,6 +112,47 @@ TEST(SyntheticDetector, NearerPersonOccludesTheOneBehind) {
     EXPECT_TRUE(seen(1, visible)) << visible;
 }
 
+TEST(SyntheticDetector, AHiddenLimbIsContinuedOntoTheJointInFrontWhenTheModelSaysSo) {
+  const std::vector<Camera> cams = OneCamera();
+  // Person 1 stands 0.4 m behind person 0 (the camera is at +x): parts of 1 hide behind 0.
+  const std::vector<Eigen::Matrix3Xd> people = {PersonAt(1, 0), PersonAt(0.6, 0.1)};
+  DetectorErrorModel m = Perfect();
+  m.occlusion_miss_rate = 1.0;
+  m.paf_confusion_distance_px = 80;
+  // PAFs from person 1's seen joint A to person 0's joint B, where 1's own B is hidden and
+  // 0's B is within the confusion distance of it, over several seeds: the takeover entries.
+  const auto takeover_pafs = [&](double rate) {
+    m.hidden_limb_takeover_rate = rate;
+    std::vector<double> values;
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+      const LabelledDetections d = SimulateDetections(cams, Body25Layout(), people, m, seed);
+      for (int k = 0; k < Body25Layout().limb_count(); ++k) {
+        const auto [A, B] = Body25Layout().limbs[k];
+        const std::vector<int>& owners_b = d.owner[0][B];
+        if (std::count(owners_b.begin(), owners_b.end(), 1) > 0) continue;  // 1's B is seen
+        Eigen::Vector2d hidden, front;
+        if (!cams[0].Project(people[1].col(B), &hidden) || !cams[0].Project(people[0].col(B), &front)) continue;
+        if ((hidden - front).norm() >= m.paf_confusion_distance_px) continue;
+        for (size_t a = 0; a < d.owner[0][A].size(); ++a)
+          for (size_t b = 0; b < owners_b.size(); ++b)
+            if (d.owner[0][A][a] == 1 && owners_b[b] == 0) values.push_back(d.detections[0].pafs[k](a, b));
+      }
+    }
+    return values;
+  };
+  const std::vector<double> taken = takeover_pafs(1.0), confused = takeover_pafs(0.0);
+  ASSERT_GE(taken.size(), 5u);
+  ASSERT_EQ(taken.size(), confused.size());  // the same limbs: only the PAF draw differs
+  for (double v : taken) {  // a real limb's range
+    EXPECT_GE(v, 0.6);
+    EXPECT_LE(v, 0.95);
+  }
+  for (double v : confused) {  // without takeover, the confusion range of close people
+    EXPECT_GE(v, 0.3);
+    EXPECT_LE(v, 0.7);
+  }
+}
+
 TEST(SyntheticDetector, LeftRightFlipSwapsSides) {
   const std::vector<Camera> cams = OneCamera();
   const std::vector<Eigen::Matrix3Xd> people = {PersonAt(0, 0, 0.5)};
@@ -193,6 +234,9 @@ TEST(SyntheticDetector, RejectsBadInput) {
   const std::vector<Camera> cams = OneCamera();
   DetectorErrorModel m;
   m.miss_rate = -0.1;
+  EXPECT_THROW(SimulateDetections(cams, Body25Layout(), {PersonAt(0, 0)}, m, 1), std::invalid_argument);
+  m = DetectorErrorModel{};
+  m.hidden_limb_takeover_rate = 1.5;
   EXPECT_THROW(SimulateDetections(cams, Body25Layout(), {PersonAt(0, 0)}, m, 1), std::invalid_argument);
   EXPECT_THROW(SimulateDetections(cams, Body25Layout(), {Eigen::Matrix3Xd::Zero(3, 17)}, DetectorErrorModel{}, 1),
                std::invalid_argument);
