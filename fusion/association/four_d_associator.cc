@@ -236,6 +236,17 @@ void FourDAssociator::AssignIdentity(PersonTrack* born, const TriangulatedSkelet
   }
 }
 
+int FourDAssociator::JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const {
+  int followed = 0;
+  for (int j = 0; j < layout_.joint_count(); ++j) {
+    if (!skeleton.valid[j]) continue;
+    followed += std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
+      return track.Knows(j) && (track.Position(j) - skeleton.position.col(j)).norm() < options_.track_distance;
+    });
+  }
+  return followed;
+}
+
 void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats) {
   auto start = std::chrono::steady_clock::now();
   std::vector<ParsedPerson> parsed;
@@ -265,7 +276,7 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
       }
       if (known) break;
     }
-    if (known) continue;
+    if (known || JointsFollowedAlready(skeleton) * 2 > skeleton.valid_count) continue;
 
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);

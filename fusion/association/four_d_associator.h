@@ -75,6 +75,11 @@ class FourDAssociator {
   void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                            const PersonPrediction& prediction, const PersonTrack& track,
                            TriangulatedSkeleton* observed) const;
+  /// Valid joints of `skeleton` that some tracked person already has within track_distance
+  /// (the same joint). A proposal mostly made of them is parts of people already followed,
+  /// stitched together by PAFs that run across people (one person's hidden limb continued
+  /// onto another's joint), not somebody new.
+  int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
   /// Proposes, checks and births (or re-identifies) people from the free candidates.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
   /// Gives a newborn the id of the unseen person it most likely is (a track missed for a

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "tests/support/unit_test_util.h"
@@ -85,6 +86,43 @@ TEST(UnitFourDAssociator, SomebodyWithAnotherBodyWhereAPersonWasMissedGetsANewId
       EXPECT_GT(people[0].joints(3, j), 0.75) << "frame " << t << " joint " << j;
       EXPECT_LT((people[0].joints.col(j).head<3>() - walked.col(j)).norm(), 0.01) << "frame " << t << " joint " << j;
     }
+  }
+}
+
+TEST(UnitFourDAssociator, PartsOfTwoFollowedPeopleStitchedTogetherAreNobodyNew) {
+  // The synthetic hidden-limb detector's failure (bench interaction, takeover 0.5): free
+  // candidates of one person's head and another's legs, joined by PAFs that ran across
+  // them, matched across views into a proposal that was neither person's duplicate (its
+  // mean distance to each was 0.5 m) and was born as a fifth person, who then took the
+  // first person's arm from them for good.
+  const std::vector<Camera> cameras = unit::Rig(4);
+  const SkeletonLayout& layout = Body25Layout();
+  const std::vector<Eigen::Matrix3Xd> people = {unit::Person(0.0, 0.0), unit::Person(1.0, 0.0, 1.0)};
+  const std::vector<std::string> upper = {"Nose", "Neck", "RShoulder", "LShoulder", "REye", "LEye", "REar", "LEar"};
+  const std::vector<std::string> lower = {"MidHip", "RHip", "LHip", "RKnee", "LKnee", "RAnkle", "LAnkle"};
+  const auto frame = [&](bool stitched) {
+    FrameDetections f;
+    for (const Camera& camera : cameras) {
+      unit::ViewBuilder view(layout);
+      for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < layout.joint_count(); ++j) view.Add(j, unit::ProjectOrDie(camera, people[k].col(j)), k);
+      if (stitched) {  // 1 cm beside the originals: the detector saw those joints twice
+        const Eigen::Vector3d beside(0.0, 0.0, 0.01);
+        for (const std::string& name : upper)
+          view.Add(layout.JointIndex(name), unit::ProjectOrDie(camera, people[0].col(layout.JointIndex(name)) + beside), 2);
+        for (const std::string& name : lower)
+          view.Add(layout.JointIndex(name), unit::ProjectOrDie(camera, people[1].col(layout.JointIndex(name)) + beside), 2);
+      }
+      f.push_back(view.Build(unit::OwnerPaf(0.9, 0.05)));
+    }
+    return f;
+  };
+  FourDAssociator associator(cameras, layout);
+  for (int t = 0; t < 8; ++t) ASSERT_EQ(associator.Process(frame(false)).size(), 2u) << t;
+  for (int t = 0; t < 3; ++t) {
+    AssociationStats stats;
+    EXPECT_EQ(associator.Process(frame(true), &stats).size(), 2u) << t;
+    EXPECT_EQ(stats.born, 0) << t;
   }
 }
 
