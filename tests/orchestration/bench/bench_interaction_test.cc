@@ -70,5 +70,37 @@ TEST(BenchInteraction, FeedbackIsNoWorseWhereAssociationIsAlreadyRight) {
   }
 }
 
+// A detector that continues a hidden limb onto the other person's joint nearby, with a real
+// limb's PAF (OpenPose in close interaction; Shelf's A2 wrist): at Shelf's five views, the
+// four people of "interaction" are each followed by one track. With half the hidden limbs
+// taken over, one actor's head and arm and another's leg made a fifth person, who kept the
+// arm (4.8 % wrong limbs without feedback).
+TEST(BenchInteraction, HiddenLimbsTakenOverByAnotherPersonDoNotMakeAFifthPerson) {
+  DetectorErrorModel detector = CloseInteractionDetector();
+  detector.hidden_limb_takeover_rate = 0.5;
+  const std::vector<InteractionAblationRow> rows =
+      RunInteractionAblation(BuiltinBodyModel(), {"interaction"}, {5}, 60, 1, detector);
+  ASSERT_EQ(rows.size(), 1u);
+  for (const InteractionScore& s : {rows[0].off, rows[0].on}) {
+    EXPECT_EQ(s.identity_switches, 0);
+    EXPECT_EQ(s.missed, 0);
+    EXPECT_LT(s.wrong_limb_rate, 0.005);
+  }
+}
+
+// The same detector on a hug, every hidden limb taken over: without masks association lost
+// whole limbs to the partner (45 % wrong limbs, 10 identity switches); the masks of the
+// fitted bodies (Zhang et al., ICCV 2021, Eq. 6) keep most of them with their owner (9 %).
+TEST(BenchInteraction, FeedbackKeepsLimbsThatTheDetectorGaveToThePartner) {
+  DetectorErrorModel detector = CloseInteractionDetector();
+  detector.hidden_limb_takeover_rate = 1.0;
+  const std::vector<InteractionAblationRow> rows =
+      RunInteractionAblation(BuiltinBodyModel(), {"hug"}, {5}, 60, 1, detector);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_LT(rows[0].on.wrong_limb_rate, 0.12);
+  EXPECT_LE(rows[0].on.wrong_limb_rate, rows[0].off.wrong_limb_rate);
+  EXPECT_LE(rows[0].on.identity_switches, rows[0].off.identity_switches);
+}
+
 }  // namespace
 }  // namespace tcap
