@@ -220,8 +220,8 @@ void Shuffle(SyntheticRng& rng, std::vector<JointCandidate>* cands, std::vector<
   }
 }
 
-/// Whether the limb from person `from`'s joint `kept` to its hidden joint `lost` is continued
-/// onto person `onto`'s joint `lost` (hidden_limb_takeover_rate; file comment of detector.h).
+/// Whether person `from`'s limb that ends in its hidden joint `lost` is continued onto
+/// person `onto`'s joint `lost` (hidden_limb_takeover_rate; file comment of detector.h).
 bool TakesOverHiddenLimb(const ViewScene& scene, int from, int onto, int lost, const DetectorErrorModel& model,
                          SyntheticRng& rng) {
   return model.hidden_limb_takeover_rate > 0 && scene.hidden[from][lost] &&

@@ -27,9 +27,9 @@ bool ContradictsBody(const PersonTrack& track, const TriangulatedSkeleton& skele
 
 /// Visits joints parents-first (`kinematic_order`). A joint whose bone to its parent (this
 /// frame's estimate, else the track's) deviates from the track's learnt length by more than
-/// BoneTolerance is re-triangulated leaving out
-/// each of its views in turn; the consistent result closest to the learnt length is kept,
-/// and when there is none the joint is dropped for this frame (the track holds it).
+/// BoneTolerance is re-triangulated leaving out each of its views in turn; the consistent
+/// result closest to the learnt length is kept, and when there is none the joint is dropped
+/// for this frame (the track holds it).
 /// Until a bone's length is learnt, it only has to be shorter than max_limb_length.
 /// A joint that no such repair saves, measured from two or more views against a parent seen
 /// in two or more views this frame, is reported to the track (PersonTrack::ContradictBone):

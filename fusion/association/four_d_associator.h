@@ -37,8 +37,8 @@ struct AssociationStats {
 ///  3. parses the unclaimed candidates into 2D people, matches them across views through
 ///     matching edges (MatchAcrossViews) and triangulates new people;
 ///  4. births new ids, re-identifies people who come back near where they were lost (with
-///     the bones learnt for them),
-///     drops people whose evidence ran out, and smooths the joints over time.
+///     the body learnt for them), drops people whose evidence ran out, and smooths the
+///     joints over time.
 /// Not thread-safe; one instance per sequence.
 class FourDAssociator {
  public:
@@ -78,7 +78,8 @@ class FourDAssociator {
   /// Valid joints of `skeleton` that some tracked person already has within track_distance
   /// (the same joint). A proposal mostly made of them is parts of people already followed,
   /// stitched together by PAFs that run across people (one person's hidden limb continued
-  /// onto another's joint), not somebody new.
+  /// onto another's joint), not somebody new, even when it is neither person's duplicate nor
+  /// fragment (BirthNewPeople).
   int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
   /// Proposes, checks and births (or re-identifies) people from the free candidates.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);

@@ -213,11 +213,13 @@ TEST(FusionNodeDds, PartsClaimingAnotherCameraThanTheirPartitionsAreRefused) {
   const SyntheticWorld world = OnePerson(2, 8);
   NodeUnderTest rig(TestNode(8, 100, 50), world.cameras());  // 100..119
   ASSERT_TRUE(rig.Start());
+  // Each frame's parts go out before its detections, so that they are in the node's reader
+  // before the frame (the last one included) completes, however loaded the machine.
   const FusionRunSummary summary = rig.Play(8, [&](int f) {
     const FrameDetections views = world.Frame(f).detections;
+    rig.SendParts(1, static_cast<uint64_t>(f), f % 2 == 0 ? 0 : -1);  // even frames forged
     rig.Send(0, static_cast<uint64_t>(f), views[0]);
     rig.Send(1, static_cast<uint64_t>(f), views[1]);
-    rig.SendParts(1, static_cast<uint64_t>(f), f % 2 == 0 ? 0 : -1);  // even frames forged
   });
   EXPECT_EQ(summary.frames, 8);
   EXPECT_EQ(summary.parts_malformed, 4);
