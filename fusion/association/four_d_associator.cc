@@ -236,6 +236,35 @@ void FourDAssociator::AssignIdentity(PersonTrack* born, const TriangulatedSkelet
   }
 }
 
+void FourDAssociator::KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) const {
+  // Joins each joint to its nearest valid ancestor's part, unless it lies farther from it
+  // than max_limb_length per bone between them; joints without a valid ancestor share the
+  // root's part (a missing joint is no evidence of two people). Parents come first.
+  const int n = layout_.joint_count();
+  const int root_part = n;
+  std::vector<int> part(n, -1);
+  std::vector<int> size(n + 1, 0);
+  for (int j : kinematic_order_) {
+    if (!skeleton->valid[j]) continue;
+    int ancestor = layout_.parents[j], bones = 1;
+    while (ancestor >= 0 && !skeleton->valid[ancestor]) ancestor = layout_.parents[ancestor], ++bones;
+    if (ancestor < 0) {
+      part[j] = root_part;
+    } else {
+      const double length = (skeleton->position.col(j) - skeleton->position.col(ancestor)).norm();
+      part[j] = length <= bones * options_.max_limb_length ? part[ancestor] : j;
+    }
+    ++size[part[j]];
+  }
+  const int keep = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  for (int j = 0; j < n; ++j) {
+    if (!skeleton->valid[j] || part[j] == keep) continue;
+    skeleton->valid[j] = false;
+    skeleton->quality[j] = 0;
+    --skeleton->valid_count;
+  }
+}
+
 int FourDAssociator::JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const {
   int followed = 0;
   for (int j = 0; j < layout_.joint_count(); ++j) {
@@ -259,9 +288,9 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
 
   for (const PersonProposal& proposal : proposals) {
     start = std::chrono::steady_clock::now();
-    const TriangulatedSkeleton skeleton =
-        TriangulateSkeleton(cameras_, graph, proposal.candidate, options_.triangulation);
+    TriangulatedSkeleton skeleton = TriangulateSkeleton(cameras_, graph, proposal.candidate, options_.triangulation);
     stats->triangulation_ms += MillisecondsSince(start);
+    KeepLargestPlausiblePart(&skeleton);
     start = std::chrono::steady_clock::now();
     if (skeleton.valid_count < options_.min_birth_joints) continue;
     // Evidence of somebody already followed: a duplicate (shares joints, same place) is

@@ -75,6 +75,11 @@ class FourDAssociator {
   void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                            const PersonPrediction& prediction, const PersonTrack& track,
                            TriangulatedSkeleton* observed) const;
+  /// Cuts a proposal's skeleton at bones longer than max_limb_length (no body has them: two
+  /// people's parts joined by a PAF across them) and keeps its largest part. A joint whose
+  /// parent is missing is measured to its nearest valid ancestor, against max_limb_length
+  /// per bone between them.
+  void KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) const;
   /// Valid joints of `skeleton` that some tracked person already has within track_distance
   /// (the same joint). A proposal mostly made of them is parts of people already followed,
   /// stitched together by PAFs that run across people (one person's hidden limb continued

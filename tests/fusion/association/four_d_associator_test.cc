@@ -126,6 +126,38 @@ TEST(UnitFourDAssociator, PartsOfTwoFollowedPeopleStitchedTogetherAreNobodyNew) 
   }
 }
 
+TEST(UnitFourDAssociator, ANewbornIsCutAtABoneNoBodyHas) {
+  // bench interaction's failure at frame 0 (5 views, seed 2): a person parsed in every view
+  // with the legs of the person next to them, through a PAF across the two, and born so,
+  // with a torso 0.86 m long. Here one 2D person per view: person A's upper body and person
+  // B's legs, 1.5 m away, joined by the Neck-MidHip PAF.
+  const std::vector<Camera> cameras = unit::Rig(4);
+  const SkeletonLayout& layout = Body25Layout();
+  const Eigen::Matrix3Xd a = unit::Person(0.0, 0.0), b = unit::Person(1.5, 0.0);
+  const std::vector<std::string> upper = {"Nose",   "Neck",   "RShoulder", "RElbow", "RWrist", "LShoulder", "LElbow",
+                                          "LWrist", "REye",   "LEye",      "REar",   "LEar"};
+  std::vector<bool> is_upper(layout.joint_count(), false);
+  for (const std::string& name : upper) is_upper[layout.JointIndex(name)] = true;
+  FrameDetections frame;
+  for (const Camera& camera : cameras) {
+    unit::ViewBuilder view(layout);
+    for (int j = 0; j < layout.joint_count(); ++j) view.Add(j, unit::ProjectOrDie(camera, (is_upper[j] ? a : b).col(j)), 0);
+    frame.push_back(view.Build(unit::OwnerPaf(0.9, 0.05)));
+  }
+  FourDAssociator associator(cameras, layout);
+  const std::vector<Skeleton3D> people = associator.Process(frame);
+  ASSERT_EQ(people.size(), 1u);
+  // The larger part is kept: B's 13 joints from the pelvis down, against A's 12 above.
+  int kept = 0;
+  for (int j = 0; j < layout.joint_count(); ++j) {
+    if (people[0].joints(3, j) <= 0) continue;
+    ++kept;
+    EXPECT_FALSE(is_upper[j]) << layout.joint_names[j];
+    EXPECT_LT((people[0].joints.col(j).head<3>() - b.col(j)).norm(), 1e-3) << layout.joint_names[j];
+  }
+  EXPECT_EQ(kept, layout.joint_count() - static_cast<int>(upper.size()));
+}
+
 TEST(UnitFourDAssociator, SomebodyNewFarFromAMissedPersonGetsANewId) {
   const std::vector<Camera> cameras = unit::Rig(4);
   FourDAssociator associator(cameras, Body25Layout());
