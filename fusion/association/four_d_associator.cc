@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 namespace tcap {
@@ -286,35 +287,45 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
   const std::vector<PersonProposal> proposals = MatchAcrossViews(graph, parsed, options_);
   stats->association_ms += MillisecondsSince(start);
 
+  start = std::chrono::steady_clock::now();
+  std::vector<TriangulatedSkeleton> skeletons;
   for (const PersonProposal& proposal : proposals) {
+    skeletons.push_back(TriangulateSkeleton(cameras_, graph, proposal.candidate, options_.triangulation));
+    KeepLargestPlausiblePart(&skeletons.back());
+  }
+  stats->triangulation_ms += MillisecondsSince(start);
+  // The most complete proposals are born first: a partial one of the same person (from other
+  // views' parses) then meets that person as a duplicate or a fragment instead of being born too.
+  std::vector<size_t> order(proposals.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return skeletons[a].valid_count > skeletons[b].valid_count; });
+  for (size_t i : order) {
     start = std::chrono::steady_clock::now();
-    TriangulatedSkeleton skeleton = TriangulateSkeleton(cameras_, graph, proposal.candidate, options_.triangulation);
-    stats->triangulation_ms += MillisecondsSince(start);
-    KeepLargestPlausiblePart(&skeleton);
-    start = std::chrono::steady_clock::now();
-    if (skeleton.valid_count < options_.min_birth_joints) continue;
-    // Evidence of somebody already followed: a duplicate (shares joints, same place) is
-    // dropped; a fragment (the other part of a split 2D parse) completes that person.
-    bool known = false;
-    for (PersonTrack& track : tracks_) {
-      if (track.SharedJoints(skeleton) >= options_.min_common_joints) {
-        known = track.MeanDistance(skeleton) < options_.duplicate_distance;
-      } else if (track.Adjoins(skeleton, layout_.limbs, options_.max_limb_length)) {
-        track.MergeFragment(skeleton);
-        known = true;
-      }
-      if (known) break;
-    }
-    if (known || JointsFollowedAlready(skeleton) * 2 > skeleton.valid_count) continue;
-
+    const TriangulatedSkeleton& skeleton = skeletons[i];
+    if (skeleton.valid_count < options_.min_birth_joints || IsSomebodyFollowed(skeleton)) continue;
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
     AssignIdentity(&born, skeleton, stats);
-    RecordUsedCandidates(born.id(), proposal.candidate, skeleton);
+    RecordUsedCandidates(born.id(), proposals[i].candidate, skeleton);
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);
   }
+}
+
+bool FourDAssociator::IsSomebodyFollowed(const TriangulatedSkeleton& skeleton) {
+  // A duplicate (shares joints, same place) is dropped; a fragment (the other part of a
+  // split 2D parse) completes that person.
+  for (PersonTrack& track : tracks_) {
+    if (track.SharedJoints(skeleton) >= options_.min_common_joints) {
+      if (track.MeanDistance(skeleton) < options_.duplicate_distance) return true;
+    } else if (track.Adjoins(skeleton, layout_.limbs, options_.max_limb_length)) {
+      track.MergeFragment(skeleton);
+      return true;
+    }
+  }
+  return JointsFollowedAlready(skeleton) * 2 > skeleton.valid_count;
 }
 
 void FourDAssociator::RetireLostPeople(AssociationStats* stats) {

@@ -86,7 +86,12 @@ class FourDAssociator {
   /// onto another's joint), not somebody new, even when it is neither person's duplicate nor
   /// fragment (BirthNewPeople).
   int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
-  /// Proposes, checks and births (or re-identifies) people from the free candidates.
+  /// True when the proposal `skeleton` is somebody already followed: a tracked person's
+  /// duplicate, a fragment of one (merged into them here), or mostly their joints
+  /// (JointsFollowedAlready).
+  bool IsSomebodyFollowed(const TriangulatedSkeleton& skeleton);
+  /// Proposes, checks and births (or re-identifies) people from the free candidates, the
+  /// most complete proposals first.
   void BirthNewPeople(const CandidateGraph& graph, const FreeMask& free, AssociationStats* stats);
   /// Gives a newborn the id of the unseen person it most likely is (a track missed for a
   /// few frames, or a person lost recently, within re-identification reach) and whose

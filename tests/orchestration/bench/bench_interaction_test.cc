@@ -28,11 +28,15 @@ TEST(BenchInteraction, ScoresAssociationWithAndWithoutFeedback) {
 }
 
 // The feedback ablation (Zhang et al., ICCV 2021, Section 6) on close interaction with a
-// detector that confuses limbs across people: with feedback, association must be strictly
-// better over the scenes (identity switches and wrong limbs), and no scene clearly worse.
+// detector that confuses limbs across people and continues every hidden limb onto the
+// partner: with feedback, association must be strictly better over the scenes (identity
+// switches and wrong limbs), and no scene clearly worse. (Without the takeover, association
+// alone now gets these scenes right at 6 and 8 views, and there is nothing to improve.)
 TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
+  DetectorErrorModel detector = CloseInteractionDetector();
+  detector.hidden_limb_takeover_rate = 1.0;
   const std::vector<InteractionAblationRow> rows = RunInteractionAblation(
-      BuiltinBodyModel(), {"hug", "interaction", "handshake"}, {6, 8}, 60, 1, CloseInteractionDetector());
+      BuiltinBodyModel(), {"hug", "interaction", "handshake"}, {6, 8}, 60, 1, detector);
   int switches_off = 0, switches_on = 0;
   double wrong_off = 0, wrong_on = 0;
   for (const InteractionAblationRow& row : rows) {
@@ -48,6 +52,23 @@ TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
   EXPECT_LE(switches_on, switches_off);
   EXPECT_LT(wrong_on + switches_on, wrong_off + switches_off);
   EXPECT_LT(wrong_on, 0.5 * wrong_off) << "feedback should remove most wrong limbs";
+}
+
+// Association alone, at 6 and 8 views with the confusing detector, follows everybody in
+// close interaction: births that stitched two people together (a fifth person made of parts
+// of others, a torso 0.86 m long, a partial proposal born beside the complete one) cost
+// "interaction" 9.4 % wrong limbs and 10 identity switches at 6 views, 1.7 % at 8.
+TEST(BenchInteraction, AssociationAloneFollowsEverybodyAtSixAndEightViews) {
+  const std::vector<InteractionAblationRow> rows = RunInteractionAblation(
+      BuiltinBodyModel(), {"hug", "interaction", "handshake"}, {6, 8}, 60, 1, CloseInteractionDetector());
+  for (const InteractionAblationRow& row : rows) {
+    SCOPED_TRACE(row.scenario + " with " + std::to_string(row.views) + " views");
+    for (const InteractionScore& s : {row.off, row.on}) {
+      EXPECT_EQ(s.identity_switches, 0);
+      EXPECT_EQ(s.missed, 0);
+      EXPECT_LT(s.wrong_limb_rate, 0.005);
+    }
+  }
 }
 
 // Feedback is never worse than without (the paper's claim), on scenes association already
