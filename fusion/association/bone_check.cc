@@ -7,12 +7,6 @@
 namespace tcap {
 namespace {
 
-int InlierViews(const TriangulatedSkeleton& s, int joint) {
-  int views = 0;
-  for (const auto& row : s.inlier) views += row[joint];
-  return views;
-}
-
 /// How far the bone from `parent` to `joint` is from `expected` (metres).
 double BoneDeviation(const TriangulatedSkeleton& s, int joint, const Eigen::Vector3d& parent, double expected) {
   return std::abs((s.position.col(joint) - parent).norm() - expected);
@@ -56,8 +50,7 @@ bool ContradictsBody(const PersonTrack& track, const TriangulatedSkeleton& skele
   double compared_length = 0, contradicted_length = 0;
   for (size_t j = 0; j < parents.size(); ++j) {
     const int p = parents[j];
-    if (p < 0 || !skeleton.valid[j] || !skeleton.valid[p]) continue;
-    if (InlierViews(skeleton, static_cast<int>(j)) < 2 || InlierViews(skeleton, p) < 2) continue;
+    if (p < 0 || !MultiViewBone(skeleton, static_cast<int>(j), p)) continue;
     const std::optional<double> learnt = track.bones().Expected(static_cast<int>(j));
     if (!learnt) continue;
     compared_length += *learnt;
@@ -86,12 +79,10 @@ void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph
     const double tolerance = learnt ? BoneTolerance(expected, options) : options.max_limb_length;
     if (BoneDeviation(*observed, j, parent, expected) <= tolerance) continue;
     if (RepairByDroppingAView(cameras, graph, choice, j, parent, expected, tolerance, options, observed)) continue;
-    const bool multi_view = observed->valid[p] && InlierViews(*observed, j) >= 2 && InlierViews(*observed, p) >= 2;
-    if (learnt && multi_view && track->ContradictBone(j, (observed->position.col(j) - parent).norm(), tolerance))
+    if (learnt && MultiViewBone(*observed, j, p) &&
+        track->ContradictBone(j, (observed->position.col(j) - parent).norm(), tolerance))
       continue;
-    observed->valid[j] = false;
-    observed->quality[j] = 0;
-    --observed->valid_count;
+    DropJoint(j, observed);
   }
 }
 

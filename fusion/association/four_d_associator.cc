@@ -258,12 +258,8 @@ void FourDAssociator::KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) c
     ++size[part[j]];
   }
   const int keep = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  for (int j = 0; j < n; ++j) {
-    if (!skeleton->valid[j] || part[j] == keep) continue;
-    skeleton->valid[j] = false;
-    skeleton->quality[j] = 0;
-    --skeleton->valid_count;
-  }
+  for (int j = 0; j < n; ++j)
+    if (skeleton->valid[j] && part[j] != keep) DropJoint(j, skeleton);
 }
 
 int FourDAssociator::JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const {

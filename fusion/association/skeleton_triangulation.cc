@@ -47,6 +47,27 @@ void PlaceOnRay(const CandidateNode& node, int view, int joint, const Eigen::Vec
   s->inlier[view][joint] = true;
 }
 
+namespace {
+
+int InlierViews(const TriangulatedSkeleton& s, int joint) {
+  int views = 0;
+  for (const auto& row : s.inlier) views += row[joint];
+  return views;
+}
+
+}  // namespace
+
+bool MultiViewBone(const TriangulatedSkeleton& s, int joint, int parent) {
+  return s.valid[joint] && s.valid[parent] && InlierViews(s, joint) >= 2 && InlierViews(s, parent) >= 2;
+}
+
+void DropJoint(int joint, TriangulatedSkeleton* s) {
+  if (!s->valid[joint]) return;
+  s->valid[joint] = false;
+  s->quality[joint] = 0;
+  --s->valid_count;
+}
+
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                                          const std::vector<std::vector<int>>& choice,
                                          const TriangulationOptions& options) {

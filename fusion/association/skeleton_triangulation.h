@@ -36,6 +36,15 @@ void TriangulateJoint(const std::vector<Camera>& cameras, const CandidateGraph& 
 /// joint's only inlier; quality kSingleViewQuality x the detector score.
 void PlaceOnRay(const CandidateNode& node, int view, int joint, const Eigen::Vector3d& near, TriangulatedSkeleton* s);
 
+/// True when the bone from `parent` to `joint` is measured: both valid and each seen in two
+/// or more views (a single view's joint is placed from the track's guess and would teach the
+/// model its own guess).
+bool MultiViewBone(const TriangulatedSkeleton& s, int joint, int parent);
+
+/// Marks `joint` invalid for this frame. Its `inlier` flags are left as they are: the caller
+/// decides whether its candidates stay claimed.
+void DropJoint(int joint, TriangulatedSkeleton* s);
+
 /// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
 /// -1) with the robust multi-view triangulation; the detector scores weight the views.
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,

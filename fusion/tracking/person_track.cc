@@ -25,11 +25,7 @@ bool PersonTrack::Knows(int joint) const { return joint_age_[joint] <= hold_fram
 void PersonTrack::RecordBones(const TriangulatedSkeleton& observed) {
   for (size_t j = 0; j < parents_.size(); ++j) {
     const int p = parents_[j];
-    // Single-view joints (no triangulation) would teach the model their own guess.
-    if (p < 0 || !observed.valid[j] || !observed.valid[p]) continue;
-    int views_j = 0, views_p = 0;
-    for (const auto& row : observed.inlier) views_j += row[j], views_p += row[p];
-    if (views_j < 2 || views_p < 2) continue;
+    if (p < 0 || !MultiViewBone(observed, static_cast<int>(j), p)) continue;
     bones_.Record(static_cast<int>(j), (observed.position.col(j) - observed.position.col(p)).norm());
   }
 }

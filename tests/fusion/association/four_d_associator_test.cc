@@ -15,10 +15,13 @@
 namespace tcap {
 namespace {
 
-/// Every frame of one person at `position` (x, y), seen exactly by every camera.
-FrameDetections Seen(const std::vector<Camera>& cameras, double x, double y) {
-  return unit::ProjectPeople(cameras, Body25Layout(), {unit::Person(x, y)}, unit::OwnerPaf(0.9, 0.05)).frame;
+/// A frame of one person with joints `X`, seen exactly by every camera.
+FrameDetections Frame(const std::vector<Camera>& cameras, const Eigen::Matrix3Xd& X) {
+  return unit::ProjectPeople(cameras, Body25Layout(), {X}, unit::OwnerPaf(0.9, 0.05)).frame;
 }
+
+/// A frame of one person standing at (x, y).
+FrameDetections Seen(const std::vector<Camera>& cameras, double x, double y) { return Frame(cameras, unit::Person(x, y)); }
 
 FrameDetections Unseen(const std::vector<Camera>& cameras) {
   return FrameDetections(cameras.size(), ViewDetections::Empty(Body25Layout().joint_count(), Body25Layout().limb_count()));
@@ -59,9 +62,6 @@ TEST(UnitFourDAssociator, SomebodyWithAnotherBodyWhereAPersonWasMissedGetsANewId
   AssociationOptions options;
   options.smoothing = false;
   FourDAssociator associator(cameras, Body25Layout(), options);
-  const auto frame = [&](const Eigen::Matrix3Xd& X) {
-    return unit::ProjectPeople(cameras, Body25Layout(), {X}, unit::OwnerPaf(0.9, 0.05)).frame;
-  };
   int adult = -1;
   for (int t = 0; t < 10; ++t) adult = associator.Process(Seen(cameras, 0.0, 0.0)).at(0).id;
   for (int t = 0; t < 3; ++t) associator.Process(Unseen(cameras));
@@ -69,7 +69,7 @@ TEST(UnitFourDAssociator, SomebodyWithAnotherBodyWhereAPersonWasMissedGetsANewId
   state.position = Eigen::Vector2d(0.45, 0.45);
   const Eigen::Matrix3Xd child = PoseBody25(1.10, state);
   AssociationStats stats;
-  const std::vector<Skeleton3D> first = associator.Process(frame(child), &stats);
+  const std::vector<Skeleton3D> first = associator.Process(Frame(cameras, child), &stats);
   ASSERT_EQ(first.size(), 1u);
   EXPECT_NE(first[0].id, adult);
   EXPECT_EQ(stats.born, 1);
@@ -80,7 +80,7 @@ TEST(UnitFourDAssociator, SomebodyWithAnotherBodyWhereAPersonWasMissedGetsANewId
   for (int t = 1; t <= 5; ++t) {
     state.position.x() += 0.03;
     const Eigen::Matrix3Xd walked = PoseBody25(1.10, state);
-    const std::vector<Skeleton3D> people = associator.Process(frame(walked));
+    const std::vector<Skeleton3D> people = associator.Process(Frame(cameras, walked));
     ASSERT_EQ(people.size(), 1u);
     for (int j = 0; j < Body25Layout().joint_count(); ++j) {
       EXPECT_GT(people[0].joints(3, j), 0.75) << "frame " << t << " joint " << j;
@@ -188,12 +188,9 @@ TEST(UnitFourDAssociator, ATorsoLearntFromAWrongStartIsRelearntAndTheNeckComesBa
     options.smoothing = false;
     options.bone_relearn_frames = relearn_frames;
     FourDAssociator associator(cameras, Body25Layout(), options);
-    const auto frame = [&](const Eigen::Matrix3Xd& X) {
-      return unit::ProjectPeople(cameras, Body25Layout(), {X}, unit::OwnerPaf(0.9, 0.05)).frame;
-    };
-    for (int t = 0; t < 8; ++t) associator.Process(frame(wrong_start));
+    for (int t = 0; t < 8; ++t) associator.Process(Frame(cameras, wrong_start));
     double neck = std::nan("");
-    for (int t = 0; t < 20; ++t) neck = NeckHeight(associator.Process(frame(truth)));
+    for (int t = 0; t < 20; ++t) neck = NeckHeight(associator.Process(Frame(cameras, truth)));
     return neck;
   };
   const AssociationOptions defaults;

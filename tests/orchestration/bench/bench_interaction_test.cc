@@ -10,6 +10,13 @@
 namespace tcap {
 namespace {
 
+/// Every person followed by one track all along, with a limb of noise at most.
+void ExpectEverybodyFollowed(const InteractionScore& s) {
+  EXPECT_EQ(s.identity_switches, 0);
+  EXPECT_EQ(s.missed, 0);
+  EXPECT_LT(s.wrong_limb_rate, 0.005);
+}
+
 TEST(BenchInteraction, ScoresAssociationWithAndWithoutFeedback) {
   TotalWorldOptions world;
   world.scenario = "hug";
@@ -63,11 +70,8 @@ TEST(BenchInteraction, AssociationAloneFollowsEverybodyAtSixAndEightViews) {
       BuiltinBodyModel(), {"hug", "interaction", "handshake"}, {6, 8}, 60, 1, CloseInteractionDetector());
   for (const InteractionAblationRow& row : rows) {
     SCOPED_TRACE(row.scenario + " with " + std::to_string(row.views) + " views");
-    for (const InteractionScore& s : {row.off, row.on}) {
-      EXPECT_EQ(s.identity_switches, 0);
-      EXPECT_EQ(s.missed, 0);
-      EXPECT_LT(s.wrong_limb_rate, 0.005);
-    }
+    ExpectEverybodyFollowed(row.off);
+    ExpectEverybodyFollowed(row.on);
   }
 }
 
@@ -102,11 +106,8 @@ TEST(BenchInteraction, HiddenLimbsTakenOverByAnotherPersonDoNotMakeAFifthPerson)
   const std::vector<InteractionAblationRow> rows =
       RunInteractionAblation(BuiltinBodyModel(), {"interaction"}, {5}, 60, 1, detector);
   ASSERT_EQ(rows.size(), 1u);
-  for (const InteractionScore& s : {rows[0].off, rows[0].on}) {
-    EXPECT_EQ(s.identity_switches, 0);
-    EXPECT_EQ(s.missed, 0);
-    EXPECT_LT(s.wrong_limb_rate, 0.005);
-  }
+  ExpectEverybodyFollowed(rows[0].off);
+  ExpectEverybodyFollowed(rows[0].on);
 }
 
 // The same detector on a hug, every hidden limb taken over: without masks association lost
