@@ -258,8 +258,11 @@ void FourDAssociator::KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) c
     ++size[part[j]];
   }
   const int keep = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  for (int j = 0; j < n; ++j)
-    if (skeleton->valid[j] && part[j] != keep) DropJoint(j, skeleton);
+  for (int j = 0; j < n; ++j) {
+    if (!skeleton->valid[j] || part[j] == keep) continue;
+    DropJoint(j, skeleton);
+    for (auto& row : skeleton->inlier) row[j] = false;  // the cut part's candidates are not the newborn's
+  }
 }
 
 int FourDAssociator::JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const {

@@ -76,7 +76,8 @@ class FourDAssociator {
                            const PersonPrediction& prediction, const PersonTrack& track,
                            TriangulatedSkeleton* observed) const;
   /// Cuts a proposal's skeleton at bones longer than max_limb_length (no body has them: two
-  /// people's parts joined by a PAF across them) and keeps its largest part. A joint whose
+  /// people's parts joined by a PAF across them) and keeps its largest part; the cut
+  /// joints' candidates are not claimed for the newborn. A joint whose
   /// parent is missing is measured to its nearest valid ancestor, against max_limb_length
   /// per bone between them.
   void KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) const;

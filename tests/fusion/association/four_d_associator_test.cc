@@ -145,8 +145,14 @@ TEST(UnitFourDAssociator, ANewbornIsCutAtABoneNoBodyHas) {
     frame.push_back(view.Build(unit::OwnerPaf(0.9, 0.05)));
   }
   FourDAssociator associator(cameras, layout);
-  const std::vector<Skeleton3D> people = associator.Process(frame);
+  std::vector<AssociatedDetections> associated;
+  const std::vector<Skeleton3D> people = associator.Process(frame, nullptr, &associated);
   ASSERT_EQ(people.size(), 1u);
+  ASSERT_EQ(associated.size(), 1u);
+  // Nor are the cut joints' candidates reported as the newborn's.
+  for (size_t v = 0; v < cameras.size(); ++v)
+    for (int j = 0; j < layout.joint_count(); ++j)
+      EXPECT_EQ(associated[0].views[v](2, j) > 0, !is_upper[j]) << "view " << v << " " << layout.joint_names[j];
   // The larger part is kept: B's 13 joints from the pelvis down, against A's 12 above.
   int kept = 0;
   for (int j = 0; j < layout.joint_count(); ++j) {
