@@ -10,6 +10,8 @@ add_library(tcap_fusion_node
   fit_worker.cc
   frame_accounting.cc
   fusion_endpoints.cc
+  fusion_loop.cc
+  fusion_loop_report.cc
   fusion_node.cc
   health_exporter.cc)
 target_link_libraries(tcap_fusion_node PUBLIC tcap_fusion tcap_calibration tcap_dds tcap_recording tcap_viewer PRIVATE tcap_export
