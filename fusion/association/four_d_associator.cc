@@ -208,10 +208,11 @@ void FourDAssociator::AssignIdentity(PersonTrack* born, const TriangulatedSkelet
   // still the person: a newborn next to it (it moved fast, or its views changed) continues
   // it instead of a new id. A newborn whose bones contradict the candidate's learnt ones is
   // somebody else; taking that identity would also give them bones that reject their joints.
+  bool refused = false;
   const auto may_be = [&](const PersonTrack& track) {
-    if (!ContradictsBody(track, birth, layout_.parents, options_)) return true;
-    ++stats->reid_refused;
-    return false;
+    const bool contradicts = ContradictsBody(track, birth, layout_.parents, options_);
+    refused |= contradicts;
+    return !contradicts;
   };
   int missed = -1, lost = -1;
   double missed_margin = 0, lost_margin = 0;
@@ -223,6 +224,7 @@ void FourDAssociator::AssignIdentity(PersonTrack* born, const TriangulatedSkelet
     const double margin = ReidMargin(lost_[i].track, lost_[i].frames_lost, *born, options_);
     if (margin > lost_margin && may_be(lost_[i].track)) lost = static_cast<int>(i), lost_margin = margin;
   }
+  stats->reid_refused += refused;
   if (missed >= 0 && missed_margin >= lost_margin) {
     born->TakeIdentity(tracks_[missed]);
     tracks_.erase(tracks_.begin() + missed);
