@@ -14,6 +14,8 @@ void AssociationOptions::Validate() const {
           "track_weight and paf_weight must be >= 0 and not both 0");
   require(min_paf >= 0, "min_paf must be >= 0");
   require(min_assignment_score >= 0 && min_assignment_score <= 1, "min_assignment_score must be in [0, 1]");
+  require(min_swap_paf_gain >= 0, "min_swap_paf_gain must be >= 0");
+  require(min_swap_views >= 1, "min_swap_views must be >= 1");
   require(match_distance > 0, "match_distance must be > 0 (metres)");
   require(min_match_score >= 0 && min_match_score <= 1, "min_match_score must be in [0, 1]");
   require(min_common_joints >= 1, "min_common_joints must be >= 1");

@@ -32,6 +32,14 @@ struct AssociationOptions {
   /// Smallest combined score for a candidate to join a tracked person in a view.
   double min_assignment_score = 0.25;
 
+  /// Exchange limbs that two tracked people follow crosswise, on the word of the PAFs
+  /// (SwapCrossedLimbs): views where exchanging a joint's candidates gains more than
+  /// min_swap_paf_gain of PAF (sum over both people's limbs to that joint's parent), at
+  /// least min_swap_views of them and no view against.
+  bool swap_crossed_limbs = true;
+  double min_swap_paf_gain = 0.3;
+  int min_swap_views = 2;
+
   // --- Matching edges: 2D people of different views proposed as one new person.
   /// Ray-ray distance at which a joint pair stops supporting a cross-view match
   /// (score 1 - d / match_distance).

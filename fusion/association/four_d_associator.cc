@@ -1,6 +1,7 @@
 #include "fusion/association/four_d_associator.h"
 
 #include "fusion/association/bone_check.h"
+#include "fusion/association/limb_swap.h"
 #include "fusion/association/motion_check.h"
 
 #include <algorithm>
@@ -51,7 +52,9 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
   std::vector<PersonPrediction> predictions;
   for (const PersonTrack& track : tracks_) predictions.push_back(track.Predict(options_));
   st.tracked = static_cast<int>(tracks_.size());
-  const std::vector<ViewAssignment> assignment = AssignToTrackedPeople(graph, limbs_, predictions, options_);
+  std::vector<ViewAssignment> assignment = AssignToTrackedPeople(graph, limbs_, predictions, options_);
+  if (options_.swap_crossed_limbs)
+    st.limbs_swapped = SwapCrossedLimbs(graph, limbs_, layout_.parents, kinematic_order_, options_, &assignment);
   st.association_ms += MillisecondsSince(start);
 
   FreeMask free(graph.view_count());

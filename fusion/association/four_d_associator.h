@@ -22,6 +22,7 @@ struct AssociationStats {
   int tracked = 0;    ///< people carried in from the previous frame
   int born = 0;       ///< new ids this frame
   int reidentified = 0;
+  int limbs_swapped = 0;  ///< limbs two people followed crosswise, exchanged (SwapCrossedLimbs)
   int reid_refused = 0;  ///< newborns refused someone's identity: their bones contradict that person's
   int lost = 0;       ///< people dropped from the output this frame
   double association_ms = 0;    ///< graph building, assignment, parsing, matching
