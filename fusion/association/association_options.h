@@ -60,7 +60,8 @@ struct AssociationOptions {
   /// same person (its evidence was simply not claimed) and is not born.
   double duplicate_distance = 0.30;
   /// Two tracked people whose joints triangulated this frame coincide (at least
-  /// min_common_joints shared, mean distance below this, metres) follow one person from
+  /// min_common_joints and most of the joints both have within this, metres:
+  /// FollowOnePerson) follow one person from
   /// split views (each took some views' candidates): the younger merges into the older.
   /// Tighter than duplicate_distance: two people hugging keep their legs 0.2-0.4 m apart.
   double duplicate_track_distance = 0.08;

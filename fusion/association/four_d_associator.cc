@@ -158,14 +158,8 @@ void FourDAssociator::MergeDuplicateTracks(const std::vector<TriangulatedSkeleto
   for (size_t a = 0; a < tracks_.size(); ++a) {
     for (size_t b = a + 1; b < tracks_.size(); ++b) {
       if (!updated[a] || !updated[b] || merged[a] || merged[b]) continue;
-      int shared = 0;
-      double sum = 0;
-      for (int j = 0; j < layout_.joint_count(); ++j) {
-        if (!observed[a].valid[j] || !observed[b].valid[j]) continue;
-        sum += (observed[a].position.col(j) - observed[b].position.col(j)).norm();
-        ++shared;
-      }
-      if (shared < options_.min_common_joints || sum / shared >= options_.duplicate_track_distance) continue;
+      if (!FollowOnePerson(observed[a], observed[b], options_.min_common_joints, options_.duplicate_track_distance))
+        continue;
       // The track that saw more of the person stays (the older on a tie): it takes the
       // joints only the duplicate saw, and the duplicate's candidates.
       const bool a_stays = observed[a].valid_count != observed[b].valid_count

@@ -68,6 +68,18 @@ void DropJoint(int joint, TriangulatedSkeleton* s) {
   --s->valid_count;
 }
 
+bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, int min_coinciding,
+                     double distance) {
+  int shared = 0, coinciding = 0;
+  for (size_t j = 0; j < a.valid.size() && j < b.valid.size(); ++j) {
+    if (!a.valid[j] || !b.valid[j]) continue;
+    ++shared;
+    coinciding += (a.position.col(static_cast<Eigen::Index>(j)) - b.position.col(static_cast<Eigen::Index>(j))).norm() <
+                  distance;
+  }
+  return coinciding >= min_coinciding && 2 * coinciding > shared;
+}
+
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                                          const std::vector<std::vector<int>>& choice,
                                          const TriangulationOptions& options) {

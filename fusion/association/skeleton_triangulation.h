@@ -45,6 +45,13 @@ bool MultiViewBone(const TriangulatedSkeleton& s, int joint, int parent);
 /// decides whether its candidates stay claimed.
 void DropJoint(int joint, TriangulatedSkeleton* s);
 
+/// True when `a` and `b` (two tracks' joints of one frame) follow one person: at least
+/// `min_coinciding` of the joints both have lie within `distance` of each other, and they are
+/// more than half of those joints. Counted, not averaged: a duplicate born from a parse that
+/// also took the partner's joints has a few far off, and a mean over them kept both for good.
+bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, int min_coinciding,
+                     double distance);
+
 /// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
 /// -1) with the robust multi-view triangulation; the detector scores weight the views.
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,

@@ -127,5 +127,33 @@ TEST(UnitSkeletonTriangulation, TriangulateJointLeavesOutExcludedViews) {
   EXPECT_EQ(s.valid_count, 25);
 }
 
+
+/// The joints of `X` as one frame's triangulation, every joint valid.
+TriangulatedSkeleton Observed(const Eigen::Matrix3Xd& X) {
+  TriangulatedSkeleton s = EmptyTriangulatedSkeleton(kViews, static_cast<int>(X.cols()));
+  s.position = X;
+  s.valid.assign(X.cols(), true);
+  s.valid_count = static_cast<int>(X.cols());
+  return s;
+}
+
+TEST(UnitSkeletonTriangulation, TwoTracksFollowOnePersonWhenMostSharedJointsCoincideThoughSomeAreFarOff) {
+  const Eigen::Matrix3Xd X = unit::Person(0.0, 0.0);
+  // A duplicate from split views whose parse also took the partner's left arm, shoulder and
+  // eye and ear: 5 of 25 joints 0.4 m off, a mean of 8 cm over all, which kept the two apart.
+  TriangulatedSkeleton duplicate = Observed(X);
+  for (int j : {5, 6, 7, 15, 17}) duplicate.position.col(j) += Eigen::Vector3d(0.4, 0.0, 0.0);
+  EXPECT_TRUE(FollowOnePerson(Observed(X), duplicate, 4, 0.08));
+  // Two people hugging: hands and a shoulder within 8 cm, the rest 0.2-0.4 m apart.
+  TriangulatedSkeleton partner = Observed(X.colwise() + Eigen::Vector3d(0.3, 0.0, 0.0));
+  for (int j : {2, 3, 4, 5, 6, 7}) partner.position.col(j) = X.col(j) + Eigen::Vector3d(0.05, 0.0, 0.0);
+  EXPECT_FALSE(FollowOnePerson(Observed(X), partner, 4, 0.08));
+  // Only the joints both have count: three shared, all coinciding, are too few to tell.
+  TriangulatedSkeleton few = Observed(X);
+  for (int j = 3; j < 25; ++j) DropJoint(j, &few);
+  EXPECT_FALSE(FollowOnePerson(Observed(X), few, 4, 0.08));
+  EXPECT_TRUE(FollowOnePerson(Observed(X), few, 3, 0.08));
+}
+
 }  // namespace
 }  // namespace tcap

@@ -17,6 +17,14 @@ void ExpectEverybodyFollowed(const InteractionScore& s) {
   EXPECT_LT(s.wrong_limb_rate, 0.005);
 }
 
+/// One scenario at Shelf's five views, 60 frames, with and without feedback, the detector
+/// continuing hidden limbs onto the partner with probability `takeover`.
+InteractionAblationRow AtFiveViews(const std::string& scenario, uint64_t seed, double takeover) {
+  DetectorErrorModel detector = CloseInteractionDetector();
+  detector.hidden_limb_takeover_rate = takeover;
+  return RunInteractionAblation(BuiltinBodyModel(), {scenario}, {5}, 60, seed, detector).at(0);
+}
+
 TEST(BenchInteraction, ScoresAssociationWithAndWithoutFeedback) {
   TotalWorldOptions world;
   world.scenario = "hug";
@@ -34,16 +42,16 @@ TEST(BenchInteraction, ScoresAssociationWithAndWithoutFeedback) {
   EXPECT_GT(on.feedback_ms, 0.0);
 }
 
-// The feedback ablation (Zhang et al., ICCV 2021, Section 6) on close interaction with a
-// detector that confuses limbs across people and continues every hidden limb onto the
-// partner: with feedback, association must be strictly better over the scenes (identity
-// switches and wrong limbs), and no scene clearly worse. (Without the takeover, association
-// alone now gets these scenes right at 6 and 8 views, and there is nothing to improve.)
+// The feedback ablation (Zhang et al., ICCV 2021, Section 6) on close interaction at
+// Shelf's 5 views, with a detector that confuses limbs across people and continues every
+// hidden limb onto the partner: with feedback, association must be strictly better over the
+// scenes (identity switches and wrong limbs), and no scene clearly worse. (At 6 and 8 views
+// association alone now gets these scenes nearly right, with exchanged crossed limbs and
+// merged duplicate tracks, and there is little left for the masks.)
 TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
-  DetectorErrorModel detector = CloseInteractionDetector();
-  detector.hidden_limb_takeover_rate = 1.0;
-  const std::vector<InteractionAblationRow> rows = RunInteractionAblation(
-      BuiltinBodyModel(), {"hug", "interaction", "handshake"}, {6, 8}, 60, 1, detector);
+  std::vector<InteractionAblationRow> rows;
+  for (uint64_t seed : {1, 2})
+    for (const char* scenario : {"hug", "interaction", "handshake"}) rows.push_back(AtFiveViews(scenario, seed, 1.0));
   int switches_off = 0, switches_on = 0;
   double wrong_off = 0, wrong_on = 0;
   for (const InteractionAblationRow& row : rows) {
@@ -53,9 +61,7 @@ TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
     wrong_off += row.off.wrong_limb_rate;
     wrong_on += row.on.wrong_limb_rate;
     EXPECT_LE(row.on.identity_switches, row.off.identity_switches);
-    // A frame or two of noise: with masks the crossed feet of hug at 8 views are exchanged two
-    // frames later than without, and 8 foot limbs of the first scored frames are wrong.
-    EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.005);
+    EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.002);  // a limb or two of noise
     EXPECT_EQ(row.on.missed, 0);
   }
   EXPECT_LE(switches_on, switches_off);
@@ -103,13 +109,9 @@ TEST(BenchInteraction, FeedbackIsNoWorseWhereAssociationIsAlreadyRight) {
 // taken over, one actor's head and arm and another's leg made a fifth person, who kept the
 // arm (4.8 % wrong limbs without feedback).
 TEST(BenchInteraction, HiddenLimbsTakenOverByAnotherPersonDoNotMakeAFifthPerson) {
-  DetectorErrorModel detector = CloseInteractionDetector();
-  detector.hidden_limb_takeover_rate = 0.5;
-  const std::vector<InteractionAblationRow> rows =
-      RunInteractionAblation(BuiltinBodyModel(), {"interaction"}, {5}, 60, 1, detector);
-  ASSERT_EQ(rows.size(), 1u);
-  ExpectEverybodyFollowed(rows[0].off);
-  ExpectEverybodyFollowed(rows[0].on);
+  const InteractionAblationRow row = AtFiveViews("interaction", 1, 0.5);
+  ExpectEverybodyFollowed(row.off);
+  ExpectEverybodyFollowed(row.on);
 }
 
 // Two people first seen inside a hug (seed 3) were born with each other's right foot, from
@@ -117,25 +119,29 @@ TEST(BenchInteraction, HiddenLimbsTakenOverByAnotherPersonDoNotMakeAFifthPerson)
 // every view that sees both feet link each knee to the other's ankle, and the feet are
 // exchanged (SwapCrossedLimbs): everybody is followed without masks too.
 TEST(BenchInteraction, PeopleBornInsideAHugWithEachOthersFootGetTheirOwnBack) {
-  const std::vector<InteractionAblationRow> rows =
-      RunInteractionAblation(BuiltinBodyModel(), {"hug"}, {5}, 60, 3, CloseInteractionDetector());
-  ASSERT_EQ(rows.size(), 1u);
-  ExpectEverybodyFollowed(rows[0].off);
-  ExpectEverybodyFollowed(rows[0].on);
+  const InteractionAblationRow row = AtFiveViews("hug", 3, 0.0);
+  ExpectEverybodyFollowed(row.off);
+  ExpectEverybodyFollowed(row.on);
+}
+
+// Every hidden limb taken over, hug, seed 2: the second person was followed by two tracks
+// from split views, one of which also held some garbage joints of the takeover's links; the
+// mean distance over those kept the two apart and the scorer's match flipped between them
+// (16 identity switches with feedback). Counting coinciding joints merges them.
+TEST(BenchInteraction, APersonFollowedTwiceFromSplitViewsIsMergedThoughSomeJointsAreOff) {
+  const InteractionAblationRow row = AtFiveViews("hug", 2, 1.0);
+  ExpectEverybodyFollowed(row.on);
+  EXPECT_EQ(row.off.identity_switches, 0);
 }
 
 // The same detector on a hug, every hidden limb taken over: without masks association lost
 // whole limbs to the partner (45 % wrong limbs, 10 identity switches); the masks of the
-// fitted bodies (Zhang et al., ICCV 2021, Eq. 6) keep most of them with their owner (9 %).
+// fitted bodies (Zhang et al., ICCV 2021, Eq. 6) keep most of them with their owner (8 %).
 TEST(BenchInteraction, FeedbackKeepsLimbsThatTheDetectorGaveToThePartner) {
-  DetectorErrorModel detector = CloseInteractionDetector();
-  detector.hidden_limb_takeover_rate = 1.0;
-  const std::vector<InteractionAblationRow> rows =
-      RunInteractionAblation(BuiltinBodyModel(), {"hug"}, {5}, 60, 1, detector);
-  ASSERT_EQ(rows.size(), 1u);
-  EXPECT_LT(rows[0].on.wrong_limb_rate, 0.12);
-  EXPECT_LE(rows[0].on.wrong_limb_rate, rows[0].off.wrong_limb_rate);
-  EXPECT_LE(rows[0].on.identity_switches, rows[0].off.identity_switches);
+  const InteractionAblationRow row = AtFiveViews("hug", 1, 1.0);
+  EXPECT_LT(row.on.wrong_limb_rate, 0.12);
+  EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate);
+  EXPECT_LE(row.on.identity_switches, row.off.identity_switches);
 }
 
 }  // namespace
