@@ -34,7 +34,9 @@ struct AssociationStats {
 /// rig and skeleton layout. Each Process() call:
 ///  1. builds the frame's candidate graph (rays of all 2D candidates);
 ///  2. gives every view's candidates to the tracked people through tracking and parsing
-///     edges (AssignToTrackedPeople) and triangulates each person robustly;
+///     edges (AssignToTrackedPeople), exchanges limbs two people follow crosswise where the
+///     PAFs say so (SwapCrossedLimbs), triangulates each person robustly and merges tracks
+///     that follow one person (FollowOnePerson);
 ///  3. parses the unclaimed candidates into 2D people, matches them across views through
 ///     matching edges (MatchAcrossViews) and triangulates new people;
 ///  4. births new ids, re-identifies people who come back near where they were lost (with
