@@ -12,25 +12,21 @@ const LimbEnd* LimbToParent(const LimbGraph& limbs, int j, int parent) {
   return nullptr;
 }
 
-struct Votes {
-  int gain = 0;  ///< views where exchanging j gains more than the margin
-  int loss = 0;  ///< views where it loses more than the margin
-};
-
-Votes VoteExchange(const CandidateGraph& graph, const LimbEnd& end, int j, int parent, size_t a, size_t b,
-                   const std::vector<ViewAssignment>& assignment, double margin) {
-  Votes votes;
+// Views where exchanging a's and b's joint j gains more than `margin` of PAF, or 0 when any
+// view loses more than that (two people apart lose in their first common view).
+int ViewsForExchange(const CandidateGraph& graph, const LimbEnd& end, int j, int parent, size_t a, size_t b,
+                     const std::vector<ViewAssignment>& assignment, double margin) {
+  int gains = 0;
   for (int v = 0; v < graph.view_count(); ++v) {
     const std::vector<int>& pa = assignment[v][a];
     const std::vector<int>& pb = assignment[v][b];
     if (pa[j] < 0 || pb[j] < 0 || pa[parent] < 0 || pb[parent] < 0) continue;
     const double kept = graph.PafFrom(v, end, pa[j], pa[parent]) + graph.PafFrom(v, end, pb[j], pb[parent]);
     const double exchanged = graph.PafFrom(v, end, pb[j], pa[parent]) + graph.PafFrom(v, end, pa[j], pb[parent]);
-    votes.gain += exchanged - kept > margin;
-    votes.loss += kept - exchanged > margin;
-    if (votes.loss > 0) break;  // vetoed: two people apart lose in their first common view
+    if (kept - exchanged > margin) return 0;
+    gains += exchanged - kept > margin;
   }
-  return votes;
+  return gains;
 }
 
 // Joint j and every joint below it in the kinematic tree.
@@ -57,8 +53,9 @@ int SwapCrossedLimbs(const CandidateGraph& graph, const LimbGraph& limbs, const 
     if (!end) continue;
     for (size_t a = 0; a < people; ++a) {
       for (size_t b = a + 1; b < people; ++b) {
-        const Votes votes = VoteExchange(graph, *end, j, parent, a, b, *assignment, options.min_swap_paf_gain);
-        if (votes.gain < options.min_swap_views || votes.loss > 0) continue;
+        if (ViewsForExchange(graph, *end, j, parent, a, b, *assignment, options.min_swap_paf_gain) <
+            options.min_swap_views)
+          continue;
         const std::vector<bool> below = Subtree(parents, kinematic_order, j);
         for (ViewAssignment& view : *assignment)
           for (size_t k = 0; k < below.size(); ++k)

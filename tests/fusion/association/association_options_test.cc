@@ -23,6 +23,8 @@ TEST(UnitAssociationOptions, BoundaryValuesAreAccepted) {
   o.bone_min_samples = o.bone_window = 7;
   o.joint_hold_frames = 0;
   o.max_missed_frames = 0;
+  o.min_swap_paf_gain = 0;
+  o.min_swap_views = 1;
   o.smoothing_filter.beta = 0;
   EXPECT_NO_THROW(o.Validate());
 }
@@ -40,6 +42,9 @@ TEST(UnitAssociationOptions, ValidateNamesTheOffendingField) {
       {"paf_weight", [](AssociationOptions& o) { o.track_weight = o.paf_weight = 0; }},
       {"min_paf", [](AssociationOptions& o) { o.min_paf = -0.1; }},
       {"min_assignment_score", [](AssociationOptions& o) { o.min_assignment_score = 1.5; }},
+      {"min_swap_paf_gain", [](AssociationOptions& o) { o.min_swap_paf_gain = -0.1; }},
+      {"min_swap_paf_gain", [=](AssociationOptions& o) { o.min_swap_paf_gain = nan; }},
+      {"min_swap_views", [](AssociationOptions& o) { o.min_swap_views = 0; }},
       {"match_distance", [](AssociationOptions& o) { o.match_distance = -0.1; }},
       {"min_match_score", [](AssociationOptions& o) { o.min_match_score = -0.5; }},
       {"min_common_joints", [](AssociationOptions& o) { o.min_common_joints = 0; }},

@@ -72,14 +72,5 @@ TEST(LimbSwap, OneViewForOrOneViewAgainstIsNoEvidence) {
   EXPECT_EQ(assignment, scene.Assignment({1, 2, 3}));
 }
 
-TEST(LimbSwap, TheOptionsAreValidated) {
-  AssociationOptions options;
-  options.min_swap_views = 0;
-  EXPECT_NE(unit::InvalidArgumentMessage([&] { options.Validate(); }).find("min_swap_views"), std::string::npos);
-  options = AssociationOptions();
-  options.min_swap_paf_gain = -0.1;
-  EXPECT_NE(unit::InvalidArgumentMessage([&] { options.Validate(); }).find("min_swap_paf_gain"), std::string::npos);
-}
-
 }  // namespace
 }  // namespace tcap
