@@ -160,13 +160,21 @@ print(r["data"]["result"][0]["value"][1] if r["data"]["result"] else 0)' 2>/dev/
   check_run compose "$out"
 }
 
+# Takes the Kubernetes rig down. Podman 4.3's kube down stops at the first pod it cannot
+# find, and a Deployment may re-create a finished pod while it is torn down (left "Created",
+# it then blocks the next kube play by its name): what is left goes by name.
+remove_kube_pods() {
+  podman kube down "$1" >/dev/null 2>&1 || true
+  podman pod ps -q --filter name='^tcap-synthetic-8-' | xargs -r podman pod rm -f >/dev/null 2>&1 || true
+}
+
 run_kube() {
   local file="$work/kubernetes.yaml" dir=/var/lib/tcap/synthetic-8 out="$work/kube-out" t0
   local cfg
   cfg="$(config kube localhost)"
   sed -i 's/^  metrics:.*/  metrics: ""/' "$cfg"  # off: no metrics Secret (see below)
   build/bin/tcap cluster --config "$cfg" render --kubernetes >"$file"
-  podman kube down "$file" >/dev/null 2>&1 || true
+  remove_kube_pods "$file"
   rm -rf "$dir" && mkdir -p "$dir" && chown 10001 "$dir"  # the hostPath the pods write as uid 10001
   t0=$(date +%s)
   printf 'apiVersion: v1\nkind: ConfigMap\nmetadata: {name: tcap-synthetic-8-start}\ndata: {start_ns: "%s"}\n' \
@@ -182,7 +190,7 @@ run_kube() {
   done
   rm -rf "$out" && cp -a "$dir" "$out"
   podman logs tcap-synthetic-8-fusion-pod-0-fusion >"$out/fusion.log" 2>&1 || true
-  podman kube down "$work/kubernetes-play.yaml" >/dev/null 2>&1
+  remove_kube_pods "$work/kubernetes-play.yaml"
   note "kubernetes (podman kube play, host network, DDS unicast to localhost): $(seconds_since "$t0") s"
   check_run kube "$out"
 }
@@ -201,7 +209,7 @@ run_host() {
 # A run that stops half-way leaves no containers behind.
 cleanup() {
   if [ -f "$work/compose.yaml" ]; then podman-compose -p tcap-synthetic-8 -f "$work/compose.yaml" down -v >/dev/null 2>&1 || true; fi
-  if [ -f "$work/kubernetes-play.yaml" ]; then podman kube down "$work/kubernetes-play.yaml" >/dev/null 2>&1 || true; fi
+  if [ -f "$work/kubernetes-play.yaml" ]; then remove_kube_pods "$work/kubernetes-play.yaml"; fi
   return 0
 }
 trap cleanup EXIT
