@@ -183,19 +183,25 @@ void FourDAssociator::MergeDuplicateTracks(const std::vector<TriangulatedSkeleto
 void FourDAssociator::AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                                           const PersonPrediction& prediction, const PersonTrack& track,
                                           TriangulatedSkeleton* observed) const {
-  for (int j = 0; j < layout_.joint_count(); ++j) {
+  ExpectedJoints expected(prediction, layout_.parents);
+  for (int j : kinematic_order_) {
     // A ray near a stale prediction must not keep a joint alive forever: single views only
     // bridge short gaps between multi-view triangulations.
-    if (observed->valid[j] || !prediction.known[j] || track.MultiViewAge(j) >= options_.joint_hold_frames) continue;
-    int view = -1, count = 0;
-    for (int v = 0; v < graph.view_count(); ++v)
-      if (choice[v][j] >= 0) view = v, ++count;
-    if (count != 1) continue;
-    // One ray and a prediction: the joint is where the ray passes closest to the prediction
-    // (depth from the track, direction from the detection).
-    const CandidateNode& node = graph.Candidates(view, j)[choice[view][j]];
-    if (PointRayDistance(prediction.joints.col(j), node.ray) > options_.track_distance) continue;
-    PlaceOnRay(node, view, j, prediction.joints.col(j), observed);
+    const bool bridged =
+        !observed->valid[j] && prediction.known[j] && track.MultiViewAge(j) < options_.joint_hold_frames;
+    if (bridged) {
+      int view = -1, count = 0;
+      for (int v = 0; v < graph.view_count(); ++v)
+        if (choice[v][j] >= 0) view = v, ++count;
+      // One ray and an expected point: the joint is where the ray passes closest to it
+      // (depth from the track carried along by the parent, direction from the detection).
+      if (count == 1) {
+        const CandidateNode& node = graph.Candidates(view, j)[choice[view][j]];
+        if (PointRayDistance(expected.At(j), node.ray) <= options_.track_distance)
+          PlaceOnRay(node, view, j, expected.At(j), observed);
+      }
+    }
+    expected.Settle(j, *observed);
   }
 }
 

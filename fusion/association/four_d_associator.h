@@ -74,7 +74,10 @@ class FourDAssociator {
   /// given this frame's observations (indexed like tracks_; `updated`: the track took its
   /// observation): the one that saw more joints stays, the older on a tie.
   void MergeDuplicateTracks(const std::vector<TriangulatedSkeleton>& observed, const std::vector<bool>& updated);
-  /// Places joints seen in a single view on that view's ray, nearest the prediction.
+  /// Places joints seen in a single view on that view's ray, nearest where they are expected
+  /// (ExpectedJoints: the prediction carried along by the parent's displacement this frame,
+  /// so that a walking person's elbow seen by one view keeps up instead of keeping the
+  /// depth of its last triangulation).
   void AddSingleViewJoints(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                            const PersonPrediction& prediction, const PersonTrack& track,
                            TriangulatedSkeleton* observed) const;

@@ -66,23 +66,33 @@ void ResolveFromTrackViews(const std::vector<Camera>& cameras, const CandidateGr
 
 }  // namespace
 
+ExpectedJoints::ExpectedJoints(const PersonPrediction& prediction, const std::vector<int>& parents)
+    : prediction_(prediction), parents_(parents), shift_(Eigen::Matrix3Xd::Zero(3, prediction.joints.cols())) {}
+
+Eigen::Vector3d ExpectedJoints::Inherited(int joint) const {
+  return parents_[joint] >= 0 ? Eigen::Vector3d(shift_.col(parents_[joint])) : Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d ExpectedJoints::At(int joint) const { return prediction_.joints.col(joint) + Inherited(joint); }
+
+void ExpectedJoints::Settle(int joint, const TriangulatedSkeleton& observed) {
+  shift_.col(joint) = observed.valid[joint] && prediction_.known[joint]
+                          ? Eigen::Vector3d(observed.position.col(joint) - prediction_.joints.col(joint))
+                          : Inherited(joint);
+}
+
 void PreferTrackConsistentViews(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                                 const std::vector<std::vector<int>>& choice, const std::vector<int>& kinematic_order,
                                 const std::vector<int>& parents, const PersonPrediction& prediction,
                                 const PersonTrack& track, const AssociationOptions& options,
                                 TriangulatedSkeleton* observed) {
-  // This frame's displacement of each joint from its prediction (a joint without an
-  // estimate rides with its parent).
-  Eigen::Matrix3Xd shift = Eigen::Matrix3Xd::Zero(3, observed->position.cols());
+  ExpectedJoints expected(prediction, parents);
   for (int j : kinematic_order) {
-    const Eigen::Vector3d inherited = parents[j] >= 0 ? Eigen::Vector3d(shift.col(parents[j])) : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d expected = prediction.joints.col(j) + inherited;
     // Only a fresh multi-view estimate is worth more than this frame's views.
     const bool checked = observed->valid[j] && prediction.known[j] && track.MultiViewAge(j) < options.joint_hold_frames;
-    if (checked && (observed->position.col(j) - expected).norm() > options.track_distance)
-      ResolveFromTrackViews(cameras, graph, choice, j, expected, options, observed);
-    shift.col(j) = observed->valid[j] && prediction.known[j] ? Eigen::Vector3d(observed->position.col(j) - prediction.joints.col(j))
-                                                              : inherited;
+    if (checked && (observed->position.col(j) - expected.At(j)).norm() > options.track_distance)
+      ResolveFromTrackViews(cameras, graph, choice, j, expected.At(j), options, observed);
+    expected.Settle(j, *observed);
   }
 }
 

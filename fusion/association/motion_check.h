@@ -16,9 +16,32 @@
 
 namespace tcap {
 
-/// Joints are visited parents first (`kinematic_order`, `parents`). A joint is expected at
-/// its prediction moved by this frame's displacement of its parent from the parent's
-/// prediction, so that a person walking or turning fast carries their arms along. A joint
+/// Where a tracked person's joints are expected in this frame, settled joint by joint in
+/// kinematic order: a joint's prediction moved by this frame's displacement of its parent
+/// from the parent's prediction, so that a person walking or turning fast carries their arms
+/// along (a joint without an estimate this frame rides with its parent). The prediction
+/// alone lags a moving body: its velocity is damped, and a joint seen in one view keeps the
+/// depth it is placed at.
+class ExpectedJoints {
+ public:
+  /// `prediction` and `parents` must outlive this object.
+  ExpectedJoints(const PersonPrediction& prediction, const std::vector<int>& parents);
+  /// Where `joint` is expected; its parent must be settled first.
+  Eigen::Vector3d At(int joint) const;
+  /// Takes `joint`'s estimate in `observed` (or, without one, its parent's displacement) as
+  /// its displacement this frame, for its children.
+  void Settle(int joint, const TriangulatedSkeleton& observed);
+
+ private:
+  Eigen::Vector3d Inherited(int joint) const;
+
+  const PersonPrediction& prediction_;
+  const std::vector<int>& parents_;
+  Eigen::Matrix3Xd shift_;  ///< per joint, settled: this frame's displacement from the prediction
+};
+
+/// Joints are visited parents first (`kinematic_order`, `parents`) and expected where
+/// ExpectedJoints puts them. A joint
 /// of `observed` farther than AssociationOptions::track_distance from where it is expected
 /// (and whose track estimate is a recent multi-view one) is weighed against the track: the
 /// assigned views whose candidate rays pass within track_distance of the expected point

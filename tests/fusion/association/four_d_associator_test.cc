@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -202,6 +203,48 @@ TEST(UnitFourDAssociator, ATorsoLearntFromAWrongStartIsRelearntAndTheNeckComesBa
   const AssociationOptions defaults;
   EXPECT_NEAR(run(defaults.bone_relearn_frames), truth(2, unit::kNeck), 1e-6);
   EXPECT_TRUE(std::isnan(run(1000))) << "without relearning the neck stays dropped";
+}
+
+/// A frame of one person with joints `X` where the joints `hidden` are seen only by camera
+/// `only_view` (the others see them covered), every other joint by every camera.
+FrameDetections SeenByOneView(const std::vector<Camera>& cameras, const Eigen::Matrix3Xd& X,
+                              const std::vector<int>& hidden, int only_view) {
+  FrameDetections frame;
+  for (size_t v = 0; v < cameras.size(); ++v) {
+    unit::ViewBuilder view(Body25Layout());
+    for (int j = 0; j < Body25Layout().joint_count(); ++j) {
+      const bool covered = std::find(hidden.begin(), hidden.end(), j) != hidden.end() && static_cast<int>(v) != only_view;
+      if (!covered) view.Add(j, unit::ProjectOrDie(cameras[v], X.col(j)), 0);
+    }
+    frame.push_back(view.Build(unit::OwnerPaf(0.9, 0.05)));
+  }
+  return frame;
+}
+
+// What Shelf showed (frames 285-289): a person walking at about 1 m/s whose left elbow only
+// one view saw; the elbow was placed on that view's ray at the depth of its last
+// triangulation and stayed there while the shoulder walked on, the upper arm stretching
+// from 0.30 to 0.37 m. Here the person walks along camera 0's optical axis, where a single
+// view cannot see the motion at all, and the left arm is covered in every other view for
+// four frames: the elbow and wrist must keep up with the body.
+TEST(UnitFourDAssociator, AWalkingPersonsArmSeenByOneViewKeepsUpWithTheBody) {
+  const std::vector<Camera> cameras = unit::Rig(4);
+  AssociationOptions options;
+  options.smoothing = false;
+  FourDAssociator associator(cameras, Body25Layout(), options);
+  constexpr int kLElbow = 6, kLWrist = 7;
+  constexpr double kStep = 0.05;  // m per frame towards camera 0 (1.25 m/s at 25 Hz)
+  const auto at = [&](int t) { return unit::Person(-0.5 + kStep * t, 0.0); };
+  for (int t = 0; t < 10; ++t) ASSERT_EQ(associator.Process(Frame(cameras, at(t))).size(), 1u) << t;
+  for (int t = 10; t < 10 + options.joint_hold_frames - 1; ++t) {
+    const std::vector<Skeleton3D> people =
+        associator.Process(SeenByOneView(cameras, at(t), {kLElbow, kLWrist}, 0));
+    ASSERT_EQ(people.size(), 1u) << t;
+    for (int j : {kLElbow, kLWrist}) {
+      ASSERT_GT(people[0].joints(3, j), 0) << "joint " << j << " frame " << t;
+      EXPECT_LT((people[0].joints.col(j).head<3>() - at(t).col(j)).norm(), 0.03) << "joint " << j << " frame " << t;
+    }
+  }
 }
 
 }  // namespace

@@ -122,5 +122,29 @@ TEST(UnitMotionCheck, AnArmMovesWithItsBody) {
   EXPECT_LT((scene.Solve(frame) - moved.col(kRWrist)).norm(), 0.02);
 }
 
+TEST(UnitExpectedJoints, AJointRidesWithItsParentOrMovesByItsOwnEstimate) {
+  // A chain root -> a -> b -> c: the root moved 0.1 m in x from its prediction, b has its
+  // own estimate 0.05 m in y off its prediction, a and c have none this frame.
+  const std::vector<int> parents = {-1, 0, 1, 2};
+  PersonPrediction prediction;
+  prediction.joints = Eigen::Matrix3Xd::Zero(3, 4);
+  prediction.known.assign(4, true);
+  TriangulatedSkeleton observed = EmptyTriangulatedSkeleton(2, 4);
+  observed.valid = {true, false, true, false};
+  observed.position.col(0) = Eigen::Vector3d(0.1, 0, 0);
+  observed.position.col(2) = Eigen::Vector3d(0, 0.05, 0);
+  ExpectedJoints expected(prediction, parents);
+  EXPECT_TRUE(expected.At(0).isZero()) << "a root has no parent to ride with";
+  for (int j = 0; j < 4; ++j) expected.Settle(j, observed);
+  EXPECT_TRUE(expected.At(1).isApprox(Eigen::Vector3d(0.1, 0, 0))) << "rides with the root";
+  EXPECT_TRUE(expected.At(2).isApprox(Eigen::Vector3d(0.1, 0, 0))) << "its parent a rode with the root";
+  EXPECT_TRUE(expected.At(3).isApprox(Eigen::Vector3d(0, 0.05, 0))) << "its parent b moved by its own estimate";
+  // A joint the prediction does not know has no displacement of its own: it passes on its parent's.
+  prediction.known[2] = false;
+  ExpectedJoints unknown(prediction, parents);
+  for (int j = 0; j < 4; ++j) unknown.Settle(j, observed);
+  EXPECT_TRUE(unknown.At(3).isApprox(Eigen::Vector3d(0.1, 0, 0)));
+}
+
 }  // namespace
 }  // namespace tcap
