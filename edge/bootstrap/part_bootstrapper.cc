@@ -9,13 +9,13 @@
 #include "edge/bootstrap/part_scores.h"
 #include "edge/bootstrap/regressed_hand.h"
 #include "edge/bootstrap/double_check_nms.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
 constexpr int kNoseLandmark = 30;  // iBUG nose tip
 
@@ -34,7 +34,7 @@ struct BackendTimer {
   auto operator()(Call&& call) {
     const auto t0 = Clock::now();
     auto result = call();
-    ms += Ms(t0, Clock::now());
+    ms += MillisecondsSince(t0);
     return result;
   }
 };
@@ -213,7 +213,7 @@ std::vector<PartObservation> PartBootstrapper::Run(const Camera& camera, const V
 
   std::vector<PartObservation> kept = KeepAfterNms(std::move(view.proposals()), options_);
   st.kept = static_cast<int>(kept.size());
-  st.total_ms = Ms(start, Clock::now());
+  st.total_ms = MillisecondsSince(start);
   st.backend_ms = view.backend_ms();
   return kept;
 }

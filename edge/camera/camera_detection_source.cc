@@ -4,6 +4,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "common/metrics/stopwatch.h"
+
 namespace tcap {
 
 CameraDetectionSource::CameraDetectionSource(std::unique_ptr<FrameSource> frames,
@@ -42,7 +44,7 @@ std::optional<ViewDetections> CameraDetectionSource::Detect(int frame) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   BodyDetections found = detector_->Detect(read.image);
-  detect_ms_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  detect_ms_.Add(MillisecondsSince(t0));
   recent_.emplace_back(frame, std::move(read.image));
   if (recent_.size() > kKeptImages) recent_.pop_front();
   return std::move(found.detections);

@@ -8,6 +8,7 @@
 
 #include "edge/detectors/hand_backends.h"
 #include "edge/detectors/movenet_body_detector.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 namespace {
@@ -18,7 +19,7 @@ using Clock = std::chrono::steady_clock;
 class ScopedTimer {
  public:
   explicit ScopedTimer(double* sink) : sink_(sink), start_(Clock::now()) {}
-  ~ScopedTimer() { *sink_ += std::chrono::duration<double, std::milli>(Clock::now() - start_).count(); }
+  ~ScopedTimer() { *sink_ += MillisecondsSince(start_); }
 
  private:
   double* sink_;
@@ -195,7 +196,7 @@ ImageDetections ImageDetector::Detect(const cv::Mat& input) {
   }
 
   KeepNearestWrists(std::move(proposals), options_.hand_nms_iou, &out.people);
-  t.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  t.total_ms = MillisecondsSince(start);
   t.hand_passes = impl_->hands.network.forward_count() - hand_passes_before;
   t.palm_passes = options_.hand.palm_detector ? impl_->hands.detector.searched_rois() - palm_passes_before : 0;
   return out;

@@ -12,6 +12,7 @@
 #include "common/dds/topics.h"
 #include "common/dds/waitset.h"
 #include "common/metrics/latency.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 
@@ -66,7 +67,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 /// The node's DDS endpoints: what is this camera's in its partition (dds::CameraPartition),
 /// the rest in the default one.
@@ -279,7 +279,7 @@ bool EdgeLoop::WaitForAck(int frame) {
         return latest_mask_ && static_cast<int64_t>(latest_mask_->header.frame_id) >= frame - 1;
       },
       until);
-  ack_wait_.Add(MsSince(t0));
+  ack_wait_.Add(MillisecondsSince(t0));
   if (!acked && !stop_) {
     ++summary_.ack_timeouts;
     std::cerr << "tcap-edge " << pipeline_.camera().name() << ": no acknowledgement of frame " << frame - 1
@@ -324,7 +324,7 @@ void EdgeLoop::PublishDetections(int frame, const ViewDetections& view) {
   if (dds_.detections_writer.WriteStamped(*wire)) ++summary_.published;
   else ++summary_.dropped;
   published_ = Clock::now();
-  publish_.Add(std::chrono::duration<double, std::milli>(published_ - t0).count());
+  publish_.Add(Milliseconds(published_ - t0));
   frame_header_ = message.header;
 }
 
@@ -334,7 +334,7 @@ void EdgeLoop::BootstrapFrame(int frame) {
     const double wait_s = options_.paced ? options_.ack_timeout_s : options_.skeleton_deadline_ms / 1000;
     WaitFor([&] { return pipeline_.HasSkeletons(frame); },
             published_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s)));
-    skeleton_wait_.Add(MsSince(published_));
+    skeleton_wait_.Add(MillisecondsSince(published_));
   }
   const auto t0 = Clock::now();
   std::optional<std::vector<PartObservation>> parts = pipeline_.Bootstrap(frame);
@@ -354,7 +354,7 @@ void EdgeLoop::BootstrapFrame(int frame) {
   }
   if (!parts) return;
   ++summary_.frames_bootstrapped;
-  bootstrap_.Add(MsSince(t0));
+  bootstrap_.Add(MillisecondsSince(t0));
 }
 
 int64_t EdgeLoop::SkipToNewestDue(int64_t frame) {
@@ -397,7 +397,7 @@ EdgeRunSummary EdgeLoop::Run() {
     read_ns_ = dds::WallClockNs();
     std::optional<ViewDetections> view = pipeline_.Detect(static_cast<int>(f));
     if (view) {
-      detect_.Add(MsSince(detect_start));
+      detect_.Add(MillisecondsSince(detect_start));
     } else if (options_.paced) {
       // Counted by the source (skips) and said on its log; fusion waits for every view of
       // a recorded frame, so the frame goes out without people instead of not at all.

@@ -10,12 +10,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "common/metrics/stopwatch.h"
+
 namespace tcap {
 namespace {
-
-double MillisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 /// How far inside re-identification reach `born` is of an unseen person's track (> 0: it
 /// may be them). The reach is reid_distance plus reid_speed times the time unseen (frames

@@ -14,6 +14,7 @@
 #include "fusion/fitting/body_initializer.h"
 #include "fusion/fitting/fitting_costs.h"
 #include "fusion/fitting/joint_limits.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 namespace {
@@ -27,10 +28,6 @@ std::vector<ModelPoint> Concatenate(const ModelKeypoints& k, int* left, int* rig
   *face = static_cast<int>(points.size());
   points.insert(points.end(), k.face68.begin(), k.face68.end());
   return points;
-}
-
-double MillisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 // Adds `points` (with their targets and weights) as residual blocks, one per group of

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <iostream>
 
+#include "common/metrics/stopwatch.h"
+
 namespace tcap {
 
 CheckWorker::CheckWorker(std::vector<Camera> cameras, CalibrationCheckOptions options)
@@ -50,7 +52,7 @@ void CheckWorker::Run() {
     }
     const auto t0 = std::chrono::steady_clock::now();
     checker_.AddFrame(frame.id, frame.views, frame.people);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = MillisecondsSince(t0);
     std::lock_guard<std::mutex> lock(mutex_);
     for (size_t c = 0; c < cameras_.size(); ++c)
       if (checker_.cameras()[c].moved && !cameras_[c].moved)

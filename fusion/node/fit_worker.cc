@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "fusion/output/smpl_writer.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 
@@ -42,7 +43,7 @@ void FitWorker::Work() {
       delta.last_error = e.what();
     }
     // Only the worker touches the window; Finish() summarises it once the thread is joined.
-    latency_.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    latency_.Add(MillisecondsSince(t0));
     std::lock_guard lock(mutex_);
     stats_.frames += delta.frames;
     stats_.bodies += delta.bodies;

@@ -13,11 +13,11 @@
 #include "common/io/keypoints3d_io.h"
 #include "common/occupancy/mask_exr.h"
 #include "common/skeleton/layout.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap::fusion_node_internal {
 namespace {
 
-double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 FusionPipelineOptions PipelineOptions(const FusionNodeOptions& options) {
   FusionPipelineOptions p;
@@ -180,9 +180,9 @@ void FusionLoop::Process(std::vector<AssembledFrame> frames) {
   for (AssembledFrame& frame : frames) {
     const auto t0 = Clock::now();
     std::vector<Skeleton3D> people = pipeline_.Associate(frame.views);
-    processing_.Add(MsSince(t0));
+    processing_.Add(MillisecondsSince(t0));
     PublishSkeletons(frame, people);
-    if (viewer_) viewer_->ShowFrame(frame.frame_id, people, MsSince(t0));
+    if (viewer_) viewer_->ShowFrame(frame.frame_id, people, MillisecondsSince(t0));
     CheckCalibration(frame, people);
     ++summary_.frames;
     accounting_.Assembled(frame.frame_id);
@@ -279,7 +279,7 @@ void FusionLoop::PublishMasks(const FittedFrame& fitted) {
     }
   }
   std::lock_guard lock(mask_latency_mutex_);
-  mask_latency_.Add(MsSince(t0));
+  mask_latency_.Add(MillisecondsSince(t0));
 }
 
 void FusionLoop::WaitForLastParts(const std::atomic<bool>& stop) {

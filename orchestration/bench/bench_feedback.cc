@@ -18,6 +18,7 @@
 #include "common/dds/mask_message.h"
 #include "fusion/feedback/render_occupancy.h"
 #include "fusion/quality/sample_statistics.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 namespace {
@@ -56,9 +57,9 @@ void TimeFeedbackFrame(const BodyModel& model, const TotalWorld& world, const st
     ++times->masks;
   }
   const auto t2 = std::chrono::steady_clock::now();
-  times->render_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-  times->encode_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-  times->frame_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t0).count());
+  times->render_ms.push_back(Milliseconds(t1 - t0));
+  times->encode_ms.push_back(Milliseconds(t2 - t1));
+  times->frame_ms.push_back(Milliseconds(t2 - t0));
 }
 
 /// The medians and 90th percentiles of the steps, and the mean mask size.

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "common/body_model/builtin_model.h"
+#include "common/metrics/stopwatch.h"
 #include "common/skeleton/layout.h"
 #include "fusion/association/four_d_associator.h"
 #include "fusion/pipeline/fusion_pipeline.h"
@@ -34,7 +35,7 @@ InteractionScore RunInteraction(const BodyModel& model, const TotalWorldOptions&
     if (feedback) {
       const auto t0 = std::chrono::steady_clock::now();
       maps = pipeline.Fit(t, skeletons, {}).maps;
-      feedback_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      feedback_sum += MillisecondsSince(t0);
     }
     if (t < warmup_frames) continue;
     const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);

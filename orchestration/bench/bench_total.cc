@@ -19,6 +19,7 @@
 #include "fusion/output/smpl_writer.h"
 #include "eval/track_matching.h"
 #include "orchestration/process/progress.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 namespace {
@@ -179,7 +180,7 @@ TotalCaptureErrors RunTotalCapture(const BodyModel& model, const TotalCaptureRun
     const TotalFrame frame = world.Frame(t);
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Skeleton3D> skeletons = associator.Process(frame.detections);
-    acc.association.Add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    acc.association.Add(MillisecondsSince(start));
     const std::vector<int> match = MatchTracksToTruth(skeletons, frame.truth);
     const std::vector<PartObservation> parts =
         RouteParts(frame.parts, TrackOfPerson(match, skeletons, frame.truth.size()));

@@ -34,6 +34,7 @@
 #include "edge/node/edge_node.h"
 #include "fusion/association/four_d_associator.h"
 #include "fusion/node/fusion_node.h"
+#include "common/metrics/stopwatch.h"
 
 extern char** environ;
 
@@ -121,7 +122,7 @@ LatencySummary RunInProcess(const SyntheticWorld& world, const std::vector<Synth
   for (const SyntheticFrame& frame : frames) {
     const auto t0 = Clock::now();
     associator.Process(frame.detections);
-    processing.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    processing.Add(MillisecondsSince(t0));
   }
   return processing.Summary();
 }

@@ -33,6 +33,7 @@
 #include "orchestration/process/progress.h"
 #include "orchestration/cli/render_command.h"
 #include "orchestration/cli/report_command.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 namespace {
@@ -40,7 +41,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // The exchanges between edges and fusion, exactly as the cluster makes them: through the
 // DDS message conversion (32-bit floats on the wire), so both give the same values.
@@ -221,7 +221,7 @@ std::vector<ViewDetections> ProcessRun::EdgeStage(int frame) {
     ProcessCamera& camera = rig_[c];
     const auto t0 = Clock::now();
     std::optional<ViewDetections> view = camera.edge->Detect(frame);
-    if (view) camera.detect_ms.Add(MsSince(t0));
+    if (view) camera.detect_ms.Add(MillisecondsSince(t0));
     const SkeletonLayout& layout = camera.edge->layout();
     // A frame that did not decode goes on without people (said and counted by the source).
     if (!view) view = ViewDetections::Empty(layout.joint_count(), layout.limb_count());
@@ -237,7 +237,7 @@ void ProcessRun::PartStage(int frame, std::vector<std::vector<PartObservation>>*
     const auto t0 = Clock::now();
     std::optional<std::vector<PartObservation>> found = camera.edge->Bootstrap(frame);
     if (!found) return;
-    camera.bootstrap_ms.Add(MsSince(t0));
+    camera.bootstrap_ms.Add(MillisecondsSince(t0));
     ++camera.frames_bootstrapped;
     camera.parts += static_cast<int64_t>(found->size());
     (*parts)[c] = PartsThroughWire(*found, static_cast<int>(c), frame);
@@ -257,7 +257,7 @@ void ProcessRun::FitFrame(int frame, const std::vector<Skeleton3D>& people,
   masks_.clear();
   for (size_t c = 0; c < fitted.maps.size(); ++c)
     masks_.push_back(MapThroughMask(fitted.maps[c], cameras_[c], static_cast<int>(c), frame));
-  fit_ms_.Add(MsSince(t0));
+  fit_ms_.Add(MillisecondsSince(t0));
 }
 
 void ProcessRun::RecordFrame(int frame, const std::vector<ViewDetections>& views,
@@ -302,7 +302,7 @@ int ProcessRun::Run() {
     if (mode_ == PartMode::kPipelined) PartStage(t, &parts);
     const auto t0 = Clock::now();
     const std::vector<Skeleton3D> people = fusion_->Associate(views);
-    associate_ms_.Add(MsSince(t0));
+    associate_ms_.Add(MillisecondsSince(t0));
     const std::vector<Skeleton3D> sent = SkeletonsThroughWire(people, rig_[0].edge->layout());
     for (ProcessCamera& camera : rig_) camera.edge->AddSkeletons(t, sent);
     if (mode_ == PartMode::kSynchronous) PartStage(t, &parts);

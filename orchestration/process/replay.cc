@@ -19,6 +19,7 @@
 #include "orchestration/process/recorded_sequence.h"
 #include "orchestration/nodes/option_checks.h"
 #include "orchestration/process/progress.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap {
 
@@ -45,10 +46,10 @@ void ReplayFrame(const ReplayArgs& args, const RecordedSequence& sequence, int f
     people = pipeline->Associate(sequence.frames[f]);
   }
   const auto t1 = std::chrono::steady_clock::now();
-  tally->association_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+  tally->association_ms += Milliseconds(t1 - t0);
   if (args.feedback) {
     *maps = pipeline->Fit(sequence.frame_ids[f], people, {}).maps;
-    tally->feedback_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    tally->feedback_ms += MillisecondsSince(t1);
     if (!args.dump_masks.empty())
       for (size_t c = 0; c < maps->size(); ++c)
         WriteMaskExr(MaskExrPath(args.dump_masks, sequence.frame_ids[f], static_cast<int>(c)), (*maps)[c]);
@@ -96,7 +97,7 @@ int RunReplay(const ReplayArgs& args, std::ostream& out, std::ostream& err) {
   }
   progress.Finish();
   const int processed = last - first + 1;
-  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double wall_ms = MillisecondsSince(start);
   out << fmt::format("replay: {} frames, {} cameras, {} people (ids), {:.2f} ms/frame association+tracking, "
                      "{}{:.2f} ms/frame total, output {}\n",
                      processed, sequence->cameras.size(), tally.ids.size(), tally.association_ms / processed,

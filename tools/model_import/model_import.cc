@@ -9,6 +9,7 @@
 #include "tools/model_import/tfjs_to_onnx.h"
 #include "common/io/io_error.h"
 #include "common/io/json_util.h"
+#include "common/metrics/stopwatch.h"
 
 namespace tcap::dnn {
 namespace fs = std::filesystem;
@@ -121,7 +122,7 @@ ImportReport ImportModel(const ModelRecipe& recipe, const std::string& npm_dir, 
   WriteAtomically(fs::path(out_dir) / (recipe.name + ".json"), Sidecar(recipe, result, model, npm_dir).dump(2) + "\n");
   report.tf_nodes = result.tf_nodes;
   report.onnx_nodes = result.onnx_nodes;
-  report.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  report.milliseconds = MillisecondsSince(start);
   return report;
 }
 
