@@ -140,6 +140,16 @@ run_compose() {
   build/bin/tcap cluster --config "$(config compose)" render --compose >"$file"
   local pc=(podman-compose -p "$project" -f "$file")  # 1.0.3 ignores the file's name:
   "${pc[@]}" down -v >/dev/null 2>&1 || true
+  # The DDS peers find each other by service name, which a CNI network resolves only with
+  # the dnsname plugin; a network left from a run before it was installed resolves nothing,
+  # so it is made afresh.
+  [ -x /usr/lib/cni/dnsname ] || {
+    echo "containers: the CNI dnsname plugin is missing: compose service names would not resolve" \
+      "(bash scripts/setup.sh --containers installs golang-github-containernetworking-plugin-dnsname)" >&2
+    failed+=(compose-dns)
+    return 0  # recorded; a second run would fail the same way
+  }
+  podman network rm -f "${project}_default" >/dev/null 2>&1 || true
   # The metrics token the rendered file reads as a secret (fusion's --metrics-token-file, Prometheus).
   mkdir -p "$work/secrets" && metrics_token >"$work/secrets/metrics_token"
   t0=$(date +%s)
@@ -182,7 +192,12 @@ run_kube() {
   # Without metrics: Podman 4.3's kube play panics on a Secret volume (the metrics token), and
   # the compose run already checks the scrape.
   cp "$file" "$work/kubernetes-play.yaml"
-  podman kube play --configmap "$work/kubernetes-start.yaml" "$work/kubernetes-play.yaml" >"$work/kube-play.log" 2>&1
+  podman kube play --configmap "$work/kubernetes-start.yaml" "$work/kubernetes-play.yaml" >"$work/kube-play.log" 2>&1 || {
+    tail -3 "$work/kube-play.log" >&2
+    echo "containers: podman kube play failed (log: $work/kube-play.log)" >&2
+    remove_kube_pods "$work/kubernetes-play.yaml"
+    return 1
+  }
   # Deployments restart finished pods: take fusion's outputs as soon as its summary is whole.
   until python3 -c "import json; json.load(open('$dir/fusion_summary.json'))" 2>/dev/null; do
     [ $(($(date +%s) - t0)) -lt $((60 + frames)) ] || { echo "containers: kube rig wrote no summary" >&2; exit 1; }

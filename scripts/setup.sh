@@ -24,8 +24,12 @@ packages=(
 # sanitizer runtimes.
 test_packages=(blender python3-numpy chromium clang-14 libclang-rt-14-dev)
 # Container images and rigs (scripts/containers.sh): Podman with runc (crun refuses hybrid
-# cgroups), compose files, and debootstrap for the debian:12 base image without a registry.
-container_packages=(podman podman-compose runc debootstrap)
+# cgroups), compose files, debootstrap for the debian:12 base image without a registry, and
+# two of Podman's recommends that --no-install-recommends leaves out: the CNI dnsname plugin
+# (without it a network resolves no service names, and the compose rig's DDS peers "fusion",
+# "edge-0", ... are unknown addresses: 0 frames) and catatonit, the pause binary every
+# `podman kube play` pod needs.
+container_packages=(podman podman-compose runc debootstrap golang-github-containernetworking-plugin-dnsname catatonit)
 case "${1:-}" in
   --tests) packages+=("${test_packages[@]}" "${container_packages[@]}") ;;
   --containers) packages+=("${container_packages[@]}") ;;
