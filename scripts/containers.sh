@@ -140,10 +140,10 @@ run_compose() {
   build/bin/tcap cluster --config "$(config compose)" render --compose >"$file"
   local pc=(podman-compose -p "$project" -f "$file")  # 1.0.3 ignores the file's name:
   "${pc[@]}" down -v >/dev/null 2>&1 || true
-  # The DDS peers find each other by service name, which a CNI network resolves only with
-  # the dnsname plugin; a network left from a run before it was installed resolves nothing,
-  # so it is made afresh.
-  [ -x /usr/lib/cni/dnsname ] || {
+  # The DDS peers find each other by service name, which a CNI network (Podman 4.3's default
+  # backend on Debian 12) resolves only with the dnsname plugin; a network left from a run
+  # before it was installed resolves nothing, so it is made afresh.
+  [ "$(podman info --format '{{.Host.NetworkBackend}}' 2>/dev/null)" != cni ] || [ -x /usr/lib/cni/dnsname ] || {
     echo "containers: the CNI dnsname plugin is missing: compose service names would not resolve" \
       "(bash scripts/setup.sh --containers installs golang-github-containernetworking-plugin-dnsname)" >&2
     failed+=(compose-dns)

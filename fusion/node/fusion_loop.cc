@@ -18,7 +18,6 @@
 namespace tcap::fusion_node_internal {
 namespace {
 
-
 FusionPipelineOptions PipelineOptions(const FusionNodeOptions& options) {
   FusionPipelineOptions p;
   p.layout = options.layout;
