@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace tcap {
 namespace {
@@ -36,6 +37,46 @@ bool RepairByDroppingAView(const std::vector<Camera>& cameras, const CandidateGr
   if (!std::isfinite(best_deviation)) return false;
   *observed = std::move(best);
   return true;
+}
+
+/// The nearest ancestor of `joint` above its unknown parent whose position is known (this
+/// frame's estimate, else the track's), and how far from it `joint` can lie: the bones
+/// between them end to end, each at its learnt length plus BoneTolerance, or
+/// max_limb_length while unlearnt. No value when no ancestor is known.
+struct AncestorReach {
+  Eigen::Vector3d position;
+  double reach = 0;
+};
+std::optional<AncestorReach> NearestKnownAncestor(int joint, const std::vector<int>& parents,
+                                                  const PersonTrack& track, const TriangulatedSkeleton& observed,
+                                                  const AssociationOptions& options) {
+  AncestorReach result;
+  for (int j = joint; parents[j] >= 0; j = parents[j]) {
+    const std::optional<double> learnt = track.bones().Expected(j);
+    result.reach += learnt ? *learnt + BoneTolerance(*learnt, options) : options.max_limb_length;
+    const int p = parents[j];
+    if (j == joint) continue;  // the parent itself is unknown: the caller checked
+    if (observed.valid[p]) result.position = observed.position.col(p);
+    else if (track.Knows(p)) result.position = track.Position(p);
+    else continue;
+    return result;
+  }
+  return std::nullopt;
+}
+
+/// A joint whose parent is unknown may still lie no further from its nearest known ancestor
+/// than the bones between them reach (two views' rays also meet far from the person); one
+/// that does is repaired by dropping a view, else dropped.
+void CheckAgainstAncestor(const std::vector<Camera>& cameras, const CandidateGraph& graph,
+                          const std::vector<std::vector<int>>& choice, int joint, const std::vector<int>& parents,
+                          const PersonTrack& track, const AssociationOptions& options,
+                          TriangulatedSkeleton* observed) {
+  const std::optional<AncestorReach> ancestor = NearestKnownAncestor(joint, parents, track, *observed, options);
+  if (!ancestor || BoneDeviation(*observed, joint, ancestor->position, 0.0) <= ancestor->reach) return;
+  if (RepairByDroppingAView(cameras, graph, choice, joint, ancestor->position, 0.0, ancestor->reach, options,
+                            observed))
+    return;
+  DropJoint(joint, observed);
 }
 
 }  // namespace
@@ -72,7 +113,10 @@ void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph
     Eigen::Vector3d parent;
     if (observed->valid[p]) parent = observed->position.col(p);
     else if (track->Knows(p)) parent = track->Position(p);
-    else continue;
+    else {
+      CheckAgainstAncestor(cameras, graph, choice, j, parents, *track, options, observed);
+      continue;
+    }
     // Before the person's own length is learnt, only the longest plausible limb bounds it.
     const std::optional<double> learnt = track->bones().Expected(j);
     const double expected = learnt ? *learnt : 0.0;

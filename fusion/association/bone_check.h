@@ -31,6 +31,9 @@ bool ContradictsBody(const PersonTrack& track, const TriangulatedSkeleton& skele
 /// result closest to the learnt length is kept, and when there is none the joint is dropped
 /// for this frame (the track holds it).
 /// Until a bone's length is learnt, it only has to be shorter than max_limb_length.
+/// A joint whose parent is unknown is held to its nearest known ancestor instead: it may lie
+/// no further away than the bones between them reach end to end (learnt length plus
+/// tolerance, or max_limb_length), and is repaired or dropped the same way.
 /// A joint that no such repair saves, measured from two or more views against a parent seen
 /// in two or more views this frame, is reported to the track (PersonTrack::ContradictBone):
 /// when such contradictions persist and agree, the learnt length was the error, the track

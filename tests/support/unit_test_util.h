@@ -51,7 +51,7 @@ class ViewBuilder {
 
   /// Adds a candidate and returns its index among the joint's candidates.
   int Add(int joint, const Eigen::Vector2d& pixel, int owner, double score = 1.0) {
-    det_.candidates[joint].push_back({pixel, score});
+    det_.candidates[joint].push_back({pixel, score, {}});
     owner_[joint].push_back(owner);
     return static_cast<int>(det_.candidates[joint].size()) - 1;
   }

@@ -159,6 +159,41 @@ TEST(UnitBoneCheck, AnUnlearntBoneOnlyHasToBeShorterThanMaxLimbLength) {
   }
 }
 
+TEST(UnitBoneCheck, AJointWhoseParentIsUnseenIsHeldToItsNearestKnownAncestor) {
+  const Scene scene;
+  const AssociationOptions o = Options();  // max_limb_length = 0.7
+  std::vector<std::vector<int>> choice = scene.choice;
+  for (int v = 0; v < kViews; ++v) choice[v][kRShoulder] = -1;  // the shoulder is not seen
+  const Eigen::Vector3d neck = scene.X.col(unit::kNeck);
+  const Eigen::Vector3d out = (scene.X.col(kRElbow) - neck).normalized();
+  const auto checked = [&](const Eigen::Matrix3Xd& detected, PersonTrack* track) {
+    const FrameDetections frame = scene.Project(detected);
+    const CandidateGraph graph(scene.cameras, scene.layout, frame);
+    TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, choice, o.triangulation);
+    EXPECT_TRUE(s.valid[kRElbow]);
+    EXPECT_FALSE(s.valid[kRShoulder]);
+    EnforceBoneLengths(scene.cameras, graph, choice, scene.order, scene.layout.parents, track, o, &s);
+    return s;
+  };
+  // A fresh track: the elbow may lie up to two unlearnt bones (1.4 m) from the neck.
+  for (const double distance : {0.0, 1.2, 2.0}) {
+    Eigen::Matrix3Xd detected = scene.X;
+    if (distance > 0) detected.col(kRElbow) = neck + distance * out;
+    PersonTrack fresh(0, scene.layout, o);
+    const TriangulatedSkeleton s = checked(detected, &fresh);
+    EXPECT_EQ(s.valid[kRElbow], distance < 2 * o.max_limb_length) << distance;
+  }
+  // A track that learnt this body (its shoulder forgotten, as after a long occlusion): the
+  // two learnt bones plus their tolerances reach well under 1.2 m.
+  PersonTrack learnt = scene.LearntTrack(o);
+  PersonTrack forgetful(1, scene.layout, o);
+  forgetful.TakeIdentity(learnt);
+  Eigen::Matrix3Xd detected = scene.X;
+  detected.col(kRElbow) = neck + 1.2 * out;
+  EXPECT_FALSE(checked(detected, &forgetful).valid[kRElbow]);
+  EXPECT_TRUE(checked(scene.X, &forgetful).valid[kRElbow]);
+}
+
 TEST(UnitBoneCheck, ABodyIsContradictedByItsLongBonesNotByOneOddBoneOrTheFace) {
   const Scene scene;
   const AssociationOptions o = Options();

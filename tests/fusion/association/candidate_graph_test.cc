@@ -163,8 +163,8 @@ TEST(UnitCandidateGraph, PafFromReadsRowsAndColumnsForBothLimbEnds) {
   // Limb 9 = (RElbow 3, RWrist 4): 2 elbows (rows) and 3 wrists (columns) in view 1.
   constexpr int kLimb = 9;
   ASSERT_EQ(layout.limbs[kLimb], (std::pair<int, int>{3, 4}));
-  for (int c = 0; c < 2; ++c) frame[1].candidates[3].push_back({Eigen::Vector2d(100 + c, 100), 0.9});
-  for (int c = 0; c < 3; ++c) frame[1].candidates[4].push_back({Eigen::Vector2d(200 + c, 100), 0.8});
+  for (int c = 0; c < 2; ++c) frame[1].candidates[3].push_back({Eigen::Vector2d(100 + c, 100), 0.9, {}});
+  for (int c = 0; c < 3; ++c) frame[1].candidates[4].push_back({Eigen::Vector2d(200 + c, 100), 0.8, {}});
   for (int k = 0; k < layout.limb_count(); ++k) {
     const auto [a, b] = layout.limbs[k];
     frame[1].pafs[k] = Eigen::MatrixXd::Zero(frame[1].candidates[a].size(), frame[1].candidates[b].size());
