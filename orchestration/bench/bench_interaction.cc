@@ -42,6 +42,7 @@ InteractionScore RunInteraction(const BodyModel& model, const TotalWorldOptions&
     std::vector<bool> seen(frame.truth.size(), false);
     for (size_t s = 0; s < skeletons.size(); ++s) {
       const int p = match[s];
+      score.extra_tracks += p < 0;
       if (p < 0) continue;
       seen[p] = true;
       const auto it = last_track.find(p);
@@ -127,8 +128,8 @@ int RunBenchInteraction(const BenchInteractionArgs& args, std::ostream& out, std
       "over {:.0f} %\n",
       args.seed, args.frames, args.detector.paf_confusion_distance_px, args.detector.pixel_noise_sigma,
       100 * args.detector.miss_rate, args.detector.false_positive_rate, 100 * args.detector.hidden_limb_takeover_rate);
-  out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9} {:>11} {:>12}\n", "scenario", "views", "feedback",
-                     "switches", "missed", "joint mm", "wrong limbs", "feedback ms");
+  out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9} {:>11} {:>12} {:>13}\n", "scenario", "views", "feedback",
+                     "switches", "missed", "joint mm", "wrong limbs", "feedback ms", "extra tracks");
   try {
     int switches[2] = {0, 0};
     double wrong[2] = {0, 0};
@@ -137,9 +138,9 @@ int RunBenchInteraction(const BenchInteractionArgs& args, std::ostream& out, std
     for (const InteractionAblationRow& row : rows) {
       for (bool feedback : {false, true}) {
         const InteractionScore& s = feedback ? row.on : row.off;
-        out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9.1f} {:>10.2f}% {:>12.2f}\n", row.scenario, row.views,
-                           feedback ? "on" : "off", s.identity_switches, s.missed, s.joint_mm,
-                           100 * s.wrong_limb_rate, s.feedback_ms);
+        out << fmt::format("{:<12} {:>5} {:<9} {:>9} {:>7} {:>9.1f} {:>10.2f}% {:>12.2f} {:>13}\n", row.scenario,
+                           row.views, feedback ? "on" : "off", s.identity_switches, s.missed, s.joint_mm,
+                           100 * s.wrong_limb_rate, s.feedback_ms, s.extra_tracks);
         switches[feedback] += s.identity_switches;
         wrong[feedback] += s.wrong_limb_rate;
       }

@@ -18,11 +18,17 @@ struct InteractionScore {
   long person_frames = 0;     ///< true people matched to a track, after warm-up
   long missed = 0;            ///< true people without a track
   int identity_switches = 0;  ///< a true person's track id changed
+  long extra_tracks = 0;      ///< tracks matched to no true person (a duplicate, a phantom), per frame
   double joint_mm = 0.0;      ///< mean error of the tracked BODY_25 joints
   /// Limbs (BODY_25 kinematic bones) whose mean endpoint error exceeds half their length:
   /// the PCP criterion, as a rate of all scored limbs.
   double wrong_limb_rate = 0.0;
   double feedback_ms = 0.0;   ///< mean fit + masks per frame (with feedback)
+
+  /// The error count of CLEAR MOT's accuracy (Bernardin and Stiefelhagen, 2008): misses,
+  /// false positives and identity switches. A duplicate track kept all along costs every
+  /// frame; ending it costs the one switch of the people it was matched to.
+  long TrackingErrors() const { return missed + extra_tracks + identity_switches; }
 };
 
 /// Association over `world` with or without feedback (body-only fit of every tracked

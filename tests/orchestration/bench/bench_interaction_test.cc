@@ -45,27 +45,28 @@ TEST(BenchInteraction, ScoresAssociationWithAndWithoutFeedback) {
 // The feedback ablation (Zhang et al., ICCV 2021, Section 6) on close interaction at
 // Shelf's 5 views, with a detector that confuses limbs across people and continues every
 // hidden limb onto the partner: with feedback, association must be strictly better over the
-// scenes (identity switches and wrong limbs), and no scene clearly worse. (At 6 and 8 views
-// association alone now gets these scenes nearly right, with exchanged crossed limbs and
-// merged duplicate tracks, and there is little left for the masks.)
+// scenes (tracking errors: misses, extra tracks and identity switches; and wrong limbs), and
+// no scene clearly worse. (At 6 and 8 views association alone now gets these scenes nearly
+// right, with exchanged crossed limbs and merged duplicate tracks, and there is little left
+// for the masks.)
 TEST(BenchInteraction, FeedbackIsStrictlyBetterOnCloseInteraction) {
   std::vector<InteractionAblationRow> rows;
   for (uint64_t seed : {1, 2})
     for (const char* scenario : {"hug", "interaction", "handshake"}) rows.push_back(AtFiveViews(scenario, seed, 1.0));
-  int switches_off = 0, switches_on = 0;
+  long errors_off = 0, errors_on = 0;
   double wrong_off = 0, wrong_on = 0;
   for (const InteractionAblationRow& row : rows) {
     SCOPED_TRACE(row.scenario + " with " + std::to_string(row.views) + " views");
-    switches_off += row.off.identity_switches;
-    switches_on += row.on.identity_switches;
+    errors_off += row.off.TrackingErrors();
+    errors_on += row.on.TrackingErrors();
     wrong_off += row.off.wrong_limb_rate;
     wrong_on += row.on.wrong_limb_rate;
-    EXPECT_LE(row.on.identity_switches, row.off.identity_switches);
+    EXPECT_LE(row.on.TrackingErrors(), row.off.TrackingErrors());
     EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.002);  // a limb or two of noise
     EXPECT_EQ(row.on.missed, 0);
   }
-  EXPECT_LE(switches_on, switches_off);
-  EXPECT_LT(wrong_on + switches_on, wrong_off + switches_off);
+  EXPECT_LE(errors_on, errors_off);
+  EXPECT_LT(wrong_on + errors_on, wrong_off + errors_off);
   EXPECT_LT(wrong_on, 0.5 * wrong_off) << "feedback should remove most wrong limbs";
 }
 
@@ -127,21 +128,37 @@ TEST(BenchInteraction, PeopleBornInsideAHugWithEachOthersFootGetTheirOwnBack) {
 // Every hidden limb taken over, hug, seed 2: the second person was followed by two tracks
 // from split views, one of which also held some garbage joints of the takeover's links; the
 // mean distance over those kept the two apart and the scorer's match flipped between them
-// (16 identity switches with feedback). Counting coinciding joints merges them.
+// (16 identity switches with feedback). Counting coinciding joints merges them. Since births
+// leave out joints whose rays meet no other view's, the second track holds the person's
+// legs alone and the two merge two frames after scoring starts: one switch, two extra
+// track-frames.
 TEST(BenchInteraction, APersonFollowedTwiceFromSplitViewsIsMergedThoughSomeJointsAreOff) {
   const InteractionAblationRow row = AtFiveViews("hug", 2, 1.0);
-  ExpectEverybodyFollowed(row.on);
+  EXPECT_LE(row.on.TrackingErrors(), 3);
+  EXPECT_LT(row.on.wrong_limb_rate, 0.02);
   EXPECT_EQ(row.off.identity_switches, 0);
 }
 
-// The same detector on a hug, every hidden limb taken over: without masks association lost
-// whole limbs to the partner (45 % wrong limbs, 10 identity switches); the masks of the
-// fitted bodies (Zhang et al., ICCV 2021, Eq. 6) keep most of them with their owner (8 %).
+// The same detector and scene: without masks the first person's leg, given to the second in
+// three views, stays with the second, and the second's own legs stay a track of their own
+// (19 % wrong limbs, an extra track in 55 frames); the masks of the fitted bodies (Zhang et
+// al., ICCV 2021, Eq. 6) give the leg back to its owner within a few frames.
 TEST(BenchInteraction, FeedbackKeepsLimbsThatTheDetectorGaveToThePartner) {
+  const InteractionAblationRow row = AtFiveViews("hug", 2, 1.0);
+  EXPECT_GT(row.off.wrong_limb_rate, 0.1) << "the scene no longer needs the masks";
+  EXPECT_LT(row.on.wrong_limb_rate, 0.02);
+  EXPECT_LT(row.on.TrackingErrors(), row.off.TrackingErrors());
+}
+
+// Hug, seed 1, every hidden limb taken over: the first person was born with their legs and
+// a ghost upper body 17-41 cm off anybody, where one view's rays of their own upper body met
+// another view's rays of the partner's (the two views' 2D people matched on the legs). A
+// second track took the real upper body: 46 % wrong limbs and 10 switches without feedback,
+// 8 % and 7 with. A birth now leaves out each view's joint whose ray meets no other view's.
+TEST(BenchInteraction, ABirthLeavesOutJointsWhoseRaysMeetNoOtherView) {
   const InteractionAblationRow row = AtFiveViews("hug", 1, 1.0);
-  EXPECT_LT(row.on.wrong_limb_rate, 0.12);
-  EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate);
-  EXPECT_LE(row.on.identity_switches, row.off.identity_switches);
+  ExpectEverybodyFollowed(row.off);
+  ExpectEverybodyFollowed(row.on);
 }
 
 }  // namespace
