@@ -22,6 +22,7 @@ void AssociationOptions::Validate() const {
   require(min_parsed_joints >= 2, "min_parsed_joints must be >= 2");
   require(min_birth_views >= 2, "min_birth_views must be >= 2");
   require(min_birth_joints >= 1, "min_birth_joints must be >= 1");
+  require(min_denying_views >= 0, "min_denying_views must be >= 0 (0: no birth is refused)");
   require(duplicate_distance >= 0, "duplicate_distance must be >= 0");
   require(duplicate_track_distance >= 0, "duplicate_track_distance must be >= 0");
   require(max_limb_length > 0, "max_limb_length must be > 0 (metres)");

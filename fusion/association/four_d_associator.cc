@@ -305,7 +305,9 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
   for (size_t i : order) {
     start = std::chrono::steady_clock::now();
     const TriangulatedSkeleton& skeleton = skeletons[i];
-    if (skeleton.valid_count < options_.min_birth_joints || IsSomebodyFollowed(skeleton)) continue;
+    if (skeleton.valid_count < options_.min_birth_joints || IsGhost(graph, proposals[i], skeleton) ||
+        IsSomebodyFollowed(skeleton))
+      continue;
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
@@ -314,6 +316,13 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);
   }
+}
+
+bool FourDAssociator::IsGhost(const CandidateGraph& graph, const PersonProposal& proposal,
+                              const TriangulatedSkeleton& skeleton) const {
+  return options_.min_denying_views > 0 &&
+         DenyingViews(cameras_, graph, proposal, skeleton, options_.min_parsed_joints,
+                      options_.triangulation.outlier_threshold_px) >= options_.min_denying_views;
 }
 
 bool FourDAssociator::IsSomebodyFollowed(const TriangulatedSkeleton& skeleton) {

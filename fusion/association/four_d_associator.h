@@ -93,6 +93,9 @@ class FourDAssociator {
   /// onto another's joint), not somebody new, even when it is neither person's duplicate nor
   /// fragment (BirthNewPeople).
   int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
+  /// True when `proposal` (triangulated: `skeleton`) is denied by min_denying_views views
+  /// (DenyingViews): nobody is there.
+  bool IsGhost(const CandidateGraph& graph, const PersonProposal& proposal, const TriangulatedSkeleton& skeleton) const;
   /// True when the proposal `skeleton` is somebody already followed: a tracked person's
   /// duplicate, a fragment of one (merged into them here), or mostly their joints
   /// (JointsFollowedAlready).

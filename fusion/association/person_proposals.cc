@@ -185,4 +185,25 @@ std::vector<PersonProposal> MatchAcrossViews(const CandidateGraph& graph, const 
   return proposals;
 }
 
+int DenyingViews(const std::vector<Camera>& cameras, const CandidateGraph& graph, const PersonProposal& proposal,
+                 const TriangulatedSkeleton& skeleton, int min_joints, double radius_px) {
+  int denying = 0;
+  for (int v = 0; v < graph.view_count(); ++v) {
+    const std::vector<int>& own = proposal.candidate[v];
+    if (std::any_of(own.begin(), own.end(), [](int c) { return c >= 0; })) continue;
+    int inside = 0;
+    bool detected = false;
+    for (size_t j = 0; j < skeleton.valid.size() && !detected; ++j) {
+      Eigen::Vector2d px;
+      if (!skeleton.valid[j] || !cameras[v].Project(skeleton.position.col(j), &px) || !cameras[v].InImage(px))
+        continue;
+      ++inside;
+      for (const CandidateNode& c : graph.Candidates(v, static_cast<int>(j)))
+        detected |= (c.pixel - px).norm() <= radius_px;
+    }
+    denying += !detected && inside >= min_joints;
+  }
+  return denying;
+}
+
 }  // namespace tcap

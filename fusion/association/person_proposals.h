@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "fusion/association/association_options.h"
+#include "common/geometry/camera.h"
 #include "fusion/association/candidate_graph.h"
+#include "fusion/association/skeleton_triangulation.h"
 
 namespace tcap {
 
@@ -45,5 +47,13 @@ struct PersonProposal {
 /// limb's rays would meet at a ghost joint.
 std::vector<PersonProposal> MatchAcrossViews(const CandidateGraph& graph, const std::vector<ParsedPerson>& parsed,
                                              const AssociationOptions& options);
+
+/// How many views deny `skeleton`, the triangulation of `proposal`: views the proposal has
+/// no candidate in, where at least `min_joints` of its joints project inside the image and
+/// none of those has a candidate of its joint within `radius_px`. A real person is detected
+/// where views see them, or hidden in a view or two; a ghost met by two views' rays of two
+/// other people is seen nowhere else.
+int DenyingViews(const std::vector<Camera>& cameras, const CandidateGraph& graph, const PersonProposal& proposal,
+                 const TriangulatedSkeleton& skeleton, int min_joints, double radius_px);
 
 }  // namespace tcap

@@ -25,6 +25,7 @@ TEST(UnitAssociationOptions, BoundaryValuesAreAccepted) {
   o.max_missed_frames = 0;
   o.min_swap_paf_gain = 0;
   o.min_swap_views = 1;
+  o.min_denying_views = 0;
   o.smoothing_filter.beta = 0;
   EXPECT_NO_THROW(o.Validate());
 }
@@ -51,6 +52,7 @@ TEST(UnitAssociationOptions, ValidateNamesTheOffendingField) {
       {"min_parsed_joints", [](AssociationOptions& o) { o.min_parsed_joints = 1; }},
       {"min_birth_views", [](AssociationOptions& o) { o.min_birth_views = 1; }},
       {"min_birth_joints", [](AssociationOptions& o) { o.min_birth_joints = 0; }},
+      {"min_denying_views", [](AssociationOptions& o) { o.min_denying_views = -1; }},
       {"duplicate_distance", [](AssociationOptions& o) { o.duplicate_distance = -1; }},
       {"max_limb_length", [](AssociationOptions& o) { o.max_limb_length = 0; }},
       {"min_tracked_joints", [](AssociationOptions& o) { o.min_tracked_joints = 0; }},

@@ -283,5 +283,41 @@ TEST(UnitMatchAcrossViews, AJointWhoseRayMeetsNoOtherViewsIsLeftOut) {
   EXPECT_EQ(p[0].candidate[1], expected_view1);
 }
 
+TEST(UnitDenyingViews, ViewsThatSeeWhereAProposalIsAndDetectNothingThereDenyIt) {
+  const unit::OnePersonScene scene;  // four views, all seeing the person
+  PersonProposal proposal;  // the person matched in views 0 and 1
+  proposal.candidate.assign(unit::OnePersonScene::kViews, std::vector<int>(kJoints, -1));
+  proposal.candidate[0] = proposal.candidate[1] = std::vector<int>(kJoints, 0);
+  proposal.view_count = 2;
+  const auto denying = [&](const FrameDetections& frame, int min_joints) {
+    const CandidateGraph graph(scene.cameras, scene.layout, frame);
+    const TriangulatedSkeleton s = TriangulateSkeleton(scene.cameras, graph, proposal.candidate, {});
+    return DenyingViews(scene.cameras, graph, proposal, s, min_joints, 30.0);
+  };
+  FrameDetections frame = scene.Project(scene.X);
+  EXPECT_EQ(denying(frame, 5), 0) << "views 2 and 3 detect the person";
+  for (int v : {2, 3}) frame[v] = ViewDetections::Empty(scene.layout.joint_count(), scene.layout.limb_count());
+  EXPECT_EQ(denying(frame, 5), 2) << "views 2 and 3 see the place and detect nothing";
+  EXPECT_EQ(denying(frame, kJoints + 1), 0) << "fewer joints inside than asked for";
+  // One joint detected where the proposal puts it is enough for a view to not deny it.
+  const FrameDetections seen = scene.Project(scene.X);
+  const auto detect_neck = [&](int v) {
+    frame[v].candidates[kNeck] = seen[v].candidates[kNeck];
+    for (size_t k = 0; k < frame[v].pafs.size(); ++k) {
+      const auto [a, b] = scene.layout.limbs[k];
+      frame[v].pafs[k] = Eigen::MatrixXd::Zero(frame[v].candidates[a].size(), frame[v].candidates[b].size());
+    }
+  };
+  detect_neck(3);
+  EXPECT_EQ(denying(frame, 5), 1);
+  // A view the proposal uses does not count, whatever it detects: view 2's one neck, 200 px
+  // off, denies the proposal until the proposal takes it.
+  detect_neck(2);
+  frame[2].candidates[kNeck][0].pixel.x() += 200;
+  EXPECT_EQ(denying(frame, 5), 1);
+  proposal.candidate[2][kNeck] = 0;
+  EXPECT_EQ(denying(frame, 5), 0);
+}
+
 }  // namespace
 }  // namespace tcap

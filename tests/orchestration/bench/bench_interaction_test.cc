@@ -104,6 +104,19 @@ TEST(BenchInteraction, FeedbackIsNoWorseWhereAssociationIsAlreadyRight) {
   }
 }
 
+// The crowd, seed 2: two views' 2D people of two different persons matched (their rays met
+// 60-75 cm from anybody) and a ghost head and shoulders was born. Without feedback it died
+// within frames; with feedback its fitted body's masks kept its candidates for it (7 extra
+// track-frames, against 1). The three other views see that place empty, and deny the birth.
+TEST(BenchInteraction, AGhostThatOtherViewsShowEmptyIsNotBorn) {
+  const InteractionAblationRow row =
+      RunInteractionAblation(BuiltinBodyModel(), {"crowd"}, {5}, 60, 2, CloseInteractionDetector()).at(0);
+  EXPECT_EQ(row.off.extra_tracks, 0);
+  EXPECT_EQ(row.on.extra_tracks, 0);
+  EXPECT_EQ(row.on.TrackingErrors(), 0);
+  EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.001);  // a limb of noise
+}
+
 // A detector that continues a hidden limb onto the other person's joint nearby, with a real
 // limb's PAF (OpenPose in close interaction; Shelf's A2 wrist): at Shelf's five views, the
 // four people of "interaction" are each followed by one track. With half the hidden limbs
