@@ -304,10 +304,12 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
                    [&](size_t a, size_t b) { return skeletons[a].valid_count > skeletons[b].valid_count; });
   for (size_t i : order) {
     start = std::chrono::steady_clock::now();
-    const TriangulatedSkeleton& skeleton = skeletons[i];
+    TriangulatedSkeleton& skeleton = skeletons[i];
     if (skeleton.valid_count < options_.min_birth_joints || IsGhost(graph, proposals[i], skeleton) ||
         IsSomebodyFollowed(skeleton))
       continue;
+    LeaveOthersJoints(&skeleton);
+    if (skeleton.valid_count < options_.min_birth_joints) continue;
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
@@ -315,6 +317,19 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     RecordUsedCandidates(born.id(), proposals[i].candidate, skeleton);
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);
+  }
+}
+
+void FourDAssociator::LeaveOthersJoints(TriangulatedSkeleton* skeleton) const {
+  for (int j = 0; j < layout_.joint_count(); ++j) {
+    if (!skeleton->valid[j]) continue;
+    const bool theirs = std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
+      return track.Knows(j) &&
+             (track.Position(j) - skeleton->position.col(j)).norm() < options_.duplicate_track_distance;
+    });
+    if (!theirs) continue;
+    DropJoint(j, skeleton);
+    for (auto& row : skeleton->inlier) row[j] = false;  // its candidates are the other person's
   }
 }
 

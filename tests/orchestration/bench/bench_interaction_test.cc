@@ -141,26 +141,33 @@ TEST(BenchInteraction, PeopleBornInsideAHugWithEachOthersFootGetTheirOwnBack) {
 // Every hidden limb taken over, hug, seed 2: the second person was followed by two tracks
 // from split views, one of which also held some garbage joints of the takeover's links; the
 // mean distance over those kept the two apart and the scorer's match flipped between them
-// (16 identity switches with feedback). Counting coinciding joints merges them. Since births
-// leave out joints whose rays meet no other view's, the second track holds the person's
-// legs alone and the two merge two frames after scoring starts: one switch, two extra
-// track-frames.
+// (16 identity switches with feedback). Counting coinciding joints merges them.
 TEST(BenchInteraction, APersonFollowedTwiceFromSplitViewsIsMergedThoughSomeJointsAreOff) {
   const InteractionAblationRow row = AtFiveViews("hug", 2, 1.0);
-  EXPECT_LE(row.on.TrackingErrors(), 3);
-  EXPECT_LT(row.on.wrong_limb_rate, 0.02);
+  ExpectEverybodyFollowed(row.on);
+  EXPECT_EQ(row.on.extra_tracks, 0);
   EXPECT_EQ(row.off.identity_switches, 0);
 }
 
-// The same detector and scene: without masks the first person's leg, given to the second in
-// three views, stays with the second, and the second's own legs stay a track of their own
-// (19 % wrong limbs, an extra track in 55 frames); the masks of the fitted bodies (Zhang et
-// al., ICCV 2021, Eq. 6) give the leg back to its owner within a few frames.
+// The same scene: three views gave the first person's right leg to the second, so the
+// second was born with it, consistently triangulated where the first person's own leg
+// already was, and their own legs became a track of their own (19 % wrong limbs and an
+// extra track in 55 frames without feedback). A newborn now leaves the joints another
+// person already has, and the second person's legs join them as a fragment.
+TEST(BenchInteraction, ANewbornLeavesTheJointsAnotherPersonAlreadyHas) {
+  const InteractionAblationRow row = AtFiveViews("hug", 2, 1.0);
+  EXPECT_EQ(row.off.TrackingErrors(), 0);
+  EXPECT_LT(row.off.wrong_limb_rate, 0.05);
+}
+
+// The same detector and scene: without masks a few limbs the detector gave to the partner
+// stay with them (3.3 % wrong limbs); the masks of the fitted bodies (Zhang et al., ICCV
+// 2021, Eq. 6) give them back to their owners.
 TEST(BenchInteraction, FeedbackKeepsLimbsThatTheDetectorGaveToThePartner) {
   const InteractionAblationRow row = AtFiveViews("hug", 2, 1.0);
-  EXPECT_GT(row.off.wrong_limb_rate, 0.1) << "the scene no longer needs the masks";
-  EXPECT_LT(row.on.wrong_limb_rate, 0.02);
-  EXPECT_LT(row.on.TrackingErrors(), row.off.TrackingErrors());
+  EXPECT_GT(row.off.wrong_limb_rate, 0.02) << "the scene no longer needs the masks";
+  EXPECT_LT(row.on.wrong_limb_rate, 0.005);
+  EXPECT_LE(row.on.TrackingErrors(), row.off.TrackingErrors());
 }
 
 // Hug, seed 1, every hidden limb taken over: the first person was born with their legs and
