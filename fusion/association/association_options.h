@@ -58,9 +58,9 @@ struct AssociationOptions {
   int min_birth_joints = 8;
   /// A new person is not born when this many views deny it (DenyingViews): views it does
   /// not use that see where min_parsed_joints or more of its joints are and detect none of
-  /// them. Two views' 2D people of different persons can meet at a ghost in between, which
-  /// the other views show empty; one denying view is a real person hidden there. 0: none
-  /// is refused.
+  /// them within triangulation.outlier_threshold_px. Two views' 2D people of different
+  /// persons can meet at a ghost in between, which the other views show empty; one denying
+  /// view is a real person hidden there. 0: none is refused.
   int min_denying_views = 2;
   /// A new proposal whose mean joint distance to an existing person is below this is the
   /// same person (its evidence was simply not claimed) and is not born.

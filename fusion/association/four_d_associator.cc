@@ -268,14 +268,16 @@ void FourDAssociator::KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) c
   }
 }
 
+bool FourDAssociator::SomebodyHasJointAt(int joint, const Eigen::Vector3d& position, double distance) const {
+  return std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
+    return track.Knows(joint) && (track.Position(joint) - position).norm() < distance;
+  });
+}
+
 int FourDAssociator::JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const {
   int followed = 0;
-  for (int j = 0; j < layout_.joint_count(); ++j) {
-    if (!skeleton.valid[j]) continue;
-    followed += std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
-      return track.Knows(j) && (track.Position(j) - skeleton.position.col(j)).norm() < options_.track_distance;
-    });
-  }
+  for (int j = 0; j < layout_.joint_count(); ++j)
+    followed += skeleton.valid[j] && SomebodyHasJointAt(j, skeleton.position.col(j), options_.track_distance);
   return followed;
 }
 
@@ -322,12 +324,9 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
 
 void FourDAssociator::LeaveOthersJoints(TriangulatedSkeleton* skeleton) const {
   for (int j = 0; j < layout_.joint_count(); ++j) {
-    if (!skeleton->valid[j]) continue;
-    const bool theirs = std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
-      return track.Knows(j) &&
-             (track.Position(j) - skeleton->position.col(j)).norm() < options_.duplicate_track_distance;
-    });
-    if (!theirs) continue;
+    if (!skeleton->valid[j] ||
+        !SomebodyHasJointAt(j, skeleton->position.col(j), options_.duplicate_track_distance))
+      continue;
     DropJoint(j, skeleton);
     for (auto& row : skeleton->inlier) row[j] = false;  // its candidates are the other person's
   }

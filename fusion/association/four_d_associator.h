@@ -93,6 +93,8 @@ class FourDAssociator {
   /// onto another's joint), not somebody new, even when it is neither person's duplicate nor
   /// fragment (BirthNewPeople).
   int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
+  /// True when a tracked person knows `joint` within `distance` of `position`.
+  bool SomebodyHasJointAt(int joint, const Eigen::Vector3d& position, double distance) const;
   /// Drops the joints of a newborn `skeleton` that a tracked person already has within
   /// duplicate_track_distance: two people's joints of one kind cannot coincide, and the one
   /// followed already (or born first, from the more complete proposal) has it. A detector

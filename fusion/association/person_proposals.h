@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "fusion/association/association_options.h"
 #include "common/geometry/camera.h"
+#include "fusion/association/association_options.h"
 #include "fusion/association/candidate_graph.h"
 #include "fusion/association/skeleton_triangulation.h"
 

@@ -110,7 +110,9 @@ TEST(ShelfCalibrationCheck, TheTrueCalibrationFlagsNothing) {
     for (size_t c = 0; c < w.cameras.size(); ++c) {
       EXPECT_FALSE(w.suspect[c]);
       // Shelf's detections are OpenPose's: a right camera's residuals are noisy but unshifted.
-      if (w.judged[c]) EXPECT_LT(w.cameras[c].shift_px, 5.0) << c;
+      if (w.judged[c]) {
+        EXPECT_LT(w.cameras[c].shift_px, 5.0) << c;
+      }
     }
 }
 

@@ -259,7 +259,8 @@ TEST(HealthExporterFusion, FusionNodeServesEveryNodesHealth) {
   options.node_id = "fusion-test-" + pid;
   options.metrics_address = "127.0.0.1:" + std::to_string(port);
   options.idle_timeout_s = 10;
-  options.dds = {static_cast<dds_domainid_t>(domain), dds::LoopbackConfigXml()};
+  options.dds.domain_id = static_cast<dds_domainid_t>(domain);
+  options.dds.config = dds::LoopbackConfigXml();
   FusionNode node(options, TwoCameras());
   std::atomic<bool> stop{false};
   std::string failure;

@@ -54,9 +54,10 @@ TEST(FusionPipeline, BodyFeedbackFitsEveryPersonAndMapsEveryView) {
       EXPECT_EQ(fitted.people[p].id, people[p].id);
       // The fitted pelvis within 10 cm of the triangulated mid-hip (BODY_25 joint 8), where
       // that was estimated.
-      if (people[p].joints(3, 8) > 0)
+      if (people[p].joints(3, 8) > 0) {
         EXPECT_LT((fitted.people[p].joints.col(0) - people[p].joints.col(8).head<3>()).norm(), 0.10)
             << "frame " << t << " person " << p;
+      }
     }
     ASSERT_EQ(fitted.maps.size(), world.cameras().size());
     for (const OccupancyMap& map : fitted.maps) EXPECT_EQ(map.person_ids().size(), people.size());
