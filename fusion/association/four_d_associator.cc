@@ -268,16 +268,14 @@ void FourDAssociator::KeepLargestPlausiblePart(TriangulatedSkeleton* skeleton) c
   }
 }
 
-bool FourDAssociator::SomebodyHasJointAt(int joint, const Eigen::Vector3d& position, double distance) const {
-  return std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
-    return track.Knows(joint) && (track.Position(joint) - position).norm() < distance;
-  });
-}
-
 int FourDAssociator::JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const {
   int followed = 0;
-  for (int j = 0; j < layout_.joint_count(); ++j)
-    followed += skeleton.valid[j] && SomebodyHasJointAt(j, skeleton.position.col(j), options_.track_distance);
+  for (int j = 0; j < layout_.joint_count(); ++j) {
+    if (!skeleton.valid[j]) continue;
+    followed += std::any_of(tracks_.begin(), tracks_.end(), [&](const PersonTrack& track) {
+      return track.Knows(j) && (track.Position(j) - skeleton.position.col(j)).norm() < options_.track_distance;
+    });
+  }
   return followed;
 }
 
@@ -306,12 +304,10 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
                    [&](size_t a, size_t b) { return skeletons[a].valid_count > skeletons[b].valid_count; });
   for (size_t i : order) {
     start = std::chrono::steady_clock::now();
-    TriangulatedSkeleton& skeleton = skeletons[i];
+    const TriangulatedSkeleton& skeleton = skeletons[i];
     if (skeleton.valid_count < options_.min_birth_joints || IsGhost(graph, proposals[i], skeleton) ||
         IsSomebodyFollowed(skeleton))
       continue;
-    LeaveOthersJoints(&skeleton);
-    if (skeleton.valid_count < options_.min_birth_joints) continue;
     PersonTrack born(next_id_, layout_, options_);
     born.Update(skeleton, options_);
     born.RecordBones(skeleton);
@@ -319,16 +315,6 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
     RecordUsedCandidates(born.id(), proposals[i].candidate, skeleton);
     tracks_.push_back(std::move(born));
     stats->tracking_ms += MillisecondsSince(start);
-  }
-}
-
-void FourDAssociator::LeaveOthersJoints(TriangulatedSkeleton* skeleton) const {
-  for (int j = 0; j < layout_.joint_count(); ++j) {
-    if (!skeleton->valid[j] ||
-        !SomebodyHasJointAt(j, skeleton->position.col(j), options_.duplicate_track_distance))
-      continue;
-    DropJoint(j, skeleton);
-    for (auto& row : skeleton->inlier) row[j] = false;  // its candidates are the other person's
   }
 }
 

@@ -93,14 +93,6 @@ class FourDAssociator {
   /// onto another's joint), not somebody new, even when it is neither person's duplicate nor
   /// fragment (BirthNewPeople).
   int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
-  /// True when a tracked person knows `joint` within `distance` of `position`.
-  bool SomebodyHasJointAt(int joint, const Eigen::Vector3d& position, double distance) const;
-  /// Drops the joints of a newborn `skeleton` that a tracked person already has within
-  /// duplicate_track_distance: two people's joints of one kind cannot coincide, and the one
-  /// followed already (or born first, from the more complete proposal) has it. A detector
-  /// that gives a hidden leg to the partner in several views makes a proposal of the
-  /// partner with the leg, consistent across those views.
-  void LeaveOthersJoints(TriangulatedSkeleton* skeleton) const;
   /// True when `proposal` (triangulated: `skeleton`) is denied by min_denying_views views
   /// (DenyingViews): nobody is there.
   bool IsGhost(const CandidateGraph& graph, const PersonProposal& proposal, const TriangulatedSkeleton& skeleton) const;

@@ -102,30 +102,6 @@ double MatchScore(const CandidateGraph& graph, const ParsedPerson& a, const Pars
   return common >= options.min_common_joints ? sum / common : -1.0;
 }
 
-/// Leaves out each view's candidate of a joint whose ray passes farther than match_distance
-/// from that joint's ray in every other view of the proposal. Two views' people match on the
-/// mean over their joints, so a parse that holds someone else's arm where its own person is
-/// hidden still matches on the rest; the arm's rays would meet at a ghost joint.
-void DropDisagreeingJoints(const CandidateGraph& graph, const AssociationOptions& options,
-                           PersonProposal* proposal) {
-  const int views = graph.view_count();
-  const int joint_count = static_cast<int>(proposal->candidate[0].size());
-  for (int j = 0; j < joint_count; ++j) {
-    std::vector<bool> agrees(views, false);
-    for (int a = 0; a < views; ++a) {
-      const int ca = proposal->candidate[a][j];
-      for (int b = a + 1; b < views && ca >= 0; ++b) {
-        const int cb = proposal->candidate[b][j];
-        if (cb < 0) continue;
-        const double d = RayRayDistance(graph.Candidates(a, j)[ca].ray, graph.Candidates(b, j)[cb].ray);
-        if (d <= options.match_distance) agrees[a] = agrees[b] = true;
-      }
-    }
-    for (int v = 0; v < views; ++v)
-      if (!agrees[v]) proposal->candidate[v][j] = -1;
-  }
-}
-
 }  // namespace
 
 std::vector<PersonProposal> MatchAcrossViews(const CandidateGraph& graph, const std::vector<ParsedPerson>& parsed,
@@ -176,7 +152,6 @@ std::vector<PersonProposal> MatchAcrossViews(const CandidateGraph& graph, const 
     proposal.candidate.assign(graph.view_count(), std::vector<int>(joint_count, -1));
     for (int m : members) proposal.candidate[parsed[m].view] = parsed[m].candidate;
     proposal.view_count = static_cast<int>(members.size());
-    DropDisagreeingJoints(graph, options, &proposal);
     proposals.push_back(std::move(proposal));
   }
   // Proposals backed by more views first: they are the most trustworthy births.

@@ -40,11 +40,7 @@ struct PersonProposal {
 /// (needs min_common_joints shared joints, and scores >= min_match_score). View pairs are
 /// merged best first into proposals holding at most one 2D person per view, and only when
 /// every comparable pair inside the merged proposal matches (a clique, as the 4D association graph's
-/// cross-view cliques). Proposals spanning fewer than min_birth_views are dropped. Inside a
-/// proposal, a view's candidate of a joint whose ray passes farther than match_distance from
-/// that joint's rays in all the other views is left out (-1): the match is a mean over joints,
-/// so a parse holding another person's limb where its own is hidden still matches, and that
-/// limb's rays would meet at a ghost joint.
+/// cross-view cliques). Proposals spanning fewer than min_birth_views are dropped.
 std::vector<PersonProposal> MatchAcrossViews(const CandidateGraph& graph, const std::vector<ParsedPerson>& parsed,
                                              const AssociationOptions& options);
 

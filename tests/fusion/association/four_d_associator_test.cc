@@ -165,45 +165,6 @@ TEST(UnitFourDAssociator, ANewbornIsCutAtABoneNoBodyHas) {
   EXPECT_EQ(kept, layout.joint_count() - static_cast<int>(upper.size()));
 }
 
-TEST(UnitFourDAssociator, ANewbornLeavesTheJointsSomebodyBornBeforeThemHas) {
-  // bench interaction's hug (5 views, seed 2, every hidden limb taken over): B's right leg
-  // is hidden in every view, and the detector gives them A's instead (detected twice, with
-  // B's PAFs). B's proposal holds A's leg, consistent across views; A, the more complete
-  // proposal, is born first and has it already.
-  const std::vector<Camera> cameras = unit::Rig(4);
-  const SkeletonLayout& layout = Body25Layout();
-  const Eigen::Matrix3Xd a = unit::Person(0.0, 0.0), b = unit::Person(0.4, 0.0, 3.1);
-  std::vector<bool> a_leg(layout.joint_count(), false), b_hidden(layout.joint_count(), false);
-  for (const char* name : {"RKnee", "RAnkle", "RBigToe", "RSmallToe", "RHeel"}) a_leg[layout.JointIndex(name)] = true;
-  for (const char* name : {"LElbow", "LWrist"}) b_hidden[layout.JointIndex(name)] = true;
-  FrameDetections frame;
-  for (const Camera& camera : cameras) {
-    unit::ViewBuilder view(layout);
-    for (int j = 0; j < layout.joint_count(); ++j) {
-      view.Add(j, unit::ProjectOrDie(camera, a.col(j)), 0);
-      if (a_leg[j]) view.Add(j, unit::ProjectOrDie(camera, a.col(j) + Eigen::Vector3d(0, 0, 0.01)), 1);
-      else if (!b_hidden[j]) view.Add(j, unit::ProjectOrDie(camera, b.col(j)), 1);
-    }
-    frame.push_back(view.Build(unit::OwnerPaf(0.9, 0.05)));
-  }
-  FourDAssociator associator(cameras, layout);
-  const std::vector<Skeleton3D> people = associator.Process(frame);
-  ASSERT_EQ(people.size(), 2u);
-  const auto near = [&](const Skeleton3D& p, const Eigen::Matrix3Xd& x) {
-    return (p.joints.col(layout.JointIndex("Neck")).head<3>() - x.col(layout.JointIndex("Neck"))).norm() < 0.05;
-  };
-  const Skeleton3D& pa = near(people[0], a) ? people[0] : people[1];
-  const Skeleton3D& pb = near(people[0], a) ? people[1] : people[0];
-  ASSERT_TRUE(near(pa, a));
-  ASSERT_TRUE(near(pb, b));
-  for (int j = 0; j < layout.joint_count(); ++j) {
-    if (!a_leg[j]) continue;
-    ASSERT_GT(pa.joints(3, j), 0) << layout.joint_names[j];
-    EXPECT_LT((pa.joints.col(j).head<3>() - a.col(j)).norm(), 0.02) << layout.joint_names[j];
-    EXPECT_EQ(pb.joints(3, j), 0) << "B has A's " << layout.joint_names[j];
-  }
-}
-
 TEST(UnitFourDAssociator, SomebodyNewFarFromAMissedPersonGetsANewId) {
   const std::vector<Camera> cameras = unit::Rig(4);
   FourDAssociator associator(cameras, Body25Layout());

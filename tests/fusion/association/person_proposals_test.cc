@@ -17,7 +17,6 @@ using unit::kRElbow;
 using unit::kRShoulder;
 using unit::kRWrist;
 constexpr int kViews = 3;
-constexpr int kLElbow = 6, kLWrist = 7;
 constexpr int kJoints = 25;
 
 struct Scene {
@@ -254,33 +253,6 @@ TEST(UnitMatchAcrossViews, AtMostOne2DPersonPerViewAndEnoughViews) {
                                Parsed(scene, 2, 0)}, o);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].candidate[0], scene.pf.index[0][0]);
-}
-
-TEST(UnitMatchAcrossViews, AJointWhoseRayMeetsNoOtherViewsIsLeftOut) {
-  const Scene scene;
-  const CandidateGraph graph(scene.cameras, scene.layout, scene.pf.frame);
-  // View 1 parsed person 0 with person 1's left forearm (its own hidden there): the rest of
-  // the parse still matches.
-  ParsedPerson mixed = Parsed(scene, 1, 0);
-  for (int j : {kLElbow, kLWrist}) mixed.candidate[j] = scene.pf.index[1][1][j];
-  std::vector<int> expected_view1 = scene.pf.index[1][0];
-  expected_view1[kLElbow] = expected_view1[kLWrist] = -1;
-
-  // Three views: the other two agree on the forearm, and keep it.
-  std::vector<PersonProposal> p = MatchAcrossViews(graph, {Parsed(scene, 0, 0), mixed, Parsed(scene, 2, 0)}, {});
-  ASSERT_EQ(p.size(), 1u);
-  EXPECT_EQ(p[0].view_count, 3);
-  EXPECT_EQ(p[0].candidate[0], scene.pf.index[0][0]);
-  EXPECT_EQ(p[0].candidate[1], expected_view1);
-  EXPECT_EQ(p[0].candidate[2], scene.pf.index[2][0]);
-
-  // Two views: nothing tells which forearm is right, so neither is proposed.
-  p = MatchAcrossViews(graph, {Parsed(scene, 0, 0), mixed}, {});
-  ASSERT_EQ(p.size(), 1u);
-  std::vector<int> expected_view0 = scene.pf.index[0][0];
-  expected_view0[kLElbow] = expected_view0[kLWrist] = -1;
-  EXPECT_EQ(p[0].candidate[0], expected_view0);
-  EXPECT_EQ(p[0].candidate[1], expected_view1);
 }
 
 TEST(UnitDenyingViews, ViewsThatSeeWhereAProposalIsAndDetectNothingThereDenyIt) {
