@@ -39,10 +39,17 @@ bool RepairByDroppingAView(const std::vector<Camera>& cameras, const CandidateGr
   return true;
 }
 
-/// The nearest ancestor of `joint` above its unknown parent whose position is known (this
-/// frame's estimate, else the track's), and how far from it `joint` can lie: the bones
-/// between them end to end, each at its learnt length plus BoneTolerance, or
-/// max_limb_length while unlearnt. No value when no ancestor is known.
+/// Where `joint` is this frame: its estimate, else the track's; none when neither knows it.
+std::optional<Eigen::Vector3d> KnownPosition(int joint, const PersonTrack& track,
+                                             const TriangulatedSkeleton& observed) {
+  if (observed.valid[joint]) return observed.position.col(joint);
+  if (track.Knows(joint)) return track.Position(joint);
+  return std::nullopt;
+}
+
+/// The nearest known ancestor of `joint`, whose parent is unknown, and how far from it
+/// `joint` can lie: the bones between them end to end, each at its learnt length plus
+/// BoneTolerance, or max_limb_length while unlearnt. None when no ancestor is known.
 struct AncestorReach {
   Eigen::Vector3d position;
   double reach = 0;
@@ -50,16 +57,15 @@ struct AncestorReach {
 std::optional<AncestorReach> NearestKnownAncestor(int joint, const std::vector<int>& parents,
                                                   const PersonTrack& track, const TriangulatedSkeleton& observed,
                                                   const AssociationOptions& options) {
-  AncestorReach result;
-  for (int j = joint; parents[j] >= 0; j = parents[j]) {
+  const auto bone_reach = [&](int j) {
     const std::optional<double> learnt = track.bones().Expected(j);
-    result.reach += learnt ? *learnt + BoneTolerance(*learnt, options) : options.max_limb_length;
-    const int p = parents[j];
-    if (j == joint) continue;  // the parent itself is unknown: the caller checked
-    if (observed.valid[p]) result.position = observed.position.col(p);
-    else if (track.Knows(p)) result.position = track.Position(p);
-    else continue;
-    return result;
+    return learnt ? *learnt + BoneTolerance(*learnt, options) : options.max_limb_length;
+  };
+  double reach = bone_reach(joint);
+  for (int j = parents[joint]; parents[j] >= 0; j = parents[j]) {
+    reach += bone_reach(j);
+    if (const std::optional<Eigen::Vector3d> x = KnownPosition(parents[j], track, observed))
+      return AncestorReach{*x, reach};
   }
   return std::nullopt;
 }
@@ -110,13 +116,12 @@ void EnforceBoneLengths(const std::vector<Camera>& cameras, const CandidateGraph
   for (int j : kinematic_order) {
     const int p = parents[j];
     if (p < 0 || !observed->valid[j]) continue;
-    Eigen::Vector3d parent;
-    if (observed->valid[p]) parent = observed->position.col(p);
-    else if (track->Knows(p)) parent = track->Position(p);
-    else {
+    const std::optional<Eigen::Vector3d> known_parent = KnownPosition(p, *track, *observed);
+    if (!known_parent) {
       CheckAgainstAncestor(cameras, graph, choice, j, parents, *track, options, observed);
       continue;
     }
+    const Eigen::Vector3d parent = *known_parent;
     // Before the person's own length is learnt, only the longest plausible limb bounds it.
     const std::optional<double> learnt = track->bones().Expected(j);
     const double expected = learnt ? *learnt : 0.0;
