@@ -8,6 +8,7 @@ add_library(tcap_fusion
   association/bone_check.cc
   association/candidate_graph.cc
   association/four_d_associator.cc
+  association/ghost_check.cc
   association/limb_swap.cc
   association/motion_check.cc
   association/person_proposals.cc

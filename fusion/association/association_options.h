@@ -77,6 +77,13 @@ struct AssociationOptions {
   double max_limb_length = 0.7;
   /// Triangulated joints a tracked person needs in a frame to count as seen.
   int min_tracked_joints = 4;
+  /// Drop a tracked person whose evidence is other people's detections (FindGhosts): at
+  /// least ghost_fraction of the candidates it was triangulated from lie on rays that pass
+  /// within ghost_ray_distance (metres) of another person's same joint. Such a ghost sits
+  /// where rays of different people cross; it is forgotten, not kept for re-identification.
+  bool drop_ghosts = true;
+  double ghost_fraction = 0.8;
+  double ghost_ray_distance = 0.1;
   /// Frames a person may go unseen before being dropped from the output (kept for re-id).
   int max_missed_frames = 10;
   /// Frames a lost person is remembered for re-identification.

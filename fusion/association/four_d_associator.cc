@@ -1,6 +1,7 @@
 #include "fusion/association/four_d_associator.h"
 
 #include "fusion/association/bone_check.h"
+#include "fusion/association/ghost_check.h"
 #include "fusion/association/limb_swap.h"
 #include "fusion/association/motion_check.h"
 
@@ -61,7 +62,7 @@ std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, A
     for (int j = 0; j < layout_.joint_count(); ++j) free[v][j].assign(graph.Candidates(v, j).size(), true);
   }
   start = std::chrono::steady_clock::now();
-  UpdateTrackedPeople(graph, assignment, predictions, &free);
+  UpdateTrackedPeople(graph, assignment, predictions, &free, &st);
   st.triangulation_ms += MillisecondsSince(start);
 
   BirthNewPeople(graph, free, &st);
@@ -105,34 +106,64 @@ void FourDAssociator::RecordUsedCandidates(int id, const std::vector<std::vector
 }
 
 void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
-                                          const std::vector<PersonPrediction>& predictions, FreeMask* free) {
-  std::vector<std::vector<int>> choice(graph.view_count());
+                                          const std::vector<PersonPrediction>& predictions, FreeMask* free,
+                                          AssociationStats* stats) {
+  std::vector<std::vector<std::vector<int>>> choices(predictions.size(), std::vector<std::vector<int>>(graph.view_count()));
   std::vector<TriangulatedSkeleton> observations(predictions.size());
+  std::vector<bool> seen(predictions.size(), false);
+  for (size_t a = 0; a < predictions.size(); ++a) {
+    for (int v = 0; v < graph.view_count(); ++v) choices[a][v] = assignment[v][a];
+    observations[a] = ObserveTrackedPerson(graph, choices[a], predictions[a], &tracks_[a]);
+    seen[a] = observations[a].valid_count >= options_.min_tracked_joints;
+  }
+  const std::vector<bool> ghost = options_.drop_ghosts ? FindGhosts(graph, assignment, observations, seen, options_)
+                                                       : std::vector<bool>(predictions.size(), false);
   std::vector<bool> updated(predictions.size(), false);
   for (size_t a = 0; a < predictions.size(); ++a) {
-    for (int v = 0; v < graph.view_count(); ++v) choice[v] = assignment[v][a];
-    TriangulatedSkeleton& observed = observations[a];
-    observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
     PersonTrack& track = tracks_[a];
-    if (options_.single_view_update) AddSingleViewJoints(graph, choice, predictions[a], track, &observed);
-    if (options_.prefer_track_views)
-      PreferTrackConsistentViews(cameras_, graph, choice, kinematic_order_, layout_.parents, predictions[a], track,
-                                 options_, &observed);
-    if (options_.enforce_bone_lengths)
-      EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, &track, options_, &observed);
-    if (observed.valid_count < options_.min_tracked_joints) {
+    if (ghost[a]) continue;
+    if (!seen[a]) {
       track.MarkMissed();
       continue;
     }
+    const TriangulatedSkeleton& observed = observations[a];
     track.Update(observed, options_);
     track.RecordBones(observed);
-    RecordUsedCandidates(track.id(), choice, observed);
+    RecordUsedCandidates(track.id(), choices[a], observed);
     updated[a] = true;
     for (int v = 0; v < graph.view_count(); ++v)
       for (int j = 0; j < layout_.joint_count(); ++j)
-        if (observed.inlier[v][j]) (*free)[v][j][choice[v][j]] = false;
+        if (observed.inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
+  }
+  // A ghost's candidates stay claimed this frame (their owners were triangulated without
+  // them; free, they would give birth to the same ghost again), and the ghost is forgotten,
+  // not lost: nobody is to be re-identified as it.
+  std::vector<int> ghost_ids;
+  for (size_t a = 0; a < predictions.size(); ++a) {
+    if (!ghost[a]) continue;
+    ghost_ids.push_back(tracks_[a].id());
+    for (int v = 0; v < graph.view_count(); ++v)
+      for (int j = 0; j < layout_.joint_count(); ++j)
+        if (observations[a].inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
   }
   MergeDuplicateTracks(observations, updated);
+  std::erase_if(tracks_, [&](const PersonTrack& t) {
+    return std::find(ghost_ids.begin(), ghost_ids.end(), t.id()) != ghost_ids.end();
+  });
+  stats->ghosts += static_cast<int>(ghost_ids.size());
+}
+
+TriangulatedSkeleton FourDAssociator::ObserveTrackedPerson(const CandidateGraph& graph,
+                                                           const std::vector<std::vector<int>>& choice,
+                                                           const PersonPrediction& prediction, PersonTrack* track) {
+  TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
+  if (options_.single_view_update) AddSingleViewJoints(graph, choice, prediction, *track, &observed);
+  if (options_.prefer_track_views)
+    PreferTrackConsistentViews(cameras_, graph, choice, kinematic_order_, layout_.parents, prediction, *track,
+                               options_, &observed);
+  if (options_.enforce_bone_lengths)
+    EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);
+  return observed;
 }
 
 int FourDAssociator::RefineJoints(int id, const Eigen::Matrix3Xd& joints, const std::vector<bool>& refine) {

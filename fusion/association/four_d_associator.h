@@ -25,6 +25,7 @@ struct AssociationStats {
   int limbs_swapped = 0;  ///< limbs two people followed crosswise, exchanged (SwapCrossedLimbs)
   int reid_refused = 0;  ///< newborns refused someone's identity: their bones contradict that person's
   int lost = 0;       ///< people dropped from the output this frame
+  int ghosts = 0;     ///< tracked "people" made of others' detections, forgotten (FindGhosts)
   double association_ms = 0;    ///< graph building, assignment, parsing, matching
   double triangulation_ms = 0;  ///< every person-joint triangulation
   double tracking_ms = 0;       ///< births, deaths, re-identification, smoothing
@@ -68,8 +69,14 @@ class FourDAssociator {
 
  private:
   /// Triangulates and updates the tracked people; marks their inlier candidates as used.
+  /// Ghosts (FindGhosts) are forgotten.
   void UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
-                           const std::vector<PersonPrediction>& predictions, FreeMask* free);
+                           const std::vector<PersonPrediction>& predictions, FreeMask* free,
+                           AssociationStats* stats);
+  /// This frame's joints of a tracked person from its candidates `choice[view][joint]`:
+  /// triangulated, bridged by single views, checked against its motion and bone lengths.
+  TriangulatedSkeleton ObserveTrackedPerson(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
+                                            const PersonPrediction& prediction, PersonTrack* track);
   /// Merges tracks that follow the same person (AssociationOptions::duplicate_track_distance)
   /// given this frame's observations (indexed like tracks_; `updated`: the track took its
   /// observation): the one that saw more joints stays, the older on a tie.

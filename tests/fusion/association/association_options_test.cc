@@ -26,6 +26,7 @@ TEST(UnitAssociationOptions, BoundaryValuesAreAccepted) {
   o.min_swap_paf_gain = 0;
   o.min_swap_views = 1;
   o.min_denying_views = 0;
+  o.ghost_fraction = 1;
   o.smoothing_filter.beta = 0;
   EXPECT_NO_THROW(o.Validate());
 }
@@ -56,6 +57,10 @@ TEST(UnitAssociationOptions, ValidateNamesTheOffendingField) {
       {"duplicate_distance", [](AssociationOptions& o) { o.duplicate_distance = -1; }},
       {"max_limb_length", [](AssociationOptions& o) { o.max_limb_length = 0; }},
       {"min_tracked_joints", [](AssociationOptions& o) { o.min_tracked_joints = 0; }},
+      {"ghost_fraction", [](AssociationOptions& o) { o.ghost_fraction = 0; }},
+      {"ghost_fraction", [](AssociationOptions& o) { o.ghost_fraction = 1.1; }},
+      {"ghost_fraction", [=](AssociationOptions& o) { o.ghost_fraction = nan; }},
+      {"ghost_ray_distance", [](AssociationOptions& o) { o.ghost_ray_distance = 0; }},
       {"max_missed_frames", [](AssociationOptions& o) { o.max_missed_frames = -1; }},
       {"reid_frames", [](AssociationOptions& o) { o.reid_frames = -1; }},
       {"reid_distance", [](AssociationOptions& o) { o.reid_distance = -0.1; }},

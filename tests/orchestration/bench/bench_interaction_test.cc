@@ -17,6 +17,17 @@ void ExpectEverybodyFollowed(const InteractionScore& s) {
   EXPECT_LT(s.wrong_limb_rate, 0.005);
 }
 
+/// The crowd at five views, 60 frames, `seed`: every track follows somebody, with and
+/// without feedback, and feedback is no worse.
+void ExpectNoGhostInTheCrowd(uint64_t seed) {
+  const InteractionAblationRow row =
+      RunInteractionAblation(BuiltinBodyModel(), {"crowd"}, {5}, 60, seed, CloseInteractionDetector()).at(0);
+  EXPECT_EQ(row.off.extra_tracks, 0);
+  EXPECT_EQ(row.on.extra_tracks, 0);
+  EXPECT_EQ(row.on.TrackingErrors(), 0);
+  EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.001);  // a limb of noise
+}
+
 /// One scenario at Shelf's five views, 60 frames, with and without feedback, the detector
 /// continuing hidden limbs onto the partner with probability `takeover`.
 InteractionAblationRow AtFiveViews(const std::string& scenario, uint64_t seed, double takeover) {
@@ -108,14 +119,14 @@ TEST(BenchInteraction, FeedbackIsNoWorseWhereAssociationIsAlreadyRight) {
 // 60-75 cm from anybody) and a ghost head and shoulders was born. Without feedback it died
 // within frames; with feedback its fitted body's masks kept its candidates for it (7 extra
 // track-frames, against 1). The three other views see that place empty, and deny the birth.
-TEST(BenchInteraction, AGhostThatOtherViewsShowEmptyIsNotBorn) {
-  const InteractionAblationRow row =
-      RunInteractionAblation(BuiltinBodyModel(), {"crowd"}, {5}, 60, 2, CloseInteractionDetector()).at(0);
-  EXPECT_EQ(row.off.extra_tracks, 0);
-  EXPECT_EQ(row.on.extra_tracks, 0);
-  EXPECT_EQ(row.on.TrackingErrors(), 0);
-  EXPECT_LE(row.on.wrong_limb_rate, row.off.wrong_limb_rate + 0.001);  // a limb of noise
-}
+TEST(BenchInteraction, AGhostThatOtherViewsShowEmptyIsNotBorn) { ExpectNoGhostInTheCrowd(2); }
+
+// Crowd, seed 9, five views: rays of three views' joints of different people crossed at
+// head height, 35-95 cm from anybody, and a head, shoulders and arms were born there in the
+// first frames. Each of its candidates was somebody else's, whose ray also passes through
+// that person's joint. Without feedback it lived 9 frames; with feedback its fitted body's
+// masks kept the candidates for it all 55 scored frames. It is forgotten (FindGhosts).
+TEST(BenchInteraction, AGhostMadeOfOtherPeoplesDetectionsIsForgotten) { ExpectNoGhostInTheCrowd(9); }
 
 // A detector that continues a hidden limb onto the other person's joint nearby, with a real
 // limb's PAF (OpenPose in close interaction; Shelf's A2 wrist): at Shelf's five views, the
