@@ -67,8 +67,9 @@ struct AssociationOptions {
   double duplicate_distance = 0.30;
   /// Two tracked people whose joints triangulated this frame coincide (at least
   /// min_common_joints and most of the joints both have within this, metres:
-  /// FollowOnePerson) follow one person from
-  /// split views (each took some views' candidates): the younger merges into the older.
+  /// FollowOnePerson) follow one person from split views (each took some views'
+  /// candidates); two who have few joints in common, all within this (CompleteEachOther),
+  /// follow two parts of one person. Either way they are merged.
   /// Tighter than duplicate_distance: two people hugging keep their legs 0.2-0.4 m apart.
   double duplicate_track_distance = 0.08;
   /// A proposal sharing fewer than min_common_joints joints with a person, but joined to

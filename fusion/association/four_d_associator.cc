@@ -187,7 +187,8 @@ void FourDAssociator::MergeDuplicateTracks(const std::vector<TriangulatedSkeleto
   for (size_t a = 0; a < tracks_.size(); ++a) {
     for (size_t b = a + 1; b < tracks_.size(); ++b) {
       if (!updated[a] || !updated[b] || merged[a] || merged[b]) continue;
-      if (!FollowOnePerson(observed[a], observed[b], options_.min_common_joints, options_.duplicate_track_distance))
+      if (!FollowOnePerson(observed[a], observed[b], options_.min_common_joints, options_.duplicate_track_distance) &&
+          !CompleteEachOther(observed[a], observed[b], options_.duplicate_track_distance))
         continue;
       // The track that saw more of the person stays (the older on a tie): it takes the
       // joints only the duplicate saw, and the duplicate's candidates.

@@ -80,6 +80,17 @@ bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& 
   return coinciding >= min_coinciding && 2 * coinciding > shared;
 }
 
+bool CompleteEachOther(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, double distance) {
+  int shared = 0;
+  for (size_t j = 0; j < a.valid.size() && j < b.valid.size(); ++j) {
+    if (!a.valid[j] || !b.valid[j]) continue;
+    ++shared;
+    const auto col = static_cast<Eigen::Index>(j);
+    if ((a.position.col(col) - b.position.col(col)).norm() >= distance) return false;
+  }
+  return shared > 0;
+}
+
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,
                                          const std::vector<std::vector<int>>& choice,
                                          const TriangulationOptions& options) {

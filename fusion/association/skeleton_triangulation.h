@@ -52,6 +52,14 @@ void DropJoint(int joint, TriangulatedSkeleton* s);
 bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, int min_coinciding,
                      double distance);
 
+/// True when `a` and `b` (two tracks' joints of one frame) are two parts of one person: they
+/// have at least one joint in common and every joint they both have lies within `distance`
+/// of each other. Two people's same joint can coincide (a handshake's wrists), but then the
+/// rest of those two bodies is seen by both tracks, and apart: an upper body and a lower body
+/// that meet at the hip are one person cut in two by a birth from mixed 2D parses (people
+/// first seen inside a hug), which tracking alone never joins.
+bool CompleteEachOther(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, double distance);
+
 /// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
 /// -1) with the robust multi-view triangulation; the detector scores weight the views.
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,

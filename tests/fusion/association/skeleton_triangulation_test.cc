@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "tests/support/unit_test_util.h"
@@ -153,6 +154,28 @@ TEST(UnitSkeletonTriangulation, TwoTracksFollowOnePersonWhenMostSharedJointsCoin
   for (int j = 3; j < 25; ++j) DropJoint(j, &few);
   EXPECT_FALSE(FollowOnePerson(Observed(X), few, 4, 0.08));
   EXPECT_TRUE(FollowOnePerson(Observed(X), few, 3, 0.08));
+}
+
+TEST(UnitSkeletonTriangulation, AnUpperAndALowerBodyThatMeetAtTheHipCompleteEachOther) {
+  const Eigen::Matrix3Xd X = unit::Person(0.0, 0.0);
+  const std::vector<int> legs = {9, 10, 11, 12, 13, 14, 19, 20, 21, 22, 23, 24};
+  TriangulatedSkeleton upper = Observed(X), lower = Observed(X);
+  for (int j : legs) DropJoint(j, &upper);  // head, arms, torso down to the mid-hip
+  for (int j = 0; j < 25; ++j)
+    if (j != unit::kMidHip && std::find(legs.begin(), legs.end(), j) == legs.end()) DropJoint(j, &lower);
+  lower.position.col(unit::kMidHip) += Eigen::Vector3d(0.05, 0.0, 0.0);
+  EXPECT_TRUE(CompleteEachOther(upper, lower, 0.08));
+  EXPECT_FALSE(FollowOnePerson(upper, lower, 4, 0.08)) << "one joint in common: no duplicate";
+  // The hips 12 cm apart: two people, the lower body somebody else's.
+  lower.position.col(unit::kMidHip) += Eigen::Vector3d(0.07, 0.0, 0.0);
+  EXPECT_FALSE(CompleteEachOther(upper, lower, 0.08));
+  // Nothing in common: nothing ties the two together.
+  DropJoint(unit::kMidHip, &lower);
+  EXPECT_FALSE(CompleteEachOther(upper, lower, 0.08));
+  // Two whole people in a handshake: the right wrists coincide, the rest is apart.
+  TriangulatedSkeleton partner = Observed(X.colwise() + Eigen::Vector3d(0.6, 0.0, 0.0));
+  partner.position.col(unit::kRWrist) = X.col(unit::kRWrist) + Eigen::Vector3d(0.03, 0.0, 0.0);
+  EXPECT_FALSE(CompleteEachOther(Observed(X), partner, 0.08));
 }
 
 }  // namespace

@@ -128,6 +128,20 @@ TEST(BenchInteraction, AGhostThatOtherViewsShowEmptyIsNotBorn) { ExpectNoGhostIn
 // masks kept the candidates for it all 55 scored frames. It is forgotten (FindGhosts).
 TEST(BenchInteraction, AGhostMadeOfOtherPeoplesDetectionsIsForgotten) { ExpectNoGhostInTheCrowd(9); }
 
+// Two people first seen inside a hug (seed 14, no limb taken over): mixed 2D parses gave
+// three newborns, and tracking sorted them into one whole person and the other cut in two,
+// an upper body and a lower body that met at the mid-hip, each a track of its own for all 55
+// scored frames (25 % wrong limbs without feedback, 3 identity switches with). The two
+// parts complete each other (CompleteEachOther) and are merged within 17 frames.
+TEST(BenchInteraction, APersonCutIntoUpperAndLowerBodyTracksIsJoinedBack) {
+  const InteractionAblationRow row = AtFiveViews("hug", 14, 0.0);
+  EXPECT_LT(row.off.wrong_limb_rate, 0.10);
+  EXPECT_LT(row.off.extra_tracks, 20);
+  EXPECT_EQ(row.off.identity_switches, 0);
+  EXPECT_LT(row.on.wrong_limb_rate, 0.01);
+  EXPECT_LE(row.on.TrackingErrors(), 2);
+}
+
 // A detector that continues a hidden limb onto the other person's joint nearby, with a real
 // limb's PAF (OpenPose in close interaction; Shelf's A2 wrist): at Shelf's five views, the
 // four people of "interaction" are each followed by one track. With half the hidden limbs
