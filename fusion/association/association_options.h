@@ -65,11 +65,10 @@ struct AssociationOptions {
   /// A new proposal whose mean joint distance to an existing person is below this is the
   /// same person (its evidence was simply not claimed) and is not born.
   double duplicate_distance = 0.30;
-  /// Two tracked people whose joints triangulated this frame coincide (at least
-  /// min_common_joints and most of the joints both have within this, metres:
-  /// FollowOnePerson) follow one person from split views (each took some views'
-  /// candidates); two who have few joints in common, all within this (CompleteEachOther),
-  /// follow two parts of one person. Either way they are merged.
+  /// Two tracked people most of whose joints triangulated this frame in common coincide
+  /// (within this, metres: FollowOnePerson) follow one person, from split views (each took
+  /// some views' candidates) or two parts of it (an upper and a lower body meeting at the
+  /// hip): they are merged.
   /// Tighter than duplicate_distance: two people hugging keep their legs 0.2-0.4 m apart.
   double duplicate_track_distance = 0.08;
   /// A proposal sharing fewer than min_common_joints joints with a person, but joined to

@@ -77,9 +77,8 @@ class FourDAssociator {
   /// triangulated, bridged by single views, checked against its motion and bone lengths.
   TriangulatedSkeleton ObserveTrackedPerson(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                                             const PersonPrediction& prediction, PersonTrack* track);
-  /// Merges tracks that follow the same person (FollowOnePerson) or two parts of one
-  /// (CompleteEachOther), both within AssociationOptions::duplicate_track_distance, given this
-  /// frame's observations (indexed like tracks_; `updated`: the track took its observation):
+  /// Merges tracks that follow the same person, or two parts of one (FollowOnePerson within
+  /// AssociationOptions::duplicate_track_distance), given this frame's observations (indexed like tracks_; `updated`: the track took its observation):
   /// the one that saw more joints stays, the older on a tie, and takes the other's joints.
   void MergeDuplicateTracks(const std::vector<TriangulatedSkeleton>& observed, const std::vector<bool>& updated);
   /// Places joints seen in a single view on that view's ray, nearest where they are expected

@@ -54,7 +54,7 @@ std::vector<bool> FindGhosts(const CandidateGraph& graph, const std::vector<View
     std::vector<const TriangulatedSkeleton*> explainers;
     for (size_t b = 0; b < n; ++b) {
       if (b == k || !considered[b] || ghost[b]) continue;
-      if (FollowOnePerson(observed[k], observed[b], options.min_common_joints, options.duplicate_track_distance))
+      if (FollowOnePerson(observed[k], observed[b], options.duplicate_track_distance))
         continue;
       explainers.push_back(&observed[b]);
     }

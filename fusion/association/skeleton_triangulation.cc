@@ -68,8 +68,7 @@ void DropJoint(int joint, TriangulatedSkeleton* s) {
   --s->valid_count;
 }
 
-bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, int min_coinciding,
-                     double distance) {
+bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, double distance) {
   int shared = 0, coinciding = 0;
   for (size_t j = 0; j < a.valid.size() && j < b.valid.size(); ++j) {
     if (!a.valid[j] || !b.valid[j]) continue;
@@ -77,18 +76,7 @@ bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& 
     coinciding += (a.position.col(static_cast<Eigen::Index>(j)) - b.position.col(static_cast<Eigen::Index>(j))).norm() <
                   distance;
   }
-  return coinciding >= min_coinciding && 2 * coinciding > shared;
-}
-
-bool CompleteEachOther(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, double distance) {
-  int shared = 0;
-  for (size_t j = 0; j < a.valid.size() && j < b.valid.size(); ++j) {
-    if (!a.valid[j] || !b.valid[j]) continue;
-    ++shared;
-    const auto col = static_cast<Eigen::Index>(j);
-    if ((a.position.col(col) - b.position.col(col)).norm() >= distance) return false;
-  }
-  return shared > 0;
+  return coinciding > 0 && 2 * coinciding > shared;
 }
 
 TriangulatedSkeleton TriangulateSkeleton(const std::vector<Camera>& cameras, const CandidateGraph& graph,

@@ -45,20 +45,14 @@ bool MultiViewBone(const TriangulatedSkeleton& s, int joint, int parent);
 /// decides whether its candidates stay claimed.
 void DropJoint(int joint, TriangulatedSkeleton* s);
 
-/// True when `a` and `b` (two tracks' joints of one frame) follow one person: at least
-/// `min_coinciding` of the joints both have lie within `distance` of each other, and they are
-/// more than half of those joints. Counted, not averaged: a duplicate born from a parse that
-/// also took the partner's joints has a few far off, and a mean over them kept both for good.
-bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, int min_coinciding,
-                     double distance);
-
-/// True when `a` and `b` (two tracks' joints of one frame) are two parts of one person: they
-/// have at least one joint in common and every joint they both have lies within `distance`
-/// of each other. Two people's same joint can coincide (a handshake's wrists), but then the
-/// rest of those two bodies is seen by both tracks, and apart: an upper body and a lower body
-/// that meet at the hip are one person cut in two by a birth from mixed 2D parses (people
-/// first seen inside a hug), which tracking alone never joins.
-bool CompleteEachOther(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, double distance);
+/// True when `a` and `b` (two tracks' joints of one frame) follow one person: more than half
+/// of the joints both have, and one at least, lie within `distance` of each other. Counted,
+/// not averaged: a duplicate born from a parse that also took the partner's joints has a few
+/// far off, and a mean over them kept both for good. Two parts of one person (an upper and a
+/// lower body that a birth from mixed 2D parses cut apart, meeting at the hip) have few
+/// joints in common, and those coincide. Two people's same joint can coincide (a handshake's
+/// wrists), but then the rest of those bodies is in both tracks too, and apart.
+bool FollowOnePerson(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, double distance);
 
 /// Triangulates every joint of one person from `choice[view][joint]` (candidate index or
 /// -1) with the robust multi-view triangulation; the detector scores weight the views.

@@ -144,19 +144,18 @@ TEST(UnitSkeletonTriangulation, TwoTracksFollowOnePersonWhenMostSharedJointsCoin
   // eye and ear: 5 of 25 joints 0.4 m off, a mean of 8 cm over all, which kept the two apart.
   TriangulatedSkeleton duplicate = Observed(X);
   for (int j : {5, 6, 7, 15, 17}) duplicate.position.col(j) += Eigen::Vector3d(0.4, 0.0, 0.0);
-  EXPECT_TRUE(FollowOnePerson(Observed(X), duplicate, 4, 0.08));
+  EXPECT_TRUE(FollowOnePerson(Observed(X), duplicate, 0.08));
   // Two people hugging: hands and a shoulder within 8 cm, the rest 0.2-0.4 m apart.
   TriangulatedSkeleton partner = Observed(X.colwise() + Eigen::Vector3d(0.3, 0.0, 0.0));
   for (int j : {2, 3, 4, 5, 6, 7}) partner.position.col(j) = X.col(j) + Eigen::Vector3d(0.05, 0.0, 0.0);
-  EXPECT_FALSE(FollowOnePerson(Observed(X), partner, 4, 0.08));
-  // Only the joints both have count: three shared, all coinciding, are too few to tell.
-  TriangulatedSkeleton few = Observed(X);
-  for (int j = 3; j < 25; ++j) DropJoint(j, &few);
-  EXPECT_FALSE(FollowOnePerson(Observed(X), few, 4, 0.08));
-  EXPECT_TRUE(FollowOnePerson(Observed(X), few, 3, 0.08));
+  EXPECT_FALSE(FollowOnePerson(Observed(X), partner, 0.08));
+  // Half the shared joints coinciding is not most of them.
+  TriangulatedSkeleton half = Observed(X);
+  for (int j = 0; j < 25; j += 2) half.position.col(j) += Eigen::Vector3d(0.3, 0.0, 0.0);
+  EXPECT_FALSE(FollowOnePerson(Observed(X), half, 0.08));
 }
 
-TEST(UnitSkeletonTriangulation, AnUpperAndALowerBodyThatMeetAtTheHipCompleteEachOther) {
+TEST(UnitSkeletonTriangulation, AnUpperAndALowerBodyThatMeetAtTheHipFollowOnePerson) {
   const Eigen::Matrix3Xd X = unit::Person(0.0, 0.0);
   const std::vector<int> legs = {9, 10, 11, 12, 13, 14, 19, 20, 21, 22, 23, 24};
   TriangulatedSkeleton upper = Observed(X), lower = Observed(X);
@@ -164,18 +163,17 @@ TEST(UnitSkeletonTriangulation, AnUpperAndALowerBodyThatMeetAtTheHipCompleteEach
   for (int j = 0; j < 25; ++j)
     if (j != unit::kMidHip && std::find(legs.begin(), legs.end(), j) == legs.end()) DropJoint(j, &lower);
   lower.position.col(unit::kMidHip) += Eigen::Vector3d(0.05, 0.0, 0.0);
-  EXPECT_TRUE(CompleteEachOther(upper, lower, 0.08));
-  EXPECT_FALSE(FollowOnePerson(upper, lower, 4, 0.08)) << "one joint in common: no duplicate";
+  EXPECT_TRUE(FollowOnePerson(upper, lower, 0.08));
   // The hips 12 cm apart: two people, the lower body somebody else's.
   lower.position.col(unit::kMidHip) += Eigen::Vector3d(0.07, 0.0, 0.0);
-  EXPECT_FALSE(CompleteEachOther(upper, lower, 0.08));
+  EXPECT_FALSE(FollowOnePerson(upper, lower, 0.08));
   // Nothing in common: nothing ties the two together.
   DropJoint(unit::kMidHip, &lower);
-  EXPECT_FALSE(CompleteEachOther(upper, lower, 0.08));
+  EXPECT_FALSE(FollowOnePerson(upper, lower, 0.08));
   // Two whole people in a handshake: the right wrists coincide, the rest is apart.
   TriangulatedSkeleton partner = Observed(X.colwise() + Eigen::Vector3d(0.6, 0.0, 0.0));
   partner.position.col(unit::kRWrist) = X.col(unit::kRWrist) + Eigen::Vector3d(0.03, 0.0, 0.0);
-  EXPECT_FALSE(CompleteEachOther(Observed(X), partner, 0.08));
+  EXPECT_FALSE(FollowOnePerson(Observed(X), partner, 0.08));
 }
 
 }  // namespace

@@ -132,7 +132,7 @@ TEST(BenchInteraction, AGhostMadeOfOtherPeoplesDetectionsIsForgotten) { ExpectNo
 // three newborns, and tracking sorted them into one whole person and the other cut in two,
 // an upper body and a lower body that met at the mid-hip, each a track of its own for all 55
 // scored frames (25 % wrong limbs without feedback, 3 identity switches with). The two
-// parts complete each other (CompleteEachOther) and are merged within 17 frames.
+// parts have the mid-hip in common (FollowOnePerson) and are merged within 17 frames.
 TEST(BenchInteraction, APersonCutIntoUpperAndLowerBodyTracksIsJoinedBack) {
   const InteractionAblationRow row = AtFiveViews("hug", 14, 0.0);
   EXPECT_LT(row.off.wrong_limb_rate, 0.10);
@@ -140,6 +140,13 @@ TEST(BenchInteraction, APersonCutIntoUpperAndLowerBodyTracksIsJoinedBack) {
   EXPECT_EQ(row.off.identity_switches, 0);
   EXPECT_LT(row.on.wrong_limb_rate, 0.01);
   EXPECT_LE(row.on.TrackingErrors(), 2);
+}
+
+// People crossing (seed 11, half the hidden limbs taken over): one of them was followed as
+// an upper body and, from frame 0, a lower body that also held a shoulder and an elbow of
+// somebody else. Most of what the two have in common coincides, and they are one person.
+TEST(BenchInteraction, TwoPartsOfOnePersonJoinThoughOneHoldsAFewJointsOfSomebodyElse) {
+  ExpectEverybodyFollowed(AtFiveViews("cross", 11, 0.5).off);
 }
 
 // A detector that continues a hidden limb onto the other person's joint nearby, with a real
