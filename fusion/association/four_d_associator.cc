@@ -10,9 +10,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <cstdlib>
-#include <cstdio>
-#include <iostream>
 
 #include "common/metrics/stopwatch.h"
 
@@ -42,10 +39,9 @@ FourDAssociator::FourDAssociator(std::vector<Camera> cameras, const SkeletonLayo
   kinematic_order_ = KinematicOrder(layout_);
 }
 
-static int g_dbg_frame = -1;
 std::vector<Skeleton3D> FourDAssociator::Process(const FrameDetections& frame, AssociationStats* stats,
                                                  std::vector<AssociatedDetections>* associated) {
-  used_candidates_.clear(); ++g_dbg_frame;
+  used_candidates_.clear();
   AssociationStats local;
   AssociationStats& st = stats ? *stats : local;
   st = AssociationStats{};
@@ -161,23 +157,12 @@ TriangulatedSkeleton FourDAssociator::ObserveTrackedPerson(const CandidateGraph&
                                                            const std::vector<std::vector<int>>& choice,
                                                            const PersonPrediction& prediction, PersonTrack* track) {
   TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
-  auto dbg = [&](const char* tag) {
-    const char* e = std::getenv("TCAP_DBGW"); if (!e) return;
-    int id = 0, jj = 0; sscanf(e, "%d,%d", &id, &jj); if (id >= 0 && track->id() != id) return;
-    std::cerr << g_dbg_frame << " " << tag << " id" << track->id() << " j" << jj << " valid " << observed.valid[jj];
-    if (observed.valid[jj]) std::cerr << " X " << observed.position.col(jj).transpose();
-    std::cerr << " known " << prediction.known[jj] << " |";
-    for (int v = 0; v < graph.view_count(); ++v) { int c = choice[v][jj]; std::cerr << " v" << v << ":" << c << "/" << graph.Candidates(v, jj).size();
-      if (c >= 0) std::cerr << (observed.inlier[v][jj] ? "i" : "o") << "(" << graph.Candidates(v, jj)[c].score << ")"; }
-    std::cerr << "\n"; };
-  dbg("TRI");
   if (options_.single_view_update) AddSingleViewJoints(graph, choice, prediction, *track, &observed);
   if (options_.prefer_track_views)
     PreferTrackConsistentViews(cameras_, graph, choice, kinematic_order_, layout_.parents, prediction, *track,
                                options_, &observed);
   if (options_.enforce_bone_lengths)
     EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);
-  dbg("END");
   return observed;
 }
 
