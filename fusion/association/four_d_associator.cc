@@ -108,7 +108,8 @@ void FourDAssociator::RecordUsedCandidates(int id, const std::vector<std::vector
 void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
                                           const std::vector<PersonPrediction>& predictions, FreeMask* free,
                                           AssociationStats* stats) {
-  std::vector<std::vector<std::vector<int>>> choices(predictions.size(), std::vector<std::vector<int>>(graph.view_count()));
+  std::vector<std::vector<std::vector<int>>> choices(predictions.size(),
+                                                     std::vector<std::vector<int>>(graph.view_count()));
   std::vector<TriangulatedSkeleton> observations(predictions.size());
   std::vector<bool> seen(predictions.size(), false);
   for (size_t a = 0; a < predictions.size(); ++a) {

@@ -36,8 +36,9 @@ struct AssociationStats {
 ///  1. builds the frame's candidate graph (rays of all 2D candidates);
 ///  2. gives every view's candidates to the tracked people through tracking and parsing
 ///     edges (AssignToTrackedPeople), exchanges limbs two people follow crosswise where the
-///     PAFs say so (SwapCrossedLimbs), triangulates each person robustly and merges tracks
-///     that follow one person (FollowOnePerson);
+///     PAFs say so (SwapCrossedLimbs), triangulates each person robustly, forgets "people"
+///     made of others' detections (FindGhosts) and merges tracks that follow one person
+///     (FollowOnePerson);
 ///  3. parses the unclaimed candidates into 2D people, matches them across views through
 ///     matching edges (MatchAcrossViews) and triangulates new people;
 ///  4. births new ids, re-identifies people who come back near where they were lost (with
@@ -78,8 +79,9 @@ class FourDAssociator {
   TriangulatedSkeleton ObserveTrackedPerson(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
                                             const PersonPrediction& prediction, PersonTrack* track);
   /// Merges tracks that follow the same person, or two parts of one (FollowOnePerson within
-  /// AssociationOptions::duplicate_track_distance), given this frame's observations (indexed like tracks_; `updated`: the track took its observation):
-  /// the one that saw more joints stays, the older on a tie, and takes the other's joints.
+  /// AssociationOptions::duplicate_track_distance), given this frame's observations (indexed
+  /// like tracks_; `updated`: the track took its observation): the one that saw more joints
+  /// stays, the older on a tie, and takes the other's joints.
   void MergeDuplicateTracks(const std::vector<TriangulatedSkeleton>& observed, const std::vector<bool>& updated);
   /// Places joints seen in a single view on that view's ray, nearest where they are expected
   /// (ExpectedJoints: the prediction carried along by the parent's displacement this frame,
