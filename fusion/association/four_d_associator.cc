@@ -120,32 +120,28 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
   const std::vector<bool> ghost = options_.drop_ghosts ? FindGhosts(graph, assignment, observations, seen, options_)
                                                        : std::vector<bool>(predictions.size(), false);
   std::vector<bool> updated(predictions.size(), false);
+  std::vector<int> ghost_ids;
   for (size_t a = 0; a < predictions.size(); ++a) {
     PersonTrack& track = tracks_[a];
-    if (ghost[a]) continue;
     if (!seen[a]) {
       track.MarkMissed();
       continue;
     }
     const TriangulatedSkeleton& observed = observations[a];
-    track.Update(observed, options_);
-    track.RecordBones(observed);
-    RecordUsedCandidates(track.id(), choices[a], observed);
-    updated[a] = true;
+    // A ghost's candidates stay claimed this frame too (their owners were triangulated
+    // without them; free, they would give birth to the same ghost again), and the ghost is
+    // forgotten, not lost: nobody is to be re-identified as it.
+    if (ghost[a]) {
+      ghost_ids.push_back(track.id());
+    } else {
+      track.Update(observed, options_);
+      track.RecordBones(observed);
+      RecordUsedCandidates(track.id(), choices[a], observed);
+      updated[a] = true;
+    }
     for (int v = 0; v < graph.view_count(); ++v)
       for (int j = 0; j < layout_.joint_count(); ++j)
         if (observed.inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
-  }
-  // A ghost's candidates stay claimed this frame (their owners were triangulated without
-  // them; free, they would give birth to the same ghost again), and the ghost is forgotten,
-  // not lost: nobody is to be re-identified as it.
-  std::vector<int> ghost_ids;
-  for (size_t a = 0; a < predictions.size(); ++a) {
-    if (!ghost[a]) continue;
-    ghost_ids.push_back(tracks_[a].id());
-    for (int v = 0; v < graph.view_count(); ++v)
-      for (int j = 0; j < layout_.joint_count(); ++j)
-        if (observations[a].inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
   }
   MergeDuplicateTracks(observations, updated);
   std::erase_if(tracks_, [&](const PersonTrack& t) {
@@ -336,7 +332,7 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
   for (size_t i : order) {
     start = std::chrono::steady_clock::now();
     const TriangulatedSkeleton& skeleton = skeletons[i];
-    if (skeleton.valid_count < options_.min_birth_joints || IsGhost(graph, proposals[i], skeleton) ||
+    if (skeleton.valid_count < options_.min_birth_joints || IsDeniedByOtherViews(graph, proposals[i], skeleton) ||
         IsSomebodyFollowed(skeleton))
       continue;
     PersonTrack born(next_id_, layout_, options_);
@@ -349,8 +345,8 @@ void FourDAssociator::BirthNewPeople(const CandidateGraph& graph, const FreeMask
   }
 }
 
-bool FourDAssociator::IsGhost(const CandidateGraph& graph, const PersonProposal& proposal,
-                              const TriangulatedSkeleton& skeleton) const {
+bool FourDAssociator::IsDeniedByOtherViews(const CandidateGraph& graph, const PersonProposal& proposal,
+                                           const TriangulatedSkeleton& skeleton) const {
   return options_.min_denying_views > 0 &&
          DenyingViews(cameras_, graph, proposal, skeleton, options_.min_parsed_joints,
                       options_.triangulation.outlier_threshold_px) >= options_.min_denying_views;

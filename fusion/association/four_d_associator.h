@@ -104,7 +104,8 @@ class FourDAssociator {
   int JointsFollowedAlready(const TriangulatedSkeleton& skeleton) const;
   /// True when `proposal` (triangulated: `skeleton`) is denied by min_denying_views views
   /// (DenyingViews): nobody is there.
-  bool IsGhost(const CandidateGraph& graph, const PersonProposal& proposal, const TriangulatedSkeleton& skeleton) const;
+  bool IsDeniedByOtherViews(const CandidateGraph& graph, const PersonProposal& proposal,
+                            const TriangulatedSkeleton& skeleton) const;
   /// True when the proposal `skeleton` is somebody already followed: a tracked person's
   /// duplicate, a fragment of one (merged into them here), or mostly their joints
   /// (JointsFollowedAlready).

@@ -21,20 +21,19 @@ bool Explained(const CandidateNode& node, int joint, const std::vector<const Tri
   });
 }
 
-/// Person k's candidates that other people explain, and all its candidates.
-std::pair<int, int> ExplainedEvidence(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment,
-                                      size_t k, const TriangulatedSkeleton& person,
-                                      const std::vector<const TriangulatedSkeleton*>& explainers, double distance) {
-  int explained = 0, total = 0;
+/// Person k's candidates (its inliers) that other people explain.
+int ExplainedEvidence(const CandidateGraph& graph, const std::vector<ViewAssignment>& assignment, size_t k,
+                      const TriangulatedSkeleton& person, const std::vector<const TriangulatedSkeleton*>& explainers,
+                      double distance) {
+  int explained = 0;
   for (int v = 0; v < graph.view_count(); ++v) {
     for (size_t j = 0; j < person.inlier[v].size(); ++j) {
-      const int c = assignment[v][k][j];
-      if (!person.inlier[v][j] || c < 0) continue;
-      ++total;
-      explained += Explained(graph.Candidates(v, static_cast<int>(j))[c], static_cast<int>(j), explainers, distance);
+      if (!person.inlier[v][j]) continue;
+      const CandidateNode& node = graph.Candidates(v, static_cast<int>(j))[assignment[v][k][j]];
+      explained += Explained(node, static_cast<int>(j), explainers, distance);
     }
   }
-  return {explained, total};
+  return explained;
 }
 
 }  // namespace
@@ -54,13 +53,12 @@ std::vector<bool> FindGhosts(const CandidateGraph& graph, const std::vector<View
     std::vector<const TriangulatedSkeleton*> explainers;
     for (size_t b = 0; b < n; ++b) {
       if (b == k || !considered[b] || ghost[b]) continue;
-      if (FollowOnePerson(observed[k], observed[b], options.duplicate_track_distance))
-        continue;
-      explainers.push_back(&observed[b]);
+      if (!FollowOnePerson(observed[k], observed[b], options.duplicate_track_distance))
+        explainers.push_back(&observed[b]);
     }
-    const auto [explained, total] =
-        ExplainedEvidence(graph, assignment, k, observed[k], explainers, options.ghost_ray_distance);
-    ghost[k] = total > 0 && explained >= options.min_tracked_joints && explained >= options.ghost_fraction * total;
+    const int explained = ExplainedEvidence(graph, assignment, k, observed[k], explainers, options.ghost_ray_distance);
+    ghost[k] = explained >= options.min_tracked_joints &&
+               explained >= options.ghost_fraction * evidence[k];
   }
   return ghost;
 }

@@ -18,8 +18,9 @@ namespace tcap {
 /// a candidate is explained by another person when its ray passes within
 /// AssociationOptions::ghost_ray_distance of that person's estimate of the same joint. A
 /// person with at least ghost_fraction of its candidates explained, and no fewer than
-/// min_tracked_joints of them, is a ghost. A real person's joint is on another's ray by coincidence, in one
-/// view, not in all of them (on Shelf under 30 % of its candidates in every frame).
+/// min_tracked_joints of them, is a ghost. A real person's joint is on another's ray by
+/// coincidence, in one view, not in all of them (on Shelf under 30 % of its candidates in
+/// every frame).
 /// People are judged from the least evidence up, and a ghost explains nobody; two tracks of
 /// one person (FollowOnePerson) do not explain each other: they are merged, not dropped.
 /// `considered[k]`: person k was triangulated this frame (others are neither judged nor
