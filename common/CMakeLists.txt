@@ -38,6 +38,7 @@ add_library(tcap_common
   io/json_util.cc
   io/keypoints3d_io.cc
   io/nesting_guard.cc
+  io/opencv_storage_tree.cc
   io/text_reader.cc
   metrics/latency.cc
   occupancy/mask_exr.cc

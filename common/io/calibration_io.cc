@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <stdexcept>
 
@@ -17,7 +16,7 @@
 #include "common/io/io_error.h"
 #include "common/io/io_util.h"
 #include "common/io/json_util.h"
-#include "common/io/nesting_guard.h"
+#include "common/io/opencv_storage_tree.h"
 
 namespace tcap {
 namespace {
@@ -90,152 +89,142 @@ fs::path PartnerFile(const fs::path& p) {
   return p.parent_path() / partner;
 }
 
+// A plain (unquoted) scalar read as a number, or false.
+bool ReadNumber(const YAML::Node& n, double* value) {
+  if (!n.IsScalar() || detail::IsQuotedScalar(n)) return false;
+  try {
+    *value = n.as<double>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
 // The key lookup over one or two FileStorage files, with error messages naming both.
 class OpenCvSource {
  public:
-  explicit OpenCvSource(const std::string& path) : path_(path) {
-    Open(path, &primary_);
+  explicit OpenCvSource(const std::string& path) : path_(path), primary_(detail::LoadOpenCvStorageTree(path)) {
     const fs::path partner = PartnerFile(path);
     if (!partner.empty() && fs::exists(partner)) {
       partner_path_ = partner.string();
-      Open(partner_path_, &partner_);
+      partner_ = detail::LoadOpenCvStorageTree(partner_path_);
     }
     files_ = partner_path_.empty() ? path_ : path_ + " and " + partner_path_;
   }
 
   const std::string& path() const { return path_; }
 
-  cv::FileNode Find(const std::string& key) const {
-    cv::FileNode n = primary_[key];
-    if (n.isNone() && partner_.isOpened()) n = partner_[key];
-    return n;
+  // The node of `key`, or an undefined one; a key with no value ("dist_1:") counts as absent.
+  // The trees are const: yaml-cpp's operator[] on a mutable map would insert the key.
+  YAML::Node Find(const std::string& key) const {
+    const YAML::Node n = primary_[key];
+    if (n.IsDefined() && !n.IsNull()) return n;
+    return partner_.IsMap() ? partner_[key] : YAML::Node(YAML::NodeType::Undefined);
   }
+  static bool Present(const YAML::Node& n) { return n.IsDefined() && !n.IsNull(); }
 
   [[noreturn]] void Fail(const std::string& what) const { throw IoError(path_ + ": " + what); }
   [[noreturn]] void Missing(const std::string& key, const std::string& meaning) const {
     Fail("missing key \"" + key + "\" (" + meaning + "; looked in " + files_ + ")");
   }
 
-  // Reads an opencv-matrix node as doubles, checking the shape (rows x cols, or the transposed
-  // vector shape when `vector_ok`) and finiteness.
-  cv::Mat Matrix(const std::string& key, const std::vector<std::pair<int, int>>& shapes, const std::string& meaning) const {
-    const cv::FileNode n = Find(key);
-    if (n.isNone()) Missing(key, meaning);
-    cv::Mat m;
-    if (n.isMap()) {
-      // OpenCV allocates rows x cols before reading the data: bound them first (a corrupt
-      // "rows" made it ask for 16 GiB).
-      const cv::FileNode rows = n["rows"], cols = n["cols"];
-      const auto small = [](const cv::FileNode& v) { return v.isInt() && static_cast<int>(v) >= 1 && static_cast<int>(v) <= 16; };
-      if (!small(rows) || !small(cols)) Fail("key \"" + key + "\": \"rows\" and \"cols\" must be integers in 1..16 (" + meaning + ")");
-      try {
-        n >> m;
-      } catch (const cv::Exception& e) {
-        Fail("key \"" + key + "\": cannot read an opencv-matrix: " + e.what());
-      }
+  // Reads an opencv-matrix node (rows, cols, dt, data), checking the shape (one of `shapes`,
+  // rows x cols) and finiteness.
+  Eigen::MatrixXd Matrix(const std::string& key, const std::vector<std::pair<int, int>>& shapes, const std::string& meaning) const {
+    const YAML::Node n = Find(key);
+    if (!Present(n)) Missing(key, meaning);
+    if (!n.IsMap()) Fail("key \"" + key + "\": expected an opencv-matrix (" + meaning + ")");
+    const std::string where = "key \"" + key + "\": ";
+    double rows = 0, cols = 0;
+    const auto small = [](double v) { return v == std::floor(v) && v >= 1 && v <= 16; };
+    if (!ReadNumber(n["rows"], &rows) || !ReadNumber(n["cols"], &cols) || !small(rows) || !small(cols))
+      Fail(where + "\"rows\" and \"cols\" must be integers in 1..16 (" + meaning + ")");
+    const YAML::Node dt = n["dt"];
+    if (!dt.IsScalar() || dt.Scalar().size() != 1 || std::string("ucwsifd").find(dt.Scalar()) == std::string::npos)
+      Fail(where + "\"dt\" must be one of u, c, w, s, i, f, d (a single-channel matrix)");
+    const YAML::Node data = n["data"];
+    const size_t count = static_cast<size_t>(rows * cols);
+    if (!data.IsSequence() || data.size() != count)
+      Fail(where + "\"data\" must be a sequence of rows x cols = " + std::to_string(count) + " numbers");
+    Eigen::MatrixXd m(static_cast<int>(rows), static_cast<int>(cols));
+    for (size_t k = 0; k < count; ++k) {
+      const std::string entry = "(" + std::to_string(k / m.cols()) + ", " + std::to_string(k % m.cols()) + ")";
+      double v = 0;
+      if (!ReadNumber(data[k], &v)) Fail(where + "entry " + entry + " is not a number");
+      if (!std::isfinite(v)) Fail(where + "entry " + entry + " is not finite");
+      m(static_cast<int>(k / m.cols()), static_cast<int>(k % m.cols())) = v;
     }
-    if (m.empty()) Fail("key \"" + key + "\": expected an opencv-matrix (" + meaning + ")");
-    bool ok = false;
     std::string want;
     for (const auto& [r, c] : shapes) {
-      ok = ok || (m.rows == r && m.cols == c);
+      if (m.rows() == r && m.cols() == c) return m;
       want += (want.empty() ? "" : " or ") + std::to_string(r) + "x" + std::to_string(c);
     }
-    if (!ok || m.channels() != 1) {
-      Fail("key \"" + key + "\": expected a " + want + " matrix (" + meaning + "), found " + std::to_string(m.rows) + "x" +
-           std::to_string(m.cols) + (m.channels() != 1 ? " with " + std::to_string(m.channels()) + " channels" : ""));
-    }
-    m.convertTo(m, CV_64F);
-    for (int i = 0; i < m.rows; ++i)
-      for (int j = 0; j < m.cols; ++j)
-        if (!std::isfinite(m.at<double>(i, j))) {
-          Fail("key \"" + key + "\": entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not finite");
-        }
-    return m;
+    Fail(where + "expected a " + want + " matrix (" + meaning + "), found " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
   }
 
   int Dimension(const std::string& key, const std::string& camera) const {
-    const cv::FileNode n = Find(key);
-    if (n.isNone()) {
+    const YAML::Node n = Find(key);
+    if (!Present(n)) {
       Fail("camera \"" + camera + "\": missing image size: add \"W_" + camera + "\" and \"H_" + camera +
            "\" (integers, pixels) to " + files_);
     }
     double v = 0;
-    if (n.isInt() || n.isReal()) v = static_cast<double>(n);
-    if (!(n.isInt() || n.isReal()) || v != std::floor(v) || v <= 0 || v > 1e6) {
-      Fail("key \"" + key + "\": expected a positive integer image size in pixels");
-    }
+    if (!ReadNumber(n, &v) || v != std::floor(v) || v <= 0 || v > 1e6) Fail("key \"" + key + "\": expected a positive integer image size in pixels");
     return static_cast<int>(v);
   }
 
  private:
-  static void Open(const std::string& file, cv::FileStorage* fs) {
-    detail::RequireRegularFile(file, detail::kMaxCalibrationFileBytes, "calibration file");
-    std::ifstream in(file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const size_t first = text.find_first_not_of(" \t\r\n");
-    detail::RequireSafeMarkup(text, first != std::string::npos && text[first] == '<', file);
-    try {
-      if (!fs->open(file, cv::FileStorage::READ)) throw IoError(file + ": cannot open the file for reading (does it exist?)");
-    } catch (const cv::Exception& e) {
-      throw IoError(file + ": cannot parse as OpenCV FileStorage: " + e.what());
-    }
-  }
-
   std::string path_, partner_path_, files_;
-  cv::FileStorage primary_, partner_;
+  YAML::Node primary_, partner_;
 };
 
 std::vector<std::string> ReadNames(const OpenCvSource& src) {
-  const cv::FileNode names = src.Find("names");
-  if (names.isNone()) src.Missing("names", "the sequence of camera names");
-  if (!names.isSeq()) src.Fail("key \"names\": expected a sequence of camera names");
+  const YAML::Node names = src.Find("names");
+  if (!OpenCvSource::Present(names)) src.Missing("names", "the sequence of camera names");
+  // OpenCV's XML writes a one-element sequence as <names>"0"</names>, which reads back as
+  // a scalar: one name.
+  if (!names.IsSequence() && !names.IsScalar()) src.Fail("key \"names\": expected a sequence of camera names");
+  std::vector<YAML::Node> items;
+  if (names.IsScalar()) items.push_back(names);
+  else
+    for (size_t i = 0; i < names.size(); ++i) items.push_back(names[i]);
   std::vector<std::string> out;
   std::set<std::string> seen;
-  int i = 0;
-  for (const cv::FileNode& n : names) {
-    std::string name;
-    // Unquoted numeric names ("- 0") come back as ints; keep them as their text.
-    if (n.isString()) name = static_cast<std::string>(n);
-    else if (n.isInt()) name = std::to_string(static_cast<int>(n));
-    else src.Fail("key \"names\"[" + std::to_string(i) + "]: expected a camera name (a string)");
+  for (size_t i = 0; i < items.size(); ++i) {
+    // Unquoted numeric names ("- 0") are kept as their text.
+    if (!items[i].IsScalar()) src.Fail("key \"names\"[" + std::to_string(i) + "]: expected a camera name (a string)");
+    const std::string name = items[i].Scalar();
     if (!seen.insert(name).second) src.Fail("key \"names\": camera \"" + name + "\" is listed twice");
     out.push_back(name);
-    ++i;
   }
   if (out.empty()) src.Fail("key \"names\": the sequence is empty (no cameras)");
   return out;
 }
 
 Camera ParseCameraOpenCv(const OpenCvSource& src, const std::string& name) {
-  const cv::Mat k = src.Matrix("K_" + name, {{3, 3}}, "3x3 intrinsics in pixels");
-  Eigen::Matrix3d K;
-  for (int i = 0; i < 9; ++i) K(i / 3, i % 3) = k.at<double>(i / 3, i % 3);
+  const Eigen::Matrix3d K = src.Matrix("K_" + name, {{3, 3}}, "3x3 intrinsics in pixels");
   std::vector<double> dist;
-  if (!src.Find("dist_" + name).isNone()) {
-    const cv::Mat d = src.Matrix("dist_" + name, {{1, 4}, {1, 5}, {1, 8}, {4, 1}, {5, 1}, {8, 1}}, "OpenCV distortion");
-    dist.assign(d.begin<double>(), d.end<double>());
+  if (OpenCvSource::Present(src.Find("dist_" + name))) {
+    const Eigen::MatrixXd d = src.Matrix("dist_" + name, {{1, 4}, {1, 5}, {1, 8}, {4, 1}, {5, 1}, {8, 1}}, "OpenCV distortion");
+    dist.assign(d.data(), d.data() + d.size());
     if (std::all_of(dist.begin(), dist.end(), [](double v) { return v == 0.0; })) dist.clear();
   }
   Eigen::Matrix3d R;
-  const bool has_rot = !src.Find("Rot_" + name).isNone(), has_r = !src.Find("R_" + name).isNone();
+  const bool has_rot = OpenCvSource::Present(src.Find("Rot_" + name)), has_r = OpenCvSource::Present(src.Find("R_" + name));
   if (!has_rot && !has_r) src.Missing("Rot_" + name + "\" or \"R_" + name, "rotation world to camera, 3x3 or 3x1 Rodrigues");
-  if (has_rot) {
-    const cv::Mat r = src.Matrix("Rot_" + name, {{3, 3}}, "3x3 rotation, world to camera");
-    for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = r.at<double>(i / 3, i % 3);
-  }
+  if (has_rot) R = src.Matrix("Rot_" + name, {{3, 3}}, "3x3 rotation, world to camera");
   if (has_r) {
-    const cv::Mat r = src.Matrix("R_" + name, {{3, 1}, {1, 3}}, "Rodrigues rotation vector, world to camera");
-    const Eigen::Matrix3d from_vec = AxisAngleToMatrix({r.at<double>(0), r.at<double>(1), r.at<double>(2)});
+    const Eigen::MatrixXd r = src.Matrix("R_" + name, {{3, 1}, {1, 3}}, "Rodrigues rotation vector, world to camera");
+    const Eigen::Matrix3d from_vec = AxisAngleToMatrix({r(0), r(1), r(2)});
     // EasyMocap writes both; a mismatch means one of them was edited by hand.
     if (has_rot && (from_vec - R).norm() > 1e-3) {
       src.Fail("camera \"" + name + "\": \"R_" + name + "\" (Rodrigues) and \"Rot_" + name + "\" disagree");
     }
     if (!has_rot) R = from_vec;
   }
-  const cv::Mat t = src.Matrix("T_" + name, {{3, 1}, {1, 3}}, "translation world to camera, metres");
+  const Eigen::MatrixXd t = src.Matrix("T_" + name, {{3, 1}, {1, 3}}, "translation world to camera, metres");
   Matrix34d rt;
-  rt << R, Eigen::Vector3d(t.at<double>(0), t.at<double>(1), t.at<double>(2));
+  rt << R, Eigen::Vector3d(t(0), t(1), t(2));
   const int w = src.Dimension("W_" + name, name), h = src.Dimension("H_" + name, name);
   return MakeCamera(src.path(), name, K, rt, w, h, std::move(dist));
 }
@@ -311,12 +300,9 @@ std::vector<Camera> LoadCalibrationOpenCv(const std::string& path) {
   try {
     const OpenCvSource src(path);
     for (const std::string& name : ReadNames(src)) cameras.push_back(ParseCameraOpenCv(src, name));
-  } catch (const cv::Exception& e) {
-    // OpenCV asserts on shapes it cannot read (a top level that is no map, ...).
-    throw IoError(path + ": cannot read as OpenCV FileStorage (expected a map of keys, EasyMocap's layout): " + e.what());
-  } catch (const std::length_error& e) {
-    // A corrupt string node: OpenCV sizes the std::string from the damaged bytes.
-    throw IoError(path + ": cannot read as OpenCV FileStorage (a corrupt string): " + e.what());
+  } catch (const YAML::Exception& e) {
+    // A node of an unexpected kind deeper than the checks above look (an alias to nothing, ...).
+    throw IoError(path + ": cannot read as OpenCV FileStorage (EasyMocap's layout): " + e.what());
   }
   CheckCalibrationRanges(cameras, path);
   detail::SortByName(&cameras);

@@ -26,15 +26,6 @@ int LeadingDashes(std::string_view text, size_t* i) {
   return dashes;
 }
 
-/// A line starting "---" or "..." glued to more text ("---L:0") is plain text in YAML,
-/// but OpenCV's YAML parser loops forever on it (fuzzing found "---L:0\n-  -"): refused.
-void RequireStandaloneMarker(std::string_view text, size_t i, const std::string& path, int line) {
-  const std::string_view rest = text.substr(i, 4);
-  if (rest.size() == 4 && (rest.substr(0, 3) == "---" || rest.substr(0, 3) == "...") && !std::isspace(static_cast<unsigned char>(rest[3])))
-    throw IoError(path + ":" + std::to_string(line) + ": '" + std::string(rest.substr(0, 3)) +
-                  "' glued to text: a document marker stands alone on its line (is it the right file?)");
-}
-
 void ScanYaml(std::string_view text, const std::string& path) {
   int depth = 0, line = 1;
   char quote = 0;
@@ -42,7 +33,6 @@ void ScanYaml(std::string_view text, const std::string& path) {
   for (size_t i = 0; i < text.size(); ++i) {
     if (line_start) {
       line_start = false;
-      RequireStandaloneMarker(text, i, path, line);
       size_t indent = 0;
       while (i < text.size() && text[i] == ' ') ++i, ++indent;
       if (indent > static_cast<size_t>(kMaxYamlIndent)) TooDeep(path, line, "indented more than " + std::to_string(kMaxYamlIndent) + " columns");
@@ -107,31 +97,32 @@ void CheckXml(std::string_view text, const std::string& path) {
     TooDeep(path, LineOf(text, deepest.node_.offset_debug()), "XML elements nested deeper than " + std::to_string(kMaxMarkupDepth));
 }
 
-/// OpenCV's YAML parser is less robust than yaml-cpp, so the text must first parse as YAML
-/// (yaml-cpp; OpenCV's "%YAML:1.0" line is a directive yaml-cpp ignores). Not enough on its
-/// own: the 21-byte "%YAML:1.\n---L:0\n-  -\n" that hung OpenCV is valid YAML, refused by
-/// ScanYaml's marker rule instead.
-void CheckYaml(std::string_view text, const std::string& path) {
+/// No YAML or XML calibration holds a NUL, and OpenCV's XML reader walks C strings, where
+/// one derailed it (a fuzzed file crashed FileStorage::open).
+void RequireNoNul(std::string_view text, bool xml, const std::string& path) {
+  if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw IoError(path + ": byte " + std::to_string(nul) + " is a NUL character: not a " + (xml ? "XML" : "YAML") +
+                  " text file (is it the right file?)");
+}
+
+}  // namespace
+
+YAML::Node LoadSafeYaml(std::string_view text, const std::string& path) {
+  RequireNoNul(text, false, path);
+  ScanYaml(text, path);  // before yaml-cpp, which recurses per level
   try {
-    YAML::Load(std::string(text));  // not LoadAll: yaml-cpp 0.7 loops forever on " ," there
+    return YAML::Load(std::string(text));  // not LoadAll: yaml-cpp 0.7 loops forever on " ," there
   } catch (const YAML::Exception& e) {
     throw IoError(path + ":" + std::to_string(e.mark.line + 1) + ": not well-formed YAML: " + e.msg + " (is it the right file?)");
   }
 }
 
-}  // namespace
-
 void RequireSafeMarkup(std::string_view text, bool xml, const std::string& path) {
-  // OpenCV's readers walk C strings: a NUL inside the text derails them (a fuzzed XML file
-  // crashed FileStorage::open), and no YAML or XML calibration holds one.
-  if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
-    throw IoError(path + ": byte " + std::to_string(nul) + " is a NUL character: not a " + (xml ? "XML" : "YAML") +
-                  " text file (is it the right file?)");
   if (xml) {
+    RequireNoNul(text, true, path);
     CheckXml(text, path);
   } else {
-    ScanYaml(text, path);  // before yaml-cpp, which recurses per level
-    CheckYaml(text, path);
+    LoadSafeYaml(text, path);
   }
 }
 

@@ -121,6 +121,11 @@ TEST(IoCalibrationTest, OpenCvRoundTrip) {
     SaveCalibrationOpenCv(dir.Path(name), cams);
     ExpectSameCameras(LoadCalibration(dir.Path(name)), cams);
   }
+  // One camera: OpenCV's XML writes the one-name sequence as a bare string.
+  for (const char* name : {"one.yml", "one.xml"}) {
+    SaveCalibrationOpenCv(dir.Path(name), {cams[0]});
+    ExpectSameCameras(LoadCalibration(dir.Path(name)), {cams[0]});
+  }
   // The Shelf rig survives JSON -> YAML -> load.
   const std::vector<Camera> shelf = LoadCalibration(kShelfCalibration);
   SaveCalibrationOpenCv(dir.Path("shelf.yml"), shelf);
@@ -179,6 +184,21 @@ TEST(IoCalibrationTest, OpenCvReadsIntriExtriPair) {
   }
 }
 
+// Camera names are kept as written, quoted or not: "- 01" names camera "01" (keys K_01, ...).
+TEST(IoCalibrationTest, OpenCvKeepsUnquotedNumericNamesAsWritten) {
+  ScratchDir dir;
+  std::string whole = std::string(kIntri) + std::string(kExtri).substr(std::string(kExtri).find("R_1"));
+  whole = ReplaceOnce(whole, "- \"1\"", "- 01");
+  for (const char* key : {"K_1:", "dist_1:", "W_1:", "H_1:", "R_1:", "T_1:"}) {
+    const std::string k(key);
+    whole = ReplaceOnce(whole, k, k.substr(0, k.size() - 2) + "01:");
+  }
+  const std::vector<Camera> cams = LoadCalibration(dir.Write("calib.yml", whole));
+  ASSERT_EQ(cams.size(), 1u);
+  EXPECT_EQ(cams[0].name(), "01");
+  EXPECT_EQ(cams[0].height(), 480);
+}
+
 TEST(IoCalibrationTest, OpenCvErrorsNameFileAndKey) {
   ScratchDir dir;
   const std::string whole = std::string(kIntri) + std::string(kExtri).substr(std::string(kExtri).find("R_1"));
@@ -196,6 +216,14 @@ TEST(IoCalibrationTest, OpenCvErrorsNameFileAndKey) {
   EXPECT_IO_ERROR(load("missing.yml", ReplaceOnce(whole, "T_1:", "X_1:")),
                   AllOf(HasSubstr("missing.yml"), HasSubstr("missing key \"T_1\"")));
   EXPECT_IO_ERROR(load("nonames.yml", ReplaceOnce(whole, "names:", "nomen:")), AllOf(HasSubstr("nonames.yml"), HasSubstr("\"names\"")));
+  EXPECT_IO_ERROR(load("short.yml", ReplaceOnce(whole, "0., 0., 1. ]", "0., 1. ]")),
+                  AllOf(HasSubstr("short.yml"), HasSubstr("\"K_1\""), HasSubstr("rows x cols = 9 numbers")));
+  EXPECT_IO_ERROR(load("text.yml", ReplaceOnce(whole, "[ 1., 2., 3. ]", "[ 1., \"2\", 3. ]")),
+                  AllOf(HasSubstr("text.yml"), HasSubstr("\"T_1\": entry (1, 0) is not a number")));
+  EXPECT_IO_ERROR(load("channels.yml", ReplaceOnce(whole, "dt: d", "dt: 3d")),
+                  AllOf(HasSubstr("channels.yml"), HasSubstr("\"K_1\""), HasSubstr("single-channel")));
+  EXPECT_IO_ERROR(load("quoted.yml", ReplaceOnce(whole, "W_1: 640", "W_1: \"640\"")),
+                  AllOf(HasSubstr("quoted.yml"), HasSubstr("\"W_1\""), HasSubstr("positive integer")));
   // An intri.yml without its extri.yml partner names where it looked.
   dir.Write("lone/intri.yml", kIntri);
   EXPECT_IO_ERROR(LoadCalibration(dir.Path("lone/intri.yml")), AllOf(HasSubstr("intri.yml"), HasSubstr("\"Rot_1\" or \"R_1\"")));

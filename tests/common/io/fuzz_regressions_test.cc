@@ -14,14 +14,13 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 // fuzz_calibration_yaml: a top level that is no map made OpenCV's FileNode::operator[]
-// assert (cv::Exception escaped the reader). The fuzzed file is refused before OpenCV now
-// ("----"); a valid YAML sequence still reaches OpenCV and is refused by the reader.
+// assert (cv::Exception escaped the reader). The reader now refuses it by name.
 TEST(FuzzRegressionsTest, CalibrationYamlTopLevelThatIsNoMap) {
   ScratchDir dir;
-  const std::string crash = "%YAML:1.0 `%YAML:1-.0\n----\n";
-  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", crash)), HasSubstr("c.yml:2"));
-  EXPECT_IO_ERROR(LoadCalibration(dir.Write("s.yml", "%YAML:1.0\n---\n- 1\n- 2\n")),
-                  AllOf(HasSubstr("s.yml"), HasSubstr("OpenCV FileStorage")));
+  for (const std::string text : {"%YAML:1.0 `%YAML:1-.0\n----\n", "%YAML:1.0\n---\n- 1\n- 2\n", "%YAML:1.0\n---\n7\n"}) {
+    SCOPED_TRACE(text);
+    EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", text)), AllOf(HasSubstr("c.yml"), HasSubstr("top level is not a map")));
+  }
 }
 
 // fuzz_calibration_toml: a control character opening a table name ("[\x1d...") trips an
@@ -98,13 +97,18 @@ TEST(FuzzRegressionsTest, CalibrationXmlWithAnUnclosedDeclarationIsRefusedBefore
                   AllOf(HasSubstr("c.xml:1"), HasSubstr("not well-formed XML")));
 }
 
-// A 21-byte YAML calibration (minimized from a 10-minute fuzz run's find) kept OpenCV's
-// FileStorage::open busy for more than a minute (yaml-cpp takes it as valid YAML): a
-// document marker glued to text is refused before OpenCV sees it.
-TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvForAMinuteIsRefusedBeforeOpenCv) {
+// YAML calibrations that kept OpenCV 4.6's FileStorage::open looping at 100 % CPU (found by
+// fuzzing, minimized): "---" glued to text, a key on the "%YAML:1.0" line followed by an
+// indented key, text after a "..." document end. Each guard against one trigger was followed
+// by another, so OpenCV no longer parses YAML; yaml-cpp reads these in microseconds and the
+// reader names what is missing.
+TEST(FuzzRegressionsTest, CalibrationYamlThatHungOpenCvIsReadWithoutOpenCv) {
   ScratchDir dir;
-  EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", "%YAML:1.\n---L:0\n-  -\n")),
-                  AllOf(HasSubstr("c.yml:2"), HasSubstr("'---' glued to text")));
+  for (const std::string text : {"%YAML:1.\n---L:0\n-  -\n", "%YAML:1.0 a: 3\n   b: d\n.0\n-\n",
+                                 "%YAML:1.0\n---\na:\n   - \"0\"\n... -x\n"}) {
+    SCOPED_TRACE(text);
+    EXPECT_IO_ERROR(LoadCalibration(dir.Write("c.yml", text)), HasSubstr("c.yml"));
+  }
 }
 
 // Two fuzzed calibrations of 2 and 6 bytes (" ," and ",0[\xb7[p") made the YAML check's
