@@ -27,6 +27,8 @@ void AssociationOptions::Validate() const {
   require(duplicate_track_distance >= 0, "duplicate_track_distance must be >= 0");
   require(max_limb_length > 0, "max_limb_length must be > 0 (metres)");
   require(min_tracked_joints >= 1, "min_tracked_joints must be >= 1");
+  require(min_completion_views >= 2, "min_completion_views must be >= 2 (a triangulation needs two views)");
+  require(completion_threshold_px > 0, "completion_threshold_px must be > 0 (pixels)");
   require(ghost_fraction > 0 && ghost_fraction <= 1, "ghost_fraction must be in (0, 1]");
   require(ghost_ray_distance > 0, "ghost_ray_distance must be > 0 (metres)");
   require(max_missed_frames >= 0, "max_missed_frames must be >= 0");

@@ -77,6 +77,16 @@ struct AssociationOptions {
   double max_limb_length = 0.7;
   /// Triangulated joints a tracked person needs in a frame to count as seen.
   int min_tracked_joints = 4;
+  /// Complete a tracked person's unpredicted joints that its own candidates could not
+  /// triangulate from candidates nobody claimed (CompleteUnpredictedJoints): a foot whose
+  /// toes the views that missed its ankle saw. Without one of the person's own (PAF-placed)
+  /// candidates, min_completion_views views must agree. The candidates must reproject
+  /// within completion_threshold_px of the point they triangulate to: tighter than
+  /// triangulation.outlier_threshold_px, since neither a PAF nor a prediction vouches for
+  /// most of them (two people's feet in a hug lie 20-40 px apart).
+  bool complete_unpredicted_joints = true;
+  int min_completion_views = 3;
+  double completion_threshold_px = 15.0;
   /// Drop a tracked person whose evidence is other people's detections (FindGhosts): at
   /// least ghost_fraction of the candidates it was triangulated from lie on rays that pass
   /// within ghost_ray_distance (metres) of another person's same joint. Such a ghost sits

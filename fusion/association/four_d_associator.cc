@@ -2,6 +2,7 @@
 
 #include "fusion/association/bone_check.h"
 #include "fusion/association/ghost_check.h"
+#include "fusion/association/joint_completion.h"
 #include "fusion/association/limb_swap.h"
 #include "fusion/association/motion_check.h"
 
@@ -112,9 +113,11 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
                                                      std::vector<std::vector<int>>(graph.view_count()));
   std::vector<TriangulatedSkeleton> observations(predictions.size());
   std::vector<bool> seen(predictions.size(), false);
-  for (size_t a = 0; a < predictions.size(); ++a) {
+  for (size_t a = 0; a < predictions.size(); ++a)
     for (int v = 0; v < graph.view_count(); ++v) choices[a][v] = assignment[v][a];
-    observations[a] = ObserveTrackedPerson(graph, choices[a], predictions[a], &tracks_[a]);
+  FreeMask unclaimed = UnclaimedCandidates(graph, layout_.joint_count(), choices);
+  for (size_t a = 0; a < predictions.size(); ++a) {
+    observations[a] = ObserveTrackedPerson(graph, &choices[a], predictions[a], &tracks_[a], &unclaimed);
     seen[a] = observations[a].valid_count >= options_.min_tracked_joints;
   }
   const std::vector<bool> ghost = options_.drop_ghosts ? FindGhosts(graph, assignment, observations, seen, options_)
@@ -151,15 +154,22 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
 }
 
 TriangulatedSkeleton FourDAssociator::ObserveTrackedPerson(const CandidateGraph& graph,
-                                                           const std::vector<std::vector<int>>& choice,
-                                                           const PersonPrediction& prediction, PersonTrack* track) {
-  TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, choice, options_.triangulation);
-  if (options_.single_view_update) AddSingleViewJoints(graph, choice, prediction, *track, &observed);
+                                                           std::vector<std::vector<int>>* choice,
+                                                           const PersonPrediction& prediction, PersonTrack* track,
+                                                           FreeMask* unclaimed) {
+  TriangulatedSkeleton observed = TriangulateSkeleton(cameras_, graph, *choice, options_.triangulation);
+  if (options_.complete_unpredicted_joints) {
+    std::vector<bool> established(layout_.joint_count());
+    for (int j = 0; j < layout_.joint_count(); ++j) established[j] = track->bones().Expected(j).has_value();
+    CompleteUnpredictedJoints(cameras_, graph, layout_.parents, prediction, established, options_, unclaimed, choice,
+                              &observed);
+  }
+  if (options_.single_view_update) AddSingleViewJoints(graph, *choice, prediction, *track, &observed);
   if (options_.prefer_track_views)
-    PreferTrackConsistentViews(cameras_, graph, choice, kinematic_order_, layout_.parents, prediction, *track,
+    PreferTrackConsistentViews(cameras_, graph, *choice, kinematic_order_, layout_.parents, prediction, *track,
                                options_, &observed);
   if (options_.enforce_bone_lengths)
-    EnforceBoneLengths(cameras_, graph, choice, kinematic_order_, layout_.parents, track, options_, &observed);
+    EnforceBoneLengths(cameras_, graph, *choice, kinematic_order_, layout_.parents, track, options_, &observed);
   return observed;
 }
 

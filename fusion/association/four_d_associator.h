@@ -75,9 +75,10 @@ class FourDAssociator {
                            const std::vector<PersonPrediction>& predictions, FreeMask* free,
                            AssociationStats* stats);
   /// This frame's joints of a tracked person from its candidates `choice[view][joint]`:
-  /// triangulated, bridged by single views, checked against its motion and bone lengths.
-  TriangulatedSkeleton ObserveTrackedPerson(const CandidateGraph& graph, const std::vector<std::vector<int>>& choice,
-                                            const PersonPrediction& prediction, PersonTrack* track);
+  /// triangulated, completed from `unclaimed` candidates (which it updates, as `choice`),
+  /// bridged by single views, checked against its motion and bone lengths.
+  TriangulatedSkeleton ObserveTrackedPerson(const CandidateGraph& graph, std::vector<std::vector<int>>* choice,
+                                            const PersonPrediction& prediction, PersonTrack* track, FreeMask* unclaimed);
   /// Merges tracks that follow the same person, or two parts of one (FollowOnePerson within
   /// AssociationOptions::duplicate_track_distance), given this frame's observations (indexed
   /// like tracks_; `updated`: the track took its observation): the one that saw more joints

@@ -27,6 +27,7 @@ TEST(UnitAssociationOptions, BoundaryValuesAreAccepted) {
   o.min_swap_views = 1;
   o.min_denying_views = 0;
   o.ghost_fraction = 1;
+  o.min_completion_views = 2;
   o.smoothing_filter.beta = 0;
   EXPECT_NO_THROW(o.Validate());
 }
@@ -54,6 +55,8 @@ TEST(UnitAssociationOptions, ValidateNamesTheOffendingField) {
       {"min_birth_views", [](AssociationOptions& o) { o.min_birth_views = 1; }},
       {"min_birth_joints", [](AssociationOptions& o) { o.min_birth_joints = 0; }},
       {"min_denying_views", [](AssociationOptions& o) { o.min_denying_views = -1; }},
+      {"min_completion_views", [](AssociationOptions& o) { o.min_completion_views = 1; }},
+      {"completion_threshold_px", [=](AssociationOptions& o) { o.completion_threshold_px = nan; }},
       {"duplicate_distance", [](AssociationOptions& o) { o.duplicate_distance = -1; }},
       {"max_limb_length", [](AssociationOptions& o) { o.max_limb_length = 0; }},
       {"min_tracked_joints", [](AssociationOptions& o) { o.min_tracked_joints = 0; }},

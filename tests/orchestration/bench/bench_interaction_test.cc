@@ -149,6 +149,20 @@ TEST(BenchInteraction, TwoPartsOfOnePersonJoinThoughOneHoldsAFewJointsOfSomebody
   ExpectEverybodyFollowed(AtFiveViews("cross", 11, 0.5).off);
 }
 
+// The crowd, seed 16, five views: feet a person had never been seen with stayed unestimated
+// though two to four views detected them. Their ankle was detected in two other views, where
+// its PAF placed the toe in one view at most, and without a prediction nothing else could.
+// CompleteUnpredictedJoints triangulates them from the views that missed the ankle once the
+// ankle is established: wrong limbs (most of them limbs with a joint missing) fall from
+// 1.45 % to 1.14 %, both ways.
+TEST(BenchInteraction, FeetSeenByViewsThatMissedTheAnkleAreEstimated) {
+  const InteractionAblationRow row = AtFiveViews("crowd", 16, 0.0);
+  EXPECT_LT(row.off.wrong_limb_rate, 0.0125);
+  EXPECT_LT(row.on.wrong_limb_rate, 0.0125);
+  EXPECT_EQ(row.off.TrackingErrors(), 0);
+  EXPECT_EQ(row.on.TrackingErrors(), 0);
+}
+
 // A detector that continues a hidden limb onto the other person's joint nearby, with a real
 // limb's PAF (OpenPose in close interaction; Shelf's A2 wrist): at Shelf's five views, the
 // four people of "interaction" are each followed by one track. With half the hidden limbs
