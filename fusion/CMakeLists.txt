@@ -9,6 +9,7 @@ add_library(tcap_fusion
   association/candidate_graph.cc
   association/four_d_associator.cc
   association/ghost_check.cc
+  association/shared_limbs.cc
   association/joint_completion.cc
   association/limb_swap.cc
   association/motion_check.cc

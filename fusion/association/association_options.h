@@ -85,6 +85,11 @@ struct AssociationOptions {
   /// triangulation.outlier_threshold_px, since neither a PAF nor a prediction vouches for
   /// most of them (two people's feet in a hug lie 20-40 px apart).
   bool complete_unpredicted_joints = true;
+  /// A tracked person lets go of a limb (a joint and its bone) that another, more complete
+  /// person holds at the same place (within duplicate_track_distance; FindDoublyHeldJoints)
+  /// where that joins it to a third track as two parts of one person: a birth in close
+  /// contact from mixed 2D parses cut a person in two, each part holding a partner's limb.
+  bool release_doubly_held_joints = true;
   int min_completion_views = 3;
   double completion_threshold_px = 15.0;
   /// Drop a tracked person whose evidence is other people's detections (FindGhosts): at

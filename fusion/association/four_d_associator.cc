@@ -5,6 +5,7 @@
 #include "fusion/association/joint_completion.h"
 #include "fusion/association/limb_swap.h"
 #include "fusion/association/motion_check.h"
+#include "fusion/association/shared_limbs.h"
 
 #include <algorithm>
 #include <chrono>
@@ -122,6 +123,7 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
   }
   const std::vector<bool> ghost = options_.drop_ghosts ? FindGhosts(graph, assignment, observations, seen, options_)
                                                        : std::vector<bool>(predictions.size(), false);
+  const std::vector<std::vector<bool>> released = ReleaseDoublyHeldJoints(seen, ghost, choices, &observations, free);
   std::vector<bool> updated(predictions.size(), false);
   std::vector<int> ghost_ids;
   for (size_t a = 0; a < predictions.size(); ++a) {
@@ -138,6 +140,8 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
       ghost_ids.push_back(track.id());
     } else {
       track.Update(observed, options_);
+      for (int j = 0; j < layout_.joint_count(); ++j)
+        if (released[a][j]) track.Forget(j);
       track.RecordBones(observed);
       RecordUsedCandidates(track.id(), choices[a], observed);
       updated[a] = true;
@@ -151,6 +155,31 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
     return std::find(ghost_ids.begin(), ghost_ids.end(), t.id()) != ghost_ids.end();
   });
   stats->ghosts += static_cast<int>(ghost_ids.size());
+}
+
+std::vector<std::vector<bool>> FourDAssociator::ReleaseDoublyHeldJoints(
+    const std::vector<bool>& seen, const std::vector<bool>& ghost, const std::vector<std::vector<std::vector<int>>>& choices,
+    std::vector<TriangulatedSkeleton>* observations, FreeMask* free) const {
+  std::vector<bool> considered(seen.size());
+  for (size_t a = 0; a < seen.size(); ++a) considered[a] = seen[a] && !ghost[a];
+  std::vector<std::vector<bool>> released =
+      options_.release_doubly_held_joints
+          ? FindDoublyHeldJoints(*observations, considered, layout_.parents, options_.duplicate_track_distance)
+          : std::vector<std::vector<bool>>(seen.size(), std::vector<bool>(layout_.joint_count(), false));
+  for (size_t a = 0; a < released.size(); ++a) {
+    TriangulatedSkeleton& observed = (*observations)[a];
+    for (int j = 0; j < layout_.joint_count(); ++j) {
+      if (!released[a][j]) continue;
+      // The candidates stay claimed (they are the other person's), but not by this person.
+      for (int v = 0; v < static_cast<int>(observed.inlier.size()); ++v) {
+        if (observed.inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
+        observed.inlier[v][j] = false;
+      }
+      observed.valid[j] = false;
+      --observed.valid_count;
+    }
+  }
+  return released;
 }
 
 TriangulatedSkeleton FourDAssociator::ObserveTrackedPerson(const CandidateGraph& graph,

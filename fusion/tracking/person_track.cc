@@ -22,6 +22,13 @@ PersonTrack::PersonTrack(int id, const SkeletonLayout& layout, const Association
 
 bool PersonTrack::Knows(int joint) const { return joint_age_[joint] <= hold_frames_; }
 
+void PersonTrack::Forget(int joint) {
+  joint_age_[joint] = multi_view_age_[joint] = kUnknownAge;
+  filters_[joint].Reset();
+  velocity_.col(joint).setZero();
+  quality_[joint] = 0;
+}
+
 void PersonTrack::RecordBones(const TriangulatedSkeleton& observed) {
   for (size_t j = 0; j < parents_.size(); ++j) {
     const int p = parents_[j];

@@ -46,6 +46,8 @@ class PersonTrack {
   /// Section 6): the next prediction and smoothing start from it. Only for a joint seen
   /// this frame; returns whether it was applied.
   bool Refine(int joint, const Eigen::Vector3d& position);
+  /// Makes `joint` unknown at once, without holding it (another person holds that limb).
+  void Forget(int joint);
   /// Records a frame without enough evidence for the person.
   void MarkMissed();
   /// The person's skeleton: confidence = triangulation quality for joints seen this frame,

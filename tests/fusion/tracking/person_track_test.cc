@@ -147,6 +147,24 @@ TEST(UnitPersonTrack, AHeldJointHasHalfConfidenceWhileHeld) {
   EXPECT_TRUE(track.Predict(o).known[kRWrist]);
 }
 
+TEST(UnitPersonTrack, AForgottenJointIsUnknownAtOnceAndLearntAgainWhenSeen) {
+  const AssociationOptions o = Options();
+  PersonTrack track(0, Body25Layout(), o);
+  const Eigen::Matrix3Xd X = unit::Person(0, 0);
+  track.Update(Observed(X), o);
+  track.Forget(kNose);
+  EXPECT_FALSE(track.Knows(kNose));
+  EXPECT_FALSE(track.Predict(o).known[kNose]);
+  EXPECT_EQ(track.Output().joints(3, kNose), 0.0);
+  EXPECT_GT(track.MultiViewAge(kNose), 1000);
+  EXPECT_TRUE(track.Knows(kNeck));
+  track.Update(Observed(X, AllBut({kNose})), o);
+  EXPECT_FALSE(track.Knows(kNose)) << "not held after being forgotten";
+  track.Update(Observed(X), o);
+  EXPECT_TRUE(track.Knows(kNose));
+  EXPECT_LT((track.Position(kNose) - X.col(kNose)).norm(), 1e-12);
+}
+
 // PersonTrack's contract: "a joint without evidence is held for joint_hold_frames frames
 // ... after which it is unknown until seen again", and Output() gives "0 for unknown ones".
 TEST(UnitPersonTrack, AJointIsUnknownAfterJointHoldFrames) {

@@ -149,6 +149,20 @@ TEST(BenchInteraction, TwoPartsOfOnePersonJoinThoughOneHoldsAFewJointsOfSomebody
   ExpectEverybodyFollowed(AtFiveViews("cross", 11, 0.5).off);
 }
 
+// A hug (seed 27, every hidden limb taken over) without feedback: a birth inside the hug
+// cut one person into two tracks, and each part also held a limb of the partner, which the
+// partner's own track held too, so the parts never followed one person and stayed apart
+// (5.2 % wrong limbs, 29 extra track-frames). The parts let go of the partner's limbs
+// (FindDoublyHeldJoints) and are merged.
+TEST(BenchInteraction, PartsOfOnePersonThatEachHoldAPartnersLimbAreJoined) {
+  const InteractionAblationRow row = AtFiveViews("hug", 27, 1.0);
+  EXPECT_LT(row.off.wrong_limb_rate, 0.01);
+  EXPECT_LE(row.off.extra_tracks, 2);
+  EXPECT_EQ(row.off.identity_switches, 0);
+  EXPECT_LT(row.on.wrong_limb_rate, 0.01);
+  EXPECT_EQ(row.on.TrackingErrors(), 0);
+}
+
 // The crowd, seed 16, five views: feet a person had never been seen with stayed unestimated
 // though two to four views detected them. Their ankle was detected in two other views, where
 // its PAF placed the toe in one view at most, and without a prediction nothing else could.
