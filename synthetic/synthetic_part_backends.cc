@@ -73,11 +73,11 @@ std::vector<DetectedBox> SyntheticHandDetector::Detect(const ViewFrame&, const P
     if (IntersectionArea(p.box, roi) < 0.5 * p.box.Area()) continue;
     if (rng.Bernoulli(e.miss_rate)) continue;
     found.push_back(p.box);
-    out.push_back({Jitter(p.box, e.box_jitter, rng), rng.Uniform(0.5, 0.95)});
+    out.push_back({Jitter(p.box, e.box_jitter, rng), rng.Uniform(0.5, 0.95), std::nullopt});
     if (rng.Bernoulli(e.duplicate_rate)) {
       PixelBox shifted = Jitter(p.box, e.box_jitter, rng);
       shifted.x += 0.15 * p.box.width;
-      out.push_back({shifted, rng.Uniform(0.3, 0.7)});
+      out.push_back({shifted, rng.Uniform(0.3, 0.7), std::nullopt});
     }
   }
   for (size_t a = 0; a < found.size(); ++a) {
@@ -86,7 +86,7 @@ std::vector<DetectedBox> SyntheticHandDetector::Detect(const ViewFrame&, const P
       const double x0 = std::min(found[a].x, found[b].x), y0 = std::min(found[a].y, found[b].y);
       const double x1 = std::max(found[a].x + found[a].width, found[b].x + found[b].width);
       const double y1 = std::max(found[a].y + found[a].height, found[b].y + found[b].height);
-      out.push_back({{x0, y0, x1 - x0, y1 - y0}, rng.Uniform(0.4, 0.8)});
+      out.push_back({{x0, y0, x1 - x0, y1 - y0}, rng.Uniform(0.4, 0.8), std::nullopt});
     }
   }
   return out;

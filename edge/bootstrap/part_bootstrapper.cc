@@ -111,10 +111,10 @@ class ViewProposals {
   /// The hand boxes (RoI_beta) in `roi`: the RoI itself in the per-wrist baseline, else the
   /// detector's, or the RoI as a fallback (`*fallback`) when the detector searched and found none.
   std::vector<DetectedBox> HandBoxes(const RoiAlpha& roi, bool* fallback) {
-    if (options_.mode == BootstrapMode::kPerWristBaseline) return {{roi.box, 1.0}};
+    if (options_.mode == BootstrapMode::kPerWristBaseline) return {{roi.box, 1.0, std::nullopt}};
     std::vector<DetectedBox> boxes = timed_([&] { return backends_.hands->Detect(frame_, roi.box); });
     *fallback = boxes.empty() && options_.fallback_to_roi_alpha && backends_.hands->SearchedLastRoi();
-    if (*fallback) boxes = {{roi.box, 0.0}};
+    if (*fallback) boxes = {{roi.box, 0.0, std::nullopt}};
     return boxes;
   }
 

@@ -179,7 +179,7 @@ std::vector<HandLandmarks> HandLandmarkNetwork::RunBatch(const ViewFrame& frame,
       cache_[missing[i]] = found[i];
       if (!options_.track || found[i].score < options_.track_min_score) continue;
       const PixelBox box = HandBoxOfLandmarks(found[i], options_.track_box_scale);
-      tracked_.Record(frame, {{box, found[i].score}, UprightAngle(found[i])});
+      tracked_.Record(frame, {{box, found[i].score, std::nullopt}, UprightAngle(found[i])});
     }
   }
   std::vector<HandLandmarks> result;

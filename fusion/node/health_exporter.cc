@@ -57,8 +57,10 @@ struct HealthExporter::Families {
     return prometheus::BuildCounter().Name(name).Help(help).Register(r);
   }
 
-  Gauges &up, &fps, &last_frame, &queue_depth, &latency, &samples, &residual, &residual_samples, &moved, &moved_at;
+  // In the order the constructor registers them.
+  Gauges &up, &fps, &last_frame, &queue_depth, &latency, &samples;
   Counters &frames, &dropped, &late, &frames_lost, &counter, &camera_views;
+  Gauges &residual, &residual_samples, &moved, &moved_at;
 };
 
 namespace {
