@@ -36,9 +36,11 @@ struct AssociationStats {
 ///  1. builds the frame's candidate graph (rays of all 2D candidates);
 ///  2. gives every view's candidates to the tracked people through tracking and parsing
 ///     edges (AssignToTrackedPeople), exchanges limbs two people follow crosswise where the
-///     PAFs say so (SwapCrossedLimbs), triangulates each person robustly, forgets "people"
-///     made of others' detections (FindGhosts) and merges tracks that follow one person
-///     (FollowOnePerson);
+///     PAFs say so (SwapCrossedLimbs), triangulates each person robustly, completes joints
+///     a person does not predict from candidates nobody claimed (CompleteUnpredictedJoints),
+///     forgets "people" made of others' detections (FindGhosts), lets parts of one person
+///     drop the partner's limbs they hold too (FindDoublyHeldJoints) and merges tracks
+///     that follow one person (FollowOnePerson);
 ///  3. parses the unclaimed candidates into 2D people, matches them across views through
 ///     matching edges (MatchAcrossViews) and triangulates new people;
 ///  4. births new ids, re-identifies people who come back near where they were lost (with
