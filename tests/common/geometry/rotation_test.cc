@@ -16,7 +16,7 @@ TEST(Rotation, AxisAngleToMatrixMatchesKnownRotations) {
 }
 
 TEST(Rotation, MatrixToAxisAngleInvertsAxisAngleToMatrix) {
-  for (const Eigen::Vector3d w : {Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(-1.5, 0.4, 0.1),
+  for (const Eigen::Vector3d& w : {Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(-1.5, 0.4, 0.1),
                                   Eigen::Vector3d(0, 0, 3.0)}) {
     EXPECT_TRUE(MatrixToAxisAngle(AxisAngleToMatrix(w)).isApprox(w, 1e-10)) << w.transpose();
   }

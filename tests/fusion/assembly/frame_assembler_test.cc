@@ -12,7 +12,7 @@ using std::chrono::milliseconds;
 
 ViewDetections Sample(double x = 10) {
   ViewDetections d = ViewDetections::Empty(Body25Layout().joint_count(), Body25Layout().limb_count());
-  d.candidates[1].push_back({Eigen::Vector2d(x, 20), 0.9});  // one neck candidate
+  d.candidates[1].push_back({Eigen::Vector2d(x, 20), 0.9, {}});  // one neck candidate
   for (int k = 0; k < Body25Layout().limb_count(); ++k) {
     const auto [a, b] = Body25Layout().limbs[k];
     d.pafs[k] = Eigen::MatrixXd::Zero(d.candidates[a].size(), d.candidates[b].size());

@@ -177,12 +177,15 @@ TEST(ClusterRender, MetricsNeedTheTokenAndSecurityFoldersAreMounted) {
     const auto command = pod["containers"][0]["command"].as<std::vector<std::string>>();
     const std::string node = pod["containers"][0]["name"].as<std::string>();
     EXPECT_EQ(after(command, "--security"), "/etc/tcap/security/" + node);
-    for (const YAML::Node& v : pod["volumes"])
+    for (const YAML::Node& v : pod["volumes"]) {
       if (v["name"].as<std::string>() == "security") {
         EXPECT_EQ(v["secret"]["secretName"].as<std::string>(), "tcap-synthetic-8-security-" + node);
         ++secured;
       }
-    if (node == "fusion") EXPECT_EQ(after(command, "--metrics-token-file"), "/etc/tcap/metrics/token");
+    }
+    if (node == "fusion") {
+      EXPECT_EQ(after(command, "--metrics-token-file"), "/etc/tcap/metrics/token");
+    }
   }
   EXPECT_EQ(secured, 9);
 }
@@ -197,8 +200,11 @@ TEST(ClusterRender, AHostilePathStaysOneQuotedArgument) {
   EXPECT_FALSE(service["privileged"]);
   const auto args = service["command"].as<std::vector<std::string>>();
   EXPECT_NE(std::find(args.begin(), args.end(), hostile), args.end());
-  for (const YAML::Node& d : YAML::LoadAll(RenderKubernetes(c)))
-    if (d["kind"].as<std::string>() == "Deployment") EXPECT_FALSE(d["spec"]["template"]["spec"]["privileged"]);
+  for (const YAML::Node& d : YAML::LoadAll(RenderKubernetes(c))) {
+    if (d["kind"].as<std::string>() == "Deployment") {
+      EXPECT_FALSE(d["spec"]["template"]["spec"]["privileged"]);
+    }
+  }
 }
 
 }  // namespace

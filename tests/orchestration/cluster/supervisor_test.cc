@@ -23,7 +23,7 @@ TEST(Supervisor, CrashedProcessIsRestartedUntilTheLimitWithGrowingBackoff) {
   o.max_restarts = 3;
   o.first_backoff = std::chrono::milliseconds(20);
   Supervisor s(o);
-  s.Start({"crasher", {"/bin/sh", "-c", "exit 3"}, "", true});
+  s.Start({"crasher", {"/bin/sh", "-c", "exit 3"}, "", true, {}});
   PollFor(s, std::chrono::milliseconds(800));  // 20 + 40 + 80 ms of backoff, well inside
   const ProcessState& p = s.processes()[0];
   EXPECT_EQ(p.restarts, 3);
@@ -35,8 +35,8 @@ TEST(Supervisor, CleanExitIsFinalAndKilledProcessComesBack) {
   SupervisorOptions o;
   o.first_backoff = std::chrono::milliseconds(10);
   Supervisor s(o);
-  s.Start({"done", {"/bin/true"}, "", true});
-  const size_t sleeper = s.Start({"sleeper", {"/bin/sleep", "30"}, "", true});
+  s.Start({"done", {"/bin/true"}, "", true, {}});
+  const size_t sleeper = s.Start({"sleeper", {"/bin/sleep", "30"}, "", true, {}});
   PollFor(s, std::chrono::milliseconds(200));
   EXPECT_TRUE(s.processes()[0].finished);
   EXPECT_EQ(s.processes()[0].restarts, 0);
@@ -54,8 +54,8 @@ TEST(Supervisor, StopAllEndsEverythingEvenWhatIgnoresSigterm) {
   SupervisorOptions o;
   o.stop_grace = std::chrono::milliseconds(300);
   Supervisor s(o);
-  s.Start({"polite", {"/bin/sleep", "30"}, "", true});
-  s.Start({"stubborn", {"/bin/sh", "-c", "trap '' TERM; sleep 30"}, "", true});
+  s.Start({"polite", {"/bin/sleep", "30"}, "", true, {}});
+  s.Start({"stubborn", {"/bin/sh", "-c", "trap '' TERM; sleep 30"}, "", true, {}});
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const auto t0 = std::chrono::steady_clock::now();
   s.StopAll();
@@ -69,7 +69,7 @@ TEST(Supervisor, StopAllEndsEverythingEvenWhatIgnoresSigterm) {
 TEST(Supervisor, UnstartableProgramIsAClearError) {
   Supervisor s;
   try {
-    s.Start({"ghost", {"/no/such/program"}, "", true});
+    s.Start({"ghost", {"/no/such/program"}, "", true, {}});
     // posix_spawn may report the failure through the child's exit code 127 instead.
     PollFor(s, std::chrono::milliseconds(100));
     EXPECT_EQ(s.processes()[0].last_exit_code, 127);

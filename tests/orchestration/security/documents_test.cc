@@ -14,7 +14,7 @@ namespace names = dds::topic_names;
 
 ClusterConfig TwoCameras() {
   ClusterConfig rig;
-  rig.cameras = {{"left"}, {"right"}};
+  rig.cameras = {{"left", "localhost", {}}, {"right", "localhost", {}}};
   return rig;
 }
 

@@ -42,7 +42,7 @@ dds_domainid_t TestDomain() { return static_cast<dds_domainid_t>(150 + getpid() 
 // an identity that may only read health.
 std::vector<security::NodeGrant> TestGrants() {
   ClusterConfig rig;
-  rig.cameras = {{"0"}, {"1"}};
+  rig.cameras = {{"0", "localhost", {}}, {"1", "localhost", {}}};
   return security::RigGrants(rig);
 }
 
