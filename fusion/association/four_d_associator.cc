@@ -123,7 +123,14 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
   }
   const std::vector<bool> ghost = options_.drop_ghosts ? FindGhosts(graph, assignment, observations, seen, options_)
                                                        : std::vector<bool>(predictions.size(), false);
-  const std::vector<std::vector<bool>> released = ReleaseDoublyHeldJoints(seen, ghost, choices, &observations, free);
+  // Every seen person's candidates are claimed, a ghost's too (their owners were
+  // triangulated without them; free, they would give birth to the same ghost again), and
+  // those of limbs released below (they are the other person's).
+  for (size_t a = 0; a < predictions.size(); ++a)
+    for (int v = 0; v < graph.view_count() && seen[a]; ++v)
+      for (int j = 0; j < layout_.joint_count(); ++j)
+        if (observations[a].inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
+  const std::vector<std::vector<bool>> released = ReleaseDoublyHeldJoints(seen, ghost, &observations);
   std::vector<bool> updated(predictions.size(), false);
   std::vector<int> ghost_ids;
   for (size_t a = 0; a < predictions.size(); ++a) {
@@ -133,9 +140,7 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
       continue;
     }
     const TriangulatedSkeleton& observed = observations[a];
-    // A ghost's candidates stay claimed this frame too (their owners were triangulated
-    // without them; free, they would give birth to the same ghost again), and the ghost is
-    // forgotten, not lost: nobody is to be re-identified as it.
+    // A ghost is forgotten, not lost: nobody is to be re-identified as it.
     if (ghost[a]) {
       ghost_ids.push_back(track.id());
     } else {
@@ -146,9 +151,6 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
       RecordUsedCandidates(track.id(), choices[a], observed);
       updated[a] = true;
     }
-    for (int v = 0; v < graph.view_count(); ++v)
-      for (int j = 0; j < layout_.joint_count(); ++j)
-        if (observed.inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
   }
   MergeDuplicateTracks(observations, updated);
   std::erase_if(tracks_, [&](const PersonTrack& t) {
@@ -158,8 +160,7 @@ void FourDAssociator::UpdateTrackedPeople(const CandidateGraph& graph, const std
 }
 
 std::vector<std::vector<bool>> FourDAssociator::ReleaseDoublyHeldJoints(
-    const std::vector<bool>& seen, const std::vector<bool>& ghost, const std::vector<std::vector<std::vector<int>>>& choices,
-    std::vector<TriangulatedSkeleton>* observations, FreeMask* free) const {
+    const std::vector<bool>& seen, const std::vector<bool>& ghost, std::vector<TriangulatedSkeleton>* observations) const {
   std::vector<bool> considered(seen.size());
   for (size_t a = 0; a < seen.size(); ++a) considered[a] = seen[a] && !ghost[a];
   std::vector<std::vector<bool>> released =
@@ -170,13 +171,8 @@ std::vector<std::vector<bool>> FourDAssociator::ReleaseDoublyHeldJoints(
     TriangulatedSkeleton& observed = (*observations)[a];
     for (int j = 0; j < layout_.joint_count(); ++j) {
       if (!released[a][j]) continue;
-      // The candidates stay claimed (they are the other person's), but not by this person.
-      for (int v = 0; v < static_cast<int>(observed.inlier.size()); ++v) {
-        if (observed.inlier[v][j]) (*free)[v][j][choices[a][v][j]] = false;
-        observed.inlier[v][j] = false;
-      }
-      observed.valid[j] = false;
-      --observed.valid_count;
+      DropJoint(j, &observed);
+      for (auto& row : observed.inlier) row[j] = false;  // not this person's candidates
     }
   }
   return released;

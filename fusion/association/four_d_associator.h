@@ -82,13 +82,11 @@ class FourDAssociator {
   TriangulatedSkeleton ObserveTrackedPerson(const CandidateGraph& graph, std::vector<std::vector<int>>* choice,
                                             const PersonPrediction& prediction, PersonTrack* track, FreeMask* unclaimed);
   /// Lets the tracked people who hold a limb another person holds too (FindDoublyHeldJoints,
-  /// with AssociationOptions::release_doubly_held_joints) drop those joints from this frame's
-  /// `observations`; their candidates stay claimed in `free`. `seen` and `ghost`: per person,
-  /// as UpdateTrackedPeople judged them. Returns [person][joint]: released, to be forgotten.
+  /// with AssociationOptions::release_doubly_held_joints) drop those joints (and their
+  /// inlier candidates) from this frame's `observations`. `seen` and `ghost`: per person, as
+  /// UpdateTrackedPeople judged them. Returns [person][joint]: released, to be forgotten.
   std::vector<std::vector<bool>> ReleaseDoublyHeldJoints(const std::vector<bool>& seen, const std::vector<bool>& ghost,
-                                                         const std::vector<std::vector<std::vector<int>>>& choices,
-                                                         std::vector<TriangulatedSkeleton>* observations,
-                                                         FreeMask* free) const;
+                                                         std::vector<TriangulatedSkeleton>* observations) const;
   /// Merges tracks that follow the same person, or two parts of one (FollowOnePerson within
   /// AssociationOptions::duplicate_track_distance), given this frame's observations (indexed
   /// like tracks_; `updated`: the track took its observation): the one that saw more joints

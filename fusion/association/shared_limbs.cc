@@ -10,11 +10,8 @@ bool Coincide(const TriangulatedSkeleton& a, const TriangulatedSkeleton& b, int 
 // `observed` without the joints `drop` marks.
 TriangulatedSkeleton Without(const TriangulatedSkeleton& observed, const std::vector<bool>& drop) {
   TriangulatedSkeleton out = observed;
-  for (size_t j = 0; j < drop.size(); ++j) {
-    if (!drop[j] || !out.valid[j]) continue;
-    out.valid[j] = false;
-    --out.valid_count;
-  }
+  for (size_t j = 0; j < drop.size(); ++j)
+    if (drop[j]) DropJoint(static_cast<int>(j), &out);
   return out;
 }
 
